@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.25)
+project(fishsim VERSION 0.1.0 LANGUAGES CXX)
+
+# Options. Benchmarks are off in the test build (DESIGN.md section 1).
+option(FISH_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FISH_BUILD_BENCH "Build the Google Benchmark target" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+# Warnings for first-party targets only (linked PRIVATE).
+add_library(fish_warnings INTERFACE)
+target_compile_options(fish_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+add_subdirectory(sim)
+add_subdirectory(tools)
+if(FISH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FISH_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

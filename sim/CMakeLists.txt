@@ -1,0 +1,22 @@
+# fish::sim: the biomechanical fish. Depends on Eigen only (DESIGN.md section 1).
+add_library(fish_sim
+  src/band_ldlt.cpp
+  src/default_fish.cpp
+  src/face_geometry.cpp
+  src/metrics.cpp
+  src/model.cpp
+  src/muscle.cpp
+  src/sine_drive.cpp
+  src/state.cpp
+  src/step.cpp
+  src/step_failure.cpp
+  src/unit_force.cpp
+  src/water_force.cpp
+)
+add_library(fish::sim ALIAS fish_sim)
+target_include_directories(fish_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(fish_sim PUBLIC Eigen3::Eigen PRIVATE fish_warnings)
+# Determinism contract (DESIGN.md section 4): no contraction of a*b+c into FMA, no fast-math.
+target_compile_options(fish_sim PRIVATE -ffp-contract=off -fno-fast-math)
+# Invariant checks are on in Debug and RelWithDebInfo.
+target_compile_definitions(fish_sim PUBLIC $<$<CONFIG:Debug,RelWithDebInfo>:FISH_ENABLE_ASSERTS>)

@@ -1,0 +1,52 @@
+#pragma once
+/// \file
+/// LDL^T factorisation of a symmetric banded matrix, in place, without pivoting (reference
+/// section f: Tu factors the banded system matrix once per step and back-substitutes for the
+/// x, y and z right-hand sides). Storage is allocated once by the constructor; Factor and Solve
+/// never allocate.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "fish/sim/types.h"
+
+namespace fish::sim {
+
+/// A symmetric n x n matrix with half-bandwidth w, stored as its lower band, row-major:
+/// entry (row, col) with row - w <= col <= row lives at row * (w + 1) + (col - row + w), so the
+/// diagonal is the last entry of each row. Entries left of column 0 are unused padding.
+class BandLdlt {
+ public:
+  /// Allocates an n x n matrix of half-bandwidth w (0 <= w < n), all zero.
+  BandLdlt(int n, int half_bandwidth);
+
+  /// Matrix size.
+  int size() const { return n_; }
+  /// Half-bandwidth.
+  int half_bandwidth() const { return w_; }
+  /// Offset of entry (row, col), row - w <= col <= row, into band().
+  int Slot(int row, int col) const { return row * (w_ + 1) + (col - row + w_); }
+  /// The band storage, for assembly before Factor(); holds L and D afterwards.
+  double* band() { return band_.data(); }
+  const double* band() const { return band_.data(); }
+  /// Sets every entry to zero.
+  void SetZero();
+
+  /// The matrix as a dense symmetric matrix; valid before Factor() (for tests and checks).
+  Eigen::MatrixXd ToDense() const;
+
+  /// Factors A = L D L^T in place. Returns -1 on success, else the first row whose pivot D is
+  /// not finite and positive (the matrix is then not positive definite: a failed step).
+  int Factor();
+
+  /// Solves A X = B in place for B with n rows and 3 columns (x, y, z); call after Factor().
+  void Solve(NodeMatrix& rhs) const;
+
+ private:
+  int n_;
+  int w_;
+  std::vector<double> band_;
+  std::vector<double> inverse_diagonal_;
+};
+
+}  // namespace fish::sim

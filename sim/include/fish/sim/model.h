@@ -1,0 +1,84 @@
+#pragma once
+/// \file
+/// FishModel: the immutable, validated, derived form of a FishDef (DESIGN.md section 2, level 2).
+/// Built once by BuildModel, passed as const FishModel&, shareable by many fish.
+
+#include <array>
+#include <vector>
+
+#include "fish/sim/fish_def.h"
+#include "fish/sim/result.h"
+#include "fish/sim/types.h"
+
+namespace fish::sim {
+
+/// One unit, resolved: node indices, class, constants and natural rest length.
+struct Unit {
+  int i = 0;                                 ///< First node.
+  int j = 0;                                 ///< Second node.
+  UnitClass unit_class = UnitClass::kOther;  ///< Class.
+  double stiffness = 0.0;                    ///< Elasticity c, force / length unit.
+  double damping = 0.0;                      ///< Viscosity gamma, force / (length unit / s).
+  double rest_length = 0.0;                  ///< Natural rest length l, length units (> 0).
+};
+
+/// One muscle, resolved.
+struct Muscle {
+  int unit = 0;                    ///< Unit index.
+  int segment = 0;                 ///< 0 front, 1 middle, 2 back.
+  Side side = Side::kLeft;         ///< Body side.
+  double relaxed_length = 0.0;     ///< Rest length at activation 0 (natural), length units.
+  double contracted_length = 0.0;  ///< Rest length at activation 1, length units.
+};
+
+/// One outer face, resolved. Triangles store their first corner again as the fourth, so the
+/// area vector 1/2 (P2 - P0) x (P3 - P1) is exact for both shapes (reference section e).
+struct Face {
+  std::array<int, 4> corners{};  ///< Corner nodes; corners[3] == corners[0] for a triangle.
+  int num_corners = 4;           ///< Distinct corners: 3 or 4.
+};
+
+/// Where one unit's entries live in the band storage of the 23 x 23 system matrix.
+struct UnitBandSlots {
+  int ii = 0;  ///< Offset of the (i,i) diagonal entry.
+  int jj = 0;  ///< Offset of the (j,j) diagonal entry.
+  int ij = 0;  ///< Offset of the off-diagonal entry (max(i,j), min(i,j)).
+};
+
+/// The immutable model.
+struct FishModel {
+  std::vector<Vec3> rest_positions;  ///< Rest positions (after body_length scaling), length units.
+  std::vector<double> masses;        ///< Node masses, mass units.
+  std::vector<double> inverse_masses;     ///< 1 / mass.
+  std::vector<Unit> units;                ///< All units.
+  std::vector<Muscle> muscles;            ///< All muscle units.
+  std::vector<Face> faces;                ///< Outer faces.
+  std::vector<RingDef> rings;             ///< Cross-section rings, head to tail.
+  int nose = 0;                           ///< Nose node.
+  std::array<int, 2> tail{0, 0};          ///< Tail-fin tips (top, bottom).
+  double total_mass = 0.0;                ///< Sum of node masses, mass units.
+  double body_length = 0.0;               ///< Nose-to-tail extent along x at rest, length units.
+  int half_bandwidth = 0;                 ///< max |i - j| over units.
+  std::vector<UnitBandSlots> band_slots;  ///< Per unit, its slots in the band system matrix.
+
+  /// Number of nodes.
+  int num_nodes() const { return static_cast<int>(masses.size()); }
+  /// Number of units.
+  int num_units() const { return static_cast<int>(units.size()); }
+  /// Count of units of one class.
+  int CountUnits(UnitClass c) const;
+  /// Count of muscles in one segment on one side.
+  int CountMuscles(int segment, Side side) const;
+};
+
+/// Validates a definition and derives the model. Errors name the offending element, e.g.
+/// "node 3: mass must be > 0 (got -1)". Checks: at least 4 nodes; masses > 0 and finite;
+/// positions finite; unit ends in range and distinct; no duplicate units; rest lengths > 0;
+/// constants finite and >= 0; every muscle unit listed once as a muscle and every muscle's unit of
+/// class muscle; each of the 3 segments x 2 sides has a muscle; faces with 3-4 distinct corners in
+/// range, non-degenerate, and closing the skin consistently with outward normals (every edge in
+/// two faces running opposite ways, positive enclosed volume); rings, nose and tail in
+/// range; contracted_ratio in (0, 1]; body_length > 0 when set.
+Result<FishModel> BuildModel(const FishDef& def);
+
+}  // namespace fish::sim

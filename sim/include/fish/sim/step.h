@@ -1,0 +1,102 @@
+#pragma once
+/// \file
+/// One time step of the fish (DESIGN.md section 2): muscle rest lengths -> unit forces and
+/// effective stiffness -> water forces -> assemble -> solve -> update -> check.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "fish/sim/band_ldlt.h"
+#include "fish/sim/model.h"
+#include "fish/sim/muscle.h"
+#include "fish/sim/result.h"
+#include "fish/sim/state.h"
+#include "fish/sim/water_force.h"
+
+namespace fish::sim {
+
+/// Time integrators.
+enum class Integrator {
+  /// Tu's semi-implicit Euler (reference section f): the effective stiffness of every unit taken
+  /// at t, the velocities at t + dt from (M/dt + dt K~) v' = F_ext + F_units + (M/dt) v, one
+  /// symmetric banded solve with three right-hand sides, then x' = x + dt v'.
+  kSemiImplicit,
+  /// Symplectic (explicit) Euler: v' = v + dt F(x, v) / m, then x' = x + dt v'.
+  kSymplectic,
+};
+/// "semi-implicit" or "symplectic".
+const char* IntegratorName(Integrator integrator);
+/// Parses an IntegratorName; nullopt for anything else.
+std::optional<Integrator> ParseIntegrator(std::string_view name);
+
+/// Limits on unit lengths, as ratios of the current length to the natural rest length. A step
+/// that leaves any unit outside them has failed (the body is tearing or collapsing).
+struct StretchLimits {
+  double max_ratio = 2.0;  ///< Over-stretched above this; > 1.
+  double min_ratio = 0.2;  ///< Over-compressed below this; in [0, 1).
+};
+
+/// Integration parameters.
+struct StepParams {
+  double dt = 0.01;                                   ///< Time step, s; > 0.
+  Integrator integrator = Integrator::kSemiImplicit;  ///< Which scheme.
+  WaterParams water;                                  ///< The water.
+  StretchLimits limits;                               ///< Failure thresholds.
+};
+
+/// Checks dt > 0, finite water values, viscosity >= 0 and sensible limits.
+std::optional<Error> ValidateStepParams(const StepParams& params);
+
+/// Why a step failed.
+enum class FailureKind {
+  kNone,                 ///< The step succeeded.
+  kBadActivation,        ///< An activation is not finite or outside [0, 1].
+  kNonFinite,            ///< A node position or velocity became NaN or infinite.
+  kOverStretched,        ///< A unit's length exceeded max_ratio x its natural length.
+  kOverCompressed,       ///< A unit's length fell below min_ratio x its natural length.
+  kNotPositiveDefinite,  ///< The semi-implicit system matrix lost positive definiteness.
+};
+
+/// The outcome of a step. On failure the state is left exactly as it was before the step.
+struct StepStatus {
+  FailureKind kind = FailureKind::kNone;  ///< kNone on success.
+  int node = -1;                          ///< Offending node (kNonFinite, kNotPositiveDefinite).
+  int unit = -1;                          ///< Offending unit (stretch failures).
+  int muscle_group = -1;                  ///< Offending MuscleCommand index (kBadActivation).
+  double value = 0.0;                     ///< Offending value (a ratio, an activation, ...).
+  double time = 0.0;                      ///< Time at the start of the failed step, s.
+  std::int64_t step = 0;                  ///< Index of the failed step.
+
+  /// True when the step succeeded.
+  bool ok() const { return kind == FailureKind::kNone; }
+  /// One sentence: what failed, where and when, e.g.
+  /// "step 812 (t = 8.12 s): unit 86 (other, nodes 21-22) stretched to 2.31 x its rest length".
+  std::string Describe(const FishModel& model) const;
+};
+
+/// Per-step scratch and per-term force buffers, allocated once for a model; Step never
+/// allocates. Lifetime: tied to the model it was made for. Buffers hold the last step's values.
+struct Workspace {
+  /// Allocates every buffer for the model.
+  explicit Workspace(const FishModel& model);
+
+  std::vector<double> rest_lengths;  ///< Current rest length of each unit, length units.
+  std::vector<double> stiffness;     ///< Effective stiffness k of each unit at t.
+  NodeMatrix spring_force;           ///< Elastic unit forces at t, force units.
+  NodeMatrix damper_force;           ///< Viscous unit forces at t, force units.
+  NodeMatrix water_force;            ///< Hydrodynamic face forces at t, force units.
+  NodeMatrix next_velocities;        ///< Right-hand side, then the solved velocities at t + dt.
+  NodeMatrix next_positions;         ///< Positions at t + dt.
+  BandLdlt system;                   ///< The semi-implicit system matrix (band storage).
+};
+
+/// Advances state by params.dt under the given muscle command. On success the state holds the
+/// new time, step, positions, velocities and activation; on failure it is unchanged and the
+/// status says what went wrong. The workspace must have been made for this model.
+StepStatus Step(const FishModel& model, const StepParams& params, const MuscleCommand& command,
+                FishState& state, Workspace& workspace);
+
+}  // namespace fish::sim

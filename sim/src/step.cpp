@@ -1,0 +1,175 @@
+#include "fish/sim/step.h"
+
+#include <cmath>
+
+#include "fish/sim/unit_force.h"
+
+namespace fish::sim {
+namespace {
+
+// Assembles Tu's system (reference sections f and m), divided through by dt:
+//   A = M/dt + dt K~,  K~_ii = sum_j k_ij, K~_ij = -k_ij;
+//   B = F_ext + F_units + (M/dt) v,  with F_units = sum_j k_ij r_ij.
+// B is written into workspace.next_velocities (solved in place).
+void AssembleSemiImplicit(const FishModel& model, double dt, const FishState& state,
+                          Workspace& ws) {
+  ws.system.SetZero();
+  double* a = ws.system.band();
+  const int n = model.num_nodes();
+  const double inv_dt = 1.0 / dt;
+  for (int i = 0; i < n; ++i) {
+    const double m_over_dt = model.masses[i] * inv_dt;
+    a[ws.system.Slot(i, i)] = m_over_dt;
+    ws.next_velocities.row(i) = ws.spring_force.row(i) + ws.damper_force.row(i) +
+                                ws.water_force.row(i) + m_over_dt * state.velocities.row(i);
+  }
+  const int num_units = model.num_units();
+  for (int u = 0; u < num_units; ++u) {
+    const UnitBandSlots& s = model.band_slots[u];
+    const double dk = dt * ws.stiffness[u];
+    a[s.ii] += dk;
+    a[s.jj] += dk;
+    a[s.ij] -= dk;
+  }
+}
+
+// Symplectic Euler velocities: v' = v + dt F / m.
+void SymplecticVelocities(const FishModel& model, double dt, const FishState& state,
+                          Workspace& ws) {
+  const int n = model.num_nodes();
+  for (int i = 0; i < n; ++i) {
+    const double h = dt * model.inverse_masses[i];
+    ws.next_velocities.row(i) =
+        state.velocities.row(i) +
+        h * (ws.spring_force.row(i) + ws.damper_force.row(i) + ws.water_force.row(i));
+  }
+}
+
+// Finite-value and unit-length checks on the candidate state at t + dt.
+StepStatus CheckCandidate(const FishModel& model, const StretchLimits& limits,
+                          const Workspace& ws) {
+  StepStatus status;
+  const int n = model.num_nodes();
+  for (int i = 0; i < n; ++i) {
+    const bool finite =
+        ws.next_positions.row(i).allFinite() && ws.next_velocities.row(i).allFinite();
+    if (!finite) {
+      status.kind = FailureKind::kNonFinite;
+      status.node = i;
+      return status;
+    }
+  }
+  const double max2 = limits.max_ratio * limits.max_ratio;
+  const double min2 = limits.min_ratio * limits.min_ratio;
+  const int num_units = model.num_units();
+  for (int u = 0; u < num_units; ++u) {
+    const Unit& unit = model.units[u];
+    const double l2 = (ws.next_positions.row(unit.j) - ws.next_positions.row(unit.i)).squaredNorm();
+    const double rest2 = unit.rest_length * unit.rest_length;
+    if (l2 > max2 * rest2 || l2 < min2 * rest2) {
+      status.kind = l2 > max2 * rest2 ? FailureKind::kOverStretched : FailureKind::kOverCompressed;
+      status.unit = u;
+      status.value = std::sqrt(l2) / unit.rest_length;
+      return status;
+    }
+  }
+  return status;
+}
+
+}  // namespace
+
+const char* IntegratorName(Integrator integrator) {
+  return integrator == Integrator::kSemiImplicit ? "semi-implicit" : "symplectic";
+}
+
+std::optional<Integrator> ParseIntegrator(std::string_view name) {
+  if (name == "semi-implicit") return Integrator::kSemiImplicit;
+  if (name == "symplectic") return Integrator::kSymplectic;
+  return std::nullopt;
+}
+
+std::optional<Error> ValidateStepParams(const StepParams& p) {
+  if (!(std::isfinite(p.dt) && p.dt > 0)) return Error{"dt must be > 0 s"};
+  if (!(std::isfinite(p.water.viscosity) && p.water.viscosity >= 0))
+    return Error{"water viscosity must be finite and >= 0"};
+  if (!p.water.current.allFinite()) return Error{"water current must be finite"};
+  if (!(std::isfinite(p.limits.max_ratio) && p.limits.max_ratio > 1))
+    return Error{"stretch limit max_ratio must be > 1"};
+  if (!(p.limits.min_ratio >= 0 && p.limits.min_ratio < 1))
+    return Error{"stretch limit min_ratio must be in [0, 1)"};
+  return std::nullopt;
+}
+
+Workspace::Workspace(const FishModel& model)
+    : rest_lengths(model.units.size()),
+      stiffness(model.units.size(), 0.0),
+      spring_force(NodeMatrix::Zero(model.num_nodes(), 3)),
+      damper_force(NodeMatrix::Zero(model.num_nodes(), 3)),
+      water_force(NodeMatrix::Zero(model.num_nodes(), 3)),
+      next_velocities(NodeMatrix::Zero(model.num_nodes(), 3)),
+      next_positions(NodeMatrix::Zero(model.num_nodes(), 3)),
+      system(model.num_nodes(), model.half_bandwidth) {
+  for (size_t u = 0; u < model.units.size(); ++u) rest_lengths[u] = model.units[u].rest_length;
+}
+
+StepStatus Step(const FishModel& model, const StepParams& params, const MuscleCommand& command,
+                FishState& state, Workspace& ws) {
+  FISH_ASSERT(state.positions.rows() == model.num_nodes());
+  FISH_ASSERT(ws.system.size() == model.num_nodes());
+  StepStatus status;
+  status.time = state.time;
+  status.step = state.step;
+
+  // Muscle rest lengths from the command (activations must lie in [0, 1]).
+  for (int g = 0; g < static_cast<int>(command.values.size()); ++g) {
+    const double a = command.values[g];
+    if (!(a >= 0 && a <= 1)) {
+      status.kind = FailureKind::kBadActivation;
+      status.muscle_group = g;
+      status.value = a;
+      return status;
+    }
+  }
+  MuscleRestLengths(model, command, ws.rest_lengths);
+
+  // Unit forces and effective stiffness at t.
+  ComputeUnitForces(model, state.positions, state.velocities, ws.rest_lengths, ws.stiffness,
+                    ws.spring_force, ws.damper_force);
+
+  // Water forces at t.
+  ComputeWaterForces(model, state.positions, state.velocities, params.water, ws.water_force);
+
+  // Velocities at t + dt: assemble and solve (semi-implicit) or explicit update (symplectic).
+  const double dt = params.dt;
+  if (params.integrator == Integrator::kSemiImplicit) {
+    AssembleSemiImplicit(model, dt, state, ws);
+    const int bad_row = ws.system.Factor();
+    if (bad_row >= 0) {
+      status.kind = FailureKind::kNotPositiveDefinite;
+      status.node = bad_row;
+      return status;
+    }
+    ws.system.Solve(ws.next_velocities);
+  } else {
+    SymplecticVelocities(model, dt, state, ws);
+  }
+
+  // Positions at t + dt.
+  ws.next_positions = state.positions + dt * ws.next_velocities;
+
+  // Check the candidate; commit only if it is sound.
+  StepStatus check = CheckCandidate(model, params.limits, ws);
+  if (!check.ok()) {
+    check.time = status.time;
+    check.step = status.step;
+    return check;
+  }
+  state.positions = ws.next_positions;
+  state.velocities = ws.next_velocities;
+  state.activation = command;
+  state.time += dt;
+  state.step += 1;
+  return status;
+}
+
+}  // namespace fish::sim

@@ -1,0 +1,23 @@
+#include "fish/sim/water_force.h"
+
+#include "fish/sim/face_geometry.h"
+
+namespace fish::sim {
+
+void ComputeWaterForces(const FishModel& model, const NodeMatrix& positions,
+                        const NodeMatrix& velocities, const WaterParams& water,
+                        NodeMatrix& water_force) {
+  water_force.setZero();
+  if (water.viscosity == 0) return;
+  for (const Face& face : model.faces) {
+    const Vec3 area_vector = FaceAreaVector(positions, face);
+    const Vec3 relative_velocity = FaceMean(velocities, face) - water.current;
+    const Vec3 f = FaceWaterForce(area_vector, relative_velocity, water.viscosity);
+    // Share among the distinct corners.
+    const Vec3 share = f / static_cast<double>(face.num_corners);
+    for (int k = 0; k < face.num_corners; ++k)
+      water_force.row(face.corners[k]) += share.transpose();
+  }
+}
+
+}  // namespace fish::sim

@@ -1,0 +1,74 @@
+// Band LDL^T against Eigen's dense solve (sim/src/band_ldlt.cpp).
+
+#include "fish/sim/band_ldlt.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <random>
+
+namespace fish::sim {
+namespace {
+
+// Fills a random symmetric, diagonally dominant (so positive definite) band matrix.
+void FillRandomSpd(BandLdlt& a, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  a.SetZero();
+  const int n = a.size(), w = a.half_bandwidth();
+  std::vector<double> row_sum(static_cast<size_t>(n), 0.0);
+  for (int i = 0; i < n; ++i)
+    for (int j = std::max(0, i - w); j < i; ++j) {
+      const double v = u(rng);
+      a.band()[a.Slot(i, j)] = v;
+      row_sum[i] += std::abs(v);
+      row_sum[j] += std::abs(v);
+    }
+  for (int i = 0; i < n; ++i) a.band()[a.Slot(i, i)] = row_sum[i] + 0.5 + std::abs(u(rng));
+}
+
+void ExpectSolvesLikeDense(int n, int w, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  BandLdlt a(n, w);
+  FillRandomSpd(a, rng);
+  const Eigen::MatrixXd dense = a.ToDense();
+  NodeMatrix b = NodeMatrix::Random(n, 3);
+  const Eigen::MatrixXd expected = dense.ldlt().solve(Eigen::MatrixXd(b));
+  ASSERT_EQ(a.Factor(), -1);
+  a.Solve(b);
+  EXPECT_LT((Eigen::MatrixXd(b) - expected).cwiseAbs().maxCoeff(),
+            1e-12 * expected.cwiseAbs().maxCoeff())
+      << "n=" << n << " w=" << w;
+}
+
+TEST(BandLdlt, MatchesDenseSolveOnTheFishShape) {
+  for (std::uint64_t seed = 1; seed <= 50; ++seed) ExpectSolvesLikeDense(23, 7, seed);
+}
+
+TEST(BandLdlt, MatchesDenseSolveForEveryBandwidth) {
+  for (int w = 0; w < 12; ++w) ExpectSolvesLikeDense(12, w, 100 + static_cast<std::uint64_t>(w));
+  ExpectSolvesLikeDense(1, 0, 7);
+}
+
+TEST(BandLdlt, ToDenseIsSymmetricAndKeepsTheBand) {
+  std::mt19937_64 rng(3);
+  BandLdlt a(10, 2);
+  FillRandomSpd(a, rng);
+  const Eigen::MatrixXd d = a.ToDense();
+  EXPECT_EQ(d, d.transpose());
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j)
+      if (std::abs(i - j) > 2) {
+        EXPECT_EQ(d(i, j), 0.0);
+      }
+}
+
+TEST(BandLdlt, ReportsTheFirstNonPositivePivot) {
+  BandLdlt a(4, 1);
+  a.SetZero();
+  for (int i = 0; i < 4; ++i) a.band()[a.Slot(i, i)] = 1.0;
+  a.band()[a.Slot(2, 1)] = 2.0;  // makes the leading 3 x 3 minor indefinite
+  EXPECT_EQ(a.Factor(), 2);
+}
+
+}  // namespace
+}  // namespace fish::sim

@@ -1,0 +1,64 @@
+// The Voigt unit kernel against hand-computed numbers (sim/src/unit_force.cpp).
+
+#include "fish/sim/unit_force.h"
+
+#include <gtest/gtest.h>
+
+#include "fish/sim/metrics.h"
+#include "fish/sim/state.h"
+#include "test_fish.h"
+
+namespace fish::sim {
+namespace {
+
+TEST(UnitForce, AtRestLengthAndStillGivesNoForce) {
+  const UnitStiffness k = UnitEffectiveStiffness(Vec3(3, 4, 0), Vec3::Zero(), 5.0, 38.0, 0.1);
+  EXPECT_EQ(k.spring, 0.0);
+  EXPECT_EQ(k.damper, 0.0);
+}
+
+TEST(UnitForce, StretchedSpringMatchesHandComputation) {
+  // r = (3, 4, 0), |r| = 5, rest 4: e = 1, k = c e / |r| = 10 * 1 / 5 = 2, f_i = k r = (6, 8, 0).
+  const UnitStiffness k = UnitEffectiveStiffness(Vec3(3, 4, 0), Vec3::Zero(), 4.0, 10.0, 0.0);
+  EXPECT_DOUBLE_EQ(k.spring, 2.0);
+  EXPECT_DOUBLE_EQ(k.damper, 0.0);
+}
+
+TEST(UnitForce, DamperMatchesHandComputationAndOpposesRelativeVelocity) {
+  // r = (0, 0, 2), rdot = (1, 0, 3): edot = rdot . r / |r| = 3, k_d = gamma edot / |r| = 0.5*3/2.
+  const Vec3 r(0, 0, 2), rdot(1, 0, 3);
+  const UnitStiffness k = UnitEffectiveStiffness(r, rdot, 2.0, 0.0, 0.5);
+  EXPECT_DOUBLE_EQ(k.damper, 0.75);
+  // The force on j is -k r; the relative velocity of j is rdot: their dot product is negative.
+  const Vec3 f_j = -(k.spring + k.damper) * r;
+  EXPECT_LT(f_j.dot(rdot), 0);
+  // Closing the unit instead reverses the damper.
+  const UnitStiffness closing = UnitEffectiveStiffness(r, -rdot, 2.0, 0.0, 0.5);
+  EXPECT_DOUBLE_EQ(closing.damper, -0.75);
+}
+
+TEST(UnitForce, ForcesAreEqualAndOppositeAndSumToZero) {
+  const FishModel m = testing::DefaultModel();
+  FishState s = RestState(m);
+  s.positions += 0.3 * NodeMatrix::Random(m.num_nodes(), 3);
+  s.velocities = NodeMatrix::Random(m.num_nodes(), 3);
+  std::vector<double> rest = NaturalRestLengths(m), k(m.units.size());
+  NodeMatrix fs(m.num_nodes(), 3), fd(m.num_nodes(), 3);
+  ComputeUnitForces(m, s.positions, s.velocities, rest, k, fs, fd);
+  const Eigen::RowVector3d total_s = fs.colwise().sum(), total_d = fd.colwise().sum();
+  EXPECT_LT(total_s.norm(), 1e-12 * fs.norm());
+  EXPECT_LT(total_d.norm(), 1e-12 * fd.norm());
+  // The stored stiffness reproduces the force: f_i = k r for a node with one unit (tail tip 21
+  // has five; check the sum of k r over its units instead).
+  Vec3 f21 = Vec3::Zero();
+  for (int u = 0; u < m.num_units(); ++u) {
+    const Unit& unit = m.units[u];
+    const Vec3 r = s.positions.row(unit.j) - s.positions.row(unit.i);
+    if (unit.i == 21) f21 += k[u] * r;
+    if (unit.j == 21) f21 -= k[u] * r;
+  }
+  EXPECT_LT((f21 - (fs.row(21) + fd.row(21)).transpose()).norm(), 1e-12);
+}
+
+}  // namespace
+}  // namespace fish::sim

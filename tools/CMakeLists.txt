@@ -1,0 +1,15 @@
+# The fishsim command-line program: the only place where config, render and GLFW meet.
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+configure_file(fishsim/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/fishsim/version.h @ONLY)
+
+add_executable(fishsim
+  fishsim/main.cpp
+  fishsim/cmd_info.cpp
+  fishsim/cmd_swim.cpp
+  fishsim/cmd_stable_dt.cpp
+  fishsim/demo_swim.cpp
+)
+target_include_directories(fishsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(fishsim PRIVATE fish::sim CLI11::CLI11 nlohmann_json::nlohmann_json fish_warnings)

@@ -1,0 +1,90 @@
+// fishsim info: the model's counts and figures.
+
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "fish/sim/default_fish.h"
+#include "fish/sim/model.h"
+#include "fish/sim/step.h"
+#include "fishsim/commands.h"
+
+namespace fishsim {
+namespace {
+
+using fish::sim::FishModel;
+using fish::sim::Side;
+using fish::sim::UnitClass;
+
+nlohmann::ordered_json InfoJson(const FishModel& m, const fish::sim::StepParams& p) {
+  nlohmann::ordered_json j;
+  j["fish"] = "default (reference section m)";
+  j["nodes"] = m.num_nodes();
+  j["units"] = {{"total", m.num_units()},
+                {"cross", m.CountUnits(UnitClass::kCross)},
+                {"muscle", m.CountUnits(UnitClass::kMuscle)},
+                {"other", m.CountUnits(UnitClass::kOther)}};
+  nlohmann::ordered_json muscles;
+  muscles["total"] = m.muscles.size();
+  for (int s = 0; s < fish::sim::kNumMuscleSegments; ++s)
+    muscles[fish::sim::SegmentName(s)] = {{"left", m.CountMuscles(s, Side::kLeft)},
+                                          {"right", m.CountMuscles(s, Side::kRight)}};
+  j["muscles"] = muscles;
+  int triangles = 0;
+  for (const auto& f : m.faces) triangles += f.num_corners == 3;
+  j["faces"] = {{"total", m.faces.size()},
+                {"triangles", triangles},
+                {"quads", static_cast<int>(m.faces.size()) - triangles}};
+  j["total_mass"] = m.total_mass;
+  j["body_length"] = m.body_length;
+  j["half_bandwidth"] = m.half_bandwidth;
+  j["integrator"] = fish::sim::IntegratorName(p.integrator);
+  j["dt_s"] = p.dt;
+  j["water_viscosity"] = p.water.viscosity;
+  return j;
+}
+
+void PrintText(const nlohmann::ordered_json& j) {
+  const auto& u = j["units"];
+  const auto& mu = j["muscles"];
+  const auto& f = j["faces"];
+  std::cout << "fish:           " << j["fish"].get<std::string>() << "\n"
+            << "nodes:          " << j["nodes"] << "\n"
+            << "units:          " << u["total"] << " (cross " << u["cross"] << ", muscle "
+            << u["muscle"] << ", other " << u["other"] << ")\n"
+            << "muscles:        " << mu["total"] << " (left/right: front " << mu["front"]["left"]
+            << "/" << mu["front"]["right"] << ", middle " << mu["middle"]["left"] << "/"
+            << mu["middle"]["right"] << ", back " << mu["back"]["left"] << "/"
+            << mu["back"]["right"] << ")\n"
+            << "faces:          " << f["total"] << " (" << f["triangles"] << " triangles, "
+            << f["quads"] << " quads)\n"
+            << "total mass:     " << j["total_mass"] << " mass units\n"
+            << "body length:    " << j["body_length"] << " length units\n"
+            << "half-bandwidth: " << j["half_bandwidth"] << "\n"
+            << "integrator:     " << j["integrator"].get<std::string>() << "\n"
+            << "dt:             " << j["dt_s"] << " s\n"
+            << "water mu:       " << j["water_viscosity"] << "\n";
+}
+
+}  // namespace
+
+void RegisterInfo(CLI::App& app, int* exit_code) {
+  auto* cmd = app.add_subcommand("info", "print the model's counts and figures");
+  auto* json = new bool(false);  // lives as long as the app (the process)
+  cmd->add_flag("--json", *json, "print JSON (keys nodes, units, muscles, faces, ...)");
+  cmd->callback([json, exit_code] {
+    auto model = fish::sim::BuildModel(fish::sim::DefaultFishDef());
+    if (!model) {
+      std::cerr << "fishsim: default fish: " << model.error().message << "\n";
+      *exit_code = kExitBadInput;
+      return;
+    }
+    const auto j = InfoJson(model.value(), fish::sim::StepParams{});
+    if (*json)
+      std::cout << j.dump(2) << "\n";
+    else
+      PrintText(j);
+    *exit_code = kExitOk;
+  });
+}
+
+}  // namespace fishsim

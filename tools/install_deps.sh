@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package that fishsim's build, tests and tools need.
+# Idempotent: when all packages are present it changes nothing and touches no network.
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config
+  libeigen3-dev          # sim
+  libcli11-dev           # fishsim CLI
+  nlohmann-json3-dev     # fishsim JSON output
+  libgtest-dev           # tests
+  libbenchmark-dev       # bench
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install_deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+echo "install_deps: installing ${missing[*]}"
+if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y --no-install-recommends "${missing[@]}"
