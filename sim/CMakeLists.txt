@@ -2,7 +2,6 @@
 add_library(fish_sim
   src/band_ldlt.cpp
   src/default_fish.cpp
-  src/face_geometry.cpp
   src/metrics.cpp
   src/model.cpp
   src/muscle.cpp
@@ -17,6 +16,7 @@ add_library(fish::sim ALIAS fish_sim)
 target_include_directories(fish_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(fish_sim PUBLIC Eigen3::Eigen PRIVATE fish_warnings)
 # Determinism contract (DESIGN.md section 4): no contraction of a*b+c into FMA, no fast-math.
-target_compile_options(fish_sim PRIVATE -ffp-contract=off -fno-fast-math)
+target_compile_options(fish_sim PRIVATE -ffp-contract=off -fno-fast-math -fno-math-errno)
+# (-fno-math-errno only lets sqrt compile to one instruction; IEEE results are unchanged.)
 # Invariant checks are on in Debug and RelWithDebInfo.
 target_compile_definitions(fish_sim PUBLIC $<$<CONFIG:Debug,RelWithDebInfo>:FISH_ENABLE_ASSERTS>)

@@ -7,6 +7,8 @@
 #include <Eigen/Dense>
 #include <random>
 
+#include "test_fish.h"
+
 namespace fish::sim {
 namespace {
 
@@ -47,6 +49,47 @@ TEST(BandLdlt, MatchesDenseSolveOnTheFishShape) {
 TEST(BandLdlt, MatchesDenseSolveForEveryBandwidth) {
   for (int w = 0; w < 12; ++w) ExpectSolvesLikeDense(12, w, 100 + static_cast<std::uint64_t>(w));
   ExpectSolvesLikeDense(1, 0, 7);
+}
+
+TEST(BandLdlt, SkylineProfileMatchesDenseSolve) {
+  std::mt19937_64 rng(11);
+  const int n = 23, w = 7;
+  for (int trial = 0; trial < 50; ++trial) {
+    // A random skyline inside the band, and a random SPD matrix that respects it.
+    std::vector<int> first(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i)
+      first[i] = std::uniform_int_distribution<int>(std::max(0, i - w), i)(rng);
+    BandLdlt a(n, w, first);
+    FillRandomSpd(a, rng);
+    for (int i = 0; i < n; ++i)
+      for (int j = std::max(0, i - w); j < first[i]; ++j) a.band()[a.Slot(i, j)] = 0.0;
+    for (int i = 0; i < n; ++i) {
+      double off = 0;
+      for (int j = 0; j < n; ++j)
+        if (j != i) off += std::abs(a.ToDense()(i, j));
+      a.band()[a.Slot(i, i)] = off + 1.0;
+    }
+    const Eigen::MatrixXd dense = a.ToDense();
+    NodeMatrix b = NodeMatrix::Random(n, 3);
+    const Eigen::MatrixXd expected = dense.ldlt().solve(Eigen::MatrixXd(b));
+    ASSERT_EQ(a.Factor(), -1);
+    a.Solve(b);
+    EXPECT_LT((Eigen::MatrixXd(b) - expected).cwiseAbs().maxCoeff(),
+              1e-12 * expected.cwiseAbs().maxCoeff());
+  }
+}
+
+TEST(BandLdlt, FishProfileIsNarrowerThanTheBand) {
+  const FishModel m = testing::DefaultModel();
+  int narrower = 0;
+  for (int i = 0; i < m.num_nodes(); ++i) {
+    EXPECT_GE(m.profile_first_column[i], std::max(0, i - m.half_bandwidth));
+    EXPECT_LE(m.profile_first_column[i], i);
+    narrower += m.profile_first_column[i] > std::max(0, i - m.half_bandwidth);
+  }
+  EXPECT_GT(narrower, 10);
+  // Node 5 (ring 2, top-right) joins ring 1's nodes 1, 2 and 4 but not the nose.
+  EXPECT_EQ(m.profile_first_column[5], 1);
 }
 
 TEST(BandLdlt, ToDenseIsSymmetricAndKeepsTheBand) {

@@ -43,11 +43,11 @@ TEST(UnitForce, ForcesAreEqualAndOppositeAndSumToZero) {
   s.positions += 0.3 * NodeMatrix::Random(m.num_nodes(), 3);
   s.velocities = NodeMatrix::Random(m.num_nodes(), 3);
   std::vector<double> rest = NaturalRestLengths(m), k(m.units.size());
-  NodeMatrix fs(m.num_nodes(), 3), fd(m.num_nodes(), 3);
-  ComputeUnitForces(m, s.positions, s.velocities, rest, k, fs, fd);
-  const Eigen::RowVector3d total_s = fs.colwise().sum(), total_d = fd.colwise().sum();
-  EXPECT_LT(total_s.norm(), 1e-12 * fs.norm());
-  EXPECT_LT(total_d.norm(), 1e-12 * fd.norm());
+  NodeMatrix f(m.num_nodes(), 3);
+  ComputeUnitForces(m, s.positions, s.velocities, rest, k, f);
+  const Eigen::RowVector3d total = f.colwise().sum();
+  EXPECT_GT(f.norm(), 1.0);
+  EXPECT_LT(total.norm(), 1e-12 * f.norm());
   // The stored stiffness reproduces the force: f_i = k r for a node with one unit (tail tip 21
   // has five; check the sum of k r over its units instead).
   Vec3 f21 = Vec3::Zero();
@@ -57,7 +57,7 @@ TEST(UnitForce, ForcesAreEqualAndOppositeAndSumToZero) {
     if (unit.i == 21) f21 += k[u] * r;
     if (unit.j == 21) f21 -= k[u] * r;
   }
-  EXPECT_LT((f21 - (fs.row(21) + fd.row(21)).transpose()).norm(), 1e-12);
+  EXPECT_LT((f21 - f.row(21).transpose()).norm(), 1e-12);
 }
 
 }  // namespace

@@ -2,17 +2,36 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "fish/sim/result.h"
 
 namespace fish::sim {
 
+namespace {
+
+std::vector<int> FullBandProfile(int n, int w) {
+  std::vector<int> first(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) first[i] = std::max(0, i - w);
+  return first;
+}
+
+}  // namespace
+
 BandLdlt::BandLdlt(int n, int half_bandwidth)
+    : BandLdlt(n, half_bandwidth, FullBandProfile(n, half_bandwidth)) {}
+
+BandLdlt::BandLdlt(int n, int half_bandwidth, std::vector<int> first_column)
     : n_(n),
       w_(half_bandwidth),
       band_(static_cast<size_t>(n * (half_bandwidth + 1)), 0.0),
-      inverse_diagonal_(static_cast<size_t>(n), 0.0) {
+      inverse_diagonal_(static_cast<size_t>(n), 0.0),
+      column_(static_cast<size_t>(half_bandwidth), 0.0),
+      first_column_(std::move(first_column)) {
   FISH_ASSERT(n > 0 && half_bandwidth >= 0 && half_bandwidth < n);
+  FISH_ASSERT(static_cast<int>(first_column_.size()) == n);
+  for (int i = 0; i < n; ++i)
+    FISH_ASSERT(first_column_[i] >= std::max(0, i - w_) && first_column_[i] <= i);
 }
 
 void BandLdlt::SetZero() { std::fill(band_.begin(), band_.end(), 0.0); }
@@ -24,28 +43,36 @@ Eigen::MatrixXd BandLdlt::ToDense() const {
   return a;
 }
 
+// Right-looking (outer-product) LDL^T: once column k's pivot is known, every entry it updates,
+// A(i,j) -= L(i,k) D(k) L(j,k) for k < j <= i <= k + w, is independent of the others. (The
+// left-looking form's inner dot products are one long chain of dependent subtractions, which
+// without reassociation (DESIGN.md section 4) runs at floating-point latency, not throughput.)
 int BandLdlt::Factor() {
-  double* a = band_.data();
-  for (int i = 0; i < n_; ++i) {
-    const int j0 = std::max(0, i - w_);
-    double* row_i = a + Slot(i, 0);  // row_i[k] is entry (i, k) for j0 <= k <= i
-    // W(i,j) = L(i,j) D(j) = A(i,j) - sum_k W(i,k) L(j,k), over the columns both rows share.
-    for (int j = j0; j < i; ++j) {
-      const double* row_j = a + Slot(j, 0);
-      double s = row_i[j];
-      for (int k = std::max(j0, j - w_); k < j; ++k) s -= row_i[k] * row_j[k];
-      row_i[j] = s;
+  double* __restrict a = band_.data();
+  double* __restrict w_col = column_.data();  // W(i) = A(i,k) = L(i,k) D(k), for i = k+1 .. k+w
+  for (int k = 0; k < n_; ++k) {
+    const double d = a[Slot(k, k)];
+    if (!(std::isfinite(d) && d > 0)) return k;
+    const double inv = 1.0 / d;
+    inverse_diagonal_[k] = inv;
+    const int last = std::min(n_ - 1, k + w_);
+    for (int i = k + 1; i <= last; ++i) {
+      if (first_column_[i] > k) {
+        w_col[i - k - 1] = 0.0;  // outside the skyline: L(i,k) = 0
+        continue;
+      }
+      double& aik = a[Slot(i, k)];
+      w_col[i - k - 1] = aik;
+      aik *= inv;  // L(i,k)
     }
-    // D(i) = A(i,i) - sum_k W(i,k)^2 / D(k); then L(i,k) = W(i,k) / D(k).
-    double d = row_i[i];
-    for (int k = j0; k < i; ++k) {
-      const double l = row_i[k] * inverse_diagonal_[k];
-      d -= row_i[k] * l;
-      row_i[k] = l;
+    // Schur complement update of the trailing envelope (rows with L(i,k) != 0 only).
+    for (int i = k + 1; i <= last; ++i) {
+      if (first_column_[i] > k) continue;
+      const double lik = a[Slot(i, k)];
+      double* __restrict row_i = a + Slot(i, k + 1);  // row_i[m] is entry (i, k + 1 + m)
+      const int count = i - k;
+      for (int m = 0; m < count; ++m) row_i[m] -= lik * w_col[m];
     }
-    if (!(std::isfinite(d) && d > 0)) return i;
-    row_i[i] = d;
-    inverse_diagonal_[i] = 1.0 / d;
   }
   return -1;
 }
@@ -54,19 +81,17 @@ void BandLdlt::Solve(NodeMatrix& rhs) const {
   FISH_ASSERT(rhs.rows() == n_);
   const double* a = band_.data();
   double* b = rhs.data();  // row-major: node i's (x, y, z) at b[3i..3i+2]
-  // Forward substitution with the unit lower triangle L.
-  for (int i = 0; i < n_; ++i) {
-    const double* row_i = a + Slot(i, 0);
-    double sx = b[3 * i], sy = b[3 * i + 1], sz = b[3 * i + 2];
-    for (int k = std::max(0, i - w_); k < i; ++k) {
-      const double l = row_i[k];
-      sx -= l * b[3 * k];
-      sy -= l * b[3 * k + 1];
-      sz -= l * b[3 * k + 2];
+  // Forward substitution with the unit lower triangle L, column by column (independent updates).
+  for (int k = 0; k < n_; ++k) {
+    const double bx = b[3 * k], by = b[3 * k + 1], bz = b[3 * k + 2];
+    const int last = std::min(n_ - 1, k + w_);
+    for (int i = k + 1; i <= last; ++i) {
+      if (first_column_[i] > k) continue;
+      const double l = a[Slot(i, k)];
+      b[3 * i] -= l * bx;
+      b[3 * i + 1] -= l * by;
+      b[3 * i + 2] -= l * bz;
     }
-    b[3 * i] = sx;
-    b[3 * i + 1] = sy;
-    b[3 * i + 2] = sz;
   }
   // Diagonal: z = D^-1 y.
   for (int i = 0; i < n_; ++i) {
@@ -75,19 +100,16 @@ void BandLdlt::Solve(NodeMatrix& rhs) const {
     b[3 * i + 1] *= inv;
     b[3 * i + 2] *= inv;
   }
-  // Back substitution with L^T: x_i = z_i - sum_{k > i} L(k, i) x_k.
+  // Back substitution with L^T, column by column: once x_i is final, x_k -= L(i,k) x_i for k < i.
   for (int i = n_ - 1; i >= 0; --i) {
-    double sx = b[3 * i], sy = b[3 * i + 1], sz = b[3 * i + 2];
-    const int k1 = std::min(n_ - 1, i + w_);
-    for (int k = i + 1; k <= k1; ++k) {
-      const double l = a[Slot(k, i)];
-      sx -= l * b[3 * k];
-      sy -= l * b[3 * k + 1];
-      sz -= l * b[3 * k + 2];
+    const double bx = b[3 * i], by = b[3 * i + 1], bz = b[3 * i + 2];
+    const double* row_i = a + Slot(i, 0);
+    for (int k = first_column_[i]; k < i; ++k) {
+      const double l = row_i[k];
+      b[3 * k] -= l * bx;
+      b[3 * k + 1] -= l * by;
+      b[3 * k + 2] -= l * bz;
     }
-    b[3 * i] = sx;
-    b[3 * i + 1] = sy;
-    b[3 * i + 2] = sz;
   }
 }
 

@@ -240,6 +240,13 @@ Result<FishModel> BuildModel(const FishDef& def) {
     model.band_slots.push_back({slot(u.i, u.i), slot(u.j, u.j), slot(hi, lo)});
   }
 
+  model.profile_first_column.resize(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) model.profile_first_column[i] = i;
+  for (const Unit& u : model.units) {
+    const int hi = std::max(u.i, u.j), lo = std::min(u.i, u.j);
+    model.profile_first_column[hi] = std::min(model.profile_first_column[hi], lo);
+  }
+
   model.rings = def.rings;
   model.nose = def.nose;
   model.tail = def.tail;

@@ -20,8 +20,8 @@ void AssembleSemiImplicit(const FishModel& model, double dt, const FishState& st
   for (int i = 0; i < n; ++i) {
     const double m_over_dt = model.masses[i] * inv_dt;
     a[ws.system.Slot(i, i)] = m_over_dt;
-    ws.next_velocities.row(i) = ws.spring_force.row(i) + ws.damper_force.row(i) +
-                                ws.water_force.row(i) + m_over_dt * state.velocities.row(i);
+    ws.next_velocities.row(i) =
+        ws.unit_force.row(i) + ws.water_force.row(i) + m_over_dt * state.velocities.row(i);
   }
   const int num_units = model.num_units();
   for (int u = 0; u < num_units; ++u) {
@@ -40,8 +40,7 @@ void SymplecticVelocities(const FishModel& model, double dt, const FishState& st
   for (int i = 0; i < n; ++i) {
     const double h = dt * model.inverse_masses[i];
     ws.next_velocities.row(i) =
-        state.velocities.row(i) +
-        h * (ws.spring_force.row(i) + ws.damper_force.row(i) + ws.water_force.row(i));
+        state.velocities.row(i) + h * (ws.unit_force.row(i) + ws.water_force.row(i));
   }
 }
 
@@ -103,12 +102,11 @@ std::optional<Error> ValidateStepParams(const StepParams& p) {
 Workspace::Workspace(const FishModel& model)
     : rest_lengths(model.units.size()),
       stiffness(model.units.size(), 0.0),
-      spring_force(NodeMatrix::Zero(model.num_nodes(), 3)),
-      damper_force(NodeMatrix::Zero(model.num_nodes(), 3)),
+      unit_force(NodeMatrix::Zero(model.num_nodes(), 3)),
       water_force(NodeMatrix::Zero(model.num_nodes(), 3)),
       next_velocities(NodeMatrix::Zero(model.num_nodes(), 3)),
       next_positions(NodeMatrix::Zero(model.num_nodes(), 3)),
-      system(model.num_nodes(), model.half_bandwidth) {
+      system(model.num_nodes(), model.half_bandwidth, model.profile_first_column) {
   for (size_t u = 0; u < model.units.size(); ++u) rest_lengths[u] = model.units[u].rest_length;
 }
 
@@ -134,7 +132,7 @@ StepStatus Step(const FishModel& model, const StepParams& params, const MuscleCo
 
   // Unit forces and effective stiffness at t.
   ComputeUnitForces(model, state.positions, state.velocities, ws.rest_lengths, ws.stiffness,
-                    ws.spring_force, ws.damper_force);
+                    ws.unit_force);
 
   // Water forces at t.
   ComputeWaterForces(model, state.positions, state.velocities, params.water, ws.water_force);

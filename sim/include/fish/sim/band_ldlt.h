@@ -19,6 +19,10 @@ class BandLdlt {
  public:
   /// Allocates an n x n matrix of half-bandwidth w (0 <= w < n), all zero.
   BandLdlt(int n, int half_bandwidth);
+  /// Same, with a skyline profile inside the band: first_column[i] (in [max(0, i - w), i]) is the
+  /// first column of row i that may be nonzero. LDL^T fills in only inside this envelope (Tu's
+  /// skyline scheme, reference section f), so Factor and Solve skip everything left of it.
+  BandLdlt(int n, int half_bandwidth, std::vector<int> first_column);
 
   /// Matrix size.
   int size() const { return n_; }
@@ -47,6 +51,8 @@ class BandLdlt {
   int w_;
   std::vector<double> band_;
   std::vector<double> inverse_diagonal_;
+  std::vector<double> column_;     // Factor's scratch: one column of W = L D
+  std::vector<int> first_column_;  // skyline profile: first structurally nonzero column per row
 };
 
 }  // namespace fish::sim

@@ -60,6 +60,9 @@ struct FishModel {
   double body_length = 0.0;               ///< Nose-to-tail extent along x at rest, length units.
   int half_bandwidth = 0;                 ///< max |i - j| over units.
   std::vector<UnitBandSlots> band_slots;  ///< Per unit, its slots in the band system matrix.
+  /// Skyline profile of the system matrix: per node i, the smallest j <= i that shares a unit
+  /// with i (or i itself). Row widths 4-7 for the default fish against the band's 7.
+  std::vector<int> profile_first_column;
 
   /// Number of nodes.
   int num_nodes() const { return static_cast<int>(masses.size()); }

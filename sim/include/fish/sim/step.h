@@ -85,8 +85,7 @@ struct Workspace {
 
   std::vector<double> rest_lengths;  ///< Current rest length of each unit, length units.
   std::vector<double> stiffness;     ///< Effective stiffness k of each unit at t.
-  NodeMatrix spring_force;           ///< Elastic unit forces at t, force units.
-  NodeMatrix damper_force;           ///< Viscous unit forces at t, force units.
+  NodeMatrix unit_force;             ///< Viscoelastic unit forces at t, force units.
   NodeMatrix water_force;            ///< Hydrodynamic face forces at t, force units.
   NodeMatrix next_velocities;        ///< Right-hand side, then the solved velocities at t + dt.
   NodeMatrix next_positions;         ///< Positions at t + dt.

@@ -30,12 +30,11 @@ inline UnitStiffness UnitEffectiveStiffness(const Vec3& r, const Vec3& rdot, dou
 }
 
 /// Unit-force kernel over all units. Writes each unit's total effective stiffness k into
-/// stiffness (size num_units) and accumulates the elastic and viscous forces on the nodes into
-/// spring_force and damper_force (zeroed first), force units. rest_lengths: current rest length
+/// stiffness (size num_units) and accumulates the units' (elastic + viscous) forces on the nodes
+/// into unit_force (zeroed first), force units. rest_lengths: current rest length
 /// of every unit (muscles moved by MuscleRestLengths), length units.
 void ComputeUnitForces(const FishModel& model, const NodeMatrix& positions,
                        const NodeMatrix& velocities, const std::vector<double>& rest_lengths,
-                       std::vector<double>& stiffness, NodeMatrix& spring_force,
-                       NodeMatrix& damper_force);
+                       std::vector<double>& stiffness, NodeMatrix& unit_force);
 
 }  // namespace fish::sim

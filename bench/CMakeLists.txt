@@ -1,0 +1,15 @@
+# Benchmarks (off by default; the release preset turns them on). Google Benchmark.
+find_package(benchmark REQUIRED)
+
+add_executable(fishsim_bench step_bench.cpp)
+target_link_libraries(fishsim_bench PRIVATE fish::sim benchmark::benchmark fish_warnings)
+
+# The peer to measure against (DESIGN.md section 10), built with the same flags as fish::sim.
+set(FISH_PEERS_DIR "${CMAKE_SOURCE_DIR}/../shared/bench/peers" CACHE PATH
+    "Folder holding the peer implementations (ms.cpp)")
+if(EXISTS "${FISH_PEERS_DIR}/ms.cpp")
+  add_executable(peer_ms "${FISH_PEERS_DIR}/ms.cpp")
+  target_compile_options(peer_ms PRIVATE -ffp-contract=off -fno-fast-math)
+else()
+  message(STATUS "bench: no peer at ${FISH_PEERS_DIR}/ms.cpp; peer_ms not built")
+endif()
