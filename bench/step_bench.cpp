@@ -2,9 +2,14 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <vector>
+
 #include "fish/sim/default_fish.h"
 #include "fish/sim/sine_drive.h"
 #include "fish/sim/step.h"
+#include "fish/sim/unit_force.h"
+#include "fish/sim/water_force.h"
 
 namespace {
 
@@ -20,7 +25,8 @@ void BM_Step(benchmark::State& bench, Integrator integrator) {
   Workspace ws(model);
   FishState state = RestState(model);
   // Start from a swimming, deformed body, not the rest pose.
-  for (int k = 0; k < 1000; ++k) Step(model, params, SineDriveCommand(drive, state.time), state, ws);
+  for (int k = 0; k < 1000; ++k)
+    Step(model, params, SineDriveCommand(drive, state.time), state, ws);
   const FishState start = state;
   for (auto _ : bench) {
     const StepStatus st = Step(model, params, SineDriveCommand(drive, state.time), state, ws);
@@ -36,6 +42,54 @@ void BM_Step(benchmark::State& bench, Integrator integrator) {
       benchmark::Counter(static_cast<double>(bench.iterations()), benchmark::Counter::kIsRate);
 }
 
+// Stage costs, on the same swimming state, to see where a step's time goes.
+struct Swimming {
+  FishModel model = BuildModel(DefaultFishDef()).value();
+  StepParams params;
+  Workspace ws{model};
+  FishState state = RestState(model);
+  Swimming() {
+    SineDrive drive;
+    drive.front_depth = 0.3;
+    for (int k = 0; k < 1000; ++k)
+      Step(model, params, SineDriveCommand(drive, state.time), state, ws);
+  }
+};
+
+void BM_StageUnitForces(benchmark::State& bench) {
+  Swimming s;
+  for (auto _ : bench) {
+    ComputeUnitForces(s.model, s.state.positions, s.state.velocities, s.ws.rest_lengths,
+                      s.ws.stiffness, s.ws.unit_force);
+    benchmark::DoNotOptimize(s.ws.unit_force.data());
+  }
+}
+
+void BM_StageWaterForces(benchmark::State& bench) {
+  Swimming s;
+  for (auto _ : bench) {
+    ComputeWaterForces(s.model, s.state.positions, s.state.velocities, s.params.water,
+                       s.ws.water_force);
+    benchmark::DoNotOptimize(s.ws.water_force.data());
+  }
+}
+
+void BM_StageFactorSolve(benchmark::State& bench) {
+  Swimming s;
+  std::vector<double> band(s.ws.system.band(), s.ws.system.band() + (s.model.num_nodes() *
+                                                                     (s.model.half_bandwidth + 1)));
+  NodeMatrix rhs = s.state.velocities;
+  for (auto _ : bench) {
+    std::copy(band.begin(), band.end(), s.ws.system.band());
+    benchmark::DoNotOptimize(s.ws.system.Factor());
+    s.ws.system.Solve(rhs);
+    benchmark::DoNotOptimize(rhs.data());
+  }
+}
+
+BENCHMARK(BM_StageUnitForces);
+BENCHMARK(BM_StageWaterForces);
+BENCHMARK(BM_StageFactorSolve);
 BENCHMARK_CAPTURE(BM_Step, semi_implicit, Integrator::kSemiImplicit);
 BENCHMARK_CAPTURE(BM_Step, symplectic, Integrator::kSymplectic);
 
