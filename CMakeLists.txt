@@ -20,6 +20,7 @@ target_compile_options(fish_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(sim)
+add_subdirectory(config)
 add_subdirectory(tools)
 if(FISH_BUILD_TESTS)
   enable_testing()

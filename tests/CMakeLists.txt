@@ -24,3 +24,16 @@ target_link_libraries(cli_test PRIVATE GTest::gtest_main fish_warnings)
 target_compile_definitions(cli_test PRIVATE FISHSIM_EXE="$<TARGET_FILE:fishsim>")
 add_dependencies(cli_test fishsim)
 gtest_discover_tests(cli_test DISCOVERY_TIMEOUT 60)
+
+# fishsim run on good and malformed scenarios.
+add_executable(scenario_cli_test scenario_cli_test.cpp)
+target_link_libraries(scenario_cli_test PRIVATE GTest::gtest_main fish_warnings)
+target_compile_definitions(scenario_cli_test PRIVATE FISHSIM_EXE="$<TARGET_FILE:fishsim>"
+                                                     FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(scenario_cli_test fishsim)
+gtest_discover_tests(scenario_cli_test DISCOVERY_TIMEOUT 60)
+
+add_executable(config_test config_test.cpp)
+target_link_libraries(config_test PRIVATE fish::config GTest::gtest_main fish_warnings)
+target_compile_definitions(config_test PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(config_test DISCOVERY_TIMEOUT 60)

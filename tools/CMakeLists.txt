@@ -10,6 +10,8 @@ add_executable(fishsim
   fishsim/cmd_swim.cpp
   fishsim/cmd_stable_dt.cpp
   fishsim/demo_swim.cpp
+  fishsim/cmd_run.cpp
+  fishsim/scenario_run.cpp
 )
 target_include_directories(fishsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(fishsim PRIVATE fish::sim CLI11::CLI11 nlohmann_json::nlohmann_json fish_warnings)
+target_link_libraries(fishsim PRIVATE fish::sim fish::config CLI11::CLI11 nlohmann_json::nlohmann_json fish_warnings)

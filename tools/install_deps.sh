@@ -5,6 +5,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libeigen3-dev          # sim
+  libyaml-cpp-dev        # config
   libcli11-dev           # fishsim CLI
   nlohmann-json3-dev     # fishsim JSON output
   libgtest-dev           # tests

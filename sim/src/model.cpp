@@ -138,6 +138,11 @@ Result<FishModel> BuildModel(const FishDef& def) {
   }
   model.body_length = scale * (max_x - min_x);
 
+  if (!(std::isfinite(def.time_scale) && def.time_scale > 0))
+    return Fail("time_scale must be > 0 (got ", def.time_scale, ")");
+  const double stiffness_factor = def.time_scale * def.time_scale;
+  const double damping_factor = def.time_scale;
+
   // Class constants.
   for (int c = 0; c < kNumUnitClasses; ++c) {
     const ClassConstants& k = def.class_constants[c];
@@ -162,8 +167,8 @@ Result<FishModel> BuildModel(const FishDef& def) {
     unit.i = ud.i;
     unit.j = ud.j;
     unit.unit_class = ud.unit_class;
-    unit.stiffness = ud.stiffness.value_or(k.stiffness);
-    unit.damping = ud.damping.value_or(k.damping);
+    unit.stiffness = ud.stiffness.value_or(k.stiffness) * stiffness_factor;
+    unit.damping = ud.damping.value_or(k.damping) * damping_factor;
     if (!std::isfinite(unit.stiffness) || unit.stiffness < 0)
       return Fail("unit ", u, ": stiffness must be finite and >= 0 (got ", unit.stiffness, ")");
     if (!std::isfinite(unit.damping) || unit.damping < 0)

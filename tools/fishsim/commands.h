@@ -14,5 +14,6 @@ inline constexpr int kExitDiverged = 3;
 void RegisterInfo(CLI::App& app, int* exit_code);
 void RegisterSwim(CLI::App& app, int* exit_code);
 void RegisterStableDt(CLI::App& app, int* exit_code);
+void RegisterRun(CLI::App& app, int* exit_code);
 
 }  // namespace fishsim

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   fishsim::RegisterInfo(app, &exit_code);
   fishsim::RegisterSwim(app, &exit_code);
   fishsim::RegisterStableDt(app, &exit_code);
+  fishsim::RegisterRun(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -80,6 +80,10 @@ struct FishDef {
   /// (reference section d proposes 0.75; an activation a moves the rest length linearly from the
   /// natural length at a = 0 to this at a = 1).
   double contracted_ratio = 0.75;
+  /// Time scale s (> 0): every stiffness is multiplied by s^2 and every damping by s, so the
+  /// body moves the same way s times faster (reference section n); stride length, amplitude
+  /// and Strouhal number are unchanged. 1 keeps the constants as given.
+  double time_scale = 1.0;
   /// When set (> 0), node positions are scaled uniformly about the nose so that the nose-to-tail
   /// extent along x equals this, in length units. Masses and constants are not changed.
   std::optional<double> body_length;

@@ -1,0 +1,274 @@
+#include <filesystem>
+#include <map>
+
+#include "fish/config/scenario.h"
+#include "fish_yaml.h"
+#include "yaml_doc.h"
+
+namespace fish::config {
+namespace {
+
+using internal::ConfigError;
+using internal::Doc;
+using internal::MapReader;
+using internal::ReadChoice;
+using internal::ReadInt;
+using internal::ReadNumber;
+using internal::RequireSequence;
+
+const std::vector<std::string> kIntegrators = {"semi-implicit", "symplectic"};
+const std::vector<std::string> kActions = {"swim", "turn", "glide"};
+const std::vector<std::string> kSides = {"left", "right"};
+
+SimulationDef ParseSimulation(const Doc& doc, const YAML::Node& node) {
+  SimulationDef s;
+  MapReader m(doc, node, "simulation");
+  s.dt_s = ReadNumber(doc, m.Require("dt"), "simulation.dt (s)", 0, 10, true);
+  s.duration_s = ReadNumber(doc, m.Require("duration"), "simulation.duration (s)", 0, 1e7, true);
+  if (auto v = m.Get("integrator"); v.IsDefined())
+    s.integrator = ReadChoice(doc, v, "simulation.integrator", kIntegrators) == 0
+                       ? sim::Integrator::kSemiImplicit
+                       : sim::Integrator::kSymplectic;
+  m.Done();
+  if (s.duration_s / s.dt_s > 1e9) doc.Fail(node, "simulation: duration / dt exceeds 1e9 steps");
+  return s;
+}
+
+sim::WaterParams ParseWater(const Doc& doc, const YAML::Node& node) {
+  sim::WaterParams w;
+  MapReader m(doc, node, "water");
+  if (auto v = m.Get("viscosity"); v.IsDefined())
+    w.viscosity = ReadNumber(doc, v, "water.viscosity", 0, 1e12);
+  if (auto v = m.Get("current"); v.IsDefined()) {
+    RequireSequence(doc, v, "water.current ([x, y, z], length units/s)", 3);
+    for (int q = 0; q < 3; ++q)
+      w.current[q] = ReadNumber(doc, v[q], "water.current component", -1e12, 1e12);
+  }
+  m.Done();
+  return w;
+}
+
+sim::ControllerParams ParseController(const Doc& doc, const YAML::Node& node) {
+  sim::ControllerParams c;
+  MapReader m(doc, node, "controller");
+  if (auto v = m.Get("swim_map"); v.IsDefined()) {
+    RequireSequence(doc, v, "controller.swim_map");
+    if (v.size() < 2)
+      doc.Fail(v, "controller.swim_map needs at least 2 points [speed, frequency_hz, depth]");
+    c.swim_map.clear();
+    for (size_t k = 0; k < v.size(); ++k) {
+      const std::string what = "controller.swim_map[" + std::to_string(k) + "]";
+      RequireSequence(doc, v[k], what + " ([speed, frequency_hz, depth])", 3);
+      sim::SwimMapPoint p;
+      p.speed = ReadNumber(doc, v[k][0], what + " speed", 0, 1);
+      p.frequency_hz = ReadNumber(doc, v[k][1], what + " frequency_hz", 0, 1e3, true);
+      p.depth = ReadNumber(doc, v[k][2], what + " depth", 0, 1);
+      if (k > 0 && !(p.speed > c.swim_map.back().speed))
+        doc.Fail(v[k][0], what + " speed must be larger than the previous point's");
+      c.swim_map.push_back(p);
+    }
+    if (c.swim_map.front().speed != 0 || c.swim_map.back().speed != 1)
+      doc.Fail(v, "controller.swim_map must run from speed 0 to speed 1");
+  }
+  auto number = [&](const char* key, double& out, double lo, double hi, bool open_lo = false) {
+    if (auto v = m.Get(key); v.IsDefined())
+      out = ReadNumber(doc, v, std::string("controller.") + key, lo, hi, open_lo);
+  };
+  number("phase_lag_deg", c.phase_lag_deg, -360, 360);
+  number("slew_per_s", c.slew_per_s, 0, 1e6, true);
+  number("heading_gain_per_deg", c.heading_gain_per_deg, 0, 1e3);
+  number("heading_max", c.heading_max, 0, 1);
+  number("turn_gain_per_deg", c.turn_gain_per_deg, 0, 1e3, true);
+  number("turn_depth", c.turn_depth, 0, 1);
+  number("turn_tolerance_deg", c.turn_tolerance_deg, 0, 90);
+  number("turn_lead_s", c.turn_lead_s, 0, 1e3);
+  number("turn_timeout_s", c.turn_timeout_s, 0, 1e7, true);
+  m.Done();
+  return c;
+}
+
+std::vector<sim::ScheduleEntry> ParseSchedule(const Doc& doc, const YAML::Node& node) {
+  std::vector<sim::ScheduleEntry> out;
+  RequireSequence(doc, node, "schedule");
+  for (size_t k = 0; k < node.size(); ++k) {
+    const std::string what = "schedule[" + std::to_string(k) + "]";
+    MapReader m(doc, node[k], what);
+    sim::ScheduleEntry e;
+    const YAML::Node at = m.Require("at");
+    e.at_s = ReadNumber(doc, at, what + ".at (s)", 0, 1e7);
+    if (!out.empty() && e.at_s < out.back().at_s)
+      doc.Fail(at, what + ".at goes back in time (" + at.Scalar() + " s after " +
+                       std::to_string(out.back().at_s) + " s); list the schedule in time order");
+    e.action =
+        static_cast<sim::Action>(ReadChoice(doc, m.Require("action"), what + ".action", kActions));
+    switch (e.action) {
+      case sim::Action::kSwim:
+        e.speed = ReadNumber(doc, m.Require("speed"), what + ".speed", 0, 1);
+        break;
+      case sim::Action::kTurn:
+        e.direction = static_cast<sim::Side>(
+            ReadChoice(doc, m.Require("direction"), what + ".direction", kSides));
+        e.angle_deg = ReadNumber(doc, m.Require("angle"), what + ".angle (degrees)", 0, 360, true);
+        break;
+      case sim::Action::kGlide:
+        break;
+    }
+    m.Done();
+    out.push_back(e);
+  }
+  return out;
+}
+
+// Splits overrides into those for the fish file ("fish.x=...") and those for the scenario.
+struct Overrides {
+  std::vector<std::pair<std::string, std::pair<std::vector<std::string>, std::string>>> items;
+};
+
+ScenarioDef Parse(const std::string& path, const std::vector<std::string>& overrides) {
+  Doc doc(path);
+  YAML::Node root = internal::LoadYamlFile(doc);
+  if (!root.IsMap())
+    doc.Fail(root,
+             "a scenario must be a mapping with keys fish, simulation, water, controller, "
+             "schedule, output");
+
+  // The fish: a path relative to the scenario (or absolute), or an inline mapping.
+  ScenarioDef sc;
+  std::unique_ptr<Doc> fish_doc;
+  YAML::Node fish_root;
+  {
+    // Find the fish key without marking anything (MapReader below does the checks).
+    YAML::Node fish_node;
+    for (const auto& kv : root)
+      if (kv.first.IsScalar() && kv.first.Scalar() == "fish") fish_node = kv.second;
+    if (fish_node.IsDefined() && fish_node.IsScalar()) {
+      std::filesystem::path p(fish_node.Scalar());
+      if (p.is_relative()) p = std::filesystem::path(path).parent_path() / p;
+      sc.fish_file = p.lexically_normal().string();
+      fish_doc = std::make_unique<Doc>(sc.fish_file);
+      if (!std::filesystem::exists(p))
+        doc.Fail(fish_node, "fish file '" + fish_node.Scalar() + "' not found (looked for " +
+                                sc.fish_file + ")");
+      fish_root = internal::LoadYamlFile(*fish_doc);
+    }
+  }
+
+  // Overrides, validated exactly like the file because they edit the tree before parsing.
+  for (const std::string& text : overrides) {
+    auto [keys, value] = internal::SplitOverride(text);
+    if (keys.size() > 1 && keys[0] == "fish" && fish_doc) {
+      keys.erase(keys.begin());
+      internal::ApplyOverride(*fish_doc, fish_root, text, keys, value);
+    } else {
+      internal::ApplyOverride(doc, root, text, keys, value);
+    }
+  }
+
+  MapReader m(doc, root, "scenario");
+  const YAML::Node fish_node = m.Require("fish");
+  if (fish_doc) {
+    sc.fish = internal::ParseFish(*fish_doc, fish_root);
+  } else if (fish_node.IsMap()) {
+    sc.fish = internal::ParseFish(doc, fish_node);
+  } else {
+    doc.Fail(fish_node, "fish must be a fish file path or a mapping");
+  }
+  sc.simulation = ParseSimulation(doc, m.Require("simulation"));
+  sc.water = ParseWater(doc, m.Require("water"));
+  sc.controller = ParseController(doc, m.Require("controller"));
+  sc.schedule = ParseSchedule(doc, m.Require("schedule"));
+  {
+    const YAML::Node out = m.Require("output");
+    MapReader o(doc, out, "output");
+    if (auto v = o.Get("every"); v.IsDefined())
+      sc.output.every = ReadInt(doc, v, "output.every", 1, 1 << 30);
+    if (auto v = o.Get("nodes"); v.IsDefined())
+      sc.output.nodes = internal::ReadBool(doc, v, "output.nodes");
+    o.Done();
+  }
+  m.Done();
+  return sc;
+}
+
+}  // namespace
+
+sim::Result<sim::FishDef> LoadFishFile(const std::string& path) {
+  try {
+    Doc doc(path);
+    return internal::ParseFish(doc, internal::LoadYamlFile(doc));
+  } catch (const ConfigError& e) {
+    return sim::Error{e.what()};
+  } catch (const YAML::Exception& e) {
+    return sim::Error{path + ": " + e.what()};
+  }
+}
+
+sim::Result<ScenarioDef> LoadScenarioFile(const std::string& path,
+                                          const std::vector<std::string>& overrides) {
+  try {
+    return Parse(path, overrides);
+  } catch (const ConfigError& e) {
+    return sim::Error{e.what()};
+  } catch (const YAML::Exception& e) {
+    return sim::Error{path + ": " + e.what()};
+  }
+}
+
+std::string FishToYaml(const sim::FishDef& fish) {
+  YAML::Emitter out;
+  internal::EmitFish(out, fish);
+  return std::string(out.c_str()) + "\n";
+}
+
+std::string ScenarioToYaml(const ScenarioDef& sc) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "fish" << YAML::Value;
+  internal::EmitFish(out, sc.fish);
+  out << YAML::Key << "simulation" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+      << "dt" << YAML::Value << internal::Num(sc.simulation.dt_s) << YAML::Key << "duration"
+      << YAML::Value << internal::Num(sc.simulation.duration_s) << YAML::Key << "integrator"
+      << YAML::Value << sim::IntegratorName(sc.simulation.integrator) << YAML::EndMap;
+  out << YAML::Key << "water" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+      << "viscosity" << YAML::Value << internal::Num(sc.water.viscosity) << YAML::Key << "current"
+      << YAML::Value << YAML::Flow << YAML::BeginSeq << internal::Num(sc.water.current.x())
+      << internal::Num(sc.water.current.y()) << internal::Num(sc.water.current.z()) << YAML::EndSeq
+      << YAML::EndMap;
+  const sim::ControllerParams& c = sc.controller;
+  out << YAML::Key << "controller" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "swim_map" << YAML::Value << YAML::BeginSeq;
+  for (const sim::SwimMapPoint& p : c.swim_map)
+    out << YAML::Flow << YAML::BeginSeq << internal::Num(p.speed) << internal::Num(p.frequency_hz)
+        << internal::Num(p.depth) << YAML::EndSeq;
+  out << YAML::EndSeq;
+  out << YAML::Key << "phase_lag_deg" << YAML::Value << internal::Num(c.phase_lag_deg);
+  out << YAML::Key << "slew_per_s" << YAML::Value << internal::Num(c.slew_per_s);
+  out << YAML::Key << "heading_gain_per_deg" << YAML::Value
+      << internal::Num(c.heading_gain_per_deg);
+  out << YAML::Key << "heading_max" << YAML::Value << internal::Num(c.heading_max);
+  out << YAML::Key << "turn_gain_per_deg" << YAML::Value << internal::Num(c.turn_gain_per_deg);
+  out << YAML::Key << "turn_depth" << YAML::Value << internal::Num(c.turn_depth);
+  out << YAML::Key << "turn_tolerance_deg" << YAML::Value << internal::Num(c.turn_tolerance_deg);
+  out << YAML::Key << "turn_lead_s" << YAML::Value << internal::Num(c.turn_lead_s);
+  out << YAML::Key << "turn_timeout_s" << YAML::Value << internal::Num(c.turn_timeout_s);
+  out << YAML::EndMap;
+  out << YAML::Key << "schedule" << YAML::Value << YAML::BeginSeq;
+  for (const sim::ScheduleEntry& e : sc.schedule) {
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "at" << YAML::Value << internal::Num(e.at_s)
+        << YAML::Key << "action" << YAML::Value << sim::ActionName(e.action);
+    if (e.action == sim::Action::kSwim)
+      out << YAML::Key << "speed" << YAML::Value << internal::Num(e.speed);
+    if (e.action == sim::Action::kTurn)
+      out << YAML::Key << "direction" << YAML::Value << sim::SideName(e.direction) << YAML::Key
+          << "angle" << YAML::Value << internal::Num(e.angle_deg);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  out << YAML::Key << "output" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+      << "every" << YAML::Value << sc.output.every << YAML::Key << "nodes" << YAML::Value
+      << sc.output.nodes << YAML::EndMap;
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace fish::config

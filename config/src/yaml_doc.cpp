@@ -1,0 +1,255 @@
+#include "yaml_doc.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace fish::config::internal {
+namespace {
+
+// Edit distance, for "did you mean" suggestions.
+size_t Distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+}  // namespace
+
+void Doc::Fail(const YAML::Node& node, const std::string& message) const {
+  for (const auto& [n, text] : overrides_)
+    if (n.is(node)) throw ConfigError("--set " + text + ": " + message);
+  FailAt(node.Mark(), message);
+}
+
+void Doc::FailAt(const YAML::Mark& mark, const std::string& message) const {
+  std::ostringstream os;
+  os << file_ << ":" << (mark.line + 1) << ":" << (mark.column + 1) << ": " << message;
+  throw ConfigError(os.str());
+}
+
+MapReader::MapReader(const Doc& doc, const YAML::Node& node, std::string what)
+    : doc_(doc), node_(node), what_(std::move(what)) {
+  if (!node_.IsMap()) doc_.Fail(node_, what_ + " must be a mapping of keys to values");
+  // yaml-cpp keeps duplicate keys without a word: find them here.
+  std::vector<std::pair<std::string, YAML::Mark>> seen;
+  for (const auto& kv : node_) {
+    if (!kv.first.IsScalar()) doc_.Fail(kv.first, what_ + ": keys must be plain words");
+    const std::string key = kv.first.Scalar();
+    for (const auto& [k, mark] : seen)
+      if (k == key)
+        doc_.Fail(kv.first, "duplicate key '" + key + "' in " + what_ + " (first at line " +
+                                std::to_string(mark.line + 1) + ")");
+    seen.emplace_back(key, kv.first.Mark());
+  }
+}
+
+YAML::Node MapReader::Get(const std::string& key) {
+  known_.insert(key);
+  const YAML::Node& n = node_;
+  for (const auto& kv : n)
+    if (kv.first.Scalar() == key) return kv.second;
+  return YAML::Node(YAML::NodeType::Undefined);
+}
+
+YAML::Node MapReader::Require(const std::string& key) {
+  YAML::Node v = Get(key);
+  if (!v.IsDefined()) {
+    // A missing key is most often a misspelt one: point at the typo if there is one.
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.Scalar();
+      if (k != key && Distance(k, key) < 3)
+        doc_.Fail(kv.first,
+                  "unknown key '" + k + "' in " + what_ + " (did you mean '" + key + "'?)");
+    }
+    doc_.Fail(node_, what_ + ": missing required key '" + key + "'");
+  }
+  return v;
+}
+
+void MapReader::Done() const {
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.Scalar();
+    if (known_.count(key)) continue;
+    std::string best;
+    size_t best_d = 3;  // suggest only close matches
+    for (const std::string& k : known_) {
+      const size_t d = Distance(key, k);
+      if (d < best_d) {
+        best_d = d;
+        best = k;
+      }
+    }
+    std::string msg = "unknown key '" + key + "' in " + what_;
+    if (!best.empty())
+      msg += " (did you mean '" + best + "'?)";
+    else {
+      msg += "; known keys:";
+      for (const std::string& k : known_) msg += " " + k;
+    }
+    doc_.Fail(kv.first, msg);
+  }
+}
+
+double ReadNumber(const Doc& doc, const YAML::Node& node, const std::string& what, double lo,
+                  double hi, bool open_lo, bool open_hi) {
+  if (!node.IsScalar()) doc.Fail(node, what + " must be a number");
+  double v = 0;
+  try {
+    v = node.as<double>();
+  } catch (const YAML::Exception&) {
+    doc.Fail(node, what + " must be a number (got '" + node.Scalar() + "')");
+  }
+  if (!std::isfinite(v)) doc.Fail(node, what + " must be finite (got " + node.Scalar() + ")");
+  const bool below = open_lo ? !(v > lo) : !(v >= lo);
+  const bool above = open_hi ? !(v < hi) : !(v <= hi);
+  if (below || above) {
+    std::ostringstream os;
+    os << what << " must be in " << (open_lo ? "(" : "[") << lo << ", " << hi
+       << (open_hi ? ")" : "]") << " (got " << node.Scalar() << ")";
+    doc.Fail(node, os.str());
+  }
+  return v;
+}
+
+int ReadInt(const Doc& doc, const YAML::Node& node, const std::string& what, int lo, int hi) {
+  if (!node.IsScalar()) doc.Fail(node, what + " must be an integer");
+  long long v = 0;
+  try {
+    v = node.as<long long>();
+  } catch (const YAML::Exception&) {
+    doc.Fail(node, what + " must be an integer (got '" + node.Scalar() + "')");
+  }
+  if (v < lo || v > hi)
+    doc.Fail(node, what + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                       "] (got " + node.Scalar() + ")");
+  return static_cast<int>(v);
+}
+
+bool ReadBool(const Doc& doc, const YAML::Node& node, const std::string& what) {
+  if (!node.IsScalar()) doc.Fail(node, what + " must be true or false");
+  try {
+    return node.as<bool>();
+  } catch (const YAML::Exception&) {
+    doc.Fail(node, what + " must be true or false (got '" + node.Scalar() + "')");
+  }
+}
+
+std::string ReadString(const Doc& doc, const YAML::Node& node, const std::string& what) {
+  if (!node.IsScalar()) doc.Fail(node, what + " must be a string");
+  return node.Scalar();
+}
+
+int ReadChoice(const Doc& doc, const YAML::Node& node, const std::string& what,
+               const std::vector<std::string>& choices) {
+  const std::string s = ReadString(doc, node, what);
+  for (size_t k = 0; k < choices.size(); ++k)
+    if (s == choices[k]) return static_cast<int>(k);
+  std::string msg = what + " must be one of";
+  for (size_t k = 0; k < choices.size(); ++k) msg += (k ? ", " : " ") + choices[k];
+  doc.Fail(node, msg + " (got '" + s + "')");
+}
+
+void RequireSequence(const Doc& doc, const YAML::Node& node, const std::string& what, int size) {
+  if (!node.IsSequence()) doc.Fail(node, what + " must be a list");
+  if (size >= 0 && static_cast<int>(node.size()) != size)
+    doc.Fail(node, what + " must have " + std::to_string(size) + " entries (got " +
+                       std::to_string(node.size()) + ")");
+}
+
+std::string Num(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+YAML::Node LoadYamlFile(const Doc& doc) {
+  std::ifstream in(doc.file());
+  if (!in) throw ConfigError(doc.file() + ": cannot read the file (does it exist?)");
+  try {
+    YAML::Node root = YAML::Load(in);
+    if (!root.IsDefined() || root.IsNull())
+      throw ConfigError(doc.file() + ":1:1: the file is empty");
+    return root;
+  } catch (const YAML::ParserException& e) {
+    doc.FailAt(e.mark, "YAML syntax error: " + e.msg);
+  }
+}
+
+std::pair<std::vector<std::string>, std::string> SplitOverride(const std::string& text) {
+  const size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw ConfigError("--set " + text + ": expected KEY.PATH=VALUE, e.g. schedule.1.angle=45");
+  std::vector<std::string> path;
+  std::string key = text.substr(0, eq);
+  size_t start = 0;
+  while (true) {
+    const size_t dot = key.find('.', start);
+    path.push_back(key.substr(start, dot - start));
+    if (path.back().empty()) throw ConfigError("--set " + text + ": empty component in the key");
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return {path, text.substr(eq + 1)};
+}
+
+void ApplyOverride(Doc& doc, YAML::Node root, const std::string& text,
+                   const std::vector<std::string>& path, const std::string& value) {
+  YAML::Node value_node;
+  try {
+    value_node = YAML::Load(value);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("--set " + text + ": the value is not valid YAML: " + e.msg);
+  }
+  if (!value_node.IsDefined() || value_node.IsNull())
+    throw ConfigError("--set " + text + ": the value is empty");
+  YAML::Node cur = root;
+  for (size_t k = 0; k < path.size(); ++k) {
+    const std::string& comp = path[k];
+    const bool last = k + 1 == path.size();
+    if (cur.IsSequence()) {
+      size_t idx = 0;
+      try {
+        size_t used = 0;
+        idx = std::stoul(comp, &used);
+        if (used != comp.size()) throw std::invalid_argument(comp);
+      } catch (const std::exception&) {
+        throw ConfigError("--set " + text + ": '" + comp + "' must be a list index (0, 1, ...)");
+      }
+      if (idx >= cur.size())
+        throw ConfigError("--set " + text + ": index " + comp + " is past the end of a list of " +
+                          std::to_string(cur.size()));
+      if (last) {
+        cur[idx] = value_node;
+        doc.AddOverride(cur[idx], text);
+        return;
+      }
+      cur.reset(cur[idx]);
+    } else if (cur.IsMap()) {
+      if (last) {
+        cur[comp] = value_node;
+        doc.AddOverride(cur[comp], text);
+        return;
+      }
+      YAML::Node next = cur[comp];
+      if (!next.IsDefined() || next.IsNull()) {
+        cur[comp] = YAML::Node(YAML::NodeType::Map);
+        next = cur[comp];
+      }
+      cur.reset(next);
+    } else {
+      throw ConfigError("--set " + text + ": '" + comp +
+                        "' is below a single value, not a mapping");
+    }
+  }
+}
+
+}  // namespace fish::config::internal

@@ -1,0 +1,87 @@
+#pragma once
+// Reading yaml-cpp trees with FILE:LINE:COL errors (internal to fish::config).
+
+#include <yaml-cpp/yaml.h>
+
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace fish::config::internal {
+
+/// Thrown inside fish::config only; the public functions turn it into sim::Error.
+struct ConfigError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// One parsed file: its name for messages and the nodes that --set overrides replaced.
+class Doc {
+ public:
+  explicit Doc(std::string file) : file_(std::move(file)) {}
+  const std::string& file() const { return file_; }
+  /// Remembers that node came from the override text (for messages).
+  void AddOverride(const YAML::Node& node, std::string text) {
+    overrides_.emplace_back(node, std::move(text));
+  }
+  /// "FILE:LINE:COL: message" at node (1-based), or "--set K=V: message".
+  [[noreturn]] void Fail(const YAML::Node& node, const std::string& message) const;
+  /// "FILE:LINE:COL: message" at a mark.
+  [[noreturn]] void FailAt(const YAML::Mark& mark, const std::string& message) const;
+
+ private:
+  std::string file_;
+  std::vector<std::pair<YAML::Node, std::string>> overrides_;
+};
+
+/// A mapping whose keys are checked: duplicates on construction, unknown keys by Done().
+class MapReader {
+ public:
+  /// what names the mapping in messages ("simulation").
+  MapReader(const Doc& doc, const YAML::Node& node, std::string what);
+  /// The value of key, or an undefined node when absent. Marks the key as known.
+  YAML::Node Get(const std::string& key);
+  /// The value of key; an error when absent.
+  YAML::Node Require(const std::string& key);
+  /// Fails on the first key that Get/Require never asked for, suggesting the closest known one.
+  void Done() const;
+  const YAML::Node& node() const { return node_; }
+
+ private:
+  const Doc& doc_;
+  YAML::Node node_;
+  std::string what_;
+  std::set<std::string> known_;
+};
+
+/// A finite number in [lo, hi] (inclusive ends unless open_lo / open_hi).
+double ReadNumber(const Doc& doc, const YAML::Node& node, const std::string& what, double lo,
+                  double hi, bool open_lo = false, bool open_hi = false);
+/// An integer in [lo, hi].
+int ReadInt(const Doc& doc, const YAML::Node& node, const std::string& what, int lo, int hi);
+/// A boolean (true/false).
+bool ReadBool(const Doc& doc, const YAML::Node& node, const std::string& what);
+/// A string scalar.
+std::string ReadString(const Doc& doc, const YAML::Node& node, const std::string& what);
+/// One of the given words; the message lists them.
+int ReadChoice(const Doc& doc, const YAML::Node& node, const std::string& what,
+               const std::vector<std::string>& choices);
+/// A sequence (of any length unless size >= 0).
+void RequireSequence(const Doc& doc, const YAML::Node& node, const std::string& what,
+                     int size = -1);
+
+/// The shortest text that reads back as exactly v (std::to_chars), for emitting numbers.
+std::string Num(double v);
+
+/// Loads a file's YAML; syntax errors and unreadable files become FILE:LINE:COL errors.
+YAML::Node LoadYamlFile(const Doc& doc);
+
+/// Applies one "key.path=value" override to the tree rooted at root. prefix_len: number of leading
+/// path components to skip (the "fish." of a fish-file override).
+void ApplyOverride(Doc& doc, YAML::Node root, const std::string& text,
+                   const std::vector<std::string>& path, const std::string& value);
+/// Splits "a.b.c=v" into ({a, b, c}, v); an error when malformed.
+std::pair<std::vector<std::string>, std::string> SplitOverride(const std::string& text);
+
+}  // namespace fish::config::internal

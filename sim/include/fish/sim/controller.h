@@ -1,0 +1,106 @@
+#pragma once
+/// \file
+/// Motor controllers (reference section d): swim, turn left/right and glide, driven by a timed
+/// schedule. The controller turns time, its parameters and the observed heading into a
+/// MuscleCommand for Step; it holds only the little state a rhythm and a feedback loop need
+/// (the swim phase, the current activations, the action in progress).
+
+#include <optional>
+#include <vector>
+
+#include "fish/sim/fish_def.h"
+#include "fish/sim/muscle.h"
+
+namespace fish::sim {
+
+/// What the fish is told to do.
+enum class Action { kSwim, kTurn, kGlide };
+/// "swim", "turn" or "glide".
+const char* ActionName(Action a);
+
+/// One timed command of a schedule.
+struct ScheduleEntry {
+  double at_s = 0.0;              ///< Start time, s; schedules are in non-decreasing time order.
+  Action action = Action::kSwim;  ///< What to do.
+  double speed = 0.6;             ///< Swim speed command in [0, 1] (swim only).
+  Side direction = Side::kLeft;   ///< Turn side (turn only).
+  double angle_deg = 90.0;        ///< Heading change to make, degrees in (0, 360] (turn only).
+};
+
+/// One point of the swim map: a speed command and the drive it gets.
+struct SwimMapPoint {
+  double speed = 0.0;         ///< Speed command in [0, 1].
+  double frequency_hz = 1.0;  ///< Drive (tail-beat) frequency, Hz; > 0.
+  double depth = 0.0;         ///< Peak activation of the swim segments, [0, 1].
+};
+
+/// Controller parameters (all plain data, set from YAML). Defaults suit the shipped tu fish.
+struct ControllerParams {
+  /// Speed command -> (frequency, depth), linearly interpolated; speeds strictly increasing,
+  /// covering [0, 1].
+  std::vector<SwimMapPoint> swim_map{{0.0, 1.2, 0.0}, {1.0, 2.0, 1.0}};
+  double phase_lag_deg = 90.0;  ///< Lag of the back segment behind the middle one, degrees.
+  /// Largest change of any activation per second, 1/s (> 0): keeps every rest length continuous
+  /// through action changes.
+  double slew_per_s = 4.0;
+  /// Heading hold while swimming: front-segment bend per degree of heading error, 1/deg (>= 0).
+  double heading_gain_per_deg = 0.05;
+  double heading_max = 0.5;  ///< Largest heading-hold activation, [0, 1].
+  /// Turn: bend activation of the front and middle segments on the turn side per degree still
+  /// to turn, 1/deg (> 0), capped at turn_depth.
+  double turn_gain_per_deg = 0.05;
+  double turn_depth = 1.0;          ///< Largest turn bend activation, [0, 1].
+  double turn_tolerance_deg = 2.0;  ///< A turn ends when this close to its target, degrees.
+  /// A turn also ends early when the heading rate would reach the target within this time, s.
+  double turn_lead_s = 0.0;
+  double turn_timeout_s = 30.0;  ///< A turn that has not finished by then ends anyway, s.
+};
+
+/// The outcome of one turn command.
+struct TurnRecord {
+  double start_s = 0.0;      ///< When it began, s.
+  double end_s = 0.0;        ///< When the controller released it, s (0 while running).
+  double commanded_deg = 0;  ///< Signed command, left positive, degrees.
+  double achieved_deg = 0;   ///< Signed heading change from start to end (updated until the next
+                             ///< action starts, so it includes the coast after release).
+  bool timed_out = false;    ///< Ended by turn_timeout_s.
+};
+
+/// Runs a schedule. Update() is called once per step, before Step, with the time at the start
+/// of the step and the heading (yaw, radians, unwrapped, left positive) observed then.
+class MotorController {
+ public:
+  /// params and schedule must already be valid (ValidateController).
+  MotorController(ControllerParams params, std::vector<ScheduleEntry> schedule);
+
+  /// The command for the step starting at t (s), of length dt (s).
+  MuscleCommand Update(double t, double dt, double yaw_rad);
+
+  /// The action in progress (swim before the first entry).
+  Action action() const { return action_; }
+  /// Every turn so far, in order.
+  const std::vector<TurnRecord>& turns() const { return turns_; }
+  /// The drive the swim map gives a speed command: (frequency Hz, depth).
+  SwimMapPoint SwimDrive(double speed) const;
+
+ private:
+  void Begin(const ScheduleEntry& e, double t, double yaw_rad);
+
+  ControllerParams params_;
+  std::vector<ScheduleEntry> schedule_;
+  size_t next_ = 0;
+  Action action_ = Action::kGlide;
+  Action resume_ = Action::kGlide;  // what to return to after a turn
+  double speed_ = 0.0;              // current swim speed command
+  double phase_ = 0.0;              // swim phase, radians
+  double heading_ref_ = 0.0;        // heading to hold while swimming, radians
+  double turn_target_ = 0.0;        // heading a turn aims for, radians
+  double turn_sign_ = 1.0;          // +1 left, -1 right
+  double turn_start_yaw_ = 0.0;
+  double prev_yaw_ = 0.0;
+  bool turn_released_ = false;
+  MuscleCommand current_;  // slew-limited output
+  std::vector<TurnRecord> turns_;
+};
+
+}  // namespace fish::sim

@@ -1,0 +1,261 @@
+// fishsim run on good and malformed scenarios: exit statuses, FILE:LINE messages, the files
+// written (or not), overrides and determinism.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ExecResult {
+  int status = -1;
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+ExecResult Exec(const std::string& args, const fs::path& dir) {
+  ExecResult r;
+  const fs::path err = dir / "stderr.txt";
+  const std::string cmd = std::string(FISHSIM_EXE) + " " + args + " 2>" + err.string();
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int rc = pclose(p);
+  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  r.err = Slurp(err);
+  return r;
+}
+
+// A fresh temporary folder per test.
+class ScenarioCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("fishsim_test_" + std::to_string(getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  // Writes a scenario; "FISH" stands for the shipped default fish file.
+  fs::path Write(const std::string& name, std::string text) const {
+    const std::string fish = std::string(FISH_SOURCE_DIR) + "/config/fish/tu.yaml";
+    for (size_t at; (at = text.find("FISH")) != std::string::npos;) text.replace(at, 4, fish);
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p;
+  }
+  fs::path dir_;
+};
+
+const char* kGood =
+    "fish: FISH\n"                                                       // 1
+    "simulation: {dt: 0.002, duration: 2, integrator: semi-implicit}\n"  // 2
+    "water: {viscosity: 1.0, current: [0, 0, 0]}\n"                      // 3
+    "controller: {phase_lag_deg: 90}\n"                                  // 4
+    "schedule:\n"                                                        // 5
+    "  - {at: 0, action: swim, speed: 0.6}\n"                            // 6
+    "  - {at: 1, action: turn, direction: left, angle: 45}\n"            // 7
+    "output: {every: 10}\n";                                             // 8
+
+TEST_F(ScenarioCli, GoodScenarioWritesTrajectoryAndSummary) {
+  const fs::path sc = Write("good.yaml", kGood);
+  const ExecResult r =
+      Exec("run " + sc.string() + " --out " + (dir_ / "out").string() + " --quiet", dir_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string csv = Slurp(dir_ / "out" / "trajectory.csv");
+  EXPECT_EQ(
+      csv.rfind(
+          "t,com_x,com_y,com_z,yaw_deg,pitch_deg,roll_deg,speed_bl_per_s,tail_x,tail_y,tail_z", 0),
+      0u);
+  // 1000 steps, every 10th plus the initial row, plus the header.
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 102);
+  const std::string summary = Slurp(dir_ / "out" / "summary.json");
+  for (const char* key :
+       {"\"complete\": true", "\"steps\": 1000", "\"sim_time_s\"", "\"dt\"", "\"integrator\"",
+        "\"body_length\"", "\"distance_bl\"", "\"mean_speed_bl_per_s\"",
+        "\"tail_beat_frequency_hz\"", "\"tail_beat_amplitude_bl\"", "\"stride_length_bl\"",
+        "\"strouhal\"", "\"heading_change_deg\"", "\"turns\"", "\"commanded_deg\": 45.0",
+        "\"achieved_deg\"", "\"min_turn_radius_bl\"", "\"state_hash\""})
+    EXPECT_NE(summary.find(key), std::string::npos) << key;
+  EXPECT_EQ(r.out, summary);  // the summary is printed too
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "trajectory.csv.tmp"));
+}
+
+TEST_F(ScenarioCli, RunsAreByteIdentical) {
+  const fs::path sc = Write("good.yaml", kGood);
+  ASSERT_EQ(
+      Exec("run " + sc.string() + " --out " + (dir_ / "a").string() + " --quiet", dir_).status, 0);
+  ASSERT_EQ(
+      Exec("run " + sc.string() + " --out " + (dir_ / "b").string() + " --quiet", dir_).status, 0);
+  EXPECT_EQ(Slurp(dir_ / "a" / "trajectory.csv"), Slurp(dir_ / "b" / "trajectory.csv"));
+}
+
+TEST_F(ScenarioCli, SetOverridesAValueAndNodesAddsColumns) {
+  const fs::path sc = Write("good.yaml", kGood);
+  const ExecResult r =
+      Exec("run " + sc.string() + " --out " + (dir_ / "o").string() +
+               " --quiet --nodes --set simulation.integrator=symplectic --set schedule.1.angle=30",
+           dir_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("\"integrator\": \"symplectic\""), std::string::npos);
+  EXPECT_NE(r.out.find("\"commanded_deg\": 30.0"), std::string::npos);
+  const std::string csv = Slurp(dir_ / "o" / "trajectory.csv");
+  EXPECT_NE(csv.find(",n22_z"), std::string::npos);
+}
+
+TEST_F(ScenarioCli, DivergingRunExitsThreeAndKeepsItsRows) {
+  const fs::path sc = Write("good.yaml", kGood);
+  const ExecResult r = Exec(
+      "run " + sc.string() + " --out " + (dir_ / "o").string() + " --quiet --set simulation.dt=0.5",
+      dir_);
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_NE(r.err.find("diverged"), std::string::npos);
+  EXPECT_NE(Slurp(dir_ / "o" / "summary.json").find("\"complete\": false"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir_ / "o" / "trajectory.csv"));
+}
+
+// Each malformed scenario: exit 2, "FILE:LINE:" (or the --set text) in the message, nothing
+// written.
+struct BadCase {
+  const char* name;
+  std::string text;    // replaces lines of kGood by line number (1-based) when line > 0
+  int line;            // the line the message must name; 0 = not a file position
+  const char* expect;  // a part of the message
+  std::string extra_args = "";
+};
+
+std::string ReplaceLine(int line, const std::string& with) {
+  std::istringstream in(kGood);
+  std::string out, l;
+  for (int k = 1; std::getline(in, l); ++k) out += (k == line ? with : l) + "\n";
+  return out;
+}
+
+class MalformedScenario : public ScenarioCli, public ::testing::WithParamInterface<BadCase> {};
+
+TEST_P(MalformedScenario, ExitsTwoNamesTheLineAndWritesNothing) {
+  const BadCase& c = GetParam();
+  const fs::path sc = Write("bad.yaml", c.text);
+  const fs::path out = dir_ / "out";
+  const ExecResult r =
+      Exec("run " + sc.string() + " --out " + out.string() + " --quiet " + c.extra_args, dir_);
+  EXPECT_EQ(r.status, 2) << r.err;
+  if (c.line > 0) {
+    EXPECT_NE(r.err.find("bad.yaml:" + std::to_string(c.line) + ":"), std::string::npos) << r.err;
+  }
+  EXPECT_NE(r.err.find(c.expect), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one message: " << r.err;
+  EXPECT_FALSE(fs::exists(out)) << "nothing may be written";
+  EXPECT_TRUE(r.out.empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, MalformedScenario,
+    ::testing::Values(
+        BadCase{"UnknownTopLevelKey", ReplaceLine(4, "controler: {phase_lag_deg: 90}"), 4,
+                "did you mean 'controller'"},
+        BadCase{"UnknownNestedKey", ReplaceLine(3, "water: {viscocity: 1.0}"), 3,
+                "unknown key 'viscocity' in water (did you mean 'viscosity'?)"},
+        BadCase{"DuplicateKey", ReplaceLine(3, "water: {viscosity: 1.0, viscosity: 2.0}"), 3,
+                "duplicate key 'viscosity'"},
+        BadCase{"WrongTypeNumber", ReplaceLine(2, "simulation: {dt: fast, duration: 2}"), 2,
+                "simulation.dt (s) must be a number"},
+        BadCase{"NegativeDt", ReplaceLine(2, "simulation: {dt: -0.01, duration: 2}"), 2,
+                "simulation.dt (s) must be in (0"},
+        BadCase{"NaNDt", ReplaceLine(2, "simulation: {dt: .nan, duration: 2}"), 2,
+                "must be finite"},
+        BadCase{"InfiniteDuration", ReplaceLine(2, "simulation: {dt: 0.002, duration: .inf}"), 2,
+                "must be finite"},
+        BadCase{"MissingDuration", ReplaceLine(2, "simulation: {dt: 0.002}"), 2,
+                "missing required key 'duration'"},
+        BadCase{"UnknownIntegrator",
+                ReplaceLine(2, "simulation: {dt: 0.002, duration: 2, integrator: rk4}"), 2,
+                "must be one of semi-implicit, symplectic"},
+        BadCase{"ScheduleGoesBack",
+                ReplaceLine(7, "  - {at: -1, action: turn, direction: left, angle: 45}"), 7,
+                "must be in [0"},
+        BadCase{"ScheduleBackwards", ReplaceLine(6, "  - {at: 1.5, action: swim, speed: 0.6}"), 7,
+                "goes back in time"},
+        BadCase{"UnknownAction", ReplaceLine(6, "  - {at: 0, action: dive}"), 6,
+                "must be one of swim, turn, glide"},
+        BadCase{"TurnWithoutDirection", ReplaceLine(7, "  - {at: 1, action: turn, angle: 45}"), 7,
+                "missing required key 'direction'"},
+        BadCase{"TurnAngleZero",
+                ReplaceLine(7, "  - {at: 1, action: turn, direction: left, angle: 0}"), 7,
+                "angle (degrees) must be in (0, 360]"},
+        BadCase{"SpeedTooHigh", ReplaceLine(6, "  - {at: 0, action: swim, speed: 1.5}"), 6,
+                "speed must be in [0, 1]"},
+        BadCase{"KeyOfAnotherAction", ReplaceLine(6, "  - {at: 0, action: glide, speed: 0.5}"), 6,
+                "unknown key 'speed'"},
+        BadCase{"MissingFishFile", ReplaceLine(1, "fish: nowhere/fish.yaml"), 1,
+                "fish file 'nowhere/fish.yaml' not found"},
+        BadCase{"SyntaxError", ReplaceLine(3, "water: {viscosity: 1.0, current: [0, 0, 0}"), 3,
+                "YAML syntax error"},
+        BadCase{"OutputEveryZero", ReplaceLine(8, "output: {every: 0}"), 8,
+                "output.every must be in [1"},
+        BadCase{"CurrentWrongLength", ReplaceLine(3, "water: {current: [0, 0]}"), 3,
+                "must have 3 entries"},
+        BadCase{"SwimMapNotIncreasing",
+                ReplaceLine(4, "controller: {swim_map: [[0, 1, 0], [0, 2, 1]]}"), 4,
+                "larger than the previous"},
+        BadCase{"SwimMapNotCovering",
+                ReplaceLine(4, "controller: {swim_map: [[0, 1, 0], [0.5, 2, 1]]}"), 4,
+                "from speed 0 to speed 1"},
+        BadCase{"ScheduleNotAList",
+                "fish: FISH\nsimulation: {dt: 0.002, duration: 2}\nwater: {}\ncontroller: {}\n"
+                "schedule: now\noutput: {every: 10}\n",
+                5, "schedule must be a list"},
+        BadCase{"MissingSection", ReplaceLine(8, ""), 1, "missing required key 'output'"},
+        BadCase{"NegativeViscosity", ReplaceLine(3, "water: {viscosity: -1}"), 3,
+                "water.viscosity must be in [0"},
+        BadCase{"NotAMapping", "- 1\n- 2\n", 1, "a scenario must be a mapping"},
+        BadCase{"SetIndexPastEnd", kGood, 0, "--set schedule.5.angle=30: index 5 is past the end",
+                "--set schedule.5.angle=30"},
+        BadCase{"SetBadValue", kGood, 0,
+                "--set schedule.0.speed=fast: schedule[0].speed must be a number",
+                "--set schedule.0.speed=fast"},
+        BadCase{"SetIntoFishFile", kGood, 0,
+                "--set fish.classes.cross.stiffness=-5: classes.cross.stiffness must be in [0",
+                "--set fish.classes.cross.stiffness=-5"}),
+    [](const ::testing::TestParamInfo<BadCase>& param_info) {
+      return std::string(param_info.param.name);
+    });
+
+TEST_F(ScenarioCli, BadFishFileIsReportedAtItsOwnLine) {
+  std::string fish = Slurp(std::string(FISH_SOURCE_DIR) + "/config/fish/tu.yaml");
+  const size_t at = fish.find("  - [0, 0, 0, 1.1]");
+  ASSERT_NE(at, std::string::npos);
+  fish.replace(at, 18, "  - [0, 0, 0, -1.1]");
+  const int line =
+      static_cast<int>(std::count(fish.begin(), fish.begin() + static_cast<long>(at), '\n')) + 1;
+  std::ofstream(dir_ / "badfish.yaml") << fish;
+  std::string sc = kGood;
+  sc.replace(0, sc.find('\n'), "fish: badfish.yaml");
+  std::ofstream(dir_ / "sc.yaml") << sc;
+  const ExecResult r =
+      Exec("run " + (dir_ / "sc.yaml").string() + " --out " + (dir_ / "out").string(), dir_);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("badfish.yaml:" + std::to_string(line) + ":"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("mass must be in (0"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+}  // namespace

@@ -1,0 +1,44 @@
+// fishsim run: run a scenario file.
+
+#include <iostream>
+
+#include "fish/config/scenario.h"
+#include "fishsim/commands.h"
+#include "fishsim/scenario_run.h"
+
+namespace fishsim {
+
+void RegisterRun(CLI::App& app, int* exit_code) {
+  auto* cmd = app.add_subcommand(
+      "run",
+      "run a scenario (YAML; see README 'Scenario files') and write DIR/trajectory.csv and\n"
+      "DIR/summary.json; the summary is also printed. Exit 0 done, 2 bad input (nothing is\n"
+      "written), 3 the simulation diverged (the rows so far are kept, complete: false).");
+  auto* scenario = new std::string();
+  auto* opts = new ScenarioRunOptions();
+  auto* sets = new std::vector<std::string>();
+  cmd->add_option("SCENARIO", *scenario, "scenario file (.yaml)")->required();
+  cmd->add_option("--out", opts->out_dir, "output folder (created)")->capture_default_str();
+  cmd->add_option("--set", *sets,
+                  "override a value, KEY.PATH=VALUE (list indices as numbers: schedule.1.angle=45;"
+                  " fish.classes.cross.stiffness=40 reaches into the fish file); repeatable")
+      ->take_all();
+  cmd->add_flag("--quiet", opts->quiet, "no progress on stderr");
+  cmd->add_flag("--nodes", opts->nodes, "also write every node's position (n<i>_x, ...)");
+  cmd->callback([=] {
+    auto sc = fish::config::LoadScenarioFile(*scenario, *sets);
+    if (!sc.ok()) {
+      std::cerr << sc.error().message << "\n";
+      *exit_code = kExitBadInput;
+      return;
+    }
+    const RunOutcome r = RunScenario(sc.value(), *opts);
+    std::cout << r.summary.dump(2) << "\n";
+    if (r.exit_code != 0)
+      std::cerr << "fishsim: simulation diverged: " << r.summary["failure"].get<std::string>()
+                << "\n";
+    *exit_code = r.exit_code;
+  });
+}
+
+}  // namespace fishsim

@@ -1,0 +1,29 @@
+#pragma once
+// fishsim run: a scenario stepped to its end, with trajectory.csv and summary.json.
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "fish/config/scenario.h"
+
+namespace fishsim {
+
+/// How to run.
+struct ScenarioRunOptions {
+  std::string out_dir = "out";  ///< Output folder (created).
+  bool quiet = false;           ///< No progress on stderr.
+  bool nodes = false;           ///< Also write every node's position (or output.nodes).
+};
+
+/// What a run produced.
+struct RunOutcome {
+  int exit_code = 0;               ///< 0 complete, 3 diverged (2 is the caller's, before running).
+  nlohmann::ordered_json summary;  ///< summary.json's content.
+};
+
+/// Runs a validated scenario. Files are written as DIR/NAME.tmp and renamed into place, so no
+/// file is ever left torn; a diverged run keeps its rows and says complete: false.
+RunOutcome RunScenario(const fish::config::ScenarioDef& scenario,
+                       const ScenarioRunOptions& options);
+
+}  // namespace fishsim
