@@ -17,6 +17,7 @@ fish_test(muscle_test)
 fish_test(metrics_test)
 fish_test(step_test)
 fish_test(physics_test)
+fish_test(controller_test)
 
 # CLI tests drive the real executable.
 add_executable(cli_test cli_test.cpp)
@@ -37,3 +38,11 @@ add_executable(config_test config_test.cpp)
 target_link_libraries(config_test PRIVATE fish::config GTest::gtest_main fish_warnings)
 target_compile_definitions(config_test PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(config_test DISCOVERY_TIMEOUT 60)
+
+# The shipped fish and controllers, run through the same code as `fishsim run`.
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(swim_behaviour_test swim_behaviour_test.cpp ${CMAKE_SOURCE_DIR}/tools/fishsim/scenario_run.cpp)
+target_include_directories(swim_behaviour_test PRIVATE ${CMAKE_SOURCE_DIR}/tools)
+target_link_libraries(swim_behaviour_test PRIVATE fish::config nlohmann_json::nlohmann_json GTest::gtest_main fish_warnings)
+target_compile_definitions(swim_behaviour_test PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(swim_behaviour_test DISCOVERY_TIMEOUT 60)

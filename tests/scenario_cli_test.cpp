@@ -99,6 +99,20 @@ TEST_F(ScenarioCli, GoodScenarioWritesTrajectoryAndSummary) {
   EXPECT_FALSE(fs::exists(dir_ / "out" / "trajectory.csv.tmp"));
 }
 
+TEST_F(ScenarioCli, EveryShippedScenarioRuns) {
+  int count = 0;
+  for (const auto& e : fs::directory_iterator(std::string(FISH_SOURCE_DIR) + "/config/scenarios")) {
+    const fs::path out = dir_ / e.path().stem();
+    const ExecResult r =
+        Exec("run " + e.path().string() + " --out " + out.string() + " --quiet", dir_);
+    EXPECT_EQ(r.status, 0) << e.path() << ": " << r.err;
+    EXPECT_NE(Slurp(out / "summary.json").find("\"complete\": true"), std::string::npos)
+        << e.path();
+    ++count;
+  }
+  EXPECT_EQ(count, 6);  // cruise, sprint, turn_left, turn_right, zigzag, glide
+}
+
 TEST_F(ScenarioCli, RunsAreByteIdentical) {
   const fs::path sc = Write("good.yaml", kGood);
   ASSERT_EQ(

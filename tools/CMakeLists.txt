@@ -11,6 +11,7 @@ add_executable(fishsim
   fishsim/cmd_stable_dt.cpp
   fishsim/demo_swim.cpp
   fishsim/cmd_run.cpp
+  fishsim/cmd_gait_table.cpp
   fishsim/scenario_run.cpp
 )
 target_include_directories(fishsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -78,9 +78,11 @@ sim::ControllerParams ParseController(const Doc& doc, const YAML::Node& node) {
   number("slew_per_s", c.slew_per_s, 0, 1e6, true);
   number("heading_gain_per_deg", c.heading_gain_per_deg, 0, 1e3);
   number("heading_max", c.heading_max, 0, 1);
+  number("heading_filter_s", c.heading_filter_s, 0, 1e3, true);
   number("turn_gain_per_deg", c.turn_gain_per_deg, 0, 1e3, true);
   number("turn_depth", c.turn_depth, 0, 1);
   number("turn_tolerance_deg", c.turn_tolerance_deg, 0, 90);
+  number("turn_frequency_hz", c.turn_frequency_hz, 0, 1e3, true);
   number("turn_lead_s", c.turn_lead_s, 0, 1e3);
   number("turn_timeout_s", c.turn_timeout_s, 0, 1e7, true);
   m.Done();
@@ -214,6 +216,23 @@ sim::Result<ScenarioDef> LoadScenarioFile(const std::string& path,
   }
 }
 
+sim::Result<FileKind> DetectFileKind(const std::string& path) {
+  try {
+    Doc doc(path);
+    const YAML::Node root = internal::LoadYamlFile(doc);
+    if (root.IsMap())
+      for (const auto& kv : root)
+        if (kv.first.IsScalar() &&
+            (kv.first.Scalar() == "simulation" || kv.first.Scalar() == "schedule"))
+          return FileKind::kScenario;
+    return FileKind::kFish;
+  } catch (const ConfigError& e) {
+    return sim::Error{e.what()};
+  } catch (const YAML::Exception& e) {
+    return sim::Error{path + ": " + e.what()};
+  }
+}
+
 std::string FishToYaml(const sim::FishDef& fish) {
   YAML::Emitter out;
   internal::EmitFish(out, fish);
@@ -246,9 +265,11 @@ std::string ScenarioToYaml(const ScenarioDef& sc) {
   out << YAML::Key << "heading_gain_per_deg" << YAML::Value
       << internal::Num(c.heading_gain_per_deg);
   out << YAML::Key << "heading_max" << YAML::Value << internal::Num(c.heading_max);
+  out << YAML::Key << "heading_filter_s" << YAML::Value << internal::Num(c.heading_filter_s);
   out << YAML::Key << "turn_gain_per_deg" << YAML::Value << internal::Num(c.turn_gain_per_deg);
   out << YAML::Key << "turn_depth" << YAML::Value << internal::Num(c.turn_depth);
   out << YAML::Key << "turn_tolerance_deg" << YAML::Value << internal::Num(c.turn_tolerance_deg);
+  out << YAML::Key << "turn_frequency_hz" << YAML::Value << internal::Num(c.turn_frequency_hz);
   out << YAML::Key << "turn_lead_s" << YAML::Value << internal::Num(c.turn_lead_s);
   out << YAML::Key << "turn_timeout_s" << YAML::Value << internal::Num(c.turn_timeout_s);
   out << YAML::EndMap;

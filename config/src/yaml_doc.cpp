@@ -241,8 +241,10 @@ void ApplyOverride(Doc& doc, YAML::Node root, const std::string& text,
       }
       YAML::Node next = cur[comp];
       if (!next.IsDefined() || next.IsNull()) {
+        // A key the file leaves out: created here, so its messages name the override.
         cur[comp] = YAML::Node(YAML::NodeType::Map);
         next = cur[comp];
+        doc.AddOverride(next, text);
       }
       cur.reset(next);
     } else {

@@ -51,21 +51,21 @@ SwimMapPoint MotorController::SwimDrive(double speed) const {
   return map.back();
 }
 
-void MotorController::Begin(const ScheduleEntry& e, double t, double yaw_rad) {
+void MotorController::Begin(const ScheduleEntry& e, double t) {
   switch (e.action) {
     case Action::kSwim:
       // A new swim holds the heading it starts with; the rhythm continues from its phase.
       speed_ = e.speed;
       action_ = Action::kSwim;
-      heading_ref_ = yaw_rad;
+      heading_ref_ = filtered_yaw_;
       break;
     case Action::kTurn: {
       turn_sign_ = e.direction == Side::kLeft ? 1.0 : -1.0;
       // Successive turns aim from the heading the fish was holding, so errors do not pile up.
-      const double from = action_ == Action::kSwim ? heading_ref_ : yaw_rad;
+      const double from = action_ == Action::kSwim ? heading_ref_ : filtered_yaw_;
       turn_target_ = from + turn_sign_ * e.angle_deg * kDegToRad;
-      turn_start_yaw_ = yaw_rad;
-      turn_released_ = false;
+      turn_start_yaw_ = filtered_yaw_;
+      turn_phase_ = 0.0;
       if (action_ != Action::kTurn) resume_ = action_;
       action_ = Action::kTurn;
       turns_.push_back({t, 0.0, turn_sign_ * e.angle_deg, 0.0, false});
@@ -78,18 +78,23 @@ void MotorController::Begin(const ScheduleEntry& e, double t, double yaw_rad) {
 }
 
 MuscleCommand MotorController::Update(double t, double dt, double yaw_rad) {
+  if (!started_) {
+    filtered_yaw_ = prev_yaw_ = yaw_rad;
+    started_ = true;
+  }
+  const double yaw_rate = dt > 0 ? (yaw_rad - prev_yaw_) / dt : 0.0;
+  prev_yaw_ = yaw_rad;
+  filtered_yaw_ += (yaw_rad - filtered_yaw_) * std::min(1.0, dt / params_.heading_filter_s);
   // Start the schedule entries that are due.
   while (next_ < schedule_.size() && schedule_[next_].at_s <= t + 1e-9 * dt) {
     // A turn in progress ends when the next command arrives.
     if (action_ == Action::kTurn && !turns_.empty() && turns_.back().end_s == 0.0)
       turns_.back().end_s = t;
-    Begin(schedule_[next_++], t, yaw_rad);
+    Begin(schedule_[next_++], t);
   }
   if (!turns_.empty() && (action_ == Action::kTurn || turns_.back().end_s > 0))
-    turns_.back().achieved_deg = (yaw_rad - turn_start_yaw_) / kDegToRad;
+    turns_.back().achieved_deg = (filtered_yaw_ - turn_start_yaw_) / kDegToRad;
 
-  const double yaw_rate = dt > 0 ? (yaw_rad - prev_yaw_) / dt : 0.0;
-  prev_yaw_ = yaw_rad;
   MuscleCommand target;
   const double lag = params_.phase_lag_deg * kDegToRad;
 
@@ -116,7 +121,7 @@ MuscleCommand MotorController::Update(double t, double dt, double yaw_rad) {
       Oscillate(target, 1, drive.depth, phase_);
       Oscillate(target, 2, drive.depth, phase_ - lag);
       // Heading hold: bend the front segment toward the heading it should have.
-      const double error_deg = (heading_ref_ - yaw_rad) / kDegToRad;
+      const double error_deg = (heading_ref_ - filtered_yaw_) / kDegToRad;
       Bend(target, 0,
            std::clamp(params_.heading_gain_per_deg * error_deg, -params_.heading_max,
                       params_.heading_max));
@@ -124,17 +129,15 @@ MuscleCommand MotorController::Update(double t, double dt, double yaw_rad) {
       break;
     }
     case Action::kTurn: {
-      // Bend the front and middle segments toward the turn; the back keeps the swim rhythm.
+      // A one-sided swimming wave toward the turn, as deep as the angle still to turn asks.
       const double remaining_deg = turn_sign_ * (turn_target_ - yaw_rad) / kDegToRad;
-      const double a =
+      const double depth =
           std::clamp(params_.turn_gain_per_deg * remaining_deg, 0.0, params_.turn_depth);
-      Bend(target, 0, turn_sign_ * a);
-      Bend(target, 1, turn_sign_ * a);
-      if (resume_ == Action::kSwim) {
-        const SwimMapPoint drive = SwimDrive(speed_);
-        Oscillate(target, 2, drive.depth, phase_ - lag);
-        phase_ += 2.0 * std::numbers::pi * drive.frequency_hz * dt;
-      }
+      const Side near = turn_sign_ > 0 ? Side::kLeft : Side::kRight;
+      const double theta[kNumMuscleSegments] = {turn_phase_, turn_phase_, turn_phase_ - lag};
+      for (int seg = 0; seg < kNumMuscleSegments; ++seg)
+        target.at(seg, near) = 0.5 * depth * (1.0 + std::sin(theta[seg]));
+      turn_phase_ += 2.0 * std::numbers::pi * params_.turn_frequency_hz * dt;
       break;
     }
     case Action::kGlide:

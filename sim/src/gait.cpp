@@ -1,6 +1,7 @@
 #include "fish/sim/gait.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -36,18 +37,35 @@ Oscillation MeasureOscillation(const std::vector<double>& t, const std::vector<d
   return out;
 }
 
-double MinTurnRadius(const std::vector<Vec3>& path, int stride) {
+double MinTurnRadius(const std::vector<Vec3>& path, double spacing) {
   double best = std::numeric_limits<double>::infinity();
-  if (stride < 1) return best;
-  const size_t s = static_cast<size_t>(stride);
-  for (size_t k = 0; k + 2 * s < path.size(); ++k) {
-    const double ax = path[k].x(), az = path[k].z();
-    const double bx = path[k + s].x(), bz = path[k + s].z();
-    const double cx = path[k + 2 * s].x(), cz = path[k + 2 * s].z();
-    const double ab = std::hypot(bx - ax, bz - az), bc = std::hypot(cx - bx, cz - bz),
-                 ca = std::hypot(ax - cx, az - cz);
-    const double cross2 = std::abs((bx - ax) * (cz - az) - (bz - az) * (cx - ax));  // 2 x area
-    if (cross2 <= 1e-12 * ab * bc) continue;
+  if (!(spacing > 0) || path.empty()) return best;
+  // Resample at arc-length steps (linear interpolation between samples).
+  std::vector<std::array<double, 2>> pts{{path[0].x(), path[0].z()}};
+  double carried = 0;  // arc length since the last resampled point
+  for (size_t k = 1; k < path.size(); ++k) {
+    double ax = path[k - 1].x(), az = path[k - 1].z();
+    const double bx = path[k].x(), bz = path[k].z();
+    double seg = std::hypot(bx - ax, bz - az);
+    while (carried + seg >= spacing) {
+      const double u = (spacing - carried) / seg;
+      ax += u * (bx - ax);
+      az += u * (bz - az);
+      pts.push_back({ax, az});
+      seg = std::hypot(bx - ax, bz - az);
+      carried = 0;
+    }
+    carried += seg;
+  }
+  for (size_t k = 0; k + 2 < pts.size(); ++k) {
+    const auto& a = pts[k];
+    const auto& b = pts[k + 1];
+    const auto& c = pts[k + 2];
+    const double ab = std::hypot(b[0] - a[0], b[1] - a[1]);
+    const double bc = std::hypot(c[0] - b[0], c[1] - b[1]);
+    const double ca = std::hypot(a[0] - c[0], a[1] - c[1]);
+    const double cross2 = std::abs((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+    if (cross2 <= 1e-12 * ab * bc) continue;  // collinear: no curvature
     best = std::min(best, ab * bc * ca / (2.0 * cross2));
   }
   return best;

@@ -3,9 +3,13 @@
 
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <iostream>
 #include <numbers>
+#include <optional>
 #include <string>
 
+#include "fish/config/scenario.h"
+#include "fish/sim/default_fish.h"
 #include "fish/sim/sine_drive.h"
 #include "fish/sim/step.h"
 
@@ -13,6 +17,7 @@ namespace fishsim {
 
 /// Values of the shared options; defaults are the sim library's own.
 struct RunOptions {
+  std::string fish_file;  ///< Fish file; empty = the built-in section m fish.
   fish::sim::StepParams params;
   fish::sim::SineDrive drive;
   double phase_lag_deg = 90.0;
@@ -27,6 +32,9 @@ struct RunOptions {
 
 /// Adds --integrator (unless with_integrator is false), --dt, --viscosity and the drive options.
 inline void AddRunOptions(CLI::App* cmd, RunOptions& o, bool with_integrator = true) {
+  cmd->add_option(
+      "--fish", o.fish_file,
+      "fish file (.yaml, e.g. config/fish/tu.yaml); default: the built-in section m fish");
   if (with_integrator)
     cmd->add_option("--integrator", o.integrator, "semi-implicit (Tu's scheme) or symplectic")
         ->check(CLI::IsMember({"semi-implicit", "symplectic"}))
@@ -50,6 +58,25 @@ inline void AddRunOptions(CLI::App* cmd, RunOptions& o, bool with_integrator = t
                   "phase lag of the back segment behind the middle one, degrees")
       ->check(CLI::Range(-360.0, 360.0))
       ->capture_default_str();
+}
+
+/// The fish of --fish (or the built-in one); on error prints the message and returns nullopt.
+inline std::optional<fish::sim::FishModel> LoadRunFish(const RunOptions& o) {
+  fish::sim::FishDef def = fish::sim::DefaultFishDef();
+  if (!o.fish_file.empty()) {
+    auto f = fish::config::LoadFishFile(o.fish_file);
+    if (!f.ok()) {
+      std::cerr << f.error().message << "\n";
+      return std::nullopt;
+    }
+    def = f.value();
+  }
+  auto model = fish::sim::BuildModel(def);
+  if (!model.ok()) {
+    std::cerr << "fishsim: fish: " << model.error().message << "\n";
+    return std::nullopt;
+  }
+  return model.value();
 }
 
 }  // namespace fishsim

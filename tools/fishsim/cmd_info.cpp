@@ -3,6 +3,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "fish/config/scenario.h"
 #include "fish/sim/default_fish.h"
 #include "fish/sim/model.h"
 #include "fish/sim/step.h"
@@ -15,9 +16,10 @@ using fish::sim::FishModel;
 using fish::sim::Side;
 using fish::sim::UnitClass;
 
-nlohmann::ordered_json InfoJson(const FishModel& m, const fish::sim::StepParams& p) {
+nlohmann::ordered_json InfoJson(const FishModel& m, const fish::sim::StepParams& p,
+                                const std::string& fish_name) {
   nlohmann::ordered_json j;
-  j["fish"] = "default (reference section m)";
+  j["fish"] = fish_name;
   j["nodes"] = m.num_nodes();
   j["units"] = {{"total", m.num_units()},
                 {"cross", m.CountUnits(UnitClass::kCross)},
@@ -57,7 +59,8 @@ void PrintText(const nlohmann::ordered_json& j) {
             << mu["back"]["right"] << ")\n"
             << "faces:          " << f["total"] << " (" << f["triangles"] << " triangles, "
             << f["quads"] << " quads)\n"
-            << "total mass:     " << j["total_mass"] << " mass units\n"
+            << "time scale:     " << j["time_scale"] << " (stiffness x s^2, damping x s)\n"
+            << "total mass:     " << j["total_mass"].get<double>() << " mass units\n"
             << "body length:    " << j["body_length"] << " length units\n"
             << "half-bandwidth: " << j["half_bandwidth"] << "\n"
             << "integrator:     " << j["integrator"].get<std::string>() << "\n"
@@ -68,17 +71,55 @@ void PrintText(const nlohmann::ordered_json& j) {
 }  // namespace
 
 void RegisterInfo(CLI::App& app, int* exit_code) {
-  auto* cmd = app.add_subcommand("info", "print the model's counts and figures");
+  auto* cmd = app.add_subcommand(
+      "info",
+      "print the model's counts and figures: of the built-in section m fish, or of a fish or\n"
+      "scenario file (a scenario also gives its integrator, dt and water)");
   auto* json = new bool(false);  // lives as long as the app (the process)
+  auto* file = new std::string();
+  cmd->add_option("FILE", *file, "fish file or scenario file (.yaml); default: the built-in fish");
   cmd->add_flag("--json", *json, "print JSON (keys nodes, units, muscles, faces, ...)");
-  cmd->callback([json, exit_code] {
-    auto model = fish::sim::BuildModel(fish::sim::DefaultFishDef());
+  cmd->callback([json, file, exit_code] {
+    fish::sim::FishDef def = fish::sim::DefaultFishDef();
+    fish::sim::StepParams params;
+    std::string name = "built-in (reference section m)";
+    if (!file->empty()) {
+      auto kind = fish::config::DetectFileKind(*file);
+      if (!kind.ok()) {
+        std::cerr << kind.error().message << "\n";
+        *exit_code = kExitBadInput;
+        return;
+      }
+      if (kind.value() == fish::config::FileKind::kScenario) {
+        auto sc = fish::config::LoadScenarioFile(*file);
+        if (!sc.ok()) {
+          std::cerr << sc.error().message << "\n";
+          *exit_code = kExitBadInput;
+          return;
+        }
+        def = sc.value().fish;
+        params.dt = sc.value().simulation.dt_s;
+        params.integrator = sc.value().simulation.integrator;
+        params.water = sc.value().water;
+      } else {
+        auto f = fish::config::LoadFishFile(*file);
+        if (!f.ok()) {
+          std::cerr << f.error().message << "\n";
+          *exit_code = kExitBadInput;
+          return;
+        }
+        def = f.value();
+      }
+      name = def.name + " (" + *file + ")";
+    }
+    auto model = fish::sim::BuildModel(def);
     if (!model) {
-      std::cerr << "fishsim: default fish: " << model.error().message << "\n";
+      std::cerr << "fishsim: " << name << ": " << model.error().message << "\n";
       *exit_code = kExitBadInput;
       return;
     }
-    const auto j = InfoJson(model.value(), fish::sim::StepParams{});
+    auto j = InfoJson(model.value(), params, name);
+    j["time_scale"] = def.time_scale;
     if (*json)
       std::cout << j.dump(2) << "\n";
     else

@@ -103,9 +103,8 @@ void RegisterStableDt(CLI::App& app, int* exit_code) {
       ->check(CLI::Range(1e-6, 1.0))
       ->capture_default_str();
   cmd->callback([=] {
-    auto model = fish::sim::BuildModel(fish::sim::DefaultFishDef());
+    auto model = LoadRunFish(*o);
     if (!model) {
-      std::cerr << "fishsim: default fish: " << model.error().message << "\n";
       *exit_code = kExitBadInput;
       return;
     }
@@ -121,7 +120,7 @@ void RegisterStableDt(CLI::App& app, int* exit_code) {
       p.integrator = *fish::sim::ParseIntegrator(name);
       std::fprintf(stderr, "stable-dt: %s ...\n", name.c_str());
       const Search s =
-          FindStableDt(model.value(), p, o->drive, *duration, *dt_min, *dt_max, *growth, *rel_tol);
+          FindStableDt(*model, p, o->drive, *duration, *dt_min, *dt_max, *growth, *rel_tol);
       nlohmann::ordered_json e;
       e["largest_stable_dt_s"] = s.largest_stable;
       e["smallest_failing_dt_s"] = s.smallest_failing;

@@ -60,9 +60,8 @@ void RegisterSwim(CLI::App& app, int* exit_code) {
   cmd->add_flag("--quiet", *quiet, "no progress on stderr");
   cmd->callback([o, duration, quiet, exit_code] {
     o->Resolve();
-    auto model = fish::sim::BuildModel(fish::sim::DefaultFishDef());
+    auto model = LoadRunFish(*o);
     if (!model) {
-      std::cerr << "fishsim: default fish: " << model.error().message << "\n";
       *exit_code = kExitBadInput;
       return;
     }
@@ -71,10 +70,10 @@ void RegisterSwim(CLI::App& app, int* exit_code) {
       std::fflush(stderr);
     };
     const SwimSummary s =
-        RunDemoSwim(model.value(), o->params, o->drive, *duration,
+        RunDemoSwim(*model, o->params, o->drive, *duration,
                     *quiet ? std::function<void(double)>{} : std::function<void(double)>(progress));
     if (!*quiet) std::fprintf(stderr, "\n");
-    std::cout << SummaryJson(s, *o, model.value().body_length).dump(2) << "\n";
+    std::cout << SummaryJson(s, *o, model->body_length).dump(2) << "\n";
     if (!s.complete) std::cerr << "fishsim: simulation diverged: " << s.failure << "\n";
     *exit_code = s.complete ? kExitOk : kExitDiverged;
   });

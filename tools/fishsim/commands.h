@@ -15,5 +15,6 @@ void RegisterInfo(CLI::App& app, int* exit_code);
 void RegisterSwim(CLI::App& app, int* exit_code);
 void RegisterStableDt(CLI::App& app, int* exit_code);
 void RegisterRun(CLI::App& app, int* exit_code);
+void RegisterGaitTable(CLI::App& app, int* exit_code);
 
 }  // namespace fishsim

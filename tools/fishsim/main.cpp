@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   fishsim::RegisterSwim(app, &exit_code);
   fishsim::RegisterStableDt(app, &exit_code);
   fishsim::RegisterRun(app, &exit_code);
+  fishsim::RegisterGaitTable(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -63,11 +63,13 @@ RunOutcome RunScenario(const fish::config::ScenarioDef& sc, const ScenarioRunOpt
   fish::sim::Workspace ws(model);
   const bool nodes = opt.nodes || sc.output.nodes;
 
+  const bool files = !opt.out_dir.empty();
   const std::filesystem::path dir(opt.out_dir);
-  std::filesystem::create_directories(dir);
+  if (files) std::filesystem::create_directories(dir);
   const std::filesystem::path csv_path = dir / "trajectory.csv";
   const std::filesystem::path csv_tmp = csv_path.string() + ".tmp";
-  std::ofstream csv(csv_tmp, std::ios::binary | std::ios::trunc);
+  std::ofstream csv;
+  if (files) csv.open(csv_tmp, std::ios::binary | std::ios::trunc);
 
   // Header.
   std::string line =
@@ -80,7 +82,7 @@ RunOutcome RunScenario(const fish::config::ScenarioDef& sc, const ScenarioRunOpt
   csv << line << "\n";
 
   // Per-step records for the gait figures.
-  std::vector<double> ts, tail;
+  std::vector<double> ts, tail, yaws;
   std::vector<Vec3> com_path;
   std::vector<int> swimming;  // 1 while the controller swims
   double yaw_prev = fish::sim::ComputeAttitude(fish::sim::ComputeBodyFrame(model, state)).yaw;
@@ -117,7 +119,7 @@ RunOutcome RunScenario(const fish::config::ScenarioDef& sc, const ScenarioRunOpt
   const auto total = static_cast<std::int64_t>(std::llround(sc.simulation.duration_s / params.dt));
   const auto wall0 = std::chrono::steady_clock::now();
   auto last_progress = wall0;
-  write_row(fish::sim::Action::kGlide, state.activation);
+  if (files) write_row(fish::sim::Action::kGlide, state.activation);
   std::string failure;
   for (std::int64_t k = 0; k < total; ++k) {
     const fish::sim::MuscleCommand cmd = controller.Update(state.time, params.dt, yaw);
@@ -135,10 +137,11 @@ RunOutcome RunScenario(const fish::config::ScenarioDef& sc, const ScenarioRunOpt
     yaw += d;
     yaw_prev = y;
     ts.push_back(state.time);
+    yaws.push_back(yaw);
     tail.push_back(fish::sim::TailLateralOffset(model, state));
     com_path.push_back(fish::sim::CenterOfMass(model, state));
     swimming.push_back(action == fish::sim::Action::kSwim);
-    if (state.step % sc.output.every == 0) write_row(action, cmd);
+    if (files && state.step % sc.output.every == 0) write_row(action, cmd);
     if (!opt.quiet) {
       const auto now = std::chrono::steady_clock::now();
       if (now - last_progress > std::chrono::milliseconds(250) || k + 1 == total) {
@@ -149,8 +152,10 @@ RunOutcome RunScenario(const fish::config::ScenarioDef& sc, const ScenarioRunOpt
     }
   }
   if (!opt.quiet) std::fprintf(stderr, "\n");
-  csv.close();
-  std::filesystem::rename(csv_tmp, csv_path);
+  if (files) {
+    csv.close();
+    std::filesystem::rename(csv_tmp, csv_path);
+  }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
@@ -199,7 +204,19 @@ RunOutcome RunScenario(const fish::config::ScenarioDef& sc, const ScenarioRunOpt
   s["tail_beat_amplitude_bl"] = amp;
   s["stride_length_bl"] = f > 0 ? speed / f : 0.0;
   s["strouhal"] = speed > 0 ? f * amp / speed : 0.0;
-  s["heading_change_deg"] = (yaw - yaw0) * kRadToDeg;
+  // Net heading change: the mean heading over the last tail beat (the head sways with every
+  // beat), or over the last second when there is no beat, minus the initial heading.
+  {
+    const double window = f > 0 ? 1.0 / f : 1.0;
+    double sum = 0;
+    int count = 0;
+    for (size_t k = yaws.size(); k-- > 0 && ts.back() - ts[k] < window;) {
+      sum += yaws[k];
+      ++count;
+    }
+    const double final_yaw = count > 0 ? sum / count : yaw;
+    s["heading_change_deg"] = (final_yaw - yaw0) * kRadToDeg;
+  }
   nlohmann::ordered_json turns = nlohmann::ordered_json::array();
   for (const fish::sim::TurnRecord& r : controller.turns()) {
     const double end = r.end_s > 0 ? r.end_s : state.time;
@@ -211,13 +228,24 @@ RunOutcome RunScenario(const fish::config::ScenarioDef& sc, const ScenarioRunOpt
                      {"timed_out", r.timed_out}});
   }
   s["turns"] = turns;
-  const int stride = f > 0 ? std::max(1, static_cast<int>(std::lround(1.0 / (f * params.dt)))) : 1;
-  const double radius = fish::sim::MinTurnRadius(com_path, stride) / L;
+  const double radius = fish::sim::MinTurnRadius(com_path, 0.5 * L) / L;
   s["min_turn_radius_bl"] =
       std::isfinite(radius) ? nlohmann::ordered_json(radius) : nlohmann::ordered_json(nullptr);
+  // Speed at the end: mean horizontal centre-of-mass speed over the last tail beat (or second).
+  {
+    const double window = f > 0 ? 1.0 / f : 1.0;
+    size_t k = ts.size();
+    while (k > 0 && ts.back() - ts[k - 1] < window) --k;
+    double v_end = 0;
+    if (!ts.empty() && k < ts.size() - 1) {
+      const Vec3 d = com_path.back() - com_path[k];
+      v_end = std::hypot(d.x(), d.z()) / (ts.back() - ts[k]) / L;
+    }
+    s["final_speed_bl_per_s"] = v_end;
+  }
   s["wall_s"] = wall_s;
   s["state_hash"] = Hex(fish::sim::StateHash(state));
-  WriteAtomically(dir / "summary.json", s.dump(2) + "\n");
+  if (files) WriteAtomically(dir / "summary.json", s.dump(2) + "\n");
   outcome.summary = s;
   outcome.exit_code = failure.empty() ? 0 : 3;
   return outcome;

@@ -10,7 +10,7 @@ namespace fishsim {
 
 /// How to run.
 struct ScenarioRunOptions {
-  std::string out_dir = "out";  ///< Output folder (created).
+  std::string out_dir = "out";  ///< Output folder (created); empty = write no files.
   bool quiet = false;           ///< No progress on stderr.
   bool nodes = false;           ///< Also write every node's position (or output.nodes).
 };

@@ -48,6 +48,11 @@ sim::Result<sim::FishDef> LoadFishFile(const std::string& path);
 sim::Result<ScenarioDef> LoadScenarioFile(const std::string& path,
                                           const std::vector<std::string>& overrides = {});
 
+/// What a YAML file holds.
+enum class FileKind { kFish, kScenario };
+/// A scenario has a top-level 'simulation' or 'schedule' key; anything else is read as a fish.
+sim::Result<FileKind> DetectFileKind(const std::string& path);
+
 /// The fish as YAML (the fish file format).
 std::string FishToYaml(const sim::FishDef& fish);
 /// The scenario as YAML, fish inline; LoadScenarioFile of it gives the same scenario.

@@ -42,15 +42,23 @@ struct ControllerParams {
   double phase_lag_deg = 90.0;  ///< Lag of the back segment behind the middle one, degrees.
   /// Largest change of any activation per second, 1/s (> 0): keeps every rest length continuous
   /// through action changes.
-  double slew_per_s = 4.0;
+  double slew_per_s = 20.0;
   /// Heading hold while swimming: front-segment bend per degree of heading error, 1/deg (>= 0).
-  double heading_gain_per_deg = 0.05;
+  double heading_gain_per_deg = 0.2;
   double heading_max = 0.5;  ///< Largest heading-hold activation, [0, 1].
-  /// Turn: bend activation of the front and middle segments on the turn side per degree still
-  /// to turn, 1/deg (> 0), capped at turn_depth.
-  double turn_gain_per_deg = 0.05;
-  double turn_depth = 1.0;          ///< Largest turn bend activation, [0, 1].
-  double turn_tolerance_deg = 2.0;  ///< A turn ends when this close to its target, degrees.
+  /// The head sways with every tail beat, so the heading hold acts on the heading low-pass
+  /// filtered with this time constant, s (> 0; about one tail beat).
+  double heading_filter_s = 0.6;
+  /// Turn: the turn side of every segment contracts rhythmically at turn_frequency_hz (front
+  /// and middle in phase, the back lagging by phase_lag_deg) while the other side relaxes: a
+  /// one-sided swimming wave. Under Tu's face law a held bend turns the fish only about 30
+  /// degrees and a bend-and-release stroke a few, while this wave keeps turning it (about 8
+  /// degrees/s for the tu fish; README). Its depth is turn_gain_per_deg x the degrees still to
+  /// turn (1/deg, > 0), capped at turn_depth in [0, 1].
+  double turn_gain_per_deg = 0.3;
+  double turn_depth = 1.0;
+  double turn_frequency_hz = 2.0;   ///< Rhythm of the turn wave, Hz; > 0.
+  double turn_tolerance_deg = 3.0;  ///< A turn ends when this close to its target, degrees.
   /// A turn also ends early when the heading rate would reach the target within this time, s.
   double turn_lead_s = 0.0;
   double turn_timeout_s = 30.0;  ///< A turn that has not finished by then ends anyway, s.
@@ -61,9 +69,10 @@ struct TurnRecord {
   double start_s = 0.0;      ///< When it began, s.
   double end_s = 0.0;        ///< When the controller released it, s (0 while running).
   double commanded_deg = 0;  ///< Signed command, left positive, degrees.
-  double achieved_deg = 0;   ///< Signed heading change from start to end (updated until the next
-                             ///< action starts, so it includes the coast after release).
-  bool timed_out = false;    ///< Ended by turn_timeout_s.
+  /// Signed change of the (beat-filtered) heading from the start of the turn to the start of
+  /// the next turn or the end of the run: the heading the fish settled on, left positive.
+  double achieved_deg = 0;
+  bool timed_out = false;  ///< Ended by turn_timeout_s.
 };
 
 /// Runs a schedule. Update() is called once per step, before Step, with the time at the start
@@ -84,7 +93,7 @@ class MotorController {
   SwimMapPoint SwimDrive(double speed) const;
 
  private:
-  void Begin(const ScheduleEntry& e, double t, double yaw_rad);
+  void Begin(const ScheduleEntry& e, double t);
 
   ControllerParams params_;
   std::vector<ScheduleEntry> schedule_;
@@ -98,8 +107,10 @@ class MotorController {
   double turn_sign_ = 1.0;          // +1 left, -1 right
   double turn_start_yaw_ = 0.0;
   double prev_yaw_ = 0.0;
-  bool turn_released_ = false;
-  MuscleCommand current_;  // slew-limited output
+  double filtered_yaw_ = 0.0;  // low-passed heading for the hold, radians
+  bool started_ = false;
+  double turn_phase_ = 0.0;  // phase of the turn wave, radians
+  MuscleCommand current_;    // slew-limited output
   std::vector<TurnRecord> turns_;
 };
 

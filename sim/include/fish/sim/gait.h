@@ -21,9 +21,11 @@ struct Oscillation {
 /// value of the whole cycles between them.
 Oscillation MeasureOscillation(const std::vector<double>& t, const std::vector<double>& x);
 
-/// Smallest circumradius of horizontal (x, z) path points taken `stride` samples apart
-/// (p[k], p[k + stride], p[k + 2 stride]), length units; +infinity for a straight path or too
-/// few points. With stride one tail beat, the body's sway averages out.
-double MinTurnRadius(const std::vector<Vec3>& path, int stride);
+/// Smallest turn radius of a path in the horizontal (x, z) plane, length units: the path is
+/// resampled at arc-length steps of `spacing` (length units, > 0) and the radius is the
+/// smallest circumradius of three consecutive samples. Chords of about half a body length
+/// average out the body's sway; radii below spacing / 2 cannot be resolved. +infinity for a
+/// straight path or one shorter than 2 spacings.
+double MinTurnRadius(const std::vector<Vec3>& path, double spacing);
 
 }  // namespace fish::sim

@@ -1,0 +1,142 @@
+// Motor controllers (sim/src/controller.cpp) and gait measurements (sim/src/gait.cpp).
+
+#include "fish/sim/controller.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "fish/sim/gait.h"
+
+namespace fish::sim {
+namespace {
+
+std::vector<ScheduleEntry> Plan() {
+  ScheduleEntry swim{0.0, Action::kSwim, 0.6, Side::kLeft, 0};
+  ScheduleEntry turn{2.0, Action::kTurn, 0.6, Side::kLeft, 90};
+  ScheduleEntry fast{4.0, Action::kSwim, 1.0, Side::kLeft, 0};
+  ScheduleEntry glide{6.0, Action::kGlide, 0, Side::kLeft, 0};
+  return {swim, turn, fast, glide};
+}
+
+TEST(MotorController, ActivationsAreContinuousThroughEveryActionChange) {
+  ControllerParams p;
+  MotorController c(p, Plan());
+  const double dt = 0.002;
+  MuscleCommand prev = c.Update(0, dt, 0.0);
+  for (double t = dt; t < 8; t += dt) {
+    // A heading that moves, so the feedback paths are exercised too.
+    const MuscleCommand cmd = c.Update(t, dt, 0.3 * std::sin(t));
+    for (size_t g = 0; g < cmd.values.size(); ++g) {
+      EXPECT_LE(std::abs(cmd.values[g] - prev.values[g]), p.slew_per_s * dt + 1e-12) << t;
+      EXPECT_GE(cmd.values[g], 0.0);
+      EXPECT_LE(cmd.values[g], 1.0);
+    }
+    prev = cmd;
+  }
+  // Gliding relaxes everything.
+  for (double a : prev.values) EXPECT_EQ(a, 0.0);
+}
+
+TEST(MotorController, SwimSidesAreInAntiphaseAndTheBackLags) {
+  ControllerParams p;
+  MotorController c(p, {{0.0, Action::kSwim, 1.0, Side::kLeft, 0}});
+  const double dt = 0.001;
+  std::vector<double> t, mid_left, back_left;
+  for (double time = 0; time < 6; time += dt) {
+    const MuscleCommand cmd = c.Update(time, dt, 0.0);
+    if (time > 2) {  // past the slew-limited start
+      EXPECT_NEAR(cmd.at(1, Side::kLeft) + cmd.at(1, Side::kRight), 1.0, 1e-9);
+      EXPECT_NEAR(cmd.at(2, Side::kLeft) + cmd.at(2, Side::kRight), 1.0, 1e-9);
+      t.push_back(time);
+      mid_left.push_back(cmd.at(1, Side::kLeft));
+      back_left.push_back(cmd.at(2, Side::kLeft));
+    }
+  }
+  // Speed 1 drives at the swim map's top frequency; the back repeats the middle a quarter
+  // period (phase_lag 90 degrees) later.
+  const Oscillation o = MeasureOscillation(t, mid_left);
+  EXPECT_NEAR(o.frequency_hz, 2.0, 1e-3);
+  const int quarter = static_cast<int>(std::lround(0.25 / o.frequency_hz / dt));
+  for (size_t k = 0; k + quarter < t.size(); k += 97)
+    EXPECT_NEAR(back_left[k + quarter], mid_left[k], 1e-2);
+}
+
+// The front segment (heading hold and turns) is always mirrored; the swim rhythm of the other
+// segments is not (both fish start their beat on the left), so they are compared while turning.
+TEST(MotorController, MirroredTurnsGiveMirroredCommands) {
+  ControllerParams p;
+  std::vector<ScheduleEntry> left = Plan(), right = Plan();
+  right[1].direction = Side::kRight;
+  MotorController a(p, left), b(p, right);
+  const double dt = 0.002;
+  for (double t = 0; t < 8; t += dt) {
+    const double yaw = 0.2 * std::sin(1.3 * t) + 0.01 * t;
+    const MuscleCommand ca = a.Update(t, dt, yaw);
+    const MuscleCommand cb = b.Update(t, dt, -yaw);
+    const bool turning = a.action() == Action::kTurn && b.action() == Action::kTurn && t > 2.1;
+    for (int s = 0; s < (turning ? kNumMuscleSegments : 1); ++s) {
+      EXPECT_NEAR(ca.at(s, Side::kLeft), cb.at(s, Side::kRight), 1e-12) << t;
+      EXPECT_NEAR(ca.at(s, Side::kRight), cb.at(s, Side::kLeft), 1e-12) << t;
+    }
+  }
+  ASSERT_EQ(a.turns().size(), 1u);
+  EXPECT_EQ(a.turns()[0].commanded_deg, 90.0);
+  EXPECT_EQ(b.turns()[0].commanded_deg, -90.0);
+}
+
+TEST(MotorController, TurnEndsAtItsTargetAndHandsBackToSwimming) {
+  ControllerParams p;
+  MotorController c(
+      p, {{0.0, Action::kSwim, 0.6, Side::kLeft, 0}, {1.0, Action::kTurn, 0.6, Side::kLeft, 30}});
+  const double dt = 0.002;
+  double yaw = 0;
+  for (double t = 0; t < 10; t += dt) {
+    c.Update(t, dt, yaw);
+    if (c.action() == Action::kTurn) yaw += 0.2 * dt;  // a fish turning left at 0.2 rad/s
+  }
+  EXPECT_EQ(c.action(), Action::kSwim);
+  ASSERT_EQ(c.turns().size(), 1u);
+  const TurnRecord& r = c.turns()[0];
+  EXPECT_NEAR(r.achieved_deg, 30.0 - p.turn_tolerance_deg, 1.0);
+  EXPECT_NEAR(r.end_s - r.start_s, (30.0 - p.turn_tolerance_deg) * std::numbers::pi / 180 / 0.2,
+              0.05);
+}
+
+TEST(MotorController, SwimMapInterpolatesLinearly) {
+  ControllerParams p;
+  p.swim_map = {{0.0, 1.0, 0.0}, {0.5, 2.0, 0.8}, {1.0, 2.5, 1.0}};
+  MotorController c(p, {});
+  EXPECT_DOUBLE_EQ(c.SwimDrive(0.25).frequency_hz, 1.5);
+  EXPECT_DOUBLE_EQ(c.SwimDrive(0.25).depth, 0.4);
+  EXPECT_DOUBLE_EQ(c.SwimDrive(0.75).frequency_hz, 2.25);
+  EXPECT_DOUBLE_EQ(c.SwimDrive(1.0).depth, 1.0);
+}
+
+TEST(Gait, KnownSinusoidGivesItsFrequencyAndAmplitude) {
+  std::vector<double> t, x;
+  for (double s = 0; s < 10; s += 0.001) {
+    t.push_back(s);
+    x.push_back(3.0 + 0.7 * std::sin(2 * std::numbers::pi * 1.7 * s + 0.4));
+  }
+  const Oscillation o = MeasureOscillation(t, x);
+  EXPECT_NEAR(o.frequency_hz, 1.7, 1e-4);
+  EXPECT_NEAR(o.peak_to_peak, 1.4, 1e-4);
+  EXPECT_EQ(o.cycles, 16);
+  // No oscillation: no frequency.
+  EXPECT_EQ(MeasureOscillation(t, std::vector<double>(t.size(), 1.0)).frequency_hz, 0.0);
+}
+
+TEST(Gait, CircleHasItsRadiusAndALineHasNone) {
+  std::vector<Vec3> circle, line;
+  for (double a = 0; a < 2 * std::numbers::pi; a += 0.001) {
+    circle.push_back(Vec3(5 * std::cos(a), 0, 5 * std::sin(a)));
+    line.push_back(Vec3(a, 0.1, 2 * a));
+  }
+  EXPECT_NEAR(MinTurnRadius(circle, 0.5), 5.0, 1e-3);
+  EXPECT_TRUE(std::isinf(MinTurnRadius(line, 0.5)));
+}
+
+}  // namespace
+}  // namespace fish::sim

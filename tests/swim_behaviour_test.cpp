@@ -1,0 +1,100 @@
+// How the shipped fish swims under the shipped controllers: speed, heading, turns, glide and
+// robustness over the whole command range (tools/fishsim/scenario_run.cpp on config/scenarios).
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "fish/config/scenario.h"
+#include "fishsim/scenario_run.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kScenarios = std::string(FISH_SOURCE_DIR) + "/config/scenarios/";
+
+nlohmann::ordered_json RunScenarioFile(const std::string& scenario,
+                                       const std::vector<std::string>& sets) {
+  auto sc = fish::config::LoadScenarioFile(kScenarios + scenario, sets);
+  EXPECT_TRUE(sc.ok()) << (sc.ok() ? "" : sc.error().message);
+  fishsim::ScenarioRunOptions opt;
+  // One folder per test: ctest runs the tests of this file in parallel processes.
+  opt.out_dir = (fs::path(::testing::TempDir()) /
+                 ("swim_behaviour_" + std::to_string(getpid()) + "_" +
+                  ::testing::UnitTest::GetInstance()->current_test_info()->name()))
+                    .string();
+  opt.quiet = true;
+  return fishsim::RunScenario(sc.value(), opt).summary;
+}
+
+TEST(SwimBehaviour, SpeedRisesStrictlyWithTheCommand) {
+  double prev = 0;
+  for (int k = 1; k <= 10; ++k) {
+    const double cmd = 0.1 * k;
+    const auto s = RunScenarioFile("cruise.yaml", {"schedule.0.speed=" + std::to_string(cmd)});
+    ASSERT_TRUE(s["complete"].get<bool>());
+    const double u = s["mean_speed_bl_per_s"].get<double>();
+    EXPECT_GT(u, prev) << "speed command " << cmd;
+    prev = u;
+  }
+}
+
+TEST(SwimBehaviour, NoAcceptedSpeedCommandTearsTheBody) {
+  for (int k = 0; k <= 20; ++k) {
+    const auto s = RunScenarioFile("sprint.yaml", {"schedule.0.speed=" + std::to_string(0.05 * k)});
+    EXPECT_TRUE(s["complete"].get<bool>()) << 0.05 * k << ": " << s.value("failure", "");
+  }
+}
+
+TEST(SwimBehaviour, TheTailBeatsAtTheDriveFrequency) {
+  // The default swim map: 1.2 Hz at speed 0 to 2.0 Hz at speed 1, linearly.
+  for (double cmd : {0.3, 0.6, 1.0}) {
+    const auto s = RunScenarioFile("cruise.yaml", {"schedule.0.speed=" + std::to_string(cmd)});
+    EXPECT_NEAR(s["tail_beat_frequency_hz"].get<double>(), 1.2 + 0.8 * cmd, 0.01) << cmd;
+  }
+}
+
+TEST(SwimBehaviour, CruiseAndSprintHoldTheirHeading) {
+  for (const char* sc : {"cruise.yaml", "sprint.yaml"}) {
+    const auto s = RunScenarioFile(sc, {});
+    EXPECT_LT(std::abs(s["heading_change_deg"].get<double>()), 2.0) << sc;
+  }
+}
+
+TEST(SwimBehaviour, TurnsReachTheCommandedAngleBothWays) {
+  for (const char* side : {"left", "right"}) {
+    for (double angle : {15.0, 30.0, 60.0, 90.0, 135.0, 180.0}) {
+      const auto s = RunScenarioFile("turn_left.yaml", {"schedule.1.direction=" + std::string(side),
+                                                        "schedule.1.angle=" + std::to_string(angle),
+                                                        "simulation.duration=40"});
+      ASSERT_TRUE(s["complete"].get<bool>());
+      const auto& turn = s["turns"][0];
+      const double sign = std::string(side) == "left" ? 1.0 : -1.0;
+      EXPECT_EQ(turn["commanded_deg"].get<double>(), sign * angle);
+      EXPECT_NEAR(turn["achieved_deg"].get<double>(), sign * angle, 10.0) << side << " " << angle;
+      EXPECT_FALSE(turn["timed_out"].get<bool>());
+    }
+  }
+}
+
+TEST(SwimBehaviour, MirroredTurnsGiveMirroredHeadings) {
+  const auto l = RunScenarioFile("turn_left.yaml", {});
+  const auto r = RunScenarioFile("turn_right.yaml", {});
+  EXPECT_NEAR(l["heading_change_deg"].get<double>(), -r["heading_change_deg"].get<double>(), 1.0);
+  EXPECT_GT(l["heading_change_deg"].get<double>(), 80.0);
+}
+
+TEST(SwimBehaviour, GlidingFishCoastsAndSlows) {
+  const auto s = RunScenarioFile("glide.yaml", {});
+  ASSERT_TRUE(s["complete"].get<bool>());
+  const double cruising = s["mean_speed_bl_per_s"].get<double>();
+  const double final_speed = s["final_speed_bl_per_s"].get<double>();
+  EXPECT_GT(cruising, 0.2);
+  // Tu's quadratic face drag at mu = 0.1 slows it gently: about a third in 10 s.
+  EXPECT_LT(final_speed, 0.75 * cruising);
+  EXPECT_GT(s["distance_bl"].get<double>(), 10 * cruising * 0.9);  // it coasted on
+}
+
+}  // namespace

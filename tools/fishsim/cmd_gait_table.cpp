@@ -1,0 +1,63 @@
+// fishsim gait-table: the gait figures of a swim scenario over a range of speed commands.
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "fish/config/scenario.h"
+#include "fishsim/commands.h"
+#include "fishsim/scenario_run.h"
+
+namespace fishsim {
+
+void RegisterGaitTable(CLI::App& app, int* exit_code) {
+  auto* cmd = app.add_subcommand(
+      "gait-table",
+      "run a swim scenario once per speed command (overriding schedule.0.speed) and print a\n"
+      "Markdown table of steady-swimming speed, tail-beat frequency and amplitude, stride and\n"
+      "Strouhal number, plus the net heading change (no files are written)");
+  auto* scenario = new std::string();
+  auto* speeds = new std::vector<double>{0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0};
+  auto* sets = new std::vector<std::string>();
+  cmd->add_option("SCENARIO", *scenario, "swim scenario whose schedule entry 0 is a swim")
+      ->required();
+  cmd->add_option("--speeds", *speeds, "speed commands, each in [0, 1]")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--set", *sets, "override a value, KEY.PATH=VALUE, as for run")->take_all();
+  cmd->callback([=] {
+    std::printf(
+        "| speed command | speed (BL/s) | tail beat (Hz) | amplitude (BL p-p) | stride (BL/beat) | "
+        "Strouhal | heading change (deg) |\n");
+    std::printf("|---|---|---|---|---|---|---|\n");
+    for (double v : *speeds) {
+      std::vector<std::string> all = *sets;
+      std::ostringstream os;
+      os << "schedule.0.speed=" << v;
+      all.push_back(os.str());
+      auto sc = fish::config::LoadScenarioFile(*scenario, all);
+      if (!sc.ok()) {
+        std::cerr << sc.error().message << "\n";
+        *exit_code = kExitBadInput;
+        return;
+      }
+      ScenarioRunOptions opt;
+      opt.out_dir.clear();
+      opt.quiet = true;
+      const RunOutcome r = RunScenario(sc.value(), opt);
+      const auto& s = r.summary;
+      if (r.exit_code != 0) {
+        std::printf("| %.2f | diverged: %s | | | | | |\n", v,
+                    s["failure"].get<std::string>().c_str());
+        *exit_code = kExitDiverged;
+        continue;
+      }
+      std::printf("| %.2f | %.3f | %.2f | %.3f | %.3f | %.2f | %.2f |\n", v,
+                  s["mean_speed_bl_per_s"].get<double>(), s["tail_beat_frequency_hz"].get<double>(),
+                  s["tail_beat_amplitude_bl"].get<double>(), s["stride_length_bl"].get<double>(),
+                  s["strouhal"].get<double>(), s["heading_change_deg"].get<double>());
+    }
+  });
+}
+
+}  // namespace fishsim
