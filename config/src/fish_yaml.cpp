@@ -18,7 +18,9 @@ std::string Item(const std::string& list, size_t k) { return list + "[" + std::t
 
 sim::FishDef ParseFish(const Doc& doc, const YAML::Node& node) {
   sim::FishDef fish;
-  MapReader m(doc, node, "fish");
+  MapReader m(doc, node, "fish",
+              {"name", "description", "time_scale", "body_length", "contracted_ratio", "classes",
+               "nodes", "units", "muscles", "faces", "rings", "nose", "tail"});
   if (auto v = m.Get("name"); v.IsDefined()) fish.name = ReadString(doc, v, "name");
   if (auto v = m.Get("description"); v.IsDefined()) ReadString(doc, v, "description");
   if (auto v = m.Get("time_scale"); v.IsDefined())
@@ -30,10 +32,10 @@ sim::FishDef ParseFish(const Doc& doc, const YAML::Node& node) {
 
   // classes: {cross: {stiffness, damping}, muscle: ..., other: ...}
   {
-    MapReader classes(doc, m.Require("classes"), "classes");
+    MapReader classes(doc, m.Require("classes"), "classes", kClassNames);
     for (size_t c = 0; c < kClassNames.size(); ++c) {
       const std::string where = "classes." + kClassNames[c];
-      MapReader k(doc, classes.Require(kClassNames[c]), where);
+      MapReader k(doc, classes.Require(kClassNames[c]), where, {"stiffness", "damping"});
       fish.class_constants[c].stiffness =
           ReadNumber(doc, k.Require("stiffness"), where + ".stiffness", 0, 1e300);
       fish.class_constants[c].damping =
@@ -46,6 +48,7 @@ sim::FishDef ParseFish(const Doc& doc, const YAML::Node& node) {
   // nodes: [[x, y, z, mass], ...]
   const YAML::Node nodes = m.Require("nodes");
   RequireSequence(doc, nodes, "nodes");
+  if (nodes.size() < 4) doc.Fail(nodes, "nodes: a fish needs at least 4 nodes");
   for (size_t k = 0; k < nodes.size(); ++k) {
     const YAML::Node n = nodes[k];
     RequireSequence(doc, n, Item("nodes", k) + " ([x, y, z, mass])", 4);
@@ -74,7 +77,7 @@ sim::FishDef ParseFish(const Doc& doc, const YAML::Node& node) {
       ud.unit_class =
           static_cast<sim::UnitClass>(ReadChoice(doc, u[2], what + " class", kClassNames));
     } else {
-      MapReader um(doc, u, what);
+      MapReader um(doc, u, what, {"i", "j", "class", "stiffness", "damping"});
       ud.i = node_index(um.Require("i"), what + ".i");
       ud.j = node_index(um.Require("j"), what + ".j");
       ud.unit_class = static_cast<sim::UnitClass>(

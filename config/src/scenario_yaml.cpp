@@ -22,7 +22,7 @@ const std::vector<std::string> kSides = {"left", "right"};
 
 SimulationDef ParseSimulation(const Doc& doc, const YAML::Node& node) {
   SimulationDef s;
-  MapReader m(doc, node, "simulation");
+  MapReader m(doc, node, "simulation", {"dt", "duration", "integrator"});
   s.dt_s = ReadNumber(doc, m.Require("dt"), "simulation.dt (s)", 0, 10, true);
   s.duration_s = ReadNumber(doc, m.Require("duration"), "simulation.duration (s)", 0, 1e7, true);
   if (auto v = m.Get("integrator"); v.IsDefined())
@@ -31,12 +31,13 @@ SimulationDef ParseSimulation(const Doc& doc, const YAML::Node& node) {
                        : sim::Integrator::kSymplectic;
   m.Done();
   if (s.duration_s / s.dt_s > 1e9) doc.Fail(node, "simulation: duration / dt exceeds 1e9 steps");
+  if (s.duration_s < s.dt_s) doc.Fail(node, "simulation: duration is shorter than one step (dt)");
   return s;
 }
 
 sim::WaterParams ParseWater(const Doc& doc, const YAML::Node& node) {
   sim::WaterParams w;
-  MapReader m(doc, node, "water");
+  MapReader m(doc, node, "water", {"viscosity", "current"});
   if (auto v = m.Get("viscosity"); v.IsDefined())
     w.viscosity = ReadNumber(doc, v, "water.viscosity", 0, 1e12);
   if (auto v = m.Get("current"); v.IsDefined()) {
@@ -50,7 +51,10 @@ sim::WaterParams ParseWater(const Doc& doc, const YAML::Node& node) {
 
 sim::ControllerParams ParseController(const Doc& doc, const YAML::Node& node) {
   sim::ControllerParams c;
-  MapReader m(doc, node, "controller");
+  MapReader m(doc, node, "controller",
+              {"swim_map", "phase_lag_deg", "slew_per_s", "heading_gain_per_deg", "heading_max",
+               "heading_filter_s", "turn_gain_per_deg", "turn_depth", "turn_frequency_hz",
+               "turn_tolerance_deg", "turn_lead_s", "turn_timeout_s"});
   if (auto v = m.Get("swim_map"); v.IsDefined()) {
     RequireSequence(doc, v, "controller.swim_map");
     if (v.size() < 2)
@@ -94,7 +98,7 @@ std::vector<sim::ScheduleEntry> ParseSchedule(const Doc& doc, const YAML::Node& 
   RequireSequence(doc, node, "schedule");
   for (size_t k = 0; k < node.size(); ++k) {
     const std::string what = "schedule[" + std::to_string(k) + "]";
-    MapReader m(doc, node[k], what);
+    MapReader m(doc, node[k], what, {"at", "action", "speed", "direction", "angle"});
     sim::ScheduleEntry e;
     const YAML::Node at = m.Require("at");
     e.at_s = ReadNumber(doc, at, what + ".at (s)", 0, 1e7);
@@ -134,6 +138,16 @@ ScenarioDef Parse(const std::string& path, const std::vector<std::string>& overr
              "a scenario must be a mapping with keys fish, simulation, water, controller, "
              "schedule, output");
 
+  // Overrides of the fish key itself come first: they decide which fish file is read.
+  std::vector<std::string> rest;
+  for (const std::string& text : overrides) {
+    auto [keys, value] = internal::SplitOverride(text);
+    if (keys.size() == 1 && keys[0] == "fish")
+      internal::ApplyOverride(doc, root, text, keys, value);
+    else
+      rest.push_back(text);
+  }
+
   // The fish: a path relative to the scenario (or absolute), or an inline mapping.
   ScenarioDef sc;
   std::unique_ptr<Doc> fish_doc;
@@ -148,7 +162,8 @@ ScenarioDef Parse(const std::string& path, const std::vector<std::string>& overr
       if (p.is_relative()) p = std::filesystem::path(path).parent_path() / p;
       sc.fish_file = p.lexically_normal().string();
       fish_doc = std::make_unique<Doc>(sc.fish_file);
-      if (!std::filesystem::exists(p))
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(p, ec))
         doc.Fail(fish_node, "fish file '" + fish_node.Scalar() + "' not found (looked for " +
                                 sc.fish_file + ")");
       fish_root = internal::LoadYamlFile(*fish_doc);
@@ -156,7 +171,7 @@ ScenarioDef Parse(const std::string& path, const std::vector<std::string>& overr
   }
 
   // Overrides, validated exactly like the file because they edit the tree before parsing.
-  for (const std::string& text : overrides) {
+  for (const std::string& text : rest) {
     auto [keys, value] = internal::SplitOverride(text);
     if (keys.size() > 1 && keys[0] == "fish" && fish_doc) {
       keys.erase(keys.begin());
@@ -166,7 +181,8 @@ ScenarioDef Parse(const std::string& path, const std::vector<std::string>& overr
     }
   }
 
-  MapReader m(doc, root, "scenario");
+  MapReader m(doc, root, "scenario",
+              {"fish", "simulation", "water", "controller", "schedule", "output"});
   const YAML::Node fish_node = m.Require("fish");
   if (fish_doc) {
     sc.fish = internal::ParseFish(*fish_doc, fish_root);
@@ -181,7 +197,7 @@ ScenarioDef Parse(const std::string& path, const std::vector<std::string>& overr
   sc.schedule = ParseSchedule(doc, m.Require("schedule"));
   {
     const YAML::Node out = m.Require("output");
-    MapReader o(doc, out, "output");
+    MapReader o(doc, out, "output", {"every", "nodes"});
     if (auto v = o.Get("every"); v.IsDefined())
       sc.output.every = ReadInt(doc, v, "output.every", 1, 1 << 30);
     if (auto v = o.Get("nodes"); v.IsDefined())
@@ -202,6 +218,8 @@ sim::Result<sim::FishDef> LoadFishFile(const std::string& path) {
     return sim::Error{e.what()};
   } catch (const YAML::Exception& e) {
     return sim::Error{path + ": " + e.what()};
+  } catch (const std::exception& e) {
+    return sim::Error{path + ": " + e.what()};
   }
 }
 
@@ -212,6 +230,8 @@ sim::Result<ScenarioDef> LoadScenarioFile(const std::string& path,
   } catch (const ConfigError& e) {
     return sim::Error{e.what()};
   } catch (const YAML::Exception& e) {
+    return sim::Error{path + ": " + e.what()};
+  } catch (const std::exception& e) {
     return sim::Error{path + ": " + e.what()};
   }
 }
@@ -229,6 +249,8 @@ sim::Result<FileKind> DetectFileKind(const std::string& path) {
   } catch (const ConfigError& e) {
     return sim::Error{e.what()};
   } catch (const YAML::Exception& e) {
+    return sim::Error{path + ": " + e.what()};
+  } catch (const std::exception& e) {
     return sim::Error{path + ": " + e.what()};
   }
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -31,13 +32,15 @@ void Doc::Fail(const YAML::Node& node, const std::string& message) const {
 }
 
 void Doc::FailAt(const YAML::Mark& mark, const std::string& message) const {
+  if (mark.is_null()) throw ConfigError(file_ + ": " + message);
   std::ostringstream os;
   os << file_ << ":" << (mark.line + 1) << ":" << (mark.column + 1) << ": " << message;
   throw ConfigError(os.str());
 }
 
-MapReader::MapReader(const Doc& doc, const YAML::Node& node, std::string what)
-    : doc_(doc), node_(node), what_(std::move(what)) {
+MapReader::MapReader(const Doc& doc, const YAML::Node& node, std::string what,
+                     std::vector<std::string> keys)
+    : doc_(doc), node_(node), what_(std::move(what)), keys_(std::move(keys)) {
   if (!node_.IsMap()) doc_.Fail(node_, what_ + " must be a mapping of keys to values");
   // yaml-cpp keeps duplicate keys without a word: find them here.
   std::vector<std::pair<std::string, YAML::Mark>> seen;
@@ -50,6 +53,33 @@ MapReader::MapReader(const Doc& doc, const YAML::Node& node, std::string what)
                                 std::to_string(mark.line + 1) + ")");
     seen.emplace_back(key, kv.first.Mark());
   }
+  // Unknown keys, before any value is read (a typo is the likeliest cause of a missing key).
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.Scalar();
+    if (std::find(keys_.begin(), keys_.end(), key) != keys_.end()) continue;
+    std::string best;
+    size_t best_d = 3;  // suggest only close matches
+    for (const std::string& k : keys_) {
+      const size_t d = Distance(key, k);
+      if (d < best_d) {
+        best_d = d;
+        best = k;
+      }
+    }
+    std::string msg = "unknown key '" + key + "' in " + what_;
+    if (!best.empty()) {
+      msg += " (did you mean '" + best + "'?)";
+    } else {
+      msg += "; valid keys:";
+      for (const std::string& k : keys_) msg += " " + k;
+    }
+    doc_.Fail(Locate(kv), msg);
+  }
+}
+
+YAML::Node MapReader::Locate(const YAML::const_iterator::value_type& kv) {
+  // A key that an override created has no position; its value knows the override.
+  return kv.first.Mark().is_null() ? kv.second : kv.first;
 }
 
 YAML::Node MapReader::Get(const std::string& key) {
@@ -62,40 +92,15 @@ YAML::Node MapReader::Get(const std::string& key) {
 
 YAML::Node MapReader::Require(const std::string& key) {
   YAML::Node v = Get(key);
-  if (!v.IsDefined()) {
-    // A missing key is most often a misspelt one: point at the typo if there is one.
-    for (const auto& kv : node_) {
-      const std::string k = kv.first.Scalar();
-      if (k != key && Distance(k, key) < 3)
-        doc_.Fail(kv.first,
-                  "unknown key '" + k + "' in " + what_ + " (did you mean '" + key + "'?)");
-    }
-    doc_.Fail(node_, what_ + ": missing required key '" + key + "'");
-  }
+  if (!v.IsDefined()) doc_.Fail(node_, what_ + ": missing required key '" + key + "'");
   return v;
 }
 
 void MapReader::Done() const {
   for (const auto& kv : node_) {
     const std::string key = kv.first.Scalar();
-    if (known_.count(key)) continue;
-    std::string best;
-    size_t best_d = 3;  // suggest only close matches
-    for (const std::string& k : known_) {
-      const size_t d = Distance(key, k);
-      if (d < best_d) {
-        best_d = d;
-        best = k;
-      }
-    }
-    std::string msg = "unknown key '" + key + "' in " + what_;
-    if (!best.empty())
-      msg += " (did you mean '" + best + "'?)";
-    else {
-      msg += "; known keys:";
-      for (const std::string& k : known_) msg += " " + k;
-    }
-    doc_.Fail(kv.first, msg);
+    if (!known_.count(key))
+      doc_.Fail(Locate(kv), "unknown key '" + key + "' in " + what_ + " here");
   }
 }
 
@@ -172,8 +177,11 @@ std::string Num(double v) {
 }
 
 YAML::Node LoadYamlFile(const Doc& doc) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(doc.file(), ec))
+    throw ConfigError(doc.file() + ": not a readable file (does it exist?)");
   std::ifstream in(doc.file());
-  if (!in) throw ConfigError(doc.file() + ": cannot read the file (does it exist?)");
+  if (!in) throw ConfigError(doc.file() + ": cannot read the file");
   try {
     YAML::Node root = YAML::Load(in);
     if (!root.IsDefined() || root.IsNull())

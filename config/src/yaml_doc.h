@@ -21,9 +21,16 @@ class Doc {
  public:
   explicit Doc(std::string file) : file_(std::move(file)) {}
   const std::string& file() const { return file_; }
-  /// Remembers that node came from the override text (for messages).
-  void AddOverride(const YAML::Node& node, std::string text) {
-    overrides_.emplace_back(node, std::move(text));
+  /// Remembers that node and everything below it came from the override text (for messages).
+  void AddOverride(const YAML::Node& node, const std::string& text) {
+    overrides_.emplace_back(node, text);
+    if (node.IsMap())
+      for (const auto& kv : node) {
+        AddOverride(kv.first, text);
+        AddOverride(kv.second, text);
+      }
+    if (node.IsSequence())
+      for (const auto& item : node) AddOverride(item, text);
   }
   /// "FILE:LINE:COL: message" at node (1-based), or "--set K=V: message".
   [[noreturn]] void Fail(const YAML::Node& node, const std::string& message) const;
@@ -38,20 +45,27 @@ class Doc {
 /// A mapping whose keys are checked: duplicates on construction, unknown keys by Done().
 class MapReader {
  public:
-  /// what names the mapping in messages ("simulation").
-  MapReader(const Doc& doc, const YAML::Node& node, std::string what);
+  /// what names the mapping in messages ("simulation"); keys: every key it may hold. Duplicate
+  /// and unknown keys (with the closest valid one as a suggestion) are reported here, before
+  /// any value is read.
+  MapReader(const Doc& doc, const YAML::Node& node, std::string what,
+            std::vector<std::string> keys);
   /// The value of key, or an undefined node when absent. Marks the key as known.
   YAML::Node Get(const std::string& key);
   /// The value of key; an error when absent.
   YAML::Node Require(const std::string& key);
-  /// Fails on the first key that Get/Require never asked for, suggesting the closest known one.
+  /// Fails on the first key present that Get/Require never asked for (a valid key that does not
+  /// apply here, such as a glide's speed).
   void Done() const;
   const YAML::Node& node() const { return node_; }
+  /// Where to report a key: the key itself, or its value when an override created the key.
+  static YAML::Node Locate(const YAML::const_iterator::value_type& kv);
 
  private:
   const Doc& doc_;
   YAML::Node node_;
   std::string what_;
+  std::vector<std::string> keys_;
   std::set<std::string> known_;
 };
 

@@ -68,7 +68,7 @@ void MotorController::Begin(const ScheduleEntry& e, double t) {
       turn_phase_ = 0.0;
       if (action_ != Action::kTurn) resume_ = action_;
       action_ = Action::kTurn;
-      turns_.push_back({t, 0.0, turn_sign_ * e.angle_deg, 0.0, false});
+      turns_.push_back({t, 0.0, false, turn_sign_ * e.angle_deg, 0.0, false});
       break;
     }
     case Action::kGlide:
@@ -86,14 +86,16 @@ MuscleCommand MotorController::Update(double t, double dt, double yaw_rad) {
   prev_yaw_ = yaw_rad;
   filtered_yaw_ += (yaw_rad - filtered_yaw_) * std::min(1.0, dt / params_.heading_filter_s);
   // Start the schedule entries that are due.
-  while (next_ < schedule_.size() && schedule_[next_].at_s <= t + 1e-9 * dt) {
+  // An entry starts at the step whose start is nearest its time.
+  while (next_ < schedule_.size() && schedule_[next_].at_s < t + 0.5 * dt) {
     // A turn in progress ends when the next command arrives.
-    if (action_ == Action::kTurn && !turns_.empty() && turns_.back().end_s == 0.0)
+    if (action_ == Action::kTurn && !turns_.empty() && !turns_.back().ended) {
       turns_.back().end_s = t;
+      turns_.back().ended = true;
+    }
     Begin(schedule_[next_++], t);
   }
-  if (!turns_.empty() && (action_ == Action::kTurn || turns_.back().end_s > 0))
-    turns_.back().achieved_deg = (filtered_yaw_ - turn_start_yaw_) / kDegToRad;
+  if (!turns_.empty()) turns_.back().achieved_deg = (filtered_yaw_ - turn_start_yaw_) / kDegToRad;
 
   MuscleCommand target;
   const double lag = params_.phase_lag_deg * kDegToRad;
@@ -109,6 +111,7 @@ MuscleCommand MotorController::Update(double t, double dt, double yaw_rad) {
     const bool timed_out = t - rec.start_s >= params_.turn_timeout_s;
     if (done || timed_out) {
       rec.end_s = t;
+      rec.ended = true;
       rec.timed_out = timed_out && !done;
       action_ = resume_;
       heading_ref_ = turn_target_;  // hold the new heading from here on

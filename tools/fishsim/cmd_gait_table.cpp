@@ -26,6 +26,22 @@ void RegisterGaitTable(CLI::App& app, int* exit_code) {
       ->capture_default_str();
   cmd->add_option("--set", *sets, "override a value, KEY.PATH=VALUE, as for run")->take_all();
   cmd->callback([=] {
+    // Check the scenario once before printing anything.
+    {
+      auto sc = fish::config::LoadScenarioFile(*scenario, *sets);
+      if (!sc.ok()) {
+        std::cerr << sc.error().message << "\n";
+        *exit_code = kExitBadInput;
+        return;
+      }
+      if (sc.value().schedule.empty() ||
+          sc.value().schedule[0].action != fish::sim::Action::kSwim) {
+        std::cerr << *scenario
+                  << ": gait-table needs a scenario whose schedule entry 0 is a swim\n";
+        *exit_code = kExitBadInput;
+        return;
+      }
+    }
     std::printf(
         "| speed command | speed (BL/s) | tail beat (Hz) | amplitude (BL p-p) | stride (BL/beat) | "
         "Strouhal | heading change (deg) |\n");
@@ -33,6 +49,7 @@ void RegisterGaitTable(CLI::App& app, int* exit_code) {
     for (double v : *speeds) {
       std::vector<std::string> all = *sets;
       std::ostringstream os;
+      os.precision(17);
       os << "schedule.0.speed=" << v;
       all.push_back(os.str());
       auto sc = fish::config::LoadScenarioFile(*scenario, all);

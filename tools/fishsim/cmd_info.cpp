@@ -121,7 +121,7 @@ void RegisterInfo(CLI::App& app, int* exit_code) {
     auto j = InfoJson(model.value(), params, name);
     j["time_scale"] = def.time_scale;
     if (*json)
-      std::cout << j.dump(2) << "\n";
+      std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     else
       PrintText(j);
     *exit_code = kExitOk;

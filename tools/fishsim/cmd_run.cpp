@@ -1,5 +1,6 @@
 // fishsim run: run a scenario file.
 
+#include <filesystem>
 #include <iostream>
 
 #include "fish/config/scenario.h"
@@ -32,8 +33,23 @@ void RegisterRun(CLI::App& app, int* exit_code) {
       *exit_code = kExitBadInput;
       return;
     }
-    const RunOutcome r = RunScenario(sc.value(), *opts);
-    std::cout << r.summary.dump(2) << "\n";
+    // The output folder must be a folder (or not exist yet); checked before anything is written.
+    std::error_code ec;
+    if (std::filesystem::exists(opts->out_dir, ec) &&
+        !std::filesystem::is_directory(opts->out_dir, ec)) {
+      std::cerr << "fishsim run: --out " << opts->out_dir << ": exists and is not a folder\n";
+      *exit_code = kExitBadInput;
+      return;
+    }
+    RunOutcome r;
+    try {
+      r = RunScenario(sc.value(), *opts);
+    } catch (const std::exception& e) {
+      std::cerr << "fishsim run: cannot write the output: " << e.what() << "\n";
+      *exit_code = kExitBadInput;
+      return;
+    }
+    std::cout << r.summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     if (r.exit_code != 0)
       std::cerr << "fishsim: simulation diverged: " << r.summary["failure"].get<std::string>()
                 << "\n";

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 #include "fish/sim/controller.h"
 #include "fish/sim/gait.h"
@@ -38,14 +39,12 @@ std::string Hex(std::uint64_t h) {
 const char* kGroupNames[6] = {"front_left",   "front_right", "middle_left",
                               "middle_right", "back_left",   "back_right"};
 
-// Writes text to path via path.tmp and a rename.
-void WriteAtomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-  }
-  std::filesystem::rename(tmp, path);
+// Writes text to path.tmp; throws std::runtime_error when it cannot be written whole.
+void WriteTemp(const std::filesystem::path& tmp, const std::string& text) {
+  std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.flush();
+  if (!out) throw std::runtime_error("cannot write " + tmp.string());
 }
 
 }  // namespace
@@ -65,11 +64,17 @@ RunOutcome RunScenario(const fish::config::ScenarioDef& sc, const ScenarioRunOpt
 
   const bool files = !opt.out_dir.empty();
   const std::filesystem::path dir(opt.out_dir);
-  if (files) std::filesystem::create_directories(dir);
   const std::filesystem::path csv_path = dir / "trajectory.csv";
   const std::filesystem::path csv_tmp = csv_path.string() + ".tmp";
+  const std::filesystem::path summary_path = dir / "summary.json";
   std::ofstream csv;
-  if (files) csv.open(csv_tmp, std::ios::binary | std::ios::trunc);
+  if (files) {
+    std::filesystem::create_directories(dir);
+    // A summary left from an earlier run must not sit next to this run's rows.
+    std::filesystem::remove(summary_path);
+    csv.open(csv_tmp, std::ios::binary | std::ios::trunc);
+    if (!csv) throw std::runtime_error("cannot write " + csv_tmp.string());
+  }
 
   // Header.
   std::string line =
@@ -117,6 +122,8 @@ RunOutcome RunScenario(const fish::config::ScenarioDef& sc, const ScenarioRunOpt
   };
 
   const auto total = static_cast<std::int64_t>(std::llround(sc.simulation.duration_s / params.dt));
+  // Gait records: every step, thinned for very long runs to at most about 2 million samples.
+  const std::int64_t record_every = std::max<std::int64_t>(1, total / 2000000);
   const auto wall0 = std::chrono::steady_clock::now();
   auto last_progress = wall0;
   if (files) write_row(fish::sim::Action::kGlide, state.activation);
@@ -136,11 +143,13 @@ RunOutcome RunScenario(const fish::config::ScenarioDef& sc, const ScenarioRunOpt
     if (d < -std::numbers::pi) d += 2 * std::numbers::pi;
     yaw += d;
     yaw_prev = y;
-    ts.push_back(state.time);
-    yaws.push_back(yaw);
-    tail.push_back(fish::sim::TailLateralOffset(model, state));
-    com_path.push_back(fish::sim::CenterOfMass(model, state));
-    swimming.push_back(action == fish::sim::Action::kSwim);
+    if (state.step % record_every == 0) {
+      ts.push_back(state.time);
+      yaws.push_back(yaw);
+      tail.push_back(fish::sim::TailLateralOffset(model, state));
+      com_path.push_back(fish::sim::CenterOfMass(model, state));
+      swimming.push_back(action == fish::sim::Action::kSwim);
+    }
     if (files && state.step % sc.output.every == 0) write_row(action, cmd);
     if (!opt.quiet) {
       const auto now = std::chrono::steady_clock::now();
@@ -153,8 +162,9 @@ RunOutcome RunScenario(const fish::config::ScenarioDef& sc, const ScenarioRunOpt
   }
   if (!opt.quiet) std::fprintf(stderr, "\n");
   if (files) {
+    csv.flush();
+    if (!csv) throw std::runtime_error("cannot write " + csv_tmp.string() + " (disk full?)");
     csv.close();
-    std::filesystem::rename(csv_tmp, csv_path);
   }
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -219,7 +229,7 @@ RunOutcome RunScenario(const fish::config::ScenarioDef& sc, const ScenarioRunOpt
   }
   nlohmann::ordered_json turns = nlohmann::ordered_json::array();
   for (const fish::sim::TurnRecord& r : controller.turns()) {
-    const double end = r.end_s > 0 ? r.end_s : state.time;
+    const double end = r.ended ? r.end_s : state.time;
     turns.push_back({{"commanded_deg", r.commanded_deg},
                      {"achieved_deg", r.achieved_deg},
                      {"start_s", r.start_s},
@@ -245,7 +255,13 @@ RunOutcome RunScenario(const fish::config::ScenarioDef& sc, const ScenarioRunOpt
   }
   s["wall_s"] = wall_s;
   s["state_hash"] = Hex(fish::sim::StateHash(state));
-  if (files) WriteAtomically(dir / "summary.json", s.dump(2) + "\n");
+  // Both files complete as .tmp, then renamed: never a torn file, never a stale summary.
+  if (files) {
+    const std::filesystem::path summary_tmp = summary_path.string() + ".tmp";
+    WriteTemp(summary_tmp, s.dump(2) + "\n");
+    std::filesystem::rename(csv_tmp, csv_path);
+    std::filesystem::rename(summary_tmp, summary_path);
+  }
   outcome.summary = s;
   outcome.exit_code = failure.empty() ? 0 : 3;
   return outcome;

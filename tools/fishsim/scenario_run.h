@@ -22,7 +22,9 @@ struct RunOutcome {
 };
 
 /// Runs a validated scenario. Files are written as DIR/NAME.tmp and renamed into place, so no
-/// file is ever left torn; a diverged run keeps its rows and says complete: false.
+/// file is ever left torn; a diverged run keeps its rows and says complete: false. Throws
+/// std::exception (std::filesystem::filesystem_error, std::runtime_error) when the output
+/// cannot be written.
 RunOutcome RunScenario(const fish::config::ScenarioDef& scenario,
                        const ScenarioRunOptions& options);
 

@@ -67,7 +67,8 @@ struct ControllerParams {
 /// The outcome of one turn command.
 struct TurnRecord {
   double start_s = 0.0;      ///< When it began, s.
-  double end_s = 0.0;        ///< When the controller released it, s (0 while running).
+  double end_s = 0.0;        ///< When the controller released it, s (valid once ended).
+  bool ended = false;        ///< Released (or cut short by the next command).
   double commanded_deg = 0;  ///< Signed command, left positive, degrees.
   /// Signed change of the (beat-filtered) heading from the start of the turn to the start of
   /// the next turn or the end of the run: the heading the fish settled on, left positive.
