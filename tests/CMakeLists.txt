@@ -46,3 +46,11 @@ target_include_directories(swim_behaviour_test PRIVATE ${CMAKE_SOURCE_DIR}/tools
 target_link_libraries(swim_behaviour_test PRIVATE fish::config nlohmann_json::nlohmann_json GTest::gtest_main fish_warnings)
 target_compile_definitions(swim_behaviour_test PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(swim_behaviour_test DISCOVERY_TIMEOUT 60)
+
+# Golden-trajectory regression through the same comparison as `fishsim compare`.
+add_executable(golden_test golden_test.cpp ${CMAKE_SOURCE_DIR}/tools/fishsim/scenario_run.cpp
+                           ${CMAKE_SOURCE_DIR}/tools/fishsim/csv_compare.cpp)
+target_include_directories(golden_test PRIVATE ${CMAKE_SOURCE_DIR}/tools)
+target_link_libraries(golden_test PRIVATE fish::config nlohmann_json::nlohmann_json GTest::gtest_main fish_warnings)
+target_compile_definitions(golden_test PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(golden_test DISCOVERY_TIMEOUT 60)

@@ -253,6 +253,39 @@ INSTANTIATE_TEST_SUITE_P(
       return std::string(param_info.param.name);
     });
 
+TEST_F(ScenarioCli, CompareExitStatuses) {
+  auto write = [&](const char* name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+    return (dir_ / name).string();
+  };
+  const std::string e = write("e.csv", "t,x,action\n0,1.0,swim\n0.5,2.0,turn\n");
+  const std::string same = write("same.csv", "t,x,action\n0,1.0,swim\n0.5,2.0000000001,turn\n");
+  const std::string off = write("off.csv", "t,x,action\n0,1.0,swim\n0.5,2.001,turn\n");
+  const std::string text = write("text.csv", "t,x,action\n0,1.0,swim\n0.5,2.0,glide\n");
+  const std::string header = write("header.csv", "t,y,action\n0,1.0,swim\n0.5,2.0,turn\n");
+  const std::string rows = write("rows.csv", "t,x,action\n0,1.0,swim\n");
+  const std::string nan = write("nan.csv", "t,x,action\n0,1.0,swim\n0.5,abc,turn\n");
+  const std::string ragged = write("ragged.csv", "t,x,action\n0,1.0\n0.5,2.0,turn\n");
+  EXPECT_EQ(Exec("compare " + e + " " + same, dir_).status, 0);
+  const ExecResult r = Exec("compare " + e + " " + off, dir_);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(
+      r.out.find("first divergence at t = 0.5 (row 3), column 'x': expected 2.0, actual 2.001"),
+      std::string::npos)
+      << r.out;
+  EXPECT_EQ(Exec("compare " + e + " " + off + " --rtol 1e-2", dir_).status, 0);
+  EXPECT_EQ(Exec("compare " + e + " " + off + " --columns t,action", dir_).status, 0);
+  EXPECT_EQ(Exec("compare " + e + " " + text, dir_).status, 1);
+  for (const std::string& bad : {header, rows, nan, ragged, (dir_ / "missing.csv").string()}) {
+    const ExecResult b = Exec("compare " + e + " " + bad, dir_);
+    EXPECT_EQ(b.status, 2) << bad;
+    EXPECT_EQ(std::count(b.err.begin(), b.err.end(), '\n'), 1) << b.err;
+  }
+  EXPECT_NE(
+      Exec("compare " + e + " " + nan, dir_).err.find("nan.csv:3: column 'x' is not a number"),
+      std::string::npos);
+}
+
 TEST_F(ScenarioCli, BadFishFileIsReportedAtItsOwnLine) {
   std::string fish = Slurp(std::string(FISH_SOURCE_DIR) + "/config/fish/tu.yaml");
   const size_t at = fish.find("  - [0, 0, 0, 1.1]");

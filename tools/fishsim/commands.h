@@ -16,5 +16,6 @@ void RegisterSwim(CLI::App& app, int* exit_code);
 void RegisterStableDt(CLI::App& app, int* exit_code);
 void RegisterRun(CLI::App& app, int* exit_code);
 void RegisterGaitTable(CLI::App& app, int* exit_code);
+void RegisterCompare(CLI::App& app, int* exit_code);
 
 }  // namespace fishsim

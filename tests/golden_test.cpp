@@ -1,0 +1,83 @@
+// Golden trajectories: every shipped scenario against tests/golden through the same comparison
+// as `fishsim compare`; a 1e-6 change of one constant must be caught; runs are deterministic.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "fish/config/scenario.h"
+#include "fishsim/csv_compare.h"
+#include "fishsim/scenario_run.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kRoot = FISH_SOURCE_DIR;
+
+// The tolerance of the golden comparison (tests/golden/README.md says why).
+fishsim::CompareTolerance GoldenTolerance() { return {}; }  // fishsim compare's defaults
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Runs a shipped scenario as the goldens were made; returns the folder written.
+fs::path RunGoldenScenario(const std::string& name, std::vector<std::string> sets,
+                           const std::string& tag) {
+  sets.push_back("output.every=50");
+  auto sc = fish::config::LoadScenarioFile(kRoot + "/config/scenarios/" + name + ".yaml", sets);
+  EXPECT_TRUE(sc.ok()) << (sc.ok() ? "" : sc.error().message);
+  fishsim::ScenarioRunOptions opt;
+  opt.out_dir = (fs::path(::testing::TempDir()) /
+                 ("golden_" + std::to_string(getpid()) + "_" + name + "_" + tag))
+                    .string();
+  opt.quiet = true;
+  EXPECT_EQ(fishsim::RunScenario(sc.value(), opt).exit_code, 0);
+  return opt.out_dir;
+}
+
+const char* kScenarios[] = {"cruise", "sprint", "turn_left", "turn_right", "zigzag", "glide"};
+
+class Golden : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Golden, ScenarioMatchesItsGolden) {
+  const std::string name = GetParam();
+  const fs::path golden = kRoot + "/tests/golden/" + name + ".csv";
+  ASSERT_TRUE(fs::exists(golden)) << "regenerate with tools/update_goldens.sh";
+  const fs::path out = RunGoldenScenario(name, {}, "golden");
+  const fishsim::CompareResult r = fishsim::CompareCsv(
+      golden.string(), (out / "trajectory.csv").string(), GoldenTolerance(), {});
+  EXPECT_EQ(r.status, 0) << r.message;
+  EXPECT_GT(r.rows, 100);
+}
+
+TEST_P(Golden, RunsAreByteIdenticalWithTheSameStateHash) {
+  const std::string name = GetParam();
+  const fs::path a = RunGoldenScenario(name, {}, "a"), b = RunGoldenScenario(name, {}, "b");
+  EXPECT_EQ(Slurp(a / "trajectory.csv"), Slurp(b / "trajectory.csv"));
+  const std::string sa = Slurp(a / "summary.json"), sb = Slurp(b / "summary.json");
+  const auto hash = [](const std::string& s) { return s.substr(s.find("\"state_hash\"")); };
+  EXPECT_EQ(hash(sa), hash(sb));
+}
+
+INSTANTIATE_TEST_SUITE_P(ShippedScenarios, Golden, ::testing::ValuesIn(kScenarios));
+
+// Mutation check: one physical constant changed by 1e-6 relative must fail the comparison.
+TEST(GoldenMutation, AMillionthChangeOfOneConstantIsCaught) {
+  const fs::path golden = kRoot + "/tests/golden/cruise.csv";
+  for (const char* mutation : {"fish.classes.cross.stiffness=38.000038", "fish.nodes.0.3=1.1000011",
+                               "water.viscosity=0.1000001"}) {
+    const fs::path out = RunGoldenScenario("cruise", {mutation}, "mutant");
+    const fishsim::CompareResult r = fishsim::CompareCsv(
+        golden.string(), (out / "trajectory.csv").string(), GoldenTolerance(), {});
+    EXPECT_EQ(r.status, 1) << mutation << " went unnoticed";
+  }
+}
+
+}  // namespace

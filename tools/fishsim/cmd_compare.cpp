@@ -1,0 +1,51 @@
+// fishsim compare: do two trajectories agree within tolerances?
+
+#include <cstdio>
+#include <iostream>
+
+#include "fishsim/commands.h"
+#include "fishsim/csv_compare.h"
+
+namespace fishsim {
+
+void RegisterCompare(CLI::App& app, int* exit_code) {
+  auto* cmd = app.add_subcommand(
+      "compare",
+      "compare two trajectory CSV files cell by cell: a value agrees when\n"
+      "|actual - expected| <= atol + rtol |expected|; text columns (action) must match exactly.\n"
+      "Exit 0 all agree, 1 some differ (the first divergence and the largest error per column\n"
+      "are printed), 2 the files cannot be compared (unreadable, malformed, different headers or\n"
+      "row counts, non-numeric cells).");
+  auto* expected = new std::string();
+  auto* actual = new std::string();
+  auto* tol = new CompareTolerance();
+  auto* columns = new std::vector<std::string>();
+  cmd->add_option("EXPECTED", *expected, "the reference trajectory.csv")->required();
+  cmd->add_option("ACTUAL", *actual, "the trajectory.csv to check")->required();
+  cmd->add_option("--rtol", tol->rtol, "relative tolerance")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--atol", tol->atol, "absolute tolerance, in each column's units")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  cmd->add_option("--columns", *columns, "compare only these columns (comma-separated)")
+      ->delimiter(',');
+  cmd->callback([=] {
+    const CompareResult r = CompareCsv(*expected, *actual, *tol, *columns);
+    if (r.status == 2) {
+      std::cerr << "fishsim compare: " << r.message << "\n";
+      *exit_code = kExitBadInput;
+      return;
+    }
+    std::printf("%ld rows, %zu columns compared (rtol %g, atol %g): %s\n", r.rows, r.columns.size(),
+                tol->rtol, tol->atol, r.status == 0 ? "all agree" : "they differ");
+    if (r.status == 1) std::printf("%s\n", r.message.c_str());
+    std::printf("%-16s %14s %12s %10s\n", "column", "max error", "at t", "mismatches");
+    for (const ColumnError& c : r.columns)
+      std::printf("%-16s %14.6g %12.6g %10ld\n", c.column.c_str(), c.max_error, c.at_time,
+                  c.mismatches);
+    *exit_code = r.status;
+  });
+}
+
+}  // namespace fishsim

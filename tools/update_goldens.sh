@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Regenerates tests/golden/: every shipped scenario run with output.every=50, plus its provenance.
+# Legitimate only for an intended change of the physics or of the outputs, stated in the commit
+# message (see tests/golden/README.md). Usage: tools/update_goldens.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+tools/install_deps.sh >&2
+cmake -S . -B build/main -DCMAKE_BUILD_TYPE=Release -DFISH_BUILD_TESTS=OFF >&2
+cmake --build build/main -j"$(nproc)" --target fishsim >&2
+fishsim=build/main/tools/fishsim
+version=$($fishsim --version)
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+for sc in config/scenarios/*.yaml; do
+  name=$(basename "$sc" .yaml)
+  $fishsim run "$sc" --out "$tmp/$name" --quiet --set output.every=50 > "$tmp/$name.summary.json"
+  cp "$tmp/$name/trajectory.csv" "tests/golden/$name.csv"
+  dt=$(sed -n 's/^  "dt": \(.*\),$/\1/p' "$tmp/$name.summary.json")
+  integrator=$(sed -n 's/^  "integrator": "\(.*\)",$/\1/p' "$tmp/$name.summary.json")
+  hash=$(sed -n 's/^  "state_hash": "\(.*\)"$/\1/p' "$tmp/$name.summary.json")
+  cat > "tests/golden/$name.provenance.json" <<JSON
+{
+  "scenario": "$sc",
+  "overrides": ["output.every=50"],
+  "dt": $dt,
+  "integrator": "$integrator",
+  "program_version": "$version",
+  "state_hash": "$hash",
+  "compiler": "$(c++ --version | head -1)",
+  "generated_by": "tools/update_goldens.sh"
+}
+JSON
+  echo "golden: $name ($(($(wc -l < "tests/golden/$name.csv") - 1)) rows, state $hash)" >&2
+done
