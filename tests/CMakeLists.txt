@@ -41,14 +41,14 @@ gtest_discover_tests(config_test DISCOVERY_TIMEOUT 60)
 
 # The shipped fish and controllers, run through the same code as `fishsim run`.
 find_package(nlohmann_json 3 REQUIRED)
-add_executable(swim_behaviour_test swim_behaviour_test.cpp ${CMAKE_SOURCE_DIR}/tools/fishsim/scenario_run.cpp)
+add_executable(swim_behaviour_test swim_behaviour_test.cpp ${CMAKE_SOURCE_DIR}/tools/fishsim/scenario_run.cpp ${CMAKE_SOURCE_DIR}/tools/fishsim/checkpoint.cpp)
 target_include_directories(swim_behaviour_test PRIVATE ${CMAKE_SOURCE_DIR}/tools)
 target_link_libraries(swim_behaviour_test PRIVATE fish::config nlohmann_json::nlohmann_json GTest::gtest_main fish_warnings)
 target_compile_definitions(swim_behaviour_test PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(swim_behaviour_test DISCOVERY_TIMEOUT 60)
 
 # Golden-trajectory regression through the same comparison as `fishsim compare`.
-add_executable(golden_test golden_test.cpp ${CMAKE_SOURCE_DIR}/tools/fishsim/scenario_run.cpp
+add_executable(golden_test golden_test.cpp ${CMAKE_SOURCE_DIR}/tools/fishsim/scenario_run.cpp ${CMAKE_SOURCE_DIR}/tools/fishsim/checkpoint.cpp
                            ${CMAKE_SOURCE_DIR}/tools/fishsim/csv_compare.cpp)
 target_include_directories(golden_test PRIVATE ${CMAKE_SOURCE_DIR}/tools)
 target_link_libraries(golden_test PRIVATE fish::config nlohmann_json::nlohmann_json GTest::gtest_main fish_warnings)

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -284,6 +285,84 @@ TEST_F(ScenarioCli, CompareExitStatuses) {
   EXPECT_NE(
       Exec("compare " + e + " " + nan, dir_).err.find("nan.csv:3: column 'x' is not a number"),
       std::string::npos);
+}
+
+// Everything after a trajectory's header whose t is at least t0.
+std::string RowsFrom(const std::string& csv, double t0) {
+  std::istringstream in(csv);
+  std::string line, out;
+  std::getline(in, line);
+  out = line + "\n";
+  while (std::getline(in, line))
+    if (std::stod(line.substr(0, line.find(','))) >= t0 - 1e-9) out += line + "\n";
+  return out;
+}
+
+std::string Field(const std::string& json, const std::string& key) {
+  const size_t at = json.find("\"" + key + "\": ");
+  return at == std::string::npos ? "" : json.substr(at, json.find('\n', at) - at);
+}
+
+TEST_F(ScenarioCli, ResumeFromACheckpointIsBitIdentical) {
+  const std::string sc = std::string(FISH_SOURCE_DIR) + "/config/scenarios/zigzag.yaml";
+  const fs::path full = dir_ / "full", resumed = dir_ / "resumed";
+  ASSERT_EQ(Exec("run " + sc + " --quiet --checkpoint-every 5 --out " + full.string(), dir_).status,
+            0);
+  // Checkpoints every 5 s, named so that they sort in time order.
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(full / "checkpoints"))
+    names.push_back(e.path().filename());
+  std::sort(names.begin(), names.end());
+  ASSERT_EQ(names.size(), 7u);
+  EXPECT_EQ(names.front(), "ckpt_000000002500.txt");
+  EXPECT_EQ(names.back(), "ckpt_000000017500.txt");
+  // Resume at 15 s, in the middle of the second turn (it starts at 14 s).
+  const ExecResult r =
+      Exec("run " + sc + " --quiet --resume " + (full / "checkpoints" / names[2]).string() +
+               " --out " + resumed.string(),
+           dir_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string a = Slurp(full / "trajectory.csv"), b = Slurp(resumed / "trajectory.csv");
+  EXPECT_EQ(RowsFrom(a, 15.0), b);
+  EXPECT_GT(std::count(b.begin(), b.end(), '\n'), 1000);
+  const std::string sa = Slurp(full / "summary.json"), sb = Slurp(resumed / "summary.json");
+  EXPECT_EQ(Field(sa, "state_hash"), Field(sb, "state_hash"));
+  EXPECT_FALSE(Field(sa, "state_hash").empty());
+}
+
+TEST_F(ScenarioCli, BadCheckpointsAreRefused) {
+  const std::string sc = std::string(FISH_SOURCE_DIR) + "/config/scenarios/cruise.yaml";
+  const fs::path full = dir_ / "full";
+  ASSERT_EQ(
+      Exec("run " + sc + " --quiet --checkpoint-every 10 --out " + full.string(), dir_).status, 0);
+  const fs::path ckpt = full / "checkpoints" / "ckpt_000000005000.txt";
+  const std::string good = Slurp(ckpt);
+  auto refused = [&](const std::string& text, const std::string& args, const std::string& why) {
+    std::ofstream(dir_ / "bad.txt") << text;
+    const ExecResult r = Exec("run " + sc + " --quiet --resume " + (dir_ / "bad.txt").string() +
+                                  " --out " + (dir_ / "out").string() + " " + args,
+                              dir_);
+    EXPECT_EQ(r.status, 2) << why;
+    EXPECT_NE(r.err.find(why), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "out")) << why;
+  };
+  // Another model: the fingerprint differs.
+  refused(good, "--set fish.classes.cross.stiffness=39", "made for another model or scenario");
+  refused(good, "--set water.viscosity=0.2", "made for another model or scenario");
+  // Corrupted: one digit changed.
+  std::string corrupt = good;
+  corrupt[corrupt.find("positions") + 14] ^= 1;
+  refused(corrupt, "", "checksum mismatch");
+  // Truncated.
+  refused(good.substr(0, good.size() / 2), "", "truncated");
+  // Not a checkpoint at all.
+  refused("hello\n", "", "truncated");
+  // A longer run may resume from it (duration and output are not part of the fingerprint).
+  EXPECT_EQ(Exec("run " + sc + " --quiet --resume " + ckpt.string() +
+                     " --set simulation.duration=25 --out " + (dir_ / "longer").string(),
+                 dir_)
+                .status,
+            0);
 }
 
 TEST_F(ScenarioCli, BadFishFileIsReportedAtItsOwnLine) {

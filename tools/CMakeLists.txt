@@ -14,6 +14,7 @@ add_executable(fishsim
   fishsim/cmd_gait_table.cpp
   fishsim/cmd_compare.cpp
   fishsim/csv_compare.cpp
+  fishsim/checkpoint.cpp
   fishsim/scenario_run.cpp
 )
 target_include_directories(fishsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -55,57 +55,58 @@ void MotorController::Begin(const ScheduleEntry& e, double t) {
   switch (e.action) {
     case Action::kSwim:
       // A new swim holds the heading it starts with; the rhythm continues from its phase.
-      speed_ = e.speed;
-      action_ = Action::kSwim;
-      heading_ref_ = filtered_yaw_;
+      s_.speed = e.speed;
+      s_.action = Action::kSwim;
+      s_.heading_ref = s_.filtered_yaw;
       break;
     case Action::kTurn: {
-      turn_sign_ = e.direction == Side::kLeft ? 1.0 : -1.0;
+      s_.turn_sign = e.direction == Side::kLeft ? 1.0 : -1.0;
       // Successive turns aim from the heading the fish was holding, so errors do not pile up.
-      const double from = action_ == Action::kSwim ? heading_ref_ : filtered_yaw_;
-      turn_target_ = from + turn_sign_ * e.angle_deg * kDegToRad;
-      turn_start_yaw_ = filtered_yaw_;
-      turn_phase_ = 0.0;
-      if (action_ != Action::kTurn) resume_ = action_;
-      action_ = Action::kTurn;
-      turns_.push_back({t, 0.0, false, turn_sign_ * e.angle_deg, 0.0, false});
+      const double from = s_.action == Action::kSwim ? s_.heading_ref : s_.filtered_yaw;
+      s_.turn_target = from + s_.turn_sign * e.angle_deg * kDegToRad;
+      s_.turn_start_yaw = s_.filtered_yaw;
+      s_.turn_phase = 0.0;
+      if (s_.action != Action::kTurn) s_.resume = s_.action;
+      s_.action = Action::kTurn;
+      s_.turns.push_back({t, 0.0, false, s_.turn_sign * e.angle_deg, 0.0, false});
       break;
     }
     case Action::kGlide:
-      action_ = Action::kGlide;
+      s_.action = Action::kGlide;
       break;
   }
 }
 
 MuscleCommand MotorController::Update(double t, double dt, double yaw_rad) {
-  if (!started_) {
-    filtered_yaw_ = prev_yaw_ = yaw_rad;
-    started_ = true;
+  if (!s_.started) {
+    s_.filtered_yaw = s_.prev_yaw = yaw_rad;
+    s_.started = true;
   }
-  const double yaw_rate = dt > 0 ? (yaw_rad - prev_yaw_) / dt : 0.0;
-  prev_yaw_ = yaw_rad;
-  filtered_yaw_ += (yaw_rad - filtered_yaw_) * std::min(1.0, dt / params_.heading_filter_s);
+  const double yaw_rate = dt > 0 ? (yaw_rad - s_.prev_yaw) / dt : 0.0;
+  s_.prev_yaw = yaw_rad;
+  s_.filtered_yaw += (yaw_rad - s_.filtered_yaw) * std::min(1.0, dt / params_.heading_filter_s);
   // Start the schedule entries that are due.
   // An entry starts at the step whose start is nearest its time.
-  while (next_ < schedule_.size() && schedule_[next_].at_s < t + 0.5 * dt) {
+  while (s_.next < schedule_.size() && schedule_[s_.next].at_s < t + 0.5 * dt) {
     // A turn in progress ends when the next command arrives.
-    if (action_ == Action::kTurn && !turns_.empty() && !turns_.back().ended) {
-      turns_.back().end_s = t;
-      turns_.back().ended = true;
+    if (s_.action == Action::kTurn && !s_.turns.empty() && !s_.turns.back().ended) {
+      s_.turns.back().end_s = t;
+      s_.turns.back().ended = true;
     }
-    Begin(schedule_[next_++], t);
+    Begin(schedule_[s_.next++], t);
   }
-  if (!turns_.empty()) turns_.back().achieved_deg = (filtered_yaw_ - turn_start_yaw_) / kDegToRad;
+  if (!s_.turns.empty())
+    s_.turns.back().achieved_deg = (s_.filtered_yaw - s_.turn_start_yaw) / kDegToRad;
 
   MuscleCommand target;
   const double lag = params_.phase_lag_deg * kDegToRad;
 
-  if (action_ == Action::kTurn) {
+  if (s_.action == Action::kTurn) {
     // Degrees still to turn, positive toward the target; release within tolerance, when the
     // heading rate would get there within turn_lead_s, or at the timeout.
-    const double remaining_deg = turn_sign_ * (turn_target_ - yaw_rad) / kDegToRad;
-    const double rate_deg = turn_sign_ * yaw_rate / kDegToRad;
-    TurnRecord& rec = turns_.back();
+    const double remaining_deg = s_.turn_sign * (s_.turn_target - yaw_rad) / kDegToRad;
+    const double rate_deg = s_.turn_sign * yaw_rate / kDegToRad;
+    TurnRecord& rec = s_.turns.back();
     const bool done = remaining_deg <= params_.turn_tolerance_deg ||
                       (params_.turn_lead_s > 0 && rate_deg * params_.turn_lead_s >= remaining_deg);
     const bool timed_out = t - rec.start_s >= params_.turn_timeout_s;
@@ -113,34 +114,34 @@ MuscleCommand MotorController::Update(double t, double dt, double yaw_rad) {
       rec.end_s = t;
       rec.ended = true;
       rec.timed_out = timed_out && !done;
-      action_ = resume_;
-      heading_ref_ = turn_target_;  // hold the new heading from here on
+      s_.action = s_.resume;
+      s_.heading_ref = s_.turn_target;  // hold the new heading from here on
     }
   }
 
-  switch (action_) {
+  switch (s_.action) {
     case Action::kSwim: {
-      const SwimMapPoint drive = SwimDrive(speed_);
-      Oscillate(target, 1, drive.depth, phase_);
-      Oscillate(target, 2, drive.depth, phase_ - lag);
+      const SwimMapPoint drive = SwimDrive(s_.speed);
+      Oscillate(target, 1, drive.depth, s_.phase);
+      Oscillate(target, 2, drive.depth, s_.phase - lag);
       // Heading hold: bend the front segment toward the heading it should have.
-      const double error_deg = (heading_ref_ - filtered_yaw_) / kDegToRad;
+      const double error_deg = (s_.heading_ref - s_.filtered_yaw) / kDegToRad;
       Bend(target, 0,
            std::clamp(params_.heading_gain_per_deg * error_deg, -params_.heading_max,
                       params_.heading_max));
-      phase_ += 2.0 * std::numbers::pi * drive.frequency_hz * dt;
+      s_.phase += 2.0 * std::numbers::pi * drive.frequency_hz * dt;
       break;
     }
     case Action::kTurn: {
       // A one-sided swimming wave toward the turn, as deep as the angle still to turn asks.
-      const double remaining_deg = turn_sign_ * (turn_target_ - yaw_rad) / kDegToRad;
+      const double remaining_deg = s_.turn_sign * (s_.turn_target - yaw_rad) / kDegToRad;
       const double depth =
           std::clamp(params_.turn_gain_per_deg * remaining_deg, 0.0, params_.turn_depth);
-      const Side near = turn_sign_ > 0 ? Side::kLeft : Side::kRight;
-      const double theta[kNumMuscleSegments] = {turn_phase_, turn_phase_, turn_phase_ - lag};
+      const Side near = s_.turn_sign > 0 ? Side::kLeft : Side::kRight;
+      const double theta[kNumMuscleSegments] = {s_.turn_phase, s_.turn_phase, s_.turn_phase - lag};
       for (int seg = 0; seg < kNumMuscleSegments; ++seg)
         target.at(seg, near) = 0.5 * depth * (1.0 + std::sin(theta[seg]));
-      turn_phase_ += 2.0 * std::numbers::pi * params_.turn_frequency_hz * dt;
+      s_.turn_phase += 2.0 * std::numbers::pi * params_.turn_frequency_hz * dt;
       break;
     }
     case Action::kGlide:
@@ -150,10 +151,10 @@ MuscleCommand MotorController::Update(double t, double dt, double yaw_rad) {
   // Slew-limit every activation toward its target: rest lengths stay continuous.
   const double max_step = params_.slew_per_s * dt;
   for (size_t g = 0; g < target.values.size(); ++g) {
-    const double d = std::clamp(target.values[g] - current_.values[g], -max_step, max_step);
-    current_.values[g] = std::clamp(current_.values[g] + d, 0.0, 1.0);
+    const double d = std::clamp(target.values[g] - s_.current.values[g], -max_step, max_step);
+    s_.current.values[g] = std::clamp(s_.current.values[g] + d, 0.0, 1.0);
   }
-  return current_;
+  return s_.current;
 }
 
 }  // namespace fish::sim

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "fish/config/scenario.h"
+#include "fishsim/checkpoint.h"
 #include "fishsim/commands.h"
 #include "fishsim/scenario_run.h"
 
@@ -26,12 +27,30 @@ void RegisterRun(CLI::App& app, int* exit_code) {
       ->take_all();
   cmd->add_flag("--quiet", opts->quiet, "no progress on stderr");
   cmd->add_flag("--nodes", opts->nodes, "also write every node's position (n<i>_x, ...)");
+  auto* resume = new std::string();
+  cmd->add_option("--checkpoint-every", opts->checkpoint_every_s,
+                  "write a checkpoint of the full state to DIR/checkpoints/ every this many "
+                  "simulated seconds (ckpt_<step>.txt, sorting in time order)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--resume", *resume,
+                  "continue from a checkpoint of this scenario: rows and final state_hash are "
+                  "bit-identical to the uninterrupted run's from that time on");
   cmd->callback([=] {
     auto sc = fish::config::LoadScenarioFile(*scenario, *sets);
     if (!sc.ok()) {
       std::cerr << sc.error().message << "\n";
       *exit_code = kExitBadInput;
       return;
+    }
+    if (!resume->empty()) {
+      auto c = LoadCheckpoint(*resume, ScenarioFingerprint(sc.value()),
+                              static_cast<int>(sc.value().fish.nodes.size()));
+      if (!c.ok()) {
+        std::cerr << c.error().message << "\n";
+        *exit_code = kExitBadInput;
+        return;
+      }
+      opts->resume = c.value();
     }
     // The output folder must be a folder (or not exist yet); checked before anything is written.
     std::error_code ec;

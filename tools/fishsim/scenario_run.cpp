@@ -16,6 +16,7 @@
 #include "fish/sim/model.h"
 #include "fish/sim/state.h"
 #include "fish/sim/step.h"
+#include "fishsim/checkpoint.h"
 
 namespace fishsim {
 namespace {
@@ -92,7 +93,32 @@ RunOutcome RunScenario(const fish::config::ScenarioDef& sc, const ScenarioRunOpt
   std::vector<int> swimming;  // 1 while the controller swims
   double yaw_prev = fish::sim::ComputeAttitude(fish::sim::ComputeBodyFrame(model, state)).yaw;
   double yaw = yaw_prev;  // unwrapped
-  const double yaw0 = yaw;
+  double yaw0 = yaw;
+  fish::sim::Action last_action = fish::sim::Action::kGlide;
+  const std::uint64_t fingerprint = ScenarioFingerprint(sc);
+  // Resume: the fish, the controller and the heading unwrapping continue from the checkpoint.
+  if (opt.resume) {
+    state = opt.resume->state;
+    controller.Restore(opt.resume->controller);
+    yaw_prev = opt.resume->yaw_prev;
+    yaw = opt.resume->yaw;
+    yaw0 = opt.resume->yaw0;
+    last_action = opt.resume->last_action;
+  }
+  const std::int64_t checkpoint_steps =
+      opt.checkpoint_every_s > 0
+          ? std::max<std::int64_t>(1, std::llround(opt.checkpoint_every_s / params.dt))
+          : 0;
+  const std::filesystem::path checkpoint_dir = dir / "checkpoints";
+  if (files && checkpoint_steps > 0) std::filesystem::create_directories(checkpoint_dir);
+  auto write_checkpoint = [&] {
+    RunCheckpoint c{fingerprint, state, controller.state(), yaw_prev, yaw, yaw0, last_action};
+    char name[40];
+    std::snprintf(name, sizeof name, "ckpt_%012lld.txt", static_cast<long long>(state.step));
+    const std::filesystem::path path = checkpoint_dir / name;
+    WriteTemp(path.string() + ".tmp", SerializeCheckpoint(c));
+    std::filesystem::rename(path.string() + ".tmp", path);
+  };
 
   auto write_row = [&](fish::sim::Action action, const fish::sim::MuscleCommand& cmd) {
     const fish::sim::BodyFrame f = fish::sim::ComputeBodyFrame(model, state);
@@ -126,11 +152,15 @@ RunOutcome RunScenario(const fish::config::ScenarioDef& sc, const ScenarioRunOpt
   const std::int64_t record_every = std::max<std::int64_t>(1, total / 2000000);
   const auto wall0 = std::chrono::steady_clock::now();
   auto last_progress = wall0;
-  if (files) write_row(fish::sim::Action::kGlide, state.activation);
+  // The first row: the initial state, or on resume the checkpoint's state if the uninterrupted
+  // run wrote a row there (so the two files agree row for row from that time on).
+  if (files && (!opt.resume || state.step % sc.output.every == 0))
+    write_row(last_action, state.activation);
   std::string failure;
-  for (std::int64_t k = 0; k < total; ++k) {
+  for (std::int64_t k = state.step; k < total; ++k) {
     const fish::sim::MuscleCommand cmd = controller.Update(state.time, params.dt, yaw);
     const fish::sim::Action action = controller.action();
+    last_action = action;
     const fish::sim::StepStatus st = fish::sim::Step(model, params, cmd, state, ws);
     if (!st.ok()) {
       failure = st.Describe(model);
@@ -151,6 +181,8 @@ RunOutcome RunScenario(const fish::config::ScenarioDef& sc, const ScenarioRunOpt
       swimming.push_back(action == fish::sim::Action::kSwim);
     }
     if (files && state.step % sc.output.every == 0) write_row(action, cmd);
+    if (files && checkpoint_steps > 0 && state.step % checkpoint_steps == 0 && state.step < total)
+      write_checkpoint();
     if (!opt.quiet) {
       const auto now = std::chrono::steady_clock::now();
       if (now - last_progress > std::chrono::milliseconds(250) || k + 1 == total) {

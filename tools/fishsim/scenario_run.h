@@ -2,9 +2,11 @@
 // fishsim run: a scenario stepped to its end, with trajectory.csv and summary.json.
 
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "fish/config/scenario.h"
+#include "fishsim/checkpoint.h"
 
 namespace fishsim {
 
@@ -13,6 +15,10 @@ struct ScenarioRunOptions {
   std::string out_dir = "out";  ///< Output folder (created); empty = write no files.
   bool quiet = false;           ///< No progress on stderr.
   bool nodes = false;           ///< Also write every node's position (or output.nodes).
+  /// Write DIR/checkpoints/ckpt_<step>.txt every this many simulated seconds (0 = never).
+  double checkpoint_every_s = 0;
+  /// Continue from this checkpoint instead of the rest pose.
+  std::optional<RunCheckpoint> resume;
 };
 
 /// What a run produced.

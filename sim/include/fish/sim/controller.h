@@ -5,7 +5,9 @@
 /// MuscleCommand for Step; it holds only the little state a rhythm and a feedback loop need
 /// (the swim phase, the current activations, the action in progress).
 
+#include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "fish/sim/fish_def.h"
@@ -76,6 +78,26 @@ struct TurnRecord {
   bool timed_out = false;  ///< Ended by turn_timeout_s.
 };
 
+/// Everything a MotorController changes as it runs: with the parameters and the schedule, this
+/// determines its future exactly (checkpointed by fishsim run).
+struct ControllerState {
+  std::uint64_t next = 0;          ///< Index of the next schedule entry to start.
+  Action action = Action::kGlide;  ///< Action in progress.
+  Action resume = Action::kGlide;  ///< What to return to after a turn.
+  double speed = 0.0;              ///< Current swim speed command.
+  double phase = 0.0;              ///< Swim phase, radians.
+  double heading_ref = 0.0;        ///< Heading to hold while swimming, radians.
+  double turn_target = 0.0;        ///< Heading a turn aims for, radians.
+  double turn_sign = 1.0;          ///< +1 left, -1 right.
+  double turn_start_yaw = 0.0;     ///< Filtered heading when the turn began, radians.
+  double prev_yaw = 0.0;           ///< Heading at the previous update, radians.
+  double filtered_yaw = 0.0;       ///< Low-passed heading for the hold, radians.
+  bool started = false;            ///< Update has run at least once.
+  double turn_phase = 0.0;         ///< Phase of the turn wave, radians.
+  MuscleCommand current;           ///< Slew-limited output.
+  std::vector<TurnRecord> turns;   ///< Every turn so far.
+};
+
 /// Runs a schedule. Update() is called once per step, before Step, with the time at the start
 /// of the step and the heading (yaw, radians, unwrapped, left positive) observed then.
 class MotorController {
@@ -87,9 +109,13 @@ class MotorController {
   MuscleCommand Update(double t, double dt, double yaw_rad);
 
   /// The action in progress (swim before the first entry).
-  Action action() const { return action_; }
+  Action action() const { return s_.action; }
   /// Every turn so far, in order.
-  const std::vector<TurnRecord>& turns() const { return turns_; }
+  const std::vector<TurnRecord>& turns() const { return s_.turns; }
+  /// The running state (for checkpoints).
+  const ControllerState& state() const { return s_; }
+  /// Continues from a saved state (of a controller with the same parameters and schedule).
+  void Restore(ControllerState state) { s_ = std::move(state); }
   /// The drive the swim map gives a speed command: (frequency Hz, depth).
   SwimMapPoint SwimDrive(double speed) const;
 
@@ -98,21 +124,7 @@ class MotorController {
 
   ControllerParams params_;
   std::vector<ScheduleEntry> schedule_;
-  size_t next_ = 0;
-  Action action_ = Action::kGlide;
-  Action resume_ = Action::kGlide;  // what to return to after a turn
-  double speed_ = 0.0;              // current swim speed command
-  double phase_ = 0.0;              // swim phase, radians
-  double heading_ref_ = 0.0;        // heading to hold while swimming, radians
-  double turn_target_ = 0.0;        // heading a turn aims for, radians
-  double turn_sign_ = 1.0;          // +1 left, -1 right
-  double turn_start_yaw_ = 0.0;
-  double prev_yaw_ = 0.0;
-  double filtered_yaw_ = 0.0;  // low-passed heading for the hold, radians
-  bool started_ = false;
-  double turn_phase_ = 0.0;  // phase of the turn wave, radians
-  MuscleCommand current_;    // slew-limited output
-  std::vector<TurnRecord> turns_;
+  ControllerState s_;
 };
 
 }  // namespace fish::sim
