@@ -23,6 +23,7 @@ fish_test(controller_test)
 add_executable(cli_test cli_test.cpp)
 target_link_libraries(cli_test PRIVATE GTest::gtest_main fish_warnings)
 target_compile_definitions(cli_test PRIVATE FISHSIM_EXE="$<TARGET_FILE:fishsim>")
+target_include_directories(cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(cli_test fishsim)
 gtest_discover_tests(cli_test DISCOVERY_TIMEOUT 60)
 
@@ -32,6 +33,7 @@ target_link_libraries(scenario_cli_test PRIVATE GTest::gtest_main fish_warnings)
 target_compile_definitions(scenario_cli_test PRIVATE FISHSIM_EXE="$<TARGET_FILE:fishsim>"
                                                      FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(scenario_cli_test fishsim)
+target_include_directories(scenario_cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(scenario_cli_test DISCOVERY_TIMEOUT 60)
 
 add_executable(config_test config_test.cpp)

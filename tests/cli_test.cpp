@@ -1,46 +1,43 @@
 // CLI tests: run the real fishsim executable.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
 #include <string>
+
+#include "exec_util.h"
 
 namespace {
 
-struct ExecResult {
+// stdout and stderr together.
+struct Output {
   int status = -1;
-  std::string out;  // stdout and stderr together
+  std::string out;
 };
 
-ExecResult Exec(const std::string& args) {
-  ExecResult r;
-  const std::string cmd = std::string(FISHSIM_EXE) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int rc = pclose(p);
-  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  return r;
+Output Exec(const std::string& args) {
+  const fish::testing::ExecResult r =
+      fish::testing::Exec(args, std::filesystem::temp_directory_path());
+  return {r.status, r.out + r.err};
 }
 
 TEST(Cli, HelpListsTheSubcommands) {
-  const ExecResult r = Exec("--help");
+  const Output r = Exec("--help");
   EXPECT_EQ(r.status, 0);
   for (const char* s : {"info", "swim", "stable-dt", "Exit status"})
     EXPECT_NE(r.out.find(s), std::string::npos) << s;
 }
 
 TEST(Cli, VersionPrintsTheVersion) {
-  const ExecResult r = Exec("--version");
+  const Output r = Exec("--version");
   EXPECT_EQ(r.status, 0);
   EXPECT_EQ(r.out.rfind("fishsim ", 0), 0u) << r.out;
 }
 
 TEST(Cli, InfoJsonHasTheModelCounts) {
-  const ExecResult r = Exec("info --json");
+  const Output r = Exec("info --json");
   EXPECT_EQ(r.status, 0);
   for (const char* s : {"\"nodes\": 23", "\"units\"", "\"total\": 91", "\"cross\": 46",
                         "\"muscle\": 12", "\"other\": 33", "\"muscles\"", "\"faces\"",
@@ -49,14 +46,14 @@ TEST(Cli, InfoJsonHasTheModelCounts) {
 }
 
 TEST(Cli, InfoTextHasTheModelCounts) {
-  const ExecResult r = Exec("info");
+  const Output r = Exec("info");
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("units:          91 (cross 46, muscle 12, other 33)"), std::string::npos)
       << r.out;
 }
 
 TEST(Cli, SwimPrintsACompleteSummary) {
-  const ExecResult r = Exec("swim --duration 5 --quiet");
+  const Output r = Exec("swim --duration 5 --quiet");
   EXPECT_EQ(r.status, 0) << r.out;
   for (const char* s : {"\"complete\": true", "\"steps\": 500", "\"distance_bl\"",
                         "\"mean_speed_bl_per_s\"", "\"state_hash\""})
@@ -64,7 +61,7 @@ TEST(Cli, SwimPrintsACompleteSummary) {
 }
 
 TEST(Cli, SwimThatDivergesExitsThree) {
-  const ExecResult r = Exec("swim --duration 5 --dt 1.5 --quiet");
+  const Output r = Exec("swim --duration 5 --dt 1.5 --quiet");
   EXPECT_EQ(r.status, 3) << r.out;
   EXPECT_NE(r.out.find("\"complete\": false"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("diverged"), std::string::npos) << r.out;

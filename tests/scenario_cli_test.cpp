@@ -2,7 +2,6 @@
 // written (or not), overrides and determinism.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,36 +12,15 @@
 #include <sstream>
 #include <string>
 
+#include "exec_util.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct ExecResult {
-  int status = -1;
-  std::string out;  // stdout
-  std::string err;  // stderr
-};
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-ExecResult Exec(const std::string& args, const fs::path& dir) {
-  ExecResult r;
-  const fs::path err = dir / "stderr.txt";
-  const std::string cmd = std::string(FISHSIM_EXE) + " " + args + " 2>" + err.string();
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int rc = pclose(p);
-  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  r.err = Slurp(err);
-  return r;
-}
+using fish::testing::Exec;
+using fish::testing::ExecResult;
+using fish::testing::Slurp;
 
 // A fresh temporary folder per test.
 class ScenarioCli : public ::testing::Test {

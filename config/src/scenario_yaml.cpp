@@ -208,36 +208,34 @@ ScenarioDef Parse(const std::string& path, const std::vector<std::string>& overr
   return sc;
 }
 
+// The boundary of fish::config: every exception becomes one error message.
+template <typename T, typename Fn>
+sim::Result<T> Guard(const std::string& path, Fn&& fn) {
+  try {
+    return fn();
+  } catch (const ConfigError& e) {
+    return sim::Error{e.what()};
+  } catch (const std::exception& e) {  // yaml-cpp, std::filesystem, ...
+    return sim::Error{path + ": " + e.what()};
+  }
+}
+
 }  // namespace
 
 sim::Result<sim::FishDef> LoadFishFile(const std::string& path) {
-  try {
+  return Guard<sim::FishDef>(path, [&] {
     Doc doc(path);
     return internal::ParseFish(doc, internal::LoadYamlFile(doc));
-  } catch (const ConfigError& e) {
-    return sim::Error{e.what()};
-  } catch (const YAML::Exception& e) {
-    return sim::Error{path + ": " + e.what()};
-  } catch (const std::exception& e) {
-    return sim::Error{path + ": " + e.what()};
-  }
+  });
 }
 
 sim::Result<ScenarioDef> LoadScenarioFile(const std::string& path,
                                           const std::vector<std::string>& overrides) {
-  try {
-    return Parse(path, overrides);
-  } catch (const ConfigError& e) {
-    return sim::Error{e.what()};
-  } catch (const YAML::Exception& e) {
-    return sim::Error{path + ": " + e.what()};
-  } catch (const std::exception& e) {
-    return sim::Error{path + ": " + e.what()};
-  }
+  return Guard<ScenarioDef>(path, [&] { return Parse(path, overrides); });
 }
 
 sim::Result<FileKind> DetectFileKind(const std::string& path) {
-  try {
+  return Guard<FileKind>(path, [&] {
     Doc doc(path);
     const YAML::Node root = internal::LoadYamlFile(doc);
     if (root.IsMap())
@@ -246,13 +244,7 @@ sim::Result<FileKind> DetectFileKind(const std::string& path) {
             (kv.first.Scalar() == "simulation" || kv.first.Scalar() == "schedule"))
           return FileKind::kScenario;
     return FileKind::kFish;
-  } catch (const ConfigError& e) {
-    return sim::Error{e.what()};
-  } catch (const YAML::Exception& e) {
-    return sim::Error{path + ": " + e.what()};
-  } catch (const std::exception& e) {
-    return sim::Error{path + ": " + e.what()};
-  }
+  });
 }
 
 std::string FishToYaml(const sim::FishDef& fish) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace fish::sim {
 namespace {
@@ -100,6 +101,13 @@ Attitude ComputeAttitude(const BodyFrame& f) {
   const Vec3 level_up = level_right.cross(f.forward);
   a.roll = std::atan2(f.up.dot(level_right), f.up.dot(level_up));
   return a;
+}
+
+double AngleStep(double from, double to) {
+  double d = to - from;
+  if (d > std::numbers::pi) d -= 2 * std::numbers::pi;
+  if (d <= -std::numbers::pi) d += 2 * std::numbers::pi;
+  return d;
 }
 
 Vec3 TailTip(const FishModel& model, const FishState& state) {

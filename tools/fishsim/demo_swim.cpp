@@ -41,9 +41,7 @@ SwimSummary RunDemoSwim(const fish::sim::FishModel& model, const fish::sim::Step
     }
     // Heading, unwrapped across the +-pi cut.
     const double yaw = fish::sim::ComputeAttitude(fish::sim::ComputeBodyFrame(model, state)).yaw;
-    double d = yaw - yaw_prev;
-    if (d > std::numbers::pi) d -= 2 * std::numbers::pi;
-    if (d < -std::numbers::pi) d += 2 * std::numbers::pi;
+    const double d = fish::sim::AngleStep(yaw_prev, yaw);
     yaw_unwrapped += d;
     yaw_prev = yaw;
     // Second-half statistics.

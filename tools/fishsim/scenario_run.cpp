@@ -168,9 +168,7 @@ RunOutcome RunScenario(const fish::config::ScenarioDef& sc, const ScenarioRunOpt
     }
     // Heading, unwrapped across the +-pi cut.
     const double y = fish::sim::ComputeAttitude(fish::sim::ComputeBodyFrame(model, state)).yaw;
-    double d = y - yaw_prev;
-    if (d > std::numbers::pi) d -= 2 * std::numbers::pi;
-    if (d < -std::numbers::pi) d += 2 * std::numbers::pi;
+    const double d = fish::sim::AngleStep(yaw_prev, y);
     yaw += d;
     yaw_prev = y;
     if (state.step % record_every == 0) {

@@ -49,6 +49,10 @@ struct Attitude {
 /// The attitude of a body frame.
 Attitude ComputeAttitude(const BodyFrame& frame);
 
+/// The change from angle `from` to angle `to` (radians) taken the short way, in (-pi, pi]: add
+/// it to an unwrapped heading to follow the heading across the +-pi cut.
+double AngleStep(double from, double to);
+
 /// Tail tip: midpoint of the two tail-fin tips, length units.
 Vec3 TailTip(const FishModel& model, const FishState& state);
 /// Lateral offset of the tail tip from the body axis, (tail tip - origin) . right, length units;
