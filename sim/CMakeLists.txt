@@ -1,6 +1,7 @@
 # fish::sim: the biomechanical fish. Depends on Eigen only (DESIGN.md section 1).
 add_library(fish_sim
   src/band_ldlt.cpp
+  src/block_band_ldlt.cpp
   src/controller.cpp
   src/default_fish.cpp
   src/gait.cpp
