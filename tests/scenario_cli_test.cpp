@@ -255,6 +255,14 @@ TEST_F(ScenarioCli, CompareExitStatuses) {
   EXPECT_EQ(Exec("compare " + e + " " + off + " --rtol 1e-2", dir_).status, 0);
   EXPECT_EQ(Exec("compare " + e + " " + off + " --columns t,action", dir_).status, 0);
   EXPECT_EQ(Exec("compare " + e + " " + text, dir_).status, 1);
+  // The first divergence is the earliest row, whatever column it is in.
+  const std::string two = write("two.csv", "t,x,y\n0,1,1\n1,1,1\n2,1,1\n");
+  const std::string both = write("both.csv", "t,x,y\n0,1,1\n1,1,5\n2,5,5\n");
+  EXPECT_NE(Exec("compare " + two + " " + both, dir_).out.find("at t = 1 (row 3), column 'y'"),
+            std::string::npos);
+  // CRLF line endings compare like LF ones.
+  const std::string crlf = write("crlf.csv", "t,x,action\r\n0,1.0,swim\r\n0.5,2.0,turn\r\n");
+  EXPECT_EQ(Exec("compare " + e + " " + crlf, dir_).status, 0);
   for (const std::string& bad : {header, rows, nan, ragged, (dir_ / "missing.csv").string()}) {
     const ExecResult b = Exec("compare " + e + " " + bad, dir_);
     EXPECT_EQ(b.status, 2) << bad;
@@ -335,6 +343,15 @@ TEST_F(ScenarioCli, BadCheckpointsAreRefused) {
   refused(good.substr(0, good.size() / 2), "", "truncated");
   // Not a checkpoint at all.
   refused("hello\n", "", "truncated");
+  // A checkpoint at or past the scenario's end is refused.
+  {
+    const ExecResult r = Exec("run " + sc + " --quiet --resume " + ckpt.string() +
+                                  " --set simulation.duration=5 --out " + (dir_ / "short").string(),
+                              dir_);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("not before the scenario's end"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir_ / "short"));
+  }
   // A longer run may resume from it (duration and output are not part of the fingerprint).
   EXPECT_EQ(Exec("run " + sc + " --quiet --resume " + ckpt.string() +
                      " --set simulation.duration=25 --out " + (dir_ / "longer").string(),

@@ -103,8 +103,8 @@ std::vector<sim::ScheduleEntry> ParseSchedule(const Doc& doc, const YAML::Node& 
     const YAML::Node at = m.Require("at");
     e.at_s = ReadNumber(doc, at, what + ".at (s)", 0, 1e7);
     if (!out.empty() && e.at_s < out.back().at_s)
-      doc.Fail(at, what + ".at goes back in time (" + at.Scalar() + " s after " +
-                       std::to_string(out.back().at_s) + " s); list the schedule in time order");
+      doc.Fail(at, what + ".at goes back in time (" + internal::Num(e.at_s) + " s after " +
+                       internal::Num(out.back().at_s) + " s); list the schedule in time order");
     e.action =
         static_cast<sim::Action>(ReadChoice(doc, m.Require("action"), what + ".action", kActions));
     switch (e.action) {

@@ -15,6 +15,35 @@
 
 namespace fishsim {
 
+/// A validator for numbers > 0 with a short message (Positive() prints DBL_MAX).
+inline CLI::Validator Positive() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0;
+        try {
+          v = std::stod(text);
+        } catch (const std::exception&) {
+          return "'" + text + "' is not a number";
+        }
+        return v > 0 && std::isfinite(v) ? "" : "must be > 0 (got " + text + ")";
+      },
+      "> 0");
+}
+/// The same for numbers >= 0.
+inline CLI::Validator NonNegative() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0;
+        try {
+          v = std::stod(text);
+        } catch (const std::exception&) {
+          return "'" + text + "' is not a number";
+        }
+        return v >= 0 && std::isfinite(v) ? "" : "must be >= 0 (got " + text + ")";
+      },
+      ">= 0");
+}
+
 /// Values of the shared options; defaults are the sim library's own.
 struct RunOptions {
   std::string fish_file;  ///< Fish file; empty = the built-in section m fish.
@@ -31,7 +60,8 @@ struct RunOptions {
 };
 
 /// Adds --integrator (unless with_integrator is false), --dt, --viscosity and the drive options.
-inline void AddRunOptions(CLI::App* cmd, RunOptions& o, bool with_integrator = true) {
+inline void AddRunOptions(CLI::App* cmd, RunOptions& o, bool with_integrator = true,
+                          bool with_dt = true) {
   cmd->add_option(
       "--fish", o.fish_file,
       "fish file (.yaml, e.g. config/fish/tu.yaml); default: the built-in section m fish");
@@ -39,15 +69,14 @@ inline void AddRunOptions(CLI::App* cmd, RunOptions& o, bool with_integrator = t
     cmd->add_option("--integrator", o.integrator, "semi-implicit (Tu's scheme) or symplectic")
         ->check(CLI::IsMember({"semi-implicit", "symplectic"}))
         ->capture_default_str();
-  cmd->add_option("--dt", o.params.dt, "time step, s")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  if (with_dt)
+    cmd->add_option("--dt", o.params.dt, "time step, s")->check(Positive())->capture_default_str();
   cmd->add_option("--viscosity", o.params.water.viscosity,
                   "water viscosity factor mu of Tu's face law (mass / length^3); 0 = no water")
-      ->check(CLI::NonNegativeNumber)
+      ->check(NonNegative())
       ->capture_default_str();
   cmd->add_option("--frequency", o.drive.frequency_hz, "drive (tail-beat) frequency, Hz")
-      ->check(CLI::PositiveNumber)
+      ->check(Positive())
       ->capture_default_str();
   cmd->add_option("--depth", o.drive.depth,
                   "peak muscle activation of the middle and back segments, 0..1 (1 = contracted "

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "fishsim/cli_options.h"
 #include "fishsim/commands.h"
 #include "fishsim/csv_compare.h"
 
@@ -23,10 +24,10 @@ void RegisterCompare(CLI::App& app, int* exit_code) {
   cmd->add_option("EXPECTED", *expected, "the reference trajectory.csv")->required();
   cmd->add_option("ACTUAL", *actual, "the trajectory.csv to check")->required();
   cmd->add_option("--rtol", tol->rtol, "relative tolerance")
-      ->check(CLI::NonNegativeNumber)
+      ->check(NonNegative())
       ->capture_default_str();
   cmd->add_option("--atol", tol->atol, "absolute tolerance, in each column's units")
-      ->check(CLI::NonNegativeNumber)
+      ->check(NonNegative())
       ->capture_default_str();
   cmd->add_option("--columns", *columns, "compare only these columns (comma-separated)")
       ->delimiter(',');

@@ -21,7 +21,8 @@ void RegisterGaitTable(CLI::App& app, int* exit_code) {
   auto* sets = new std::vector<std::string>();
   cmd->add_option("SCENARIO", *scenario, "swim scenario whose schedule entry 0 is a swim")
       ->required();
-  cmd->add_option("--speeds", *speeds, "speed commands, each in [0, 1]")
+  cmd->add_option("--speeds", *speeds, "speed commands, each in [0, 1] (comma-separated)")
+      ->delimiter(',')
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   cmd->add_option("--set", *sets, "override a value, KEY.PATH=VALUE, as for run")->take_all();

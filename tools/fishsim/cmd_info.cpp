@@ -64,8 +64,13 @@ void PrintText(const nlohmann::ordered_json& j) {
             << "body length:    " << j["body_length"] << " length units\n"
             << "half-bandwidth: " << j["half_bandwidth"] << "\n"
             << "integrator:     " << j["integrator"].get<std::string>() << "\n"
-            << "dt:             " << j["dt_s"] << " s\n"
-            << "water mu:       " << j["water_viscosity"] << "\n";
+            << "dt:             "
+            << (j["dt_s"].is_null() ? std::string("(set by a scenario)") : j["dt_s"].dump() + " s")
+            << "\n"
+            << "water mu:       "
+            << (j["water_viscosity"].is_null() ? std::string("(set by a scenario)")
+                                               : j["water_viscosity"].dump())
+            << "\n";
 }
 
 }  // namespace
@@ -83,6 +88,7 @@ void RegisterInfo(CLI::App& app, int* exit_code) {
     fish::sim::FishDef def = fish::sim::DefaultFishDef();
     fish::sim::StepParams params;
     std::string name = "built-in (reference section m)";
+    bool fish_only = false;
     if (!file->empty()) {
       auto kind = fish::config::DetectFileKind(*file);
       if (!kind.ok()) {
@@ -109,6 +115,7 @@ void RegisterInfo(CLI::App& app, int* exit_code) {
           return;
         }
         def = f.value();
+        fish_only = true;
       }
       name = def.name + " (" + *file + ")";
     }
@@ -119,6 +126,13 @@ void RegisterInfo(CLI::App& app, int* exit_code) {
       return;
     }
     auto j = InfoJson(model.value(), params, name);
+    if (fish_only) {
+      // A fish file says nothing about the integration: show the built-in swim's defaults as such.
+      j["integrator"] =
+          std::string(j["integrator"]) + " (fishsim swim's default; a scenario sets it)";
+      j["water_viscosity"] = nullptr;
+      j["dt_s"] = nullptr;
+    }
     j["time_scale"] = def.time_scale;
     if (*json)
       std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";

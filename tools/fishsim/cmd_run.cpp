@@ -5,6 +5,7 @@
 
 #include "fish/config/scenario.h"
 #include "fishsim/checkpoint.h"
+#include "fishsim/cli_options.h"
 #include "fishsim/commands.h"
 #include "fishsim/scenario_run.h"
 
@@ -31,7 +32,7 @@ void RegisterRun(CLI::App& app, int* exit_code) {
   cmd->add_option("--checkpoint-every", opts->checkpoint_every_s,
                   "write a checkpoint of the full state to DIR/checkpoints/ every this many "
                   "simulated seconds (ckpt_<step>.txt, sorting in time order)")
-      ->check(CLI::PositiveNumber);
+      ->check(Positive());
   cmd->add_option("--resume", *resume,
                   "continue from a checkpoint of this scenario: rows and final state_hash are "
                   "bit-identical to the uninterrupted run's from that time on");
@@ -47,6 +48,13 @@ void RegisterRun(CLI::App& app, int* exit_code) {
                               static_cast<int>(sc.value().fish.nodes.size()));
       if (!c.ok()) {
         std::cerr << c.error().message << "\n";
+        *exit_code = kExitBadInput;
+        return;
+      }
+      if (c.value().state.time >= sc.value().simulation.duration_s) {
+        std::cerr << *resume << ": the checkpoint is at t = " << c.value().state.time
+                  << " s, not before the scenario's end (simulation.duration = "
+                  << sc.value().simulation.duration_s << " s)\n";
         *exit_code = kExitBadInput;
         return;
       }

@@ -82,19 +82,19 @@ void RegisterStableDt(CLI::App& app, int* exit_code) {
   auto* growth = new double(1.25);
   auto* rel_tol = new double(0.01);
   auto* integrators = new std::vector<std::string>{"semi-implicit", "symplectic"};
-  AddRunOptions(cmd, *o, /*with_integrator=*/false);
-  cmd->get_option("--dt")->description("unused here (the search varies dt)");
-  cmd->add_option("--integrators", *integrators, "integrators to measure")
+  AddRunOptions(cmd, *o, /*with_integrator=*/false, /*with_dt=*/false);
+  cmd->add_option("--integrators", *integrators, "integrators to measure (comma-separated)")
+      ->delimiter(',')
       ->check(CLI::IsMember({"semi-implicit", "symplectic"}))
       ->capture_default_str();
   cmd->add_option("--duration", *duration, "simulated time of each trial, s")
-      ->check(CLI::PositiveNumber)
+      ->check(Positive())
       ->capture_default_str();
   cmd->add_option("--dt-min", *dt_min, "first dt tried, s")
-      ->check(CLI::PositiveNumber)
+      ->check(Positive())
       ->capture_default_str();
   cmd->add_option("--dt-max", *dt_max, "largest dt tried, s")
-      ->check(CLI::PositiveNumber)
+      ->check(Positive())
       ->capture_default_str();
   cmd->add_option("--growth", *growth, "factor between scanned dts")
       ->check(CLI::Range(1.01, 10.0))

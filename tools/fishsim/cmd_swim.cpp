@@ -55,7 +55,7 @@ void RegisterSwim(CLI::App& app, int* exit_code) {
   auto* quiet = new bool(false);
   AddRunOptions(cmd, *o);
   cmd->add_option("--duration", *duration, "simulated time, s")
-      ->check(CLI::PositiveNumber)
+      ->check(Positive())
       ->capture_default_str();
   cmd->add_flag("--quiet", *quiet, "no progress on stderr");
   cmd->callback([o, duration, quiet, exit_code] {

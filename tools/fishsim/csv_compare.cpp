@@ -28,6 +28,7 @@ std::string Read(const std::string& path, Table& t) {
   if (!in) return path + ": cannot read the file";
   std::string line;
   if (!std::getline(in, line) || line.empty()) return path + ":1: no header row";
+  if (line.back() == '\r') line.pop_back();  // CRLF files compare like LF ones
   t.header = SplitLine(line);
   for (long n = 2; std::getline(in, line); ++n) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -90,7 +91,8 @@ CompareResult CompareCsv(const std::string& expected_path, const std::string& ac
     }
   }
   out.rows = static_cast<long>(e.rows.size());
-  bool first_found = false;
+  // The first divergence is the earliest row with a mismatch (leftmost column within it).
+  size_t first_row = e.rows.size();
   for (size_t c : idx) {
     ColumnError ce;
     ce.column = e.header[c];
@@ -127,8 +129,8 @@ CompareResult CompareCsv(const std::string& expected_path, const std::string& ac
       }
       if (bad) {
         ++ce.mismatches;
-        if (!first_found) {
-          first_found = true;
+        if (r < first_row) {
+          first_row = r;
           std::ostringstream os;
           os.precision(17);
           os << "first divergence at t = " << t << " (row " << r + 2 << "), column '" << ce.column
@@ -140,7 +142,7 @@ CompareResult CompareCsv(const std::string& expected_path, const std::string& ac
     }
     out.columns.push_back(ce);
   }
-  out.status = first_found ? 1 : 0;
+  out.status = first_row < e.rows.size() ? 1 : 0;
   return out;
 }
 

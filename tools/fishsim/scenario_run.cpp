@@ -110,11 +110,11 @@ RunOutcome RunScenario(const fish::config::ScenarioDef& sc, const ScenarioRunOpt
           ? std::max<std::int64_t>(1, std::llround(opt.checkpoint_every_s / params.dt))
           : 0;
   const std::filesystem::path checkpoint_dir = dir / "checkpoints";
-  if (files && checkpoint_steps > 0) std::filesystem::create_directories(checkpoint_dir);
   auto write_checkpoint = [&] {
     RunCheckpoint c{fingerprint, state, controller.state(), yaw_prev, yaw, yaw0, last_action};
     char name[40];
     std::snprintf(name, sizeof name, "ckpt_%012lld.txt", static_cast<long long>(state.step));
+    std::filesystem::create_directories(checkpoint_dir);
     const std::filesystem::path path = checkpoint_dir / name;
     WriteTemp(path.string() + ".tmp", SerializeCheckpoint(c));
     std::filesystem::rename(path.string() + ".tmp", path);
