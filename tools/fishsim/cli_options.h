@@ -15,34 +15,27 @@
 
 namespace fishsim {
 
-/// A validator for numbers > 0 with a short message (Positive() prints DBL_MAX).
-inline CLI::Validator Positive() {
+/// A validator for finite numbers above lo (strict) or from lo on, with a short message
+/// (CLI::PositiveNumber's prints DBL_MAX in full).
+inline CLI::Validator NumberFrom(double lo, bool strict) {
+  const std::string bound = (strict ? "> " : ">= ") + CLI::detail::to_string(lo);
   return CLI::Validator(
-      [](std::string& text) -> std::string {
+      [lo, strict, bound](std::string& text) -> std::string {
         double v = 0;
         try {
           v = std::stod(text);
         } catch (const std::exception&) {
           return "'" + text + "' is not a number";
         }
-        return v > 0 && std::isfinite(v) ? "" : "must be > 0 (got " + text + ")";
+        const bool ok = std::isfinite(v) && (strict ? v > lo : v >= lo);
+        return ok ? "" : "must be " + bound + " (got " + text + ")";
       },
-      "> 0");
+      bound);
 }
-/// The same for numbers >= 0.
-inline CLI::Validator NonNegative() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        double v = 0;
-        try {
-          v = std::stod(text);
-        } catch (const std::exception&) {
-          return "'" + text + "' is not a number";
-        }
-        return v >= 0 && std::isfinite(v) ? "" : "must be >= 0 (got " + text + ")";
-      },
-      ">= 0");
-}
+/// Numbers > 0.
+inline CLI::Validator Positive() { return NumberFrom(0.0, true); }
+/// Numbers >= 0.
+inline CLI::Validator NonNegative() { return NumberFrom(0.0, false); }
 
 /// Values of the shared options; defaults are the sim library's own.
 struct RunOptions {
