@@ -15,11 +15,12 @@ namespace {
 
 using namespace fish::sim;
 
-void BM_Step(benchmark::State& bench, Integrator integrator) {
+void BM_Step(benchmark::State& bench, Integrator integrator, WaterModel water) {
   const FishModel model = BuildModel(DefaultFishDef()).value();
   StepParams params;
   params.integrator = integrator;
   params.water.viscosity = 1.0;
+  params.water.model = water;
   SineDrive drive;
   drive.front_depth = 0.3;  // all three segments active
   Workspace ws(model);
@@ -90,8 +91,10 @@ void BM_StageFactorSolve(benchmark::State& bench) {
 BENCHMARK(BM_StageUnitForces);
 BENCHMARK(BM_StageWaterForces);
 BENCHMARK(BM_StageFactorSolve);
-BENCHMARK_CAPTURE(BM_Step, semi_implicit, Integrator::kSemiImplicit);
-BENCHMARK_CAPTURE(BM_Step, symplectic, Integrator::kSymplectic);
+BENCHMARK_CAPTURE(BM_Step, semi_implicit, Integrator::kSemiImplicit, WaterModel::kTu);
+BENCHMARK_CAPTURE(BM_Step, symplectic, Integrator::kSymplectic, WaterModel::kTu);
+BENCHMARK_CAPTURE(BM_Step, semi_implicit_lighthill, Integrator::kSemiImplicit, WaterModel::kLighthill);
+BENCHMARK_CAPTURE(BM_Step, symplectic_lighthill, Integrator::kSymplectic, WaterModel::kLighthill);
 
 }  // namespace
 

@@ -90,16 +90,19 @@ TEST(Step, SemiImplicitSolvesTusSystemAsWrittenInSectionF) {
 
 TEST(Step, AllocatesNoHeapMemory) {
   const FishModel m = testing::DefaultModel();
-  for (Integrator integ : {Integrator::kSemiImplicit, Integrator::kSymplectic}) {
-    StepParams p;
-    p.integrator = integ;
-    Workspace ws(m);
-    FishState s = RestState(m);
-    SineDrive d;
-    const long before = g_allocations.load();
-    for (int k = 0; k < 500; ++k) ASSERT_TRUE(Step(m, p, SineDriveCommand(d, s.time), s, ws).ok());
-    EXPECT_EQ(g_allocations.load(), before) << IntegratorName(integ);
-  }
+  for (Integrator integ : {Integrator::kSemiImplicit, Integrator::kSymplectic})
+    for (WaterModel model : {WaterModel::kTu, WaterModel::kLighthill}) {
+      StepParams p;
+      p.integrator = integ;
+      p.water.model = model;
+      Workspace ws(m);
+      FishState s = RestState(m);
+      SineDrive d;
+      const long before = g_allocations.load();
+      for (int k = 0; k < 500; ++k)
+        ASSERT_TRUE(Step(m, p, SineDriveCommand(d, s.time), s, ws).ok());
+      EXPECT_EQ(g_allocations.load(), before) << IntegratorName(integ);
+    }
 }
 
 TEST(Step, IdenticalInputsGiveBitIdenticalStates) {

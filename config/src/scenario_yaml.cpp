@@ -37,7 +37,16 @@ SimulationDef ParseSimulation(const Doc& doc, const YAML::Node& node) {
 
 sim::WaterParams ParseWater(const Doc& doc, const YAML::Node& node) {
   sim::WaterParams w;
-  MapReader m(doc, node, "water", {"viscosity", "current"});
+  MapReader m(doc, node, "water", {"model", "viscosity", "current", "added_mass_beta", "density"});
+  if (auto v = m.Get("model"); v.IsDefined())
+    w.model = ReadChoice(doc, v, "water.model", {"tu", "lighthill"}) == 0
+                  ? sim::WaterModel::kTu
+                  : sim::WaterModel::kLighthill;
+  if (auto v = m.Get("added_mass_beta"); v.IsDefined())
+    w.added_mass_beta = ReadNumber(doc, v, "water.added_mass_beta", 0, 1, true);
+  if (auto v = m.Get("density"); v.IsDefined())
+    w.density =
+        ReadNumber(doc, v, "water.density (mass / length^3; 0 = neutral buoyancy)", 0, 1e12);
   if (auto v = m.Get("viscosity"); v.IsDefined())
     w.viscosity = ReadNumber(doc, v, "water.viscosity", 0, 1e12);
   if (auto v = m.Get("current"); v.IsDefined()) {
@@ -262,9 +271,12 @@ std::string ScenarioToYaml(const ScenarioDef& sc) {
       << "dt" << YAML::Value << internal::Num(sc.simulation.dt_s) << YAML::Key << "duration"
       << YAML::Value << internal::Num(sc.simulation.duration_s) << YAML::Key << "integrator"
       << YAML::Value << sim::IntegratorName(sc.simulation.integrator) << YAML::EndMap;
-  out << YAML::Key << "water" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
-      << "viscosity" << YAML::Value << internal::Num(sc.water.viscosity) << YAML::Key << "current"
-      << YAML::Value << YAML::Flow << YAML::BeginSeq << internal::Num(sc.water.current.x())
+  out << YAML::Key << "water" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "model"
+      << YAML::Value << (sc.water.model == sim::WaterModel::kTu ? "tu" : "lighthill") << YAML::Key
+      << "added_mass_beta" << YAML::Value << internal::Num(sc.water.added_mass_beta) << YAML::Key
+      << "density" << YAML::Value << internal::Num(sc.water.density) << YAML::Key << "viscosity"
+      << YAML::Value << internal::Num(sc.water.viscosity) << YAML::Key << "current" << YAML::Value
+      << YAML::Flow << YAML::BeginSeq << internal::Num(sc.water.current.x())
       << internal::Num(sc.water.current.y()) << internal::Num(sc.water.current.z()) << YAML::EndSeq
       << YAML::EndMap;
   const sim::ControllerParams& c = sc.controller;

@@ -30,7 +30,8 @@ bool Finite3(const std::array<double, 3>& p) {
 // surface), and the enclosed signed volume (divergence theorem) is positive. A per-face test
 // against the body centroid is not enough: the tail's top and bottom triangles face mostly
 // forward, away from the centroid's side.
-std::optional<Error> CheckClosedOutwardSkin(const std::vector<Face>& faces, const NodeMatrix& x) {
+std::optional<Error> CheckClosedOutwardSkin(const std::vector<Face>& faces, const NodeMatrix& x,
+                                            double& volume) {
   std::map<std::pair<int, int>, std::vector<std::pair<int, int>>> edges;  // -> (face, direction)
   for (size_t f = 0; f < faces.size(); ++f) {
     const Face& face = faces[f];
@@ -49,7 +50,7 @@ std::optional<Error> CheckClosedOutwardSkin(const std::vector<Face>& faces, cons
                   "; list every face's corners counter-clockwise as seen from outside");
   }
   // Volume = 1/3 sum over faces of (face centroid . area vector).
-  double volume = 0;
+  volume = 0;
   for (const Face& face : faces) volume += FaceMean(x, face).dot(FaceAreaVector(x, face)) / 3.0;
   if (!(volume > 0))
     return Fail("faces: the skin encloses a volume of ", volume,
@@ -231,7 +232,7 @@ Result<FishModel> BuildModel(const FishDef& def) {
       return Fail("face ", f, ": has zero area at rest");
     model.faces.push_back(face);
   }
-  if (auto err = CheckClosedOutwardSkin(model.faces, rest)) return *err;
+  if (auto err = CheckClosedOutwardSkin(model.faces, rest, model.skin_volume)) return *err;
 
   // Band pattern of the system matrix, built once: half-bandwidth and each unit's slots.
   // Storage is the lower band, row-major, (half_bandwidth + 1) entries per row, diagonal last.
@@ -250,6 +251,29 @@ Result<FishModel> BuildModel(const FishDef& def) {
   for (const Unit& u : model.units) {
     const int hi = std::max(u.i, u.j), lo = std::min(u.i, u.j);
     model.profile_first_column[hi] = std::min(model.profile_first_column[hi], lo);
+  }
+
+  // Backbone stations for the reactive water model (reference section o), tail to nose: the
+  // tail edge, the rings from the last to the first, the nose; each with its rest span d.
+  {
+    const std::vector<Vec3>& p = model.rest_positions;
+    BackboneStation tail;
+    tail.nodes = {def.tail[0], def.tail[1]};
+    tail.span = (model.rest_positions[def.tail[0]] - model.rest_positions[def.tail[1]]).norm();
+    model.stations.push_back(tail);
+    for (size_t r = def.rings.size(); r-- > 0;) {
+      const RingDef& ring = def.rings[r];
+      BackboneStation st;
+      st.nodes = {ring[0], ring[1], ring[2], ring[3]};
+      // Top pair to bottom pair.
+      st.span = 0.5 * (p[ring[0]] + p[ring[1]] - p[ring[2]] - p[ring[3]]).norm();
+      st.ring = static_cast<int>(r);
+      model.stations.push_back(st);
+    }
+    BackboneStation tip;
+    tip.nodes = {def.nose};
+    tip.span = 0.0;
+    model.stations.push_back(tip);
   }
 
   model.rings = def.rings;

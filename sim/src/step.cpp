@@ -1,5 +1,6 @@
 #include "fish/sim/step.h"
 
+#include <Eigen/Cholesky>
 #include <cmath>
 
 #include "fish/sim/unit_force.h"
@@ -42,6 +43,58 @@ void SymplecticVelocities(const FishModel& model, double dt, const FishState& st
     ws.next_velocities.row(i) =
         state.velocities.row(i) + h * (ws.unit_force.row(i) + ws.water_force.row(i));
   }
+}
+
+// Tu's scheme with the added mass of the reactive model (reference section o): the same system
+// as AssembleSemiImplicit with each node's mass m_i I replaced by m_i I + A_i (A_i its 3 x 3
+// added-mass block), so x, y and z couple and the solve is one 3n x 3n system banded in 3 x 3
+// blocks: diagonal blocks (m_i I + A_i)/dt + dt sum_j k_ij I, off-diagonal -dt k_ij I;
+// right-hand side F + (m_i I + A_i) v_i / dt.
+void AssembleLighthill(const FishModel& model, double dt, const FishState& state, Workspace& ws) {
+  BlockBandLdlt& a = ws.block_system;
+  a.SetZero();
+  const int n = model.num_nodes();
+  const double inv_dt = 1.0 / dt;
+  for (int i = 0; i < n; ++i) {
+    const double* am = ws.added_mass.data() + 9 * i;
+    const Vec3 vi = state.velocities.row(i).transpose();
+    Vec3 momentum = model.masses[i] * vi;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) {
+        a.Add(i, i, r, c, am[3 * r + c] * inv_dt);
+        momentum[r] += am[3 * r + c] * vi[c];
+      }
+      a.Add(i, i, r, r, model.masses[i] * inv_dt);
+    }
+    ws.next_velocities.row(i) = ws.unit_force.row(i) + ws.water_force.row(i) +
+                                ws.reactive_force.row(i) + inv_dt * momentum.transpose();
+  }
+  for (int u = 0; u < model.num_units(); ++u) {
+    const Unit& unit = model.units[u];
+    const double dk = dt * ws.stiffness[u];
+    const int hi = std::max(unit.i, unit.j), lo = std::min(unit.i, unit.j);
+    for (int r = 0; r < 3; ++r) {
+      a.Add(unit.i, unit.i, r, r, dk);
+      a.Add(unit.j, unit.j, r, r, dk);
+      a.Add(hi, lo, r, r, -dk);
+    }
+  }
+}
+
+// Symplectic Euler with the added mass: (m_i I + A_i)(v' - v) = dt F_i, one 3 x 3 solve a node.
+bool SymplecticLighthillVelocities(const FishModel& model, double dt, const FishState& state,
+                                   Workspace& ws) {
+  for (int i = 0; i < model.num_nodes(); ++i) {
+    Eigen::Matrix3d mass = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
+        ws.added_mass.data() + 9 * i);
+    mass.diagonal().array() += model.masses[i];
+    const Vec3 f =
+        (ws.unit_force.row(i) + ws.water_force.row(i) + ws.reactive_force.row(i)).transpose();
+    const Eigen::LLT<Eigen::Matrix3d> llt(mass);
+    if (llt.info() != Eigen::Success) return false;
+    ws.next_velocities.row(i) = state.velocities.row(i) + dt * llt.solve(f).transpose();
+  }
+  return true;
 }
 
 // Finite-value and unit-length checks on the candidate state at t + dt.
@@ -106,7 +159,11 @@ Workspace::Workspace(const FishModel& model)
       water_force(NodeMatrix::Zero(model.num_nodes(), 3)),
       next_velocities(NodeMatrix::Zero(model.num_nodes(), 3)),
       next_positions(NodeMatrix::Zero(model.num_nodes(), 3)),
-      system(model.num_nodes(), model.half_bandwidth, model.profile_first_column) {
+      system(model.num_nodes(), model.half_bandwidth, model.profile_first_column),
+      reactive_force(NodeMatrix::Zero(model.num_nodes(), 3)),
+      added_mass(static_cast<size_t>(9 * model.num_nodes()), 0.0),
+      reactive(model),
+      block_system(model.num_nodes(), model.half_bandwidth) {
   for (size_t u = 0; u < model.units.size(); ++u) rest_lengths[u] = model.units[u].rest_length;
 }
 
@@ -137,9 +194,26 @@ StepStatus Step(const FishModel& model, const StepParams& params, const MuscleCo
   // Water forces at t.
   ComputeWaterForces(model, state.positions, state.velocities, params.water, ws.water_force);
 
-  // Velocities at t + dt: assemble and solve (semi-implicit) or explicit update (symplectic).
+  // Reactive forces at t (Lighthill only).
   const double dt = params.dt;
-  if (params.integrator == Integrator::kSemiImplicit) {
+  if (params.water.model == WaterModel::kLighthill) {
+    ComputeReactiveForces(model, state.positions, state.velocities, params.water, ws.reactive,
+                          ws.reactive_force, ws.added_mass);
+    // Velocities at t + dt with the added mass: block solve or per-node 3 x 3 solves.
+    if (params.integrator == Integrator::kSemiImplicit) {
+      AssembleLighthill(model, dt, state, ws);
+      const int bad_row = ws.block_system.Factor();
+      if (bad_row >= 0) {
+        status.kind = FailureKind::kNotPositiveDefinite;
+        status.node = bad_row;
+        return status;
+      }
+      ws.block_system.Solve(ws.next_velocities);
+    } else if (!SymplecticLighthillVelocities(model, dt, state, ws)) {
+      status.kind = FailureKind::kNotPositiveDefinite;
+      return status;
+    }
+  } else if (params.integrator == Integrator::kSemiImplicit) {
     AssembleSemiImplicit(model, dt, state, ws);
     const int bad_row = ws.system.Factor();
     if (bad_row >= 0) {

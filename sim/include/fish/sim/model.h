@@ -38,6 +38,13 @@ struct Face {
   int num_corners = 4;           ///< Distinct corners: 3 or 4.
 };
 
+/// A station of the backbone used by the reactive water model (reference section o).
+struct BackboneStation {
+  std::vector<int> nodes;  ///< Nodes whose mean position is the station (1, 2 or 4).
+  double span = 0.0;       ///< Dorsal-ventral span d at rest, length units (0 at the nose).
+  int ring = -1;           ///< Ring index, or -1 for the tail edge and the nose.
+};
+
 /// Where one unit's entries live in the band storage of the 23 x 23 system matrix.
 struct UnitBandSlots {
   int ii = 0;  ///< Offset of the (i,i) diagonal entry.
@@ -49,15 +56,18 @@ struct UnitBandSlots {
 struct FishModel {
   std::vector<Vec3> rest_positions;  ///< Rest positions (after body_length scaling), length units.
   std::vector<double> masses;        ///< Node masses, mass units.
-  std::vector<double> inverse_masses;     ///< 1 / mass.
-  std::vector<Unit> units;                ///< All units.
-  std::vector<Muscle> muscles;            ///< All muscle units.
-  std::vector<Face> faces;                ///< Outer faces.
-  std::vector<RingDef> rings;             ///< Cross-section rings, head to tail.
-  int nose = 0;                           ///< Nose node.
-  std::array<int, 2> tail{0, 0};          ///< Tail-fin tips (top, bottom).
-  double total_mass = 0.0;                ///< Sum of node masses, mass units.
-  double body_length = 0.0;               ///< Nose-to-tail extent along x at rest, length units.
+  std::vector<double> inverse_masses;  ///< 1 / mass.
+  std::vector<Unit> units;             ///< All units.
+  std::vector<Muscle> muscles;         ///< All muscle units.
+  std::vector<Face> faces;             ///< Outer faces.
+  std::vector<RingDef> rings;          ///< Cross-section rings, head to tail.
+  int nose = 0;                        ///< Nose node.
+  std::array<int, 2> tail{0, 0};       ///< Tail-fin tips (top, bottom).
+  double total_mass = 0.0;             ///< Sum of node masses, mass units.
+  double body_length = 0.0;            ///< Nose-to-tail extent along x at rest, length units.
+  double skin_volume = 0.0;            ///< Volume enclosed by the faces at rest, length units^3.
+  /// Backbone stations: the tail edge first, then the rings from the last to the first, the nose.
+  std::vector<BackboneStation> stations;
   int half_bandwidth = 0;                 ///< max |i - j| over units.
   std::vector<UnitBandSlots> band_slots;  ///< Per unit, its slots in the band system matrix.
   /// Skyline profile of the system matrix: per node i, the smallest j <= i that shares a unit

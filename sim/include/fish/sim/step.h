@@ -10,8 +10,10 @@
 #include <vector>
 
 #include "fish/sim/band_ldlt.h"
+#include "fish/sim/block_band_ldlt.h"
 #include "fish/sim/model.h"
 #include "fish/sim/muscle.h"
+#include "fish/sim/reactive_force.h"
 #include "fish/sim/result.h"
 #include "fish/sim/state.h"
 #include "fish/sim/water_force.h"
@@ -90,6 +92,10 @@ struct Workspace {
   NodeMatrix next_velocities;        ///< Right-hand side, then the solved velocities at t + dt.
   NodeMatrix next_positions;         ///< Positions at t + dt.
   BandLdlt system;                   ///< The semi-implicit system matrix (band storage).
+  NodeMatrix reactive_force;         ///< Lighthill: explicit reactive forces at t, force units.
+  std::vector<double> added_mass;    ///< Lighthill: per-node 3 x 3 added-mass blocks, mass units.
+  ReactiveScratch reactive;          ///< Lighthill: per-station scratch.
+  BlockBandLdlt block_system;        ///< Lighthill: the 3n x 3n system in 3 x 3 blocks.
 };
 
 /// Advances state by params.dt under the given muscle command. On success the state holds the

@@ -9,8 +9,21 @@
 
 namespace fish::sim {
 
+/// Which hydrodynamic force acts on the fish.
+enum class WaterModel {
+  kTu,         ///< Tu's resistive face law only (reference section m).
+  kLighthill,  ///< Tu's face law plus Lighthill's reactive force on the backbone (section o).
+};
+
 /// The water around the fish.
 struct WaterParams {
+  WaterModel model = WaterModel::kTu;  ///< Force model.
+  /// Lighthill: three-dimensional correction beta of the added mass, in (0, 1] (section o: 0.5
+  /// was free of self-excitation in the prototype).
+  double added_mass_beta = 0.5;
+  /// Lighthill: water density rho, mass units / length units^3; 0 = neutral buoyancy, the fish's
+  /// mass over its skin volume (0.312 for the section m fish).
+  double density = 0.0;
   /// Viscosity factor mu of the face law, mass units / length units^3 (f = mu A v^2 has units of
   /// force); >= 0, 0 = no water.
   /// Section m's code uses 1 for its fish.

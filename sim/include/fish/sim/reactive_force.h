@@ -1,0 +1,43 @@
+#pragma once
+/// \file
+/// Lighthill's reactive (elongated-body) force on the fish's backbone (reference section o;
+/// Lighthill 1971, Proc. R. Soc. B 179:125; Candelier, Boyer & Leroyer 2011, J. Fluid Mech.).
+
+#include <vector>
+
+#include "fish/sim/model.h"
+#include "fish/sim/types.h"
+#include "fish/sim/water_force.h"
+
+namespace fish::sim {
+
+/// Per-station scratch of the reactive kernel, allocated once (one entry per backbone station).
+struct ReactiveScratch {
+  explicit ReactiveScratch(const FishModel& model);
+  std::vector<Vec3> c, c_dot;  ///< Station position and velocity.
+  std::vector<Vec3> t, n;      ///< Unit tangent (toward the nose) and lateral normal (right).
+  std::vector<Vec3> n_dot;     ///< Rate of the normal, 1/s.
+  std::vector<Vec3> q;         ///< Momentum flux m u w n - m w^2 t / 2 at each station.
+  std::vector<double> m, ds;   ///< Added mass per length, and each station's share of length.
+  std::vector<double> w;       ///< Lateral relative velocity v . n.
+};
+
+/// Density used by the reactive force: params.density, or the model's neutral buoyancy
+/// (total mass / skin volume) when that is 0.
+double ReactiveDensity(const FishModel& model, const WaterParams& water);
+
+/// Reactive-force kernel (reference section o). At each backbone station, with v the station
+/// velocity minus the current, u = v . t, w = v . n and added mass per length
+/// m = beta (pi/4) rho d^2, the force per length is f = -d/dt(m w n) + d/ds(m u w n - m w^2 t / 2).
+/// The part -m (a . n) n is an added mass: each station's m ds n n^T is lumped equally onto its
+/// nodes' 3 x 3 blocks in added_mass (9 doubles per node, row-major, mass units) for the implicit
+/// solve. The rest is explicit and goes to force (per node, force units): -m ds ((v . n_dot) n +
+/// w n_dot) from the rotating normal, and the flux term, the difference of the flux between the
+/// midpoints around each station, which sums over the body to -(m u w n - m w^2 t / 2) at the
+/// tail edge (m = 0 at the nose). Writes both outputs whole.
+void ComputeReactiveForces(const FishModel& model, const NodeMatrix& positions,
+                           const NodeMatrix& velocities, const WaterParams& water,
+                           ReactiveScratch& scratch, NodeMatrix& force,
+                           std::vector<double>& added_mass);
+
+}  // namespace fish::sim

@@ -1,0 +1,117 @@
+#include "fish/sim/reactive_force.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace fish::sim {
+namespace {
+
+Vec3 Mean(const NodeMatrix& a, const std::vector<int>& nodes) {
+  Vec3 s = Vec3::Zero();
+  for (int k : nodes) s += a.row(k).transpose();
+  return s / static_cast<double>(nodes.size());
+}
+
+// Right-minus-left vector of a ring (RingDef order: top-right, top-left, bottom-left,
+// bottom-right) and its rate.
+Vec3 RingLateral(const NodeMatrix& a, const RingDef& r) {
+  return 0.5 * (a.row(r[0]) + a.row(r[3]) - a.row(r[1]) - a.row(r[2])).transpose();
+}
+
+}  // namespace
+
+ReactiveScratch::ReactiveScratch(const FishModel& model)
+    : c(model.stations.size()),
+      c_dot(model.stations.size()),
+      t(model.stations.size()),
+      n(model.stations.size()),
+      n_dot(model.stations.size()),
+      q(model.stations.size()),
+      m(model.stations.size()),
+      ds(model.stations.size()),
+      w(model.stations.size()) {}
+
+double ReactiveDensity(const FishModel& model, const WaterParams& water) {
+  return water.density > 0 ? water.density : model.total_mass / model.skin_volume;
+}
+
+void ComputeReactiveForces(const FishModel& model, const NodeMatrix& x, const NodeMatrix& v,
+                           const WaterParams& water, ReactiveScratch& s, NodeMatrix& force,
+                           std::vector<double>& added_mass) {
+  force.setZero();
+  std::fill(added_mass.begin(), added_mass.end(), 0.0);
+  const int count = static_cast<int>(model.stations.size());
+  const double rho = ReactiveDensity(model, water);
+  const double coeff = water.added_mass_beta * 0.25 * std::numbers::pi * rho;
+
+  // Station positions and velocities.
+  for (int j = 0; j < count; ++j) {
+    s.c[j] = Mean(x, model.stations[j].nodes);
+    s.c_dot[j] = Mean(v, model.stations[j].nodes);
+    s.m[j] = coeff * model.stations[j].span * model.stations[j].span;
+  }
+  // Lengths: each station owns half of each neighbouring segment.
+  for (int j = 0; j < count; ++j) s.ds[j] = 0;
+  for (int j = 0; j + 1 < count; ++j) {
+    const double l = (s.c[j + 1] - s.c[j]).norm();
+    s.ds[j] += 0.5 * l;
+    s.ds[j + 1] += 0.5 * l;
+  }
+  // Tangent toward the nose (central differences, one-sided at the ends), normal and rates.
+  for (int j = 0; j < count; ++j) {
+    const int a = j == 0 ? 0 : j - 1, b = j + 1 == count ? j : j + 1;
+    const Vec3 q = s.c[b] - s.c[a], q_dot = s.c_dot[b] - s.c_dot[a];
+    const double qn = q.norm();
+    const Vec3 t = q / qn;
+    const Vec3 t_dot = (q_dot - t * t.dot(q_dot)) / qn;
+    // Raw lateral direction: the ring's right-minus-left; at the tail edge t x (top - bottom); at
+    // the nose the first ring's.
+    const BackboneStation& st = model.stations[j];
+    Vec3 r, r_dot;
+    if (st.ring >= 0) {
+      r = RingLateral(x, model.rings[st.ring]);
+      r_dot = RingLateral(v, model.rings[st.ring]);
+    } else if (j == 0) {
+      const Vec3 d = (x.row(st.nodes[0]) - x.row(st.nodes[1])).transpose();
+      const Vec3 d_dot = (v.row(st.nodes[0]) - v.row(st.nodes[1])).transpose();
+      r = t.cross(d);
+      r_dot = t_dot.cross(d) + t.cross(d_dot);
+    } else {
+      r = RingLateral(x, model.rings.front());
+      r_dot = RingLateral(v, model.rings.front());
+    }
+    const Vec3 p = r - t * r.dot(t);
+    const Vec3 p_dot = r_dot - t * (r_dot.dot(t) + r.dot(t_dot)) - t_dot * r.dot(t);
+    const double pn = p.norm();
+    s.t[j] = t;
+    s.n[j] = p / pn;
+    s.n_dot[j] = (p_dot - s.n[j] * s.n[j].dot(p_dot)) / pn;
+    // Relative velocity and the momentum flux m u w n - m w^2 t / 2.
+    const Vec3 rel = s.c_dot[j] - water.current;
+    const double u = rel.dot(t);
+    s.w[j] = rel.dot(s.n[j]);
+    s.q[j] = s.m[j] * s.w[j] * (u * s.n[j] - 0.5 * s.w[j] * t);
+  }
+  // Station forces, shared equally among each station's nodes.
+  for (int j = 0; j < count; ++j) {
+    const Vec3 rel = s.c_dot[j] - water.current;
+    // Explicit part of -d/dt(m w n): -m ((v . n_dot) n + w n_dot), times the station's length.
+    Vec3 f = -s.m[j] * s.ds[j] * (rel.dot(s.n_dot[j]) * s.n[j] + s.w[j] * s.n_dot[j]);
+    // Flux: Q at the midpoint toward the nose minus Q at the midpoint toward the tail; the body
+    // ends at the tail edge (station 0) and the nose (Q = 0 there, m = 0).
+    const Vec3 ahead = j + 1 < count ? 0.5 * (s.q[j] + s.q[j + 1]) : s.q[j];
+    const Vec3 behind = j > 0 ? 0.5 * (s.q[j - 1] + s.q[j]) : s.q[j];
+    f += ahead - behind;
+    const std::vector<int>& nodes = model.stations[j].nodes;
+    const double share = 1.0 / static_cast<double>(nodes.size());
+    const double ma = s.m[j] * s.ds[j] * share;
+    for (int k : nodes) {
+      force.row(k) += (share * f).transpose();
+      double* block = added_mass.data() + 9 * k;
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) block[3 * r + c] += ma * s.n[j][r] * s.n[j][c];
+    }
+  }
+}
+
+}  // namespace fish::sim
