@@ -134,11 +134,6 @@ std::vector<sim::ScheduleEntry> ParseSchedule(const Doc& doc, const YAML::Node& 
   return out;
 }
 
-// Splits overrides into those for the fish file ("fish.x=...") and those for the scenario.
-struct Overrides {
-  std::vector<std::pair<std::string, std::pair<std::vector<std::string>, std::string>>> items;
-};
-
 ScenarioDef Parse(const std::string& path, const std::vector<std::string>& overrides) {
   Doc doc(path);
   YAML::Node root = internal::LoadYamlFile(doc);

@@ -91,8 +91,8 @@ std::string Num(double v);
 /// Loads a file's YAML; syntax errors and unreadable files become FILE:LINE:COL errors.
 YAML::Node LoadYamlFile(const Doc& doc);
 
-/// Applies one "key.path=value" override to the tree rooted at root. prefix_len: number of leading
-/// path components to skip (the "fish." of a fish-file override).
+/// Applies one override, already split into path and value, to the tree rooted at root (a
+/// fish-file override arrives with its leading "fish" removed); text is the whole --set text.
 void ApplyOverride(Doc& doc, YAML::Node root, const std::string& text,
                    const std::vector<std::string>& path, const std::string& value);
 /// Splits "a.b.c=v" into ({a, b, c}, v); an error when malformed.

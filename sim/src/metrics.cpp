@@ -116,8 +116,11 @@ Vec3 TailTip(const FishModel& model, const FishState& state) {
 }
 
 double TailLateralOffset(const FishModel& model, const FishState& state) {
-  const BodyFrame f = ComputeBodyFrame(model, state);
-  return (TailTip(model, state) - f.origin).dot(f.right);
+  return TailLateralOffset(model, state, ComputeBodyFrame(model, state));
+}
+
+double TailLateralOffset(const FishModel& model, const FishState& state, const BodyFrame& frame) {
+  return (TailTip(model, state) - frame.origin).dot(frame.right);
 }
 
 }  // namespace fish::sim

@@ -194,6 +194,13 @@ StepStatus Step(const FishModel& model, const StepParams& params, const MuscleCo
   // Water forces at t.
   ComputeWaterForces(model, state.positions, state.velocities, params.water, ws.water_force);
 
+  // A factorisation that met a non-positive pivot fails the step at that node (row).
+  auto not_positive_definite = [&status](int row) {
+    status.kind = FailureKind::kNotPositiveDefinite;
+    status.node = row;
+    return status;
+  };
+
   // Reactive forces at t (Lighthill only).
   const double dt = params.dt;
   if (params.water.model == WaterModel::kLighthill) {
@@ -202,25 +209,15 @@ StepStatus Step(const FishModel& model, const StepParams& params, const MuscleCo
     // Velocities at t + dt with the added mass: block solve or per-node 3 x 3 solves.
     if (params.integrator == Integrator::kSemiImplicit) {
       AssembleLighthill(model, dt, state, ws);
-      const int bad_row = ws.block_system.Factor();
-      if (bad_row >= 0) {
-        status.kind = FailureKind::kNotPositiveDefinite;
-        status.node = bad_row;
-        return status;
-      }
+      if (const int bad_row = ws.block_system.Factor(); bad_row >= 0)
+        return not_positive_definite(bad_row);
       ws.block_system.Solve(ws.next_velocities);
     } else if (!SymplecticLighthillVelocities(model, dt, state, ws)) {
-      status.kind = FailureKind::kNotPositiveDefinite;
-      return status;
+      return not_positive_definite(-1);
     }
   } else if (params.integrator == Integrator::kSemiImplicit) {
     AssembleSemiImplicit(model, dt, state, ws);
-    const int bad_row = ws.system.Factor();
-    if (bad_row >= 0) {
-      status.kind = FailureKind::kNotPositiveDefinite;
-      status.node = bad_row;
-      return status;
-    }
+    if (const int bad_row = ws.system.Factor(); bad_row >= 0) return not_positive_definite(bad_row);
     ws.system.Solve(ws.next_velocities);
   } else {
     SymplecticVelocities(model, dt, state, ws);

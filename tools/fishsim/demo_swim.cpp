@@ -40,7 +40,8 @@ SwimSummary RunDemoSwim(const fish::sim::FishModel& model, const fish::sim::Step
       break;
     }
     // Heading, unwrapped across the +-pi cut.
-    const double yaw = fish::sim::ComputeAttitude(fish::sim::ComputeBodyFrame(model, state)).yaw;
+    const fish::sim::BodyFrame frame = fish::sim::ComputeBodyFrame(model, state);
+    const double yaw = fish::sim::ComputeAttitude(frame).yaw;
     const double d = fish::sim::AngleStep(yaw_prev, yaw);
     yaw_unwrapped += d;
     yaw_prev = yaw;
@@ -50,7 +51,7 @@ SwimSummary RunDemoSwim(const fish::sim::FishModel& model, const fish::sim::Step
       t_half = state.time;
     }
     if (state.step >= half) {
-      const double tail = fish::sim::TailLateralOffset(model, state);
+      const double tail = fish::sim::TailLateralOffset(model, state, frame);
       if (state.step == half) tail_min = tail_max = tail;
       tail_min = std::min(tail_min, tail);
       tail_max = std::max(tail_max, tail);

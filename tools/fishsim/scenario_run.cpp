@@ -167,14 +167,15 @@ RunOutcome RunScenario(const fish::config::ScenarioDef& sc, const ScenarioRunOpt
       break;
     }
     // Heading, unwrapped across the +-pi cut.
-    const double y = fish::sim::ComputeAttitude(fish::sim::ComputeBodyFrame(model, state)).yaw;
+    const fish::sim::BodyFrame frame = fish::sim::ComputeBodyFrame(model, state);
+    const double y = fish::sim::ComputeAttitude(frame).yaw;
     const double d = fish::sim::AngleStep(yaw_prev, y);
     yaw += d;
     yaw_prev = y;
     if (state.step % record_every == 0) {
       ts.push_back(state.time);
       yaws.push_back(yaw);
-      tail.push_back(fish::sim::TailLateralOffset(model, state));
+      tail.push_back(fish::sim::TailLateralOffset(model, state, frame));
       com_path.push_back(fish::sim::CenterOfMass(model, state));
       swimming.push_back(action == fish::sim::Action::kSwim);
     }

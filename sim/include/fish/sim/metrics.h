@@ -58,5 +58,7 @@ Vec3 TailTip(const FishModel& model, const FishState& state);
 /// Lateral offset of the tail tip from the body axis, (tail tip - origin) . right, length units;
 /// positive = to the fish's right.
 double TailLateralOffset(const FishModel& model, const FishState& state);
+/// The same with the state's body frame already computed.
+double TailLateralOffset(const FishModel& model, const FishState& state, const BodyFrame& frame);
 
 }  // namespace fish::sim
