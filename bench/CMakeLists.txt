@@ -13,3 +13,8 @@ if(EXISTS "${FISH_PEERS_DIR}/ms.cpp")
 else()
   message(STATUS "bench: no peer at ${FISH_PEERS_DIR}/ms.cpp; peer_ms not built")
 endif()
+
+# Display: tessellation and headless frames (render/README.md, README "Display").
+add_executable(fishsim_render_bench render_bench.cpp)
+target_link_libraries(fishsim_render_bench PRIVATE fish::render_gl benchmark::benchmark fish_warnings)
+target_compile_definitions(fishsim_render_bench PRIVATE GL_GLEXT_PROTOTYPES)

@@ -58,3 +58,9 @@ target_include_directories(golden_test PRIVATE ${CMAKE_SOURCE_DIR}/tools)
 target_link_libraries(golden_test PRIVATE fish::config nlohmann_json::nlohmann_json GTest::gtest_main fish_warnings)
 target_compile_definitions(golden_test PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(golden_test DISCOVERY_TIMEOUT 60)
+
+# The display skin (render/surface, no GL).
+add_executable(skin_test skin_test.cpp)
+target_link_libraries(skin_test PRIVATE fish::render_surface GTest::gtest_main fish_warnings)
+target_include_directories(skin_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(skin_test DISCOVERY_TIMEOUT 60)

@@ -16,6 +16,12 @@ add_executable(fishsim
   fishsim/csv_compare.cpp
   fishsim/checkpoint.cpp
   fishsim/scenario_run.cpp
+  fishsim/live_sim.cpp
+  fishsim/display_options.cpp
+  fishsim/fish_painter.cpp
+  fishsim/video_writer.cpp
+  fishsim/trajectory_plot.cpp
+  fishsim/cmd_render.cpp
 )
 target_include_directories(fishsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(fishsim PRIVATE fish::sim fish::config CLI11::CLI11 nlohmann_json::nlohmann_json fish_warnings)
+target_link_libraries(fishsim PRIVATE fish::sim fish::config fish::render_gl CLI11::CLI11 nlohmann_json::nlohmann_json fish_warnings)

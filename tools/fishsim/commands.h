@@ -17,5 +17,6 @@ void RegisterStableDt(CLI::App& app, int* exit_code);
 void RegisterRun(CLI::App& app, int* exit_code);
 void RegisterGaitTable(CLI::App& app, int* exit_code);
 void RegisterCompare(CLI::App& app, int* exit_code);
+void RegisterRender(CLI::App& app, int* exit_code);
 
 }  // namespace fishsim

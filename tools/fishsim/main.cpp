@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   fishsim::RegisterRun(app, &exit_code);
   fishsim::RegisterGaitTable(app, &exit_code);
   fishsim::RegisterCompare(app, &exit_code);
+  fishsim::RegisterRender(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -102,7 +102,7 @@ struct ControllerState {
 /// of the step and the heading (yaw, radians, unwrapped, left positive) observed then.
 class MotorController {
  public:
-  /// params and schedule must already be valid (ValidateController).
+  /// params and schedule must already be valid (the scenario loader checks them).
   MotorController(ControllerParams params, std::vector<ScheduleEntry> schedule);
 
   /// The command for the step starting at t (s), of length dt (s).
@@ -118,6 +118,13 @@ class MotorController {
   void Restore(ControllerState state) { s_ = std::move(state); }
   /// The drive the swim map gives a speed command: (frequency Hz, depth).
   SwimMapPoint SwimDrive(double speed) const;
+  /// Starts a command now, at time t (s), as a schedule entry would (interactive control; the
+  /// schedule's later entries still start at their times). e.at_s is ignored.
+  void Command(const ScheduleEntry& e, double t) { Begin(e, t); }
+  /// The parameters in use.
+  const ControllerParams& params() const { return params_; }
+  /// Replaces the parameters (live tuning); p must be valid (as the scenario loader checks).
+  void SetParams(ControllerParams p) { params_ = std::move(p); }
 
  private:
   void Begin(const ScheduleEntry& e, double t);

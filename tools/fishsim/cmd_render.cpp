@@ -1,0 +1,228 @@
+// fishsim render: a scenario drawn headless (EGL surfaceless) to a PNG at one time, or to an MP4
+// video (frames piped to ffmpeg), and/or the top-view trajectory plot.
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "fish/config/scenario.h"
+#include "fish/render/gl/egl_context.h"
+#include "fishsim/cli_options.h"
+#include "fishsim/commands.h"
+#include "fishsim/display_options.h"
+#include "fishsim/fish_painter.h"
+#include "fishsim/live_sim.h"
+#include "fishsim/trajectory_plot.h"
+#include "fishsim/video_writer.h"
+
+namespace fishsim {
+namespace {
+
+struct RenderArgs {
+  std::string scenario;
+  std::vector<std::string> sets;
+  std::string png, video, plot;
+  double time_s = -1;      // < 0: the scenario's end
+  double duration_s = -1;  // < 0: the whole scenario
+  double fps = 30;
+  bool quiet = false;
+  DisplayOptions display;
+};
+
+// The folder a file will be written into must exist (checked before any work).
+bool ParentExists(const std::string& path, const char* option) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  std::error_code ec;
+  if (!parent.empty() && !std::filesystem::is_directory(parent, ec)) {
+    std::cerr << "fishsim render: " << option << " " << path << ": the folder " << parent.string()
+              << " does not exist\n";
+    return false;
+  }
+  return true;
+}
+
+void Progress(int done, int total, double wall_s) {
+  constexpr int kWidth = 30;
+  const int filled = total > 0 ? done * kWidth / total : kWidth;
+  std::fprintf(stderr, "\rrender: [%.*s%*s] %3d%%  frame %d/%d  %.1f frames/s", filled,
+               "##############################", kWidth - filled, "",
+               total > 0 ? 100 * done / total : 100, done, total, wall_s > 0 ? done / wall_s : 0.0);
+}
+
+int Run(RenderArgs& a) {
+  if (a.png.empty() && a.video.empty() && a.plot.empty()) {
+    std::cerr << "fishsim render: nothing to write: give --png FILE, --video FILE.mp4 and/or "
+                 "--plot FILE (see fishsim render --help)\n";
+    return kExitBadInput;
+  }
+  auto sc = fish::config::LoadScenarioFile(a.scenario, a.sets);
+  if (!sc.ok()) {
+    std::cerr << sc.error().message << "\n";
+    return kExitBadInput;
+  }
+  const double duration = sc.value().simulation.duration_s;
+  if (a.time_s > duration) {
+    std::cerr << "fishsim render: --time " << a.time_s << " is after the scenario's end ("
+              << "simulation.duration = " << duration << " s)\n";
+    return kExitBadInput;
+  }
+  if (a.duration_s > duration) {
+    std::cerr << "fishsim render: --duration " << a.duration_s << " is longer than the scenario ("
+              << "simulation.duration = " << duration << " s)\n";
+    return kExitBadInput;
+  }
+  if (!ResolveDisplayOptions(a.display, "render")) return kExitBadInput;
+  if (!a.video.empty() && (a.display.width % 2 != 0 || a.display.height % 2 != 0)) {
+    std::cerr << "fishsim render: --size " << a.display.size
+              << ": a video needs an even width and height (H.264, yuv420p)\n";
+    return kExitBadInput;
+  }
+  for (auto [path, option] :
+       {std::pair{&a.png, "--png"}, std::pair{&a.video, "--video"}, std::pair{&a.plot, "--plot"}})
+    if (!path->empty() && !ParentExists(*path, option)) return kExitBadInput;
+  if (!a.video.empty()) {
+    const std::string why = VideoWriter::Check();
+    if (!why.empty()) {
+      std::cerr << "fishsim render: --video: " << why << "\n";
+      return kExitBadInput;
+    }
+  }
+
+  LiveSim sim(sc.value());
+  std::shared_ptr<fish::render::gl::EglContext> context;
+  std::unique_ptr<FishPainter> painter;
+  std::unique_ptr<fish::render::gl::OffscreenTarget> target;
+  if (!a.png.empty() || !a.video.empty()) {
+    auto c = fish::render::gl::EglContext::Create();
+    if (!c.ok()) {
+      std::cerr << "fishsim render: " << c.error().message << "\n";
+      return kExitBadInput;
+    }
+    context = c.value();
+    painter = FishPainter::Create(sim, a.display);
+    if (!painter) return kExitBadInput;
+    // One target serves both outputs: multisampled when only a picture is made.
+    const int samples = a.display.samples > 0 ? a.display.samples : (a.video.empty() ? 4 : 1);
+    auto t = fish::render::gl::OffscreenTarget::Create(a.display.width, a.display.height, samples);
+    if (!t.ok()) {
+      std::cerr << "fishsim render: " << t.error().message << "\n";
+      return kExitBadInput;
+    }
+    target = std::move(t.value());
+  }
+  auto diverged = [&](const std::string& failure) {
+    std::cerr << "\nfishsim render: the simulation diverged at t = " << sim.state().time
+              << " s: " << failure << "\n";
+    return kExitDiverged;
+  };
+
+  if (!a.video.empty()) {
+    const double length = a.duration_s >= 0 ? a.duration_s : duration;
+    const int frames = std::max(1, static_cast<int>(std::floor(length * a.fps + 1e-9)) + 1);
+    VideoWriter writer;
+    std::string why = writer.Open(a.video, a.display.width, a.display.height, a.fps);
+    if (!why.empty()) {
+      std::cerr << "fishsim render: --video " << a.video << ": " << why << "\n";
+      return kExitBadInput;
+    }
+    std::vector<std::uint8_t> rgb;
+    const auto wall0 = std::chrono::steady_clock::now();
+    for (int f = 0; f < frames; ++f) {
+      const std::string failure = sim.AdvanceTo(f / a.fps);
+      if (!failure.empty()) {
+        writer.Abort();
+        return diverged(failure);
+      }
+      target->Bind();
+      painter->Paint(sim, painter->ViewCamera(sim), a.display.width, a.display.height);
+      target->ReadRgbBottomUp(&rgb);
+      if (!writer.Write(rgb)) {
+        writer.Abort();
+        std::cerr << "\nfishsim render: --video " << a.video
+                  << ": ffmpeg stopped accepting frames\n";
+        return kExitBadInput;
+      }
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      if (!a.quiet && (f % 5 == 0 || f + 1 == frames)) Progress(f + 1, frames, wall);
+    }
+    why = writer.Finish();
+    if (!a.quiet) std::fprintf(stderr, "\n");
+    if (!why.empty()) {
+      std::cerr << "fishsim render: --video " << a.video << ": " << why << "\n";
+      return kExitBadInput;
+    }
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    std::cout << "video: " << a.video << " (" << frames << " frames, " << a.display.width << "x"
+              << a.display.height << " at " << a.fps << " fps, " << length << " s simulated, "
+              << wall << " s wall)\n";
+    if (!a.png.empty() || !a.plot.empty()) sim.Reset();
+  }
+
+  if (!a.png.empty()) {
+    const double t = a.time_s >= 0 ? a.time_s : duration;
+    const std::string failure = sim.AdvanceTo(t);
+    if (!failure.empty()) return diverged(failure);
+    target->Bind();
+    painter->Paint(sim, painter->ViewCamera(sim), a.display.width, a.display.height);
+    auto w = fish::render::WritePng(a.png, target->ReadImage());
+    if (!w.ok()) {
+      std::cerr << "fishsim render: --png " << w.error().message << "\n";
+      return kExitBadInput;
+    }
+    std::cout << "png: " << a.png << " (t = " << sim.state().time << " s, " << a.display.width
+              << "x" << a.display.height << ", view " << a.display.view << ")\n";
+  }
+
+  if (!a.plot.empty()) {
+    sim.Reset();
+    const std::string failure = sim.AdvanceTo(duration);
+    if (!failure.empty()) return diverged(failure);
+    auto w = fish::render::WritePng(
+        a.plot, PlotTrajectory(sim, a.display.width, a.display.height,
+                               std::filesystem::path(a.scenario).filename().string()));
+    if (!w.ok()) {
+      std::cerr << "fishsim render: --plot " << w.error().message << "\n";
+      return kExitBadInput;
+    }
+    std::cout << "plot: " << a.plot << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void RegisterRender(CLI::App& app, int* exit_code) {
+  auto* cmd = app.add_subcommand(
+      "render",
+      "draw a scenario headless (no display or GPU needed: Mesa's EGL surfaceless platform):\n"
+      "a PNG of one moment (--png, at --time), an MP4 video (--video, frames at --fps piped to\n"
+      "ffmpeg) and/or a top-view plot of the path (--plot). The camera keeps the centre of mass\n"
+      "in the middle. Exit 0 done, 2 bad input (nothing is written), 3 the simulation diverged.");
+  auto* a = new RenderArgs();
+  cmd->add_option("SCENARIO", a->scenario, "scenario file (.yaml)")->required();
+  cmd->add_option("--set", a->sets, "override a scenario value, KEY.PATH=VALUE (as in run)")
+      ->take_all();
+  cmd->add_option("--png", a->png, "write the picture at --time to this PNG file");
+  cmd->add_option("--time", a->time_s, "simulated time of the --png picture, s (default: the end)")
+      ->check(NonNegative());
+  cmd->add_option("--video", a->video,
+                  "write an H.264 MP4 video (ffmpeg) of the scenario from t = 0 to this file");
+  cmd->add_option("--fps", a->fps, "video frames per simulated second")
+      ->check(CLI::Range(1.0, 240.0))
+      ->capture_default_str();
+  cmd->add_option("--duration", a->duration_s,
+                  "simulated seconds of video (default: the whole scenario)")
+      ->check(Positive());
+  cmd->add_option("--plot", a->plot,
+                  "write a top-view plot of the whole run's path (heading ticks every second, "
+                  "turns marked) to this PNG file, at --size");
+  cmd->add_flag("--quiet", a->quiet, "no progress bar");
+  AddDisplayOptions(cmd, a->display);
+  cmd->callback([=] { *exit_code = Run(*a); });
+}
+
+}  // namespace fishsim

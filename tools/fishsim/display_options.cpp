@@ -1,0 +1,66 @@
+#include "fishsim/display_options.h"
+
+#include <cstdio>
+#include <iostream>
+
+#include "fish/render/texture.h"
+#include "fishsim/cli_options.h"
+
+namespace fishsim {
+
+void AddDisplayOptions(CLI::App* cmd, DisplayOptions& o) {
+  cmd->add_option("--size", o.size, "picture size WIDTHxHEIGHT, pixels")->capture_default_str();
+  cmd->add_option("--view", o.view,
+                  "camera: side (from the fish's right, nose to the right), top (from above, "
+                  "x to the right, the fish's left up), front (from ahead) or follow (behind "
+                  "and above, turning with the fish); all keep the centre of mass in the middle")
+      ->check(CLI::IsMember({"side", "top", "front", "follow"}))
+      ->capture_default_str();
+  cmd->add_option("--distance", o.distance_bl,
+                  "camera distance from the centre of mass, body lengths")
+      ->check(Positive())
+      ->capture_default_str();
+  cmd->add_option("--texture", o.texture_file,
+                  "skin texture, PNG or JPEG: a side view of a fish, nose to the left, filling "
+                  "the picture (default: a texture generated in code)");
+  cmd->add_option("--samples", o.samples,
+                  "multisampling anti-aliasing samples, 1 = off; default 4 for a picture, 1 for "
+                  "video (4 costs about 2.3x the frame time on llvmpipe; README, Display)")
+      ->check(CLI::Range(1, 16));
+  cmd->add_flag("--wireframe", o.wireframe, "draw the skin's triangles as lines");
+  cmd->add_flag("--no-fins", o.no_fins, "hide the dorsal, anal and pectoral fins");
+  cmd->add_flag("--no-texture", o.no_texture, "a plain grey skin");
+  cmd->add_flag("--no-floor", o.no_floor, "hide the floor grid (one body length per square)");
+  cmd->add_flag("--nodes", o.nodes,
+                "overlay the nodes and units (cross grey, other green, muscles blue to red by "
+                "activation)");
+  cmd->add_flag("--trail", o.trail, "draw the path of the centre of mass");
+}
+
+bool ResolveDisplayOptions(DisplayOptions& o, const char* command) {
+  int w = 0, h = 0;
+  char rest = 0;
+  if (std::sscanf(o.size.c_str(), "%dx%d%c", &w, &h, &rest) != 2 || w < 16 || h < 16 || w > 8192 ||
+      h > 8192) {
+    std::cerr << "fishsim " << command << ": --size " << o.size
+              << ": expected WIDTHxHEIGHT in pixels, each 16 to 8192 (e.g. 1280x720)\n";
+    return false;
+  }
+  o.width = w;
+  o.height = h;
+  o.view_mode = *fish::render::ParseViewMode(o.view);  // checked by CLI11
+  return true;
+}
+
+std::optional<fish::render::Image> LoadSkinTexture(const DisplayOptions& o,
+                                                   const fish::render::SkinMesh& rest_mesh) {
+  if (o.texture_file.empty()) return fish::render::GenerateFishTexture(rest_mesh);
+  auto im = fish::render::LoadImage(o.texture_file);
+  if (!im.ok()) {
+    std::cerr << "fishsim: --texture " << im.error().message << "\n";
+    return std::nullopt;
+  }
+  return im.value();
+}
+
+}  // namespace fishsim

@@ -1,0 +1,54 @@
+#pragma once
+// Options shared by fishsim render and fishsim view: picture size, view, skin texture and what
+// to draw.
+
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+
+#include "fish/render/camera.h"
+#include "fish/render/gl/renderer.h"
+#include "fish/render/image.h"
+#include "fish/render/skin_mesh.h"
+
+namespace fishsim {
+
+/// Values of the display options.
+struct DisplayOptions {
+  std::string size = "1280x720";  ///< WIDTHxHEIGHT, pixels.
+  std::string view = "side";      ///< side, top, front or follow.
+  std::string texture_file;       ///< PNG or JPEG; empty = the generated default texture.
+  double distance_bl = 1.6;       ///< Camera distance, body lengths.
+  int samples = 0;                ///< Multisampling (1 = off, 0 = 4 for a picture, 1 for video).
+  bool no_texture = false, no_fins = false, no_floor = false;
+  bool wireframe = false, nodes = false, trail = false;
+
+  int width = 0, height = 0;                                         ///< Parsed from size.
+  fish::render::ViewMode view_mode = fish::render::ViewMode::kSide;  ///< Parsed from view.
+
+  /// The draw switches.
+  fish::render::gl::DrawOptions Draw() const {
+    fish::render::gl::DrawOptions d;
+    d.texture = !no_texture;
+    d.fins = !no_fins;
+    d.floor = !no_floor;
+    d.wireframe = wireframe;
+    d.nodes = nodes;
+    d.trail = trail;
+    return d;
+  }
+};
+
+/// Adds --size, --view, --texture, --distance, --samples and the draw flags.
+void AddDisplayOptions(CLI::App* cmd, DisplayOptions& o);
+
+/// Parses size and view into width, height and view_mode; on error prints one message naming
+/// the option and returns false.
+bool ResolveDisplayOptions(DisplayOptions& o, const char* command);
+
+/// The skin texture: the file's, or the default one painted for the rest mesh. On error prints
+/// the message (FILE: why) and returns nullopt.
+std::optional<fish::render::Image> LoadSkinTexture(const DisplayOptions& o,
+                                                   const fish::render::SkinMesh& rest_mesh);
+
+}  // namespace fishsim
