@@ -56,14 +56,25 @@ TEST(ReactiveForce, HeavingAddedMassIsLateralAndSumsTheStations) {
   Reactive r;
   const FishState s = RestState(r.model);
   r.Run(s, Lighthill());
-  // At rest every normal is +z: the added mass acts on lateral (z) motion only, with the total
-  // m ds summed over the stations.
-  double zz = 0, other = 0, expected = 0;
+  // At rest every normal is +z: the added mass acts on lateral (z) motion only, and its total is
+  // the exact integral of m(s) = beta (pi/4) rho d(s)^2 along the backbone with the span linear
+  // between stations: over a segment of length l between spans a and b, l (a^2 + a b + b^2) / 3.
+  double zz = 0, other = 0, lumped = 0, expected = 0;
   for (int i = 0; i < 23; ++i)
     for (int k = 0; k < 9; ++k) (k == 8 ? zz : other) += std::abs(r.added_mass[9 * i + k]);
-  for (size_t j = 0; j < r.model.stations.size(); ++j) expected += r.scratch.m[j] * r.scratch.ds[j];
+  const double coeff = 0.5 * 0.25 * std::numbers::pi * ReactiveDensity(r.model, Lighthill());
+  const double x[7] = {-26, -22, -20, -15, -10, -5, 0};  // tail edge, rings 5..1, nose
+  for (int j = 0; j + 1 < 7; ++j) {
+    const double a = r.model.stations[j].span, b = r.model.stations[j + 1].span;
+    expected += coeff * (x[j + 1] - x[j]) * (a * a + a * b + b * b) / 3.0;
+  }
+  for (size_t j = 0; j < r.model.stations.size(); ++j) lumped += r.scratch.lumped[j];
+  EXPECT_NEAR(lumped, expected, 1e-12 * expected);
   EXPECT_NEAR(zz, expected, 1e-12 * expected);
   EXPECT_LT(other, 1e-12 * expected);
+  // The fin: ring 5 (span 1.6) to the tail edge (span 6) over 4 length units; the edge's half
+  // holds 4/2 (d^2 + d D / 2 + D^2 / 12) with d = 6, D = -4.4, not the 36 x 2 of a constant span.
+  EXPECT_NEAR(r.scratch.lumped[0], coeff * 2.0 * (36 - 0.5 * 6 * 4.4 + 4.4 * 4.4 / 12), 1e-12);
   // m = beta (pi/4) rho d^2 at the widest ring (d = 6).
   EXPECT_NEAR(r.scratch.m[4],
               0.5 * 0.25 * std::numbers::pi * ReactiveDensity(r.model, Lighthill()) * 36, 1e-12);

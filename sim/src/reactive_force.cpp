@@ -28,6 +28,7 @@ ReactiveScratch::ReactiveScratch(const FishModel& model)
       n_dot(model.stations.size()),
       q(model.stations.size()),
       m(model.stations.size()),
+      lumped(model.stations.size()),
       ds(model.stations.size()),
       w(model.stations.size()) {}
 
@@ -50,12 +51,21 @@ void ComputeReactiveForces(const FishModel& model, const NodeMatrix& x, const No
     s.c_dot[j] = Mean(v, model.stations[j].nodes);
     s.m[j] = coeff * model.stations[j].span * model.stations[j].span;
   }
-  // Lengths: each station owns half of each neighbouring segment.
-  for (int j = 0; j < count; ++j) s.ds[j] = 0;
+  // Lengths: each station owns half of each neighbouring segment. Its lumped added mass is the
+  // integral of m(s) over that share, with the span d(s) linear between stations (the skin's
+  // faces are planar between rings, and the fin's span grows linearly from ring 5 to the edge):
+  // over the half of a segment of length l next to a station of span d_j, with d_k the
+  // neighbour's span and D = d_k - d_j,
+  //   int m ds = beta (pi/4) rho (l/2) (d_j^2 + d_j D / 2 + D^2 / 12).
+  for (int j = 0; j < count; ++j) s.ds[j] = s.lumped[j] = 0;
   for (int j = 0; j + 1 < count; ++j) {
     const double l = (s.c[j + 1] - s.c[j]).norm();
     s.ds[j] += 0.5 * l;
     s.ds[j + 1] += 0.5 * l;
+    const double da = model.stations[j].span, db = model.stations[j + 1].span;
+    const double dd = db - da;
+    s.lumped[j] += coeff * 0.5 * l * (da * da + 0.5 * da * dd + dd * dd / 12.0);
+    s.lumped[j + 1] += coeff * 0.5 * l * (db * db - 0.5 * db * dd + dd * dd / 12.0);
   }
   // Tangent toward the nose (central differences, one-sided at the ends), normal and rates.
   for (int j = 0; j < count; ++j) {
@@ -96,7 +106,7 @@ void ComputeReactiveForces(const FishModel& model, const NodeMatrix& x, const No
   for (int j = 0; j < count; ++j) {
     const Vec3 rel = s.c_dot[j] - water.current;
     // Explicit part of -d/dt(m w n): -m ((v . n_dot) n + w n_dot), times the station's length.
-    Vec3 f = -s.m[j] * s.ds[j] * (rel.dot(s.n_dot[j]) * s.n[j] + s.w[j] * s.n_dot[j]);
+    Vec3 f = -s.lumped[j] * (rel.dot(s.n_dot[j]) * s.n[j] + s.w[j] * s.n_dot[j]);
     // Flux: Q at the midpoint toward the nose minus Q at the midpoint toward the tail; the body
     // ends at the tail edge (station 0) and the nose (Q = 0 there, m = 0).
     const Vec3 ahead = j + 1 < count ? 0.5 * (s.q[j] + s.q[j + 1]) : s.q[j];
@@ -104,7 +114,7 @@ void ComputeReactiveForces(const FishModel& model, const NodeMatrix& x, const No
     f += ahead - behind;
     const std::vector<int>& nodes = model.stations[j].nodes;
     const double share = 1.0 / static_cast<double>(nodes.size());
-    const double ma = s.m[j] * s.ds[j] * share;
+    const double ma = s.lumped[j] * share;
     for (int k : nodes) {
       force.row(k) += (share * f).transpose();
       double* block = added_mass.data() + 9 * k;

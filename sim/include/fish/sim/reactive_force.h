@@ -18,7 +18,9 @@ struct ReactiveScratch {
   std::vector<Vec3> t, n;      ///< Unit tangent (toward the nose) and lateral normal (right).
   std::vector<Vec3> n_dot;     ///< Rate of the normal, 1/s.
   std::vector<Vec3> q;         ///< Momentum flux m u w n - m w^2 t / 2 at each station.
-  std::vector<double> m, ds;   ///< Added mass per length, and each station's share of length.
+  std::vector<double> m;       ///< Added mass per length at the station, mass / length.
+  std::vector<double> lumped;  ///< Added mass lumped on the station (m integrated over ds), mass.
+  std::vector<double> ds;      ///< The station's share of the backbone's length, length units.
   std::vector<double> w;       ///< Lateral relative velocity v . n.
 };
 
