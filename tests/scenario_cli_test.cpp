@@ -89,7 +89,8 @@ TEST_F(ScenarioCli, EveryShippedScenarioRuns) {
         << e.path();
     ++count;
   }
-  EXPECT_EQ(count, 6);  // cruise, sprint, turn_left, turn_right, zigzag, glide
+  // cruise, sprint, turn_left, turn_right, zigzag, glide, lighthill_cruise, lighthill_sprint
+  EXPECT_EQ(count, 8);
 }
 
 TEST_F(ScenarioCli, RunsAreByteIdentical) {

@@ -97,4 +97,33 @@ TEST(SwimBehaviour, GlidingFishCoastsAndSlows) {
   EXPECT_GT(s["distance_bl"].get<double>(), 10 * cruising * 0.9);  // it coasted on
 }
 
+// Issue 6's biology targets under Lighthill's reactive water (config/scenarios/lighthill_cruise.yaml,
+// its 20 s run: figures over the settled second half): over commands 0.3-1.0 (1-3 Hz) Strouhal
+// 0.2-0.4, stride 0.4-0.8 body lengths per beat, tail amplitude 0.1-0.3 body lengths peak to
+// peak, speed rising strictly, and the tail beating at the drive frequency (no self-excitation).
+TEST(SwimBehaviour, LighthillCruiseMeetsTheBiologyTargets) {
+  // The scenario's swim map: 1.0 Hz at command 0.3 to 3.0 Hz at 1.0, linearly.
+  double prev = 0;
+  for (double cmd : {0.3, 0.5, 0.7, 0.85, 1.0}) {
+    const auto s =
+        RunScenarioFile("lighthill_cruise.yaml", {"schedule.0.speed=" + std::to_string(cmd)});
+    ASSERT_TRUE(s["complete"].get<bool>()) << cmd << ": " << s.value("failure", "");
+    const double hz = 1.0 + (cmd - 0.3) / 0.7 * 2.0;
+    EXPECT_NEAR(s["tail_beat_frequency_hz"].get<double>(), hz, 0.01 * hz) << cmd;
+    const double st = s["strouhal"].get<double>();
+    const double stride = s["stride_length_bl"].get<double>();
+    const double amplitude = s["tail_beat_amplitude_bl"].get<double>();
+    EXPECT_GE(st, 0.2) << cmd;
+    EXPECT_LE(st, 0.4) << cmd;
+    EXPECT_GE(stride, 0.4) << cmd;
+    EXPECT_LE(stride, 0.8) << cmd;
+    EXPECT_GE(amplitude, 0.1) << cmd;
+    EXPECT_LE(amplitude, 0.3) << cmd;
+    const double u = s["mean_speed_bl_per_s"].get<double>();
+    EXPECT_GT(u, prev) << "speed command " << cmd;
+    prev = u;
+    EXPECT_LT(std::abs(s["heading_change_deg"].get<double>()), 2.0) << cmd;
+  }
+}
+
 }  // namespace

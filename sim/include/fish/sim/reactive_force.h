@@ -31,10 +31,11 @@ double ReactiveDensity(const FishModel& model, const WaterParams& water);
 /// Reactive-force kernel (reference section o). At each backbone station, with v the station
 /// velocity minus the current, u = v . t, w = v . n and added mass per length
 /// m = beta (pi/4) rho d^2, the force per length is f = -d/dt(m w n) + d/ds(m u w n - m w^2 t / 2).
-/// The part -m (a . n) n is an added mass: each station's m ds n n^T is lumped equally onto its
-/// nodes' 3 x 3 blocks in added_mass (9 doubles per node, row-major, mass units) for the implicit
-/// solve. The rest is explicit and goes to force (per node, force units): -m ds ((v . n_dot) n +
-/// w n_dot) from the rotating normal, and the flux term, the difference of the flux between the
+/// The part -m (a . n) n is an added mass: each station's M n n^T, with M the integral of m(s)
+/// over the station's share of the backbone (the span linear between stations), is lumped
+/// equally onto its nodes' 3 x 3 blocks in added_mass (9 doubles per node, row-major, mass
+/// units) for the implicit solve. The rest is explicit and goes to force (per node, force
+/// units): -M ((v . n_dot) n + w n_dot) from the rotating normal, and the flux term, the difference of the flux between the
 /// midpoints around each station, which sums over the body to -(m u w n - m w^2 t / 2) at the
 /// tail edge (m = 0 at the nose). Writes both outputs whole.
 void ComputeReactiveForces(const FishModel& model, const NodeMatrix& positions,
