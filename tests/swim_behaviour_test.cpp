@@ -97,10 +97,11 @@ TEST(SwimBehaviour, GlidingFishCoastsAndSlows) {
   EXPECT_GT(s["distance_bl"].get<double>(), 10 * cruising * 0.9);  // it coasted on
 }
 
-// Issue 6's biology targets under Lighthill's reactive water (config/scenarios/lighthill_cruise.yaml,
-// its 20 s run: figures over the settled second half): over commands 0.3-1.0 (1-3 Hz) Strouhal
-// 0.2-0.4, stride 0.4-0.8 body lengths per beat, tail amplitude 0.1-0.3 body lengths peak to
-// peak, speed rising strictly, and the tail beating at the drive frequency (no self-excitation).
+// Issue 6's biology targets under Lighthill's reactive water
+// (config/scenarios/lighthill_cruise.yaml, its 20 s run: figures over the settled second half):
+// over commands 0.3-1.0 (1-3 Hz) Strouhal 0.2-0.4, stride 0.4-0.8 body lengths per beat, tail
+// amplitude 0.1-0.3 body lengths peak to peak, speed rising strictly, and the tail beating at the
+// drive frequency (no self-excitation).
 TEST(SwimBehaviour, LighthillCruiseMeetsTheBiologyTargets) {
   // The scenario's swim map: 1.0 Hz at command 0.3 to 3.0 Hz at 1.0, linearly.
   double prev = 0;

@@ -35,9 +35,9 @@ double ReactiveDensity(const FishModel& model, const WaterParams& water);
 /// over the station's share of the backbone (the span linear between stations), is lumped
 /// equally onto its nodes' 3 x 3 blocks in added_mass (9 doubles per node, row-major, mass
 /// units) for the implicit solve. The rest is explicit and goes to force (per node, force
-/// units): -M ((v . n_dot) n + w n_dot) from the rotating normal, and the flux term, the difference of the flux between the
-/// midpoints around each station, which sums over the body to -(m u w n - m w^2 t / 2) at the
-/// tail edge (m = 0 at the nose). Writes both outputs whole.
+/// units): -M ((v . n_dot) n + w n_dot) from the rotating normal, and the flux term, the difference
+/// of the flux between the midpoints around each station, which sums over the body to -(m u w n - m
+/// w^2 t / 2) at the tail edge (m = 0 at the nose). Writes both outputs whole.
 void ComputeReactiveForces(const FishModel& model, const NodeMatrix& positions,
                            const NodeMatrix& velocities, const WaterParams& water,
                            ReactiveScratch& scratch, NodeMatrix& force,
