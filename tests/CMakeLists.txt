@@ -64,3 +64,12 @@ add_executable(skin_test skin_test.cpp)
 target_link_libraries(skin_test PRIVATE fish::render_surface GTest::gtest_main fish_warnings)
 target_include_directories(skin_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(skin_test DISCOVERY_TIMEOUT 60)
+
+# fishsim render and view (headless EGL; the viewer under xvfb-run).
+add_executable(render_cli_test render_cli_test.cpp)
+target_link_libraries(render_cli_test PRIVATE fish::render_surface GTest::gtest_main fish_warnings)
+target_compile_definitions(render_cli_test PRIVATE FISHSIM_EXE="$<TARGET_FILE:fishsim>"
+                                                   FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_include_directories(render_cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_dependencies(render_cli_test fishsim)
+gtest_discover_tests(render_cli_test DISCOVERY_TIMEOUT 60)

@@ -22,6 +22,14 @@ add_executable(fishsim
   fishsim/video_writer.cpp
   fishsim/trajectory_plot.cpp
   fishsim/cmd_render.cpp
+  fishsim/cmd_view.cpp
 )
 target_include_directories(fishsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(fishsim PRIVATE fish::sim fish::config fish::render_gl CLI11::CLI11 nlohmann_json::nlohmann_json fish_warnings)
+
+# The viewer: GLFW (only here) and Dear ImGui with its GLFW and OpenGL 3 backends.
+find_package(glfw3 3.3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL GLX)
+target_link_libraries(fishsim PRIVATE glfw PkgConfig::IMGUI OpenGL::GLX ${CMAKE_DL_LIBS})

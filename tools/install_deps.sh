@@ -10,6 +10,11 @@ packages=(
   nlohmann-json3-dev     # fishsim JSON output
   libgtest-dev           # tests
   libbenchmark-dev       # bench
+  libglm-dev libstb-dev  # render: matrices, PNG/JPEG
+  libegl-dev libopengl-dev libgl-dev libglx-dev libegl-mesa0 libglx-mesa0 libgl1-mesa-dri  # GL
+  libglfw3-dev libimgui-dev  # fishsim view
+  ffmpeg                 # fishsim render --video
+  xvfb xauth             # the viewer's test (xvfb-run)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -32,3 +32,7 @@ for sc in config/scenarios/*.yaml; do
 JSON
   echo "golden: $name ($(($(wc -l < "tests/golden/$name.csv") - 1)) rows, state $hash)" >&2
 done
+# The golden picture of the headless renderer (render_cli_test compares against it).
+mkdir -p tests/golden/render
+$fishsim render config/scenarios/cruise.yaml --png tests/golden/render/cruise_side_t5.png \
+  --time 5 --size 320x180 >&2

@@ -18,5 +18,6 @@ void RegisterRun(CLI::App& app, int* exit_code);
 void RegisterGaitTable(CLI::App& app, int* exit_code);
 void RegisterCompare(CLI::App& app, int* exit_code);
 void RegisterRender(CLI::App& app, int* exit_code);
+void RegisterView(CLI::App& app, int* exit_code);
 
 }  // namespace fishsim

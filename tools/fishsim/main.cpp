@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   fishsim::RegisterGaitTable(app, &exit_code);
   fishsim::RegisterCompare(app, &exit_code);
   fishsim::RegisterRender(app, &exit_code);
+  fishsim::RegisterView(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

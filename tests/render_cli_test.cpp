@@ -1,0 +1,224 @@
+// fishsim render and view, run as a user would: headless PNG (size, the fish where expected, a
+// golden image), video (frame count), the trajectory plot, a texture file, the draw switches,
+// bad input (exit 2, nothing written), and the viewer under xvfb-run.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include "exec_util.h"
+#include "fish/render/image.h"
+
+namespace fish::testing {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kSrc = FISH_SOURCE_DIR;
+const std::string kCruise = kSrc + "/config/scenarios/cruise.yaml";
+const std::string kGolden = kSrc + "/tests/golden/render/cruise_side_t5.png";
+
+class RenderCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("fishsim_render_" + std::to_string(getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string P(const std::string& name) const { return (dir_ / name).string(); }
+  ExecResult Run(const std::string& args) const { return Exec(args, dir_); }
+  // Files in the scratch folder other than captured stderr.
+  int FileCount() const {
+    int n = 0;
+    for (const auto& e : fs::directory_iterator(dir_))
+      if (e.path().filename().string().rfind("stderr_", 0) != 0) ++n;
+    return n;
+  }
+  fs::path dir_;
+};
+
+// Largest colour difference of a pixel from a reference, 0-255.
+int Diff(const render::Image& im, int x, int y, const std::uint8_t* ref) {
+  const std::uint8_t* p = im.at(x, y);
+  int d = 0;
+  for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int{p[c]} - int{ref[c]}));
+  return d;
+}
+
+// Fraction of pixels in [x0,x1) x [y0,y1) that differ from the same row's leftmost pixel (the
+// background gradient) by more than 40.
+double ForegroundFraction(const render::Image& im, int x0, int x1, int y0, int y1) {
+  int n = 0, fg = 0;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x, ++n) fg += Diff(im, x, y, im.at(0, y)) > 40;
+  return static_cast<double>(fg) / n;
+}
+
+TEST_F(RenderCli, PngHeadlessShowsTheFishInTheMiddle) {
+  const ExecResult r =
+      Run("render " + kCruise + " --png " + P("f.png") + " --time 5 --size 320x180 --no-floor");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("t = 5 s"), std::string::npos) << r.out;
+  auto im = render::LoadImage(P("f.png"));
+  ASSERT_TRUE(im.ok()) << im.error().message;
+  EXPECT_EQ(im.value().width, 320);
+  EXPECT_EQ(im.value().height, 180);
+  // The side view keeps the centre of mass in the middle: the fish fills much of the middle
+  // band and none of the picture's top and bottom strips.
+  EXPECT_GT(ForegroundFraction(im.value(), 120, 200, 84, 96), 0.7);
+  EXPECT_LT(ForegroundFraction(im.value(), 0, 320, 0, 20), 0.01);
+  EXPECT_LT(ForegroundFraction(im.value(), 0, 320, 160, 180), 0.01);
+  EXPECT_FALSE(fs::exists(P("f.png.tmp")));
+}
+
+TEST_F(RenderCli, PngMatchesTheGoldenImage) {
+  // tests/golden/render/cruise_side_t5.png: regenerate with tools/update_goldens.sh (README).
+  const ExecResult r =
+      Run("render " + kCruise + " --png " + P("f.png") + " --time 5 --size 320x180");
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto got = render::LoadImage(P("f.png"));
+  auto want = render::LoadImage(kGolden);
+  ASSERT_TRUE(got.ok() && want.ok()) << kGolden;
+  ASSERT_EQ(got.value().width, want.value().width);
+  ASSERT_EQ(got.value().height, want.value().height);
+  // Rasterisation may differ by a pixel along edges between Mesa builds: compare the mean
+  // difference and the share of pixels that differ visibly.
+  double sum = 0;
+  int off = 0;
+  const int n = got.value().width * got.value().height;
+  for (int y = 0; y < got.value().height; ++y)
+    for (int x = 0; x < got.value().width; ++x) {
+      const int d = Diff(got.value(), x, y, want.value().at(x, y));
+      sum += d;
+      off += d > 48;
+    }
+  EXPECT_LT(sum / n, 2.0);
+  EXPECT_LT(static_cast<double>(off) / n, 0.01);
+}
+
+TEST_F(RenderCli, DrawSwitchesChangeThePicture) {
+  const std::string base = "render " + kCruise + " --time 3 --size 200x120 --no-floor --png ";
+  ASSERT_EQ(Run(base + P("a.png")).status, 0);
+  for (const char* flag : {"--wireframe", "--no-fins", "--nodes", "--no-texture", "--trail",
+                           "--view top", "--view front", "--view follow"}) {
+    const ExecResult r = Run(base + P("b.png") + " " + flag);
+    ASSERT_EQ(r.status, 0) << flag << ": " << r.err;
+    EXPECT_NE(Slurp(P("a.png")), Slurp(P("b.png"))) << flag << " changed nothing";
+  }
+}
+
+TEST_F(RenderCli, TextureFileIsMappedOntoTheSkin) {
+  ASSERT_TRUE(render::WritePng(P("red.png"), render::Image::Filled(64, 32, 3, 220, 20, 20)).ok());
+  const ExecResult r = Run("render " + kCruise + " --time 2 --size 320x180 --no-floor --texture " +
+                           P("red.png") + " --png " + P("f.png"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const render::Image im = render::LoadImage(P("f.png")).value();
+  // The middle of the body is lit red: red well above green and blue.
+  const std::uint8_t* p = im.at(160, 92);
+  EXPECT_GT(int{p[0]}, int{p[1]} + 40) << int{p[0]} << " " << int{p[1]} << " " << int{p[2]};
+  EXPECT_GT(int{p[0]}, int{p[2]} + 40);
+}
+
+TEST_F(RenderCli, VideoHasOneFramePerStepOfOneOverFps) {
+  const ExecResult r = Run("render " + kCruise + " --video " + P("v.mp4") +
+                           " --duration 1 --fps 10 --size 160x90 --quiet");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("11 frames"), std::string::npos) << r.out;
+  ASSERT_TRUE(fs::exists(P("v.mp4")));
+  EXPECT_FALSE(fs::exists(P("v.mp4.tmp")));
+  const std::string probe =
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=nb_read_frames,width,height -of csv=p=0 " +
+      P("v.mp4") + " > " + P("probe.txt");
+  ASSERT_EQ(std::system(probe.c_str()), 0);
+  EXPECT_EQ(Slurp(P("probe.txt")), "160,90,11\n");
+}
+
+TEST_F(RenderCli, PlotDrawsThePath) {
+  const ExecResult r = Run("render " + kSrc + "/config/scenarios/zigzag.yaml --plot " + P("p.png") +
+                           " --size 640x360");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const render::Image im = render::LoadImage(P("p.png")).value();
+  EXPECT_EQ(im.width, 640);
+  int path = 0, turn_start = 0;
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x) {
+      const std::uint8_t* p = im.at(x, y);
+      path += p[0] == 30 && p[1] == 90 && p[2] == 170;
+      turn_start += p[0] == 40 && p[1] == 170 && p[2] == 60;
+    }
+  EXPECT_GT(path, 500);        // the blue path
+  EXPECT_GT(turn_start, 100);  // green turn-start dots (zigzag turns four times)
+}
+
+struct BadRender {
+  const char* args;  // after "render"; {out} is the scratch folder
+  const char* message;
+};
+
+class BadRenderInput : public RenderCli, public ::testing::WithParamInterface<BadRender> {};
+
+TEST_P(BadRenderInput, ExitsTwoAndWritesNothing) {
+  std::string args = GetParam().args;
+  for (size_t at; (at = args.find("{out}")) != std::string::npos;)
+    args.replace(at, 5, dir_.string());
+  for (size_t at; (at = args.find("{cruise}")) != std::string::npos;) args.replace(at, 8, kCruise);
+  const ExecResult r = Run("render " + args);
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find(GetParam().message), std::string::npos) << r.err;
+  EXPECT_EQ(FileCount(), 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BadRenderInput,
+    ::testing::Values(
+        BadRender{"{cruise}", "nothing to write"},
+        BadRender{"{cruise} --png {out}/a.png --size 10x10", "--size 10x10"},
+        BadRender{"{cruise} --png {out}/a.png --size big", "expected WIDTHxHEIGHT"},
+        BadRender{"{cruise} --video {out}/a.mp4 --size 321x180", "even width and height"},
+        BadRender{"{cruise} --png {out}/a.png --time 999", "after the scenario's end"},
+        BadRender{"{cruise} --video {out}/a.mp4 --duration 999", "longer than the scenario"},
+        BadRender{"{cruise} --png {out}/no/such/a.png", "does not exist"},
+        BadRender{"{cruise} --png {out}/a.png --texture {out}/none.png", "none.png"},
+        BadRender{"{cruise} --png {out}/a.png --view sideways", "--view"},
+        BadRender{"{out}/missing.yaml --png {out}/a.png", "missing.yaml"},
+        BadRender{"{cruise} --png {out}/a.png --set water.viscosity=-1", "viscosity"}));
+
+bool HaveXvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
+
+TEST_F(RenderCli, ViewerRunsUnderXvfbAndSavesARunnableScenario) {
+  ASSERT_TRUE(HaveXvfb()) << "xvfb-run is needed (tools/install_deps.sh installs xvfb)";
+  const std::string exe = FISHSIM_EXE;
+  const std::string cmd =
+      "cd " + dir_.string() + " && xvfb-run -a -s '-screen 0 800x600x24' " + exe + " view " +
+      kCruise + " --size 640x360 --frames 30 --keys up,left,n,w,s --save " + P("saved.yaml") +
+      " --screenshot " + P("shot.png") + " > " + P("view.txt") + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << Slurp(P("view.txt"));
+  // 30 frames of 1/30 s of simulated time each, and S (the last key) saved the scenario.
+  const std::string out = Slurp(P("view.txt"));
+  const size_t at = out.find("view: t = ");
+  ASSERT_NE(at, std::string::npos) << out;
+  EXPECT_NEAR(std::stod(out.substr(at + 10)), 1.0, 0.01) << out;
+  EXPECT_NE(out.find("(saved " + P("saved.yaml") + ")"), std::string::npos) << out;
+  const render::Image shot = render::LoadImage(P("shot.png")).value();
+  EXPECT_EQ(shot.width, 640);
+  EXPECT_EQ(shot.height, 360);
+  const std::string saved = Slurp(P("saved.yaml"));
+  EXPECT_NE(saved.find("controller:"), std::string::npos) << saved;
+  const ExecResult run =
+      Run("run " + P("saved.yaml") + " --out " + P("out") + " --quiet --set simulation.duration=1");
+  EXPECT_EQ(run.status, 0) << run.err;
+}
+
+TEST_F(RenderCli, ViewerRefusesUnknownKeysBeforeOpeningAWindow) {
+  const ExecResult r = Run("view " + kCruise + " --keys up,q");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("unknown key 'q'"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace fish::testing
