@@ -104,6 +104,38 @@ TEST(MotorController, TurnEndsAtItsTargetAndHandsBackToSwimming) {
               0.05);
 }
 
+// The held-bend turn (turn_bend, turn_tail_bias): front and middle hold their turn side at
+// turn_bend x the depth, the back beats between bias x depth and min(1, (bias + 1) x depth) on the
+// turn side, and every far side relaxes.
+TEST(MotorController, HeldBendTurnHoldsTheFrontAndBeatsTheTailAroundABias) {
+  ControllerParams p;
+  p.turn_bend = 0.8;
+  p.turn_tail_bias = 0.5;
+  p.turn_depth = 0.6;
+  p.turn_frequency_hz = 4;
+  for (Side side : {Side::kLeft, Side::kRight}) {
+    const Side far = side == Side::kLeft ? Side::kRight : Side::kLeft;
+    MotorController c(
+        p, {{0.0, Action::kSwim, 0.6, Side::kLeft, 0}, {1.0, Action::kTurn, 0.6, side, 90}});
+    const double dt = 0.001;
+    double lo = 1, hi = 0;
+    for (double t = 0; t < 3; t += dt) {
+      const MuscleCommand cmd = c.Update(t, dt, 0.0);  // never gets there: the turn goes on
+      if (t < 1.3) continue;                           // past the slew-limited change
+      ASSERT_EQ(c.action(), Action::kTurn);
+      for (int seg : {0, 1}) {
+        EXPECT_NEAR(cmd.at(seg, side), 0.8 * 0.6, 1e-12) << t;
+        EXPECT_EQ(cmd.at(seg, far), 0.0) << t;
+      }
+      EXPECT_EQ(cmd.at(2, far), 0.0) << t;
+      lo = std::min(lo, cmd.at(2, side));
+      hi = std::max(hi, cmd.at(2, side));
+    }
+    EXPECT_NEAR(lo, 0.5 * 0.6, 1e-3);
+    EXPECT_NEAR(hi, std::min(1.0, 1.5 * 0.6), 1e-3);
+  }
+}
+
 TEST(MotorController, SwimMapInterpolatesLinearly) {
   ControllerParams p;
   p.swim_map = {{0.0, 1.0, 0.0}, {0.5, 2.0, 0.8}, {1.0, 2.5, 1.0}};

@@ -89,8 +89,9 @@ TEST_F(ScenarioCli, EveryShippedScenarioRuns) {
         << e.path();
     ++count;
   }
-  // cruise, sprint, turn_left, turn_right, zigzag, glide, lighthill_cruise, lighthill_sprint
-  EXPECT_EQ(count, 8);
+  // cruise, sprint, turn_left, turn_right, zigzag, glide, lighthill_cruise, lighthill_sprint,
+  // lighthill_turn_left, lighthill_turn_right, lighthill_zigzag
+  EXPECT_EQ(count, 11);
 }
 
 TEST_F(ScenarioCli, RunsAreByteIdentical) {
@@ -210,6 +211,10 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"SwimMapNotIncreasing",
                 ReplaceLine(4, "controller: {swim_map: [[0, 1, 0], [0, 2, 1]]}"), 4,
                 "larger than the previous"},
+        BadCase{"TurnBendTooLarge", ReplaceLine(4, "controller: {turn_bend: 1.5}"), 4,
+                "controller.turn_bend must be in [0, 1]"},
+        BadCase{"TurnTailBiasNegative", ReplaceLine(4, "controller: {turn_tail_bias: -0.1}"), 4,
+                "controller.turn_tail_bias must be in [0, 1]"},
         BadCase{"SwimMapNotCovering",
                 ReplaceLine(4, "controller: {swim_map: [[0, 1, 0], [0.5, 2, 1]]}"), 4,
                 "from speed 0 to speed 1"},

@@ -127,4 +127,32 @@ TEST(SwimBehaviour, LighthillCruiseMeetsTheBiologyTargets) {
   }
 }
 
+// Issue 6's turn target under Lighthill's reactive water
+// (config/scenarios/lighthill_turn_left.yaml: cruise at 0.6, the turn at 8 s, 18 s): 15 to 180
+// degrees both ways within 10 degrees, and 180 degrees in at most 8 tail beats, counted at the
+// cruise beat frequency (1.86 Hz, measured).
+TEST(SwimBehaviour, LighthillTurnsAreAccurateAndQuick) {
+  for (const char* side : {"left", "right"}) {
+    for (double angle : {15.0, 45.0, 90.0, 180.0}) {
+      const auto s = RunScenarioFile("lighthill_turn_left.yaml",
+                                     {"schedule.1.direction=" + std::string(side),
+                                      "schedule.1.angle=" + std::to_string(angle)});
+      ASSERT_TRUE(s["complete"].get<bool>()) << side << " " << angle;
+      const auto& turn = s["turns"][0];
+      const double sign = std::string(side) == "left" ? 1.0 : -1.0;
+      EXPECT_EQ(turn["commanded_deg"].get<double>(), sign * angle);
+      EXPECT_NEAR(turn["achieved_deg"].get<double>(), sign * angle, 10.0) << side << " " << angle;
+      EXPECT_FALSE(turn["timed_out"].get<bool>());
+      // The beats are counted at the cruise beat frequency of speed 0.6.
+      EXPECT_NEAR(s["tail_beat_frequency_hz"].get<double>(), 1.857, 0.02) << side << " " << angle;
+      if (angle == 180.0) {
+        EXPECT_LE(turn["tail_beats"].get<double>(), 8.0) << side;
+        EXPECT_NEAR(turn["tail_beats"].get<double>(),
+                    turn["duration_s"].get<double>() * s["tail_beat_frequency_hz"].get<double>(),
+                    1e-9);
+      }
+    }
+  }
+}
+
 }  // namespace

@@ -60,10 +60,11 @@ sim::WaterParams ParseWater(const Doc& doc, const YAML::Node& node) {
 
 sim::ControllerParams ParseController(const Doc& doc, const YAML::Node& node) {
   sim::ControllerParams c;
-  MapReader m(doc, node, "controller",
-              {"swim_map", "phase_lag_deg", "slew_per_s", "heading_gain_per_deg", "heading_max",
-               "heading_filter_s", "turn_gain_per_deg", "turn_depth", "turn_frequency_hz",
-               "turn_tolerance_deg", "turn_lead_s", "turn_timeout_s"});
+  MapReader m(
+      doc, node, "controller",
+      {"swim_map", "phase_lag_deg", "slew_per_s", "heading_gain_per_deg", "heading_max",
+       "heading_filter_s", "turn_gain_per_deg", "turn_depth", "turn_frequency_hz",
+       "turn_tolerance_deg", "turn_lead_s", "turn_timeout_s", "turn_bend", "turn_tail_bias"});
   if (auto v = m.Get("swim_map"); v.IsDefined()) {
     RequireSequence(doc, v, "controller.swim_map");
     if (v.size() < 2)
@@ -98,6 +99,8 @@ sim::ControllerParams ParseController(const Doc& doc, const YAML::Node& node) {
   number("turn_frequency_hz", c.turn_frequency_hz, 0, 1e3, true);
   number("turn_lead_s", c.turn_lead_s, 0, 1e3);
   number("turn_timeout_s", c.turn_timeout_s, 0, 1e7, true);
+  number("turn_bend", c.turn_bend, 0, 1);
+  number("turn_tail_bias", c.turn_tail_bias, 0, 1);
   m.Done();
   return c;
 }
@@ -293,6 +296,8 @@ std::string ScenarioToYaml(const ScenarioDef& sc) {
   out << YAML::Key << "turn_frequency_hz" << YAML::Value << internal::Num(c.turn_frequency_hz);
   out << YAML::Key << "turn_lead_s" << YAML::Value << internal::Num(c.turn_lead_s);
   out << YAML::Key << "turn_timeout_s" << YAML::Value << internal::Num(c.turn_timeout_s);
+  out << YAML::Key << "turn_bend" << YAML::Value << internal::Num(c.turn_bend);
+  out << YAML::Key << "turn_tail_bias" << YAML::Value << internal::Num(c.turn_tail_bias);
   out << YAML::EndMap;
   out << YAML::Key << "schedule" << YAML::Value << YAML::BeginSeq;
   for (const sim::ScheduleEntry& e : sc.schedule) {

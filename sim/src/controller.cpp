@@ -141,6 +141,13 @@ MuscleCommand MotorController::Update(double t, double dt, double yaw_rad) {
       const double theta[kNumMuscleSegments] = {s_.turn_phase, s_.turn_phase, s_.turn_phase - lag};
       for (int seg = 0; seg < kNumMuscleSegments; ++seg)
         target.at(seg, near) = 0.5 * depth * (1.0 + std::sin(theta[seg]));
+      // The held bend: front and middle hold, the tail beats around a bias toward the turn.
+      if (params_.turn_bend > 0) {
+        target.at(0, near) = target.at(1, near) = params_.turn_bend * depth;
+      }
+      if (params_.turn_tail_bias > 0) {
+        target.at(2, near) = std::min(1.0, depth * params_.turn_tail_bias + target.at(2, near));
+      }
       s_.turn_phase += 2.0 * std::numbers::pi * params_.turn_frequency_hz * dt;
       break;
     }

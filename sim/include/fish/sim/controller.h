@@ -59,7 +59,16 @@ struct ControllerParams {
   /// turn (1/deg, > 0), capped at turn_depth in [0, 1].
   double turn_gain_per_deg = 0.3;
   double turn_depth = 1.0;
-  double turn_frequency_hz = 2.0;   ///< Rhythm of the turn wave, Hz; > 0.
+  double turn_frequency_hz = 2.0;  ///< Rhythm of the turn wave, Hz; > 0.
+  /// Held bend of the turn: when > 0 the front and middle segments stop beating and hold their
+  /// turn side contracted at turn_bend x the turn depth ([0, 1]; 0 = the one-sided wave above
+  /// in all three segments). Under Lighthill's reactive water the bent body, pushed on by the
+  /// beating tail, turns on a radius of about 1.5 body lengths (README, Lighthill turns).
+  double turn_bend = 0.0;
+  /// Bias of the back segment's turn wave: its turn side's activation is the turn depth x
+  /// (turn_tail_bias + the one-sided wave), at most 1 ([0, 1]; 0 = the plain wave): the tail
+  /// beats while held bent toward the turn.
+  double turn_tail_bias = 0.0;
   double turn_tolerance_deg = 3.0;  ///< A turn ends when this close to its target, degrees.
   /// A turn also ends early when the heading rate would reach the target within this time, s.
   double turn_lead_s = 0.0;
