@@ -345,6 +345,8 @@ int Run(ViewArgs& a) {
     glfwSetCursorEnterCallback(window, ImGui_ImplGlfw_CursorEnterCallback);
 
     auto last = std::chrono::steady_clock::now();
+    const auto start = last;
+    int frames_drawn = 0;
     double sim_debt = 0;  // simulated seconds owed to real time
     std::string failure;
     for (int frame = 0; !glfwWindowShouldClose(window) && !viewer.v.quit; ++frame) {
@@ -420,10 +422,15 @@ int Run(ViewArgs& a) {
         }
       }
       glfwSwapBuffers(window);
+      ++frames_drawn;
       if (last_frame) break;
     }
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cout << "view: t = " << sim.state().time << " s, speed " << sim.speed_bl_per_s()
-              << " BL/s, heading " << sim.yaw() * kRadToDeg << " deg";
+              << " BL/s, heading " << sim.yaw() * kRadToDeg << " deg; " << frames_drawn
+              << " frames in " << wall << " s (" << frames_drawn / std::max(wall, 1e-9)
+              << " frames/s)";
     if (!viewer.v.message.empty()) std::cout << " (" << viewer.v.message << ")";
     std::cout << "\n";
     ImGui_ImplOpenGL3_Shutdown();

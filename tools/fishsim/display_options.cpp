@@ -27,6 +27,10 @@ void AddDisplayOptions(CLI::App* cmd, DisplayOptions& o) {
                   "multisampling anti-aliasing samples, 1 = off; default 4 for a picture, 1 for "
                   "video (4 costs about 2.3x the frame time on llvmpipe; README, Display)")
       ->check(CLI::Range(1, 16));
+  cmd->add_option("--tessellation", o.tessellation,
+                  "grid steps per Bezier patch along each parameter (20 = Tu's 0.05 steps)")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
   cmd->add_flag("--wireframe", o.wireframe, "draw the skin's triangles as lines");
   cmd->add_flag("--no-fins", o.no_fins, "hide the dorsal, anal and pectoral fins");
   cmd->add_flag("--no-texture", o.no_texture, "a plain grey skin");

@@ -19,6 +19,7 @@ struct DisplayOptions {
   std::string view = "side";      ///< side, top, front or follow.
   std::string texture_file;       ///< PNG or JPEG; empty = the generated default texture.
   double distance_bl = 1.6;       ///< Camera distance, body lengths.
+  int tessellation = 20;          ///< Grid steps per patch along u and v.
   int samples = 0;                ///< Multisampling (1 = off, 0 = 4 for a picture, 1 for video).
   bool no_texture = false, no_fins = false, no_floor = false;
   bool wireframe = false, nodes = false, trail = false;

@@ -22,8 +22,8 @@ std::unique_ptr<FishPainter> FishPainter::Create(const LiveSim& sim, const Displ
     return nullptr;
   }
   const fish::sim::NodeMatrix rest = RestNodes(sim.model());
-  std::unique_ptr<FishPainter> p(
-      new FishPainter(fish::render::SkinTessellator(layout.value(), rest), o));
+  std::unique_ptr<FishPainter> p(new FishPainter(
+      fish::render::SkinTessellator(layout.value(), rest, o.tessellation, o.tessellation), o));
   p->tess_.Update(rest, &p->mesh_);
   auto texture = LoadSkinTexture(o, p->mesh_);
   if (!texture) return nullptr;
