@@ -156,9 +156,11 @@ TEST_F(RenderCli, PlotDrawsThePath) {
 }
 
 struct BadRender {
+  const char* name;
   const char* args;  // after "render"; {out} is the scratch folder
   const char* message;
 };
+void PrintTo(const BadRender& b, std::ostream* os) { *os << b.name; }
 
 class BadRenderInput : public RenderCli, public ::testing::WithParamInterface<BadRender> {};
 
@@ -176,17 +178,23 @@ TEST_P(BadRenderInput, ExitsTwoAndWritesNothing) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, BadRenderInput,
     ::testing::Values(
-        BadRender{"{cruise}", "nothing to write"},
-        BadRender{"{cruise} --png {out}/a.png --size 10x10", "--size 10x10"},
-        BadRender{"{cruise} --png {out}/a.png --size big", "expected WIDTHxHEIGHT"},
-        BadRender{"{cruise} --video {out}/a.mp4 --size 321x180", "even width and height"},
-        BadRender{"{cruise} --png {out}/a.png --time 999", "after the scenario's end"},
-        BadRender{"{cruise} --video {out}/a.mp4 --duration 999", "longer than the scenario"},
-        BadRender{"{cruise} --png {out}/no/such/a.png", "does not exist"},
-        BadRender{"{cruise} --png {out}/a.png --texture {out}/none.png", "none.png"},
-        BadRender{"{cruise} --png {out}/a.png --view sideways", "--view"},
-        BadRender{"{out}/missing.yaml --png {out}/a.png", "missing.yaml"},
-        BadRender{"{cruise} --png {out}/a.png --set water.viscosity=-1", "viscosity"}));
+        BadRender{"NoOutput", "{cruise}", "nothing to write"},
+        BadRender{"SizeTooSmall", "{cruise} --png {out}/a.png --size 10x10", "--size 10x10"},
+        BadRender{"SizeNotWxH", "{cruise} --png {out}/a.png --size big", "expected WIDTHxHEIGHT"},
+        BadRender{"OddVideoSize", "{cruise} --video {out}/a.mp4 --size 321x180",
+                  "even width and height"},
+        BadRender{"TimeAfterEnd", "{cruise} --png {out}/a.png --time 999",
+                  "after the scenario's end"},
+        BadRender{"DurationTooLong", "{cruise} --video {out}/a.mp4 --duration 999",
+                  "longer than the scenario"},
+        BadRender{"MissingFolder", "{cruise} --png {out}/no/such/a.png", "does not exist"},
+        BadRender{"MissingTexture", "{cruise} --png {out}/a.png --texture {out}/none.png",
+                  "none.png"},
+        BadRender{"UnknownView", "{cruise} --png {out}/a.png --view sideways", "--view"},
+        BadRender{"MissingScenario", "{out}/missing.yaml --png {out}/a.png", "missing.yaml"},
+        BadRender{"BadOverride", "{cruise} --png {out}/a.png --set water.viscosity=-1",
+                  "viscosity"}),
+    [](const ::testing::TestParamInfo<BadRender>& p) { return std::string(p.param.name); });
 
 bool HaveXvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
 
