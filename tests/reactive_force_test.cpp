@@ -5,9 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
+#include "fish/sim/gait.h"
 #include "fish/sim/metrics.h"
 #include "fish/sim/sine_drive.h"
 #include "fish/sim/state.h"
@@ -128,6 +130,106 @@ TEST(ReactiveStep, BothIntegratorsSwimAndAgreeAtSmallDt) {
   EXPECT_GT(moved, 0.3 * m.body_length) << "it swims";
   EXPECT_LT((end[0].positions - end[1].positions).rowwise().norm().maxCoeff(),
             1e-3 * m.body_length);
+}
+
+TEST(ReactiveStep, WaterOffConservesCentreOfMassAndMomentum) {
+  // The lighthill path (3 x 3-block solve, reactive kernel) with no face drag and no added mass
+  // (beta 0): only internal forces act, so the centre of mass stays put and the momentum stays
+  // zero, as with Tu's law (physics_test), for 10 s of a three-segment drive.
+  FishDef def = DefaultFishDef();
+  def.time_scale = 40;
+  const FishModel m = BuildModel(def).value();
+  SineDrive drive;
+  drive.frequency_hz = 2.0;
+  drive.front_depth = 0.5;
+  drive.ramp_s = 0.5;
+  for (Integrator integrator : {Integrator::kSemiImplicit, Integrator::kSymplectic}) {
+    StepParams p;
+    p.dt = 2e-4;
+    p.integrator = integrator;
+    p.water = Lighthill();
+    p.water.viscosity = 0.0;
+    p.water.added_mass_beta = 0.0;
+    Workspace ws(m);
+    FishState s = RestState(m);
+    const Vec3 com0 = CenterOfMass(m, s);
+    double worst_com = 0, worst_momentum = 0, scale = 0;
+    while (s.time < 10.0) {
+      ASSERT_TRUE(Step(m, p, SineDriveCommand(drive, s.time), s, ws).ok());
+      worst_com = std::max(worst_com, (CenterOfMass(m, s) - com0).norm());
+      worst_momentum = std::max(worst_momentum, LinearMomentum(m, s).norm());
+      double nodes = 0;  // sum of |m v|: what the momentum is small against
+      for (int i = 0; i < m.num_nodes(); ++i)
+        nodes += m.masses[static_cast<size_t>(i)] * s.velocities.row(i).norm();
+      scale = std::max(scale, nodes);
+    }
+    EXPECT_LT(worst_com, 1e-9 * m.body_length) << IntegratorName(integrator);
+    EXPECT_LT(worst_momentum, 1e-11 * scale) << IntegratorName(integrator);
+    EXPECT_GT(scale, 0.0);
+  }
+}
+
+// The centre of mass and the tail's lateral offset over a drive, sampled every `every` steps.
+struct SwimRecord {
+  std::vector<double> t, tail;
+  std::vector<Vec3> com;
+};
+SwimRecord Swim(double time_scale, double frequency_hz, double dt, double duration, int every) {
+  FishDef def = DefaultFishDef();
+  def.time_scale = time_scale;
+  const FishModel m = BuildModel(def).value();
+  SineDrive drive;
+  drive.frequency_hz = frequency_hz;
+  drive.phase_lag_rad = 0.6 * std::numbers::pi;
+  drive.ramp_s = 1.0 / frequency_hz;
+  StepParams p;
+  p.dt = dt;
+  p.water = Lighthill();
+  p.water.viscosity = 0.02;
+  Workspace ws(m);
+  FishState s = RestState(m);
+  SwimRecord r;
+  for (std::int64_t n = 1; s.time < duration - 0.5 * dt; ++n) {
+    EXPECT_TRUE(Step(m, p, SineDriveCommand(drive, s.time), s, ws).ok());
+    if (n % every == 0) {
+      r.t.push_back(s.time);
+      r.tail.push_back(TailLateralOffset(m, s) / m.body_length);
+      r.com.push_back(CenterOfMass(m, s) / m.body_length);
+    }
+  }
+  return r;
+}
+
+TEST(ReactiveStep, TimeScalingGivesTheSameStrideAndStrouhal) {
+  // Stiffness x s^2, damping x s (fish.time_scale), drive frequency x s and dt / s: every force
+  // of the model (springs, dampers, Tu's v^2 drag, the added mass's m a and m w^2 terms) scales
+  // as s^2, so the fish moves the same way s times faster: the same path at times t / s, hence
+  // the same stride (body lengths per beat) and Strouhal number.
+  const SwimRecord a = Swim(40, 1.5, 2e-4, 6.0, 10);
+  const SwimRecord b = Swim(80, 3.0, 1e-4, 3.0, 10);
+  ASSERT_EQ(a.t.size(), b.t.size());
+  double worst = 0;
+  for (size_t k = 0; k < a.t.size(); ++k) {
+    EXPECT_NEAR(b.t[k], a.t[k] / 2, 1e-12);
+    worst = std::max(worst, (a.com[k] - b.com[k]).norm());
+  }
+  EXPECT_LT(worst, 1e-9);  // body lengths
+  // Stride and Strouhal over the second half of each run.
+  auto figures = [](const SwimRecord& r) {
+    const size_t h = r.t.size() / 2;
+    const std::vector<double> t(r.t.begin() + static_cast<std::ptrdiff_t>(h), r.t.end());
+    const std::vector<double> x(r.tail.begin() + static_cast<std::ptrdiff_t>(h), r.tail.end());
+    const Oscillation o = MeasureOscillation(t, x);
+    const Vec3 d = r.com.back() - r.com[h];
+    const double speed = std::hypot(d.x(), d.z()) / (t.back() - t.front());  // BL/s
+    return std::array<double, 2>{speed / o.frequency_hz, o.frequency_hz * o.peak_to_peak / speed};
+  };
+  const auto fa = figures(a), fb = figures(b);
+  RecordProperty("stride", std::to_string(fa[0]));
+  RecordProperty("strouhal", std::to_string(fa[1]));
+  EXPECT_GT(fa[0], 0.2);  // it swims
+  EXPECT_NEAR(fb[0], fa[0], 1e-6 * fa[0]);
+  EXPECT_NEAR(fb[1], fa[1], 1e-6 * fa[1]);
 }
 
 }  // namespace

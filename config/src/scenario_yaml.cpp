@@ -43,7 +43,7 @@ sim::WaterParams ParseWater(const Doc& doc, const YAML::Node& node) {
                   ? sim::WaterModel::kTu
                   : sim::WaterModel::kLighthill;
   if (auto v = m.Get("added_mass_beta"); v.IsDefined())
-    w.added_mass_beta = ReadNumber(doc, v, "water.added_mass_beta", 0, 1, true);
+    w.added_mass_beta = ReadNumber(doc, v, "water.added_mass_beta", 0, 1);
   if (auto v = m.Get("density"); v.IsDefined())
     w.density =
         ReadNumber(doc, v, "water.density (mass / length^3; 0 = neutral buoyancy)", 0, 1e12);
