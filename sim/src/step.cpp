@@ -49,10 +49,13 @@ void SymplecticVelocities(const FishModel& model, double dt, const FishState& st
 // as AssembleSemiImplicit with each node's mass m_i I replaced by m_i I + A_i (A_i its 3 x 3
 // added-mass block), so x, y and z couple and the solve is one 3n x 3n system banded in 3 x 3
 // blocks: diagonal blocks (m_i I + A_i)/dt + dt sum_j k_ij I, off-diagonal -dt k_ij I;
-// right-hand side F + (m_i I + A_i) v_i / dt.
+// right-hand side F + (m_i I + A_i) v_i / dt. Written straight into the block system's scalar
+// rows (only the lower triangle of each diagonal block is stored).
 void AssembleLighthill(const FishModel& model, double dt, const FishState& state, Workspace& ws) {
-  BlockBandLdlt& a = ws.block_system;
-  a.SetZero();
+  BlockBandLdlt& system = ws.block_system;
+  system.SetZero();
+  double* a = system.data();
+  const int stride = system.stride();
   const int n = model.num_nodes();
   const double inv_dt = 1.0 / dt;
   for (int i = 0; i < n; ++i) {
@@ -60,11 +63,10 @@ void AssembleLighthill(const FishModel& model, double dt, const FishState& state
     const Vec3 vi = state.velocities.row(i).transpose();
     Vec3 momentum = model.masses[i] * vi;
     for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) {
-        a.Add(i, i, r, c, am[3 * r + c] * inv_dt);
-        momentum[r] += am[3 * r + c] * vi[c];
-      }
-      a.Add(i, i, r, r, model.masses[i] * inv_dt);
+      double* row = a + system.Slot(3 * i + r, 3 * i);
+      for (int c = 0; c <= r; ++c) row[c] = am[3 * r + c] * inv_dt;
+      row[r] += model.masses[i] * inv_dt;
+      for (int c = 0; c < 3; ++c) momentum[r] += am[3 * r + c] * vi[c];
     }
     ws.next_velocities.row(i) = ws.unit_force.row(i) + ws.water_force.row(i) +
                                 ws.reactive_force.row(i) + inv_dt * momentum.transpose();
@@ -73,10 +75,13 @@ void AssembleLighthill(const FishModel& model, double dt, const FishState& state
     const Unit& unit = model.units[u];
     const double dk = dt * ws.stiffness[u];
     const int hi = std::max(unit.i, unit.j), lo = std::min(unit.i, unit.j);
+    double* ii = a + system.Slot(3 * unit.i, 3 * unit.i);
+    double* jj = a + system.Slot(3 * unit.j, 3 * unit.j);
+    double* ij = a + system.Slot(3 * hi, 3 * lo);
     for (int r = 0; r < 3; ++r) {
-      a.Add(unit.i, unit.i, r, r, dk);
-      a.Add(unit.j, unit.j, r, r, dk);
-      a.Add(hi, lo, r, r, -dk);
+      ii[r * stride] += dk;
+      jj[r * stride] += dk;
+      ij[r * stride] -= dk;
     }
   }
 }
@@ -163,7 +168,7 @@ Workspace::Workspace(const FishModel& model)
       reactive_force(NodeMatrix::Zero(model.num_nodes(), 3)),
       added_mass(static_cast<size_t>(9 * model.num_nodes()), 0.0),
       reactive(model),
-      block_system(model.num_nodes(), model.half_bandwidth) {
+      block_system(model.num_nodes(), model.half_bandwidth, model.profile_first_column) {
   for (size_t u = 0; u < model.units.size(); ++u) rest_lengths[u] = model.units[u].rest_length;
 }
 

@@ -1,10 +1,10 @@
 #pragma once
 /// \file
 /// Block LDL^T of a symmetric matrix banded in 3 x 3 blocks (n x n blocks, block half-bandwidth
-/// w), in place, for the reactive water model's 69 x 69 system (reference section o: the added
-/// mass m n n^T per station couples x, y and z, so the scalar 23 x 23 solve with three
-/// right-hand sides becomes one solve banded in 3 x 3 blocks). Storage is allocated once by the
-/// constructor; Factor and Solve never allocate.
+/// w, optionally a skyline profile of blocks inside the band), in place, for the reactive water
+/// model's 69 x 69 system (reference section o: the added mass m n n^T per station couples x, y
+/// and z, so the scalar 23 x 23 solve with three right-hand sides becomes one solve banded in
+/// 3 x 3 blocks). Storage is allocated once by the constructor; Factor and Solve never allocate.
 
 #include <Eigen/Core>
 #include <vector>
@@ -13,26 +13,41 @@
 
 namespace fish::sim {
 
-/// A symmetric (3n) x (3n) matrix stored as its lower band of 3 x 3 blocks: block (row, col)
-/// with row - w <= col <= row lives at BlockSlot(row, col), 9 doubles row-major.
+/// A symmetric (3n) x (3n) matrix, dimensionless storage of whatever units the caller assembles
+/// (the step's system is in mass / time). Stored as its lower band of scalar rows, row-major:
+/// scalar entry (row, col), row - (3w + 2) <= col <= row, lives at Slot(row, col), the diagonal
+/// last in each row, so block row i's entries in one scalar row are contiguous. Block (i, j) may
+/// be nonzero only for first_column[i] <= j <= i (the skyline profile); only the lower triangle
+/// of a diagonal block is stored.
 class BlockBandLdlt {
  public:
-  /// Allocates n x n blocks of block half-bandwidth w (0 <= w < n), all zero.
+  /// Allocates n x n blocks of block half-bandwidth w (0 <= w < n), all zero (full band).
   BlockBandLdlt(int n, int half_bandwidth);
+  /// Same, with a skyline profile of blocks: first_column[i], in [max(0, i - w), i], is the first
+  /// block column of block row i that may be nonzero. LDL^T fills in only inside this envelope,
+  /// so Factor and Solve skip everything left of it.
+  BlockBandLdlt(int n, int half_bandwidth, std::vector<int> first_column);
 
   /// Number of block rows (nodes).
   int size() const { return n_; }
   /// Block half-bandwidth.
   int half_bandwidth() const { return w_; }
-  /// Offset of block (row, col), row - w <= col <= row, into blocks().
-  int BlockSlot(int row, int col) const { return 9 * (row * (w_ + 1) + (col - row + w_)); }
-  /// The block storage, for assembly before Factor(); holds L and D afterwards.
-  double* blocks() { return blocks_.data(); }
-  /// Sets every entry to zero.
+  /// First block column of block row i inside the envelope.
+  int first_column(int i) const { return first_column_[i]; }
+  /// Distance between consecutive scalar rows in data() (doubles): Slot(r + 1, c + 1) - Slot(r, c).
+  int stride() const { return stride_; }
+  /// Offset into data() of scalar entry (row, col), col <= row, inside the envelope.
+  int Slot(int row, int col) const { return row * stride_ + (col - row + stride_ - 1); }
+  /// The storage, for assembly before Factor(); holds L and D afterwards.
+  double* data() { return storage_.data(); }
+  /// Sets every entry of the envelope to zero.
   void SetZero();
-  /// Adds a to the (block-row, block-col) block's entry (r, c); block-row >= block-col.
+  /// Adds a to the (block-row, block-col) block's entry (r, c); block-row >= block-col, inside
+  /// the envelope. In a diagonal block only the lower triangle (c <= r) is stored: adding to an
+  /// entry above it does nothing.
   void Add(int row, int col, int r, int c, double a) {
-    blocks_[BlockSlot(row, col) + 3 * r + c] += a;
+    if (row == col && c > r) return;
+    storage_[static_cast<size_t>(Slot(3 * row + r, 3 * col + c))] += a;
   }
 
   /// The matrix as a dense symmetric matrix; valid before Factor() (for tests and checks).
@@ -48,9 +63,11 @@ class BlockBandLdlt {
  private:
   int n_;
   int w_;
-  std::vector<double> blocks_;
+  int stride_;                            // scalar half-bandwidth 3w + 2, plus the diagonal
+  std::vector<double> storage_;           // 3n scalar rows of stride_ doubles
   std::vector<double> inverse_diagonal_;  // D_k^-1, 9 doubles per block row
-  std::vector<double> column_;            // Factor's scratch: W = A(i, k) for one column
+  std::vector<double> column_;            // Factor's scratch: W = A(:, 3k..3k+2), transposed
+  std::vector<int> first_column_;         // skyline profile, per block row
 };
 
 }  // namespace fish::sim
