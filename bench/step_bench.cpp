@@ -29,7 +29,17 @@ void BM_Step(benchmark::State& bench, Integrator integrator, WaterModel water) {
   for (int k = 0; k < 1000; ++k)
     Step(model, params, SineDriveCommand(drive, state.time), state, ws);
   const FishState start = state;
+  // Back to the swimming start every kRestartSteps steps (100 s at dt 0.01): the loop measures a
+  // step of a swimming fish, not thousands of seconds of one trajectory. (The uncalibrated
+  // lighthill model at this dt on the unscaled fish is not stable over such spans: one rounding
+  // of its system collapsed the body after 364 s.)
+  constexpr int kRestartSteps = 10000;
+  int steps = 0;
   for (auto _ : bench) {
+    if (++steps == kRestartSteps) {
+      steps = 0;
+      state = start;
+    }
     const StepStatus st = Step(model, params, SineDriveCommand(drive, state.time), state, ws);
     if (!st.ok()) {
       state = start;  // never expected; keeps the loop honest if it ever happens
@@ -93,7 +103,8 @@ BENCHMARK(BM_StageWaterForces);
 BENCHMARK(BM_StageFactorSolve);
 BENCHMARK_CAPTURE(BM_Step, semi_implicit, Integrator::kSemiImplicit, WaterModel::kTu);
 BENCHMARK_CAPTURE(BM_Step, symplectic, Integrator::kSymplectic, WaterModel::kTu);
-BENCHMARK_CAPTURE(BM_Step, semi_implicit_lighthill, Integrator::kSemiImplicit, WaterModel::kLighthill);
+BENCHMARK_CAPTURE(BM_Step, semi_implicit_lighthill, Integrator::kSemiImplicit,
+                  WaterModel::kLighthill);
 BENCHMARK_CAPTURE(BM_Step, symplectic_lighthill, Integrator::kSymplectic, WaterModel::kLighthill);
 
 }  // namespace

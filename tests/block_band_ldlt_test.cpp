@@ -7,6 +7,10 @@
 #include <Eigen/Dense>
 #include <random>
 
+#include "fish/sim/band_ldlt.h"
+#include "fish/sim/default_fish.h"
+#include "fish/sim/model.h"
+
 namespace fish::sim {
 namespace {
 
@@ -67,6 +71,55 @@ TEST(BlockBandLdlt, ReportsTheFirstBlockThatIsNotPositiveDefinite) {
     for (int r = 0; r < 3; ++r) a.Add(i, i, r, r, 1.0);
   a.Add(1, 0, 0, 0, 2.0);  // makes the second block's Schur complement indefinite
   EXPECT_EQ(a.Factor(), 1);
+}
+
+// The reactive step's system, A = S (x) I_3 + blockdiag(B_i) with S a random SPD matrix in the
+// fish's skyline profile and B_i random SPD 3 x 3 blocks: SetFromScalar gives the same matrix as
+// entry-by-entry assembly, and the skyline factorisation solves it like a dense LDL^T.
+TEST(BlockBandLdlt, SetFromScalarAndSkylineSolveMatchDenseOnTheFishProfile) {
+  const FishModel model = BuildModel(DefaultFishDef()).value();
+  const int n = model.num_nodes(), w = model.half_bandwidth;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 10; ++trial) {
+    BandLdlt scalar(n, w, model.profile_first_column);
+    scalar.SetZero();
+    std::vector<double> row_sum(static_cast<size_t>(n), 0.0);
+    for (const Unit& unit : model.units) {
+      const int hi = std::max(unit.i, unit.j), lo = std::min(unit.i, unit.j);
+      const double v = u(rng);
+      scalar.band()[scalar.Slot(hi, lo)] += v;
+      row_sum[hi] += std::abs(v);
+      row_sum[lo] += std::abs(v);
+    }
+    for (int i = 0; i < n; ++i) scalar.band()[scalar.Slot(i, i)] = row_sum[i] + 0.1;
+    std::vector<double> blocks(static_cast<size_t>(9 * n));
+    for (int i = 0; i < n; ++i) {
+      Eigen::Matrix3d g = Eigen::Matrix3d::Random();
+      Eigen::Map<Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(blocks.data() + 9 * i) =
+          g * g.transpose();
+    }
+    const double scale = 0.5 + std::abs(u(rng));
+    BlockBandLdlt a(n, w, model.profile_first_column);
+    a.SetFromScalar(scalar, blocks.data(), scale);
+    BlockBandLdlt b(n, w, model.profile_first_column);
+    b.SetZero();
+    for (int i = 0; i < n; ++i) {
+      for (int j = model.profile_first_column[i]; j <= i; ++j)
+        for (int r = 0; r < 3; ++r) b.Add(i, j, r, r, scalar.band()[scalar.Slot(i, j)]);
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c <= r; ++c) b.Add(i, i, r, c, blocks[9 * i + 3 * r + c] * scale);
+    }
+    const Eigen::MatrixXd dense = a.ToDense();
+    EXPECT_EQ((dense - b.ToDense()).cwiseAbs().maxCoeff(), 0.0);
+    NodeMatrix rhs = NodeMatrix::Random(n, 3);
+    Eigen::VectorXd flat = Eigen::Map<const Eigen::VectorXd>(rhs.data(), 3 * n);
+    const Eigen::VectorXd expected = dense.ldlt().solve(flat);
+    ASSERT_EQ(a.Factor(), -1);
+    a.Solve(rhs);
+    const Eigen::VectorXd got = Eigen::Map<const Eigen::VectorXd>(rhs.data(), 3 * n);
+    EXPECT_LT((got - expected).cwiseAbs().maxCoeff(), 1e-12 * expected.cwiseAbs().maxCoeff());
+  }
 }
 
 }  // namespace

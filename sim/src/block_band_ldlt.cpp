@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "fish/sim/band_ldlt.h"
 #include "fish/sim/result.h"
 
 namespace fish::sim {
@@ -26,6 +27,24 @@ bool InverseSpd(const double* m, double* inv) {
   return true;
 }
 
+using Pair = Eigen::Map<Eigen::Array2d>;
+using ConstPair = Eigen::Map<const Eigen::Array2d>;
+
+// Three scalar rows of a block row in the Schur update, two columns at a time (count even):
+// t_r[m] -= l[3r] wt_0[m] + l[3r+1] wt_1[m] + l[3r+2] wt_2[m], in that order.
+void SchurRows(int count, const double* l, const double* __restrict wt0,
+               const double* __restrict wt1, const double* __restrict wt2, double* __restrict t0,
+               double* __restrict t1, double* __restrict t2) {
+  const double l00 = l[0], l01 = l[1], l02 = l[2], l10 = l[3], l11 = l[4], l12 = l[5];
+  const double l20 = l[6], l21 = l[7], l22 = l[8];
+  for (int m = 0; m < count; m += 2) {
+    const Eigen::Array2d w0 = ConstPair(wt0 + m), w1 = ConstPair(wt1 + m), w2 = ConstPair(wt2 + m);
+    Pair(t0 + m) -= l00 * w0 + l01 * w1 + l02 * w2;
+    Pair(t1 + m) -= l10 * w0 + l11 * w1 + l12 * w2;
+    Pair(t2 + m) -= l20 * w0 + l21 * w1 + l22 * w2;
+  }
+}
+
 std::vector<int> FullBandProfile(int n, int w) {
   std::vector<int> first(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) first[i] = std::max(0, i - w);
@@ -44,20 +63,54 @@ BlockBandLdlt::BlockBandLdlt(int n, int half_bandwidth, std::vector<int> first_c
       storage_(static_cast<size_t>(3 * n * (3 * half_bandwidth + 3)), 0.0),
       inverse_diagonal_(static_cast<size_t>(9 * n), 0.0),
       column_(static_cast<size_t>(9 * half_bandwidth), 0.0),
-      first_column_(std::move(first_column)) {
+      first_column_(std::move(first_column)),
+      last_row_(static_cast<size_t>(n), 0) {
   FISH_ASSERT(n > 0 && half_bandwidth >= 0 && half_bandwidth < n);
   FISH_ASSERT(static_cast<int>(first_column_.size()) == n);
   for (int i = 0; i < n; ++i)
     FISH_ASSERT(first_column_[i] >= std::max(0, i - w_) && first_column_[i] <= i);
+  for (int k = 0; k < n; ++k) {
+    last_row_[k] = k;
+    for (int i = k + 1; i <= std::min(n - 1, k + w_); ++i)
+      if (first_column_[i] <= k) last_row_[k] = i;
+  }
 }
 
-void BlockBandLdlt::SetZero() {
-  for (int i = 0; i < n_; ++i)
-    for (int r = 0; r < 3; ++r) {
-      const int row = 3 * i + r;
-      double* first = storage_.data() + Slot(row, 3 * first_column_[i]);
-      std::fill(first, storage_.data() + Slot(row, row) + 1, 0.0);
+void BlockBandLdlt::SetZero() { std::fill(storage_.begin(), storage_.end(), 0.0); }
+
+// Writes every entry of the envelope (so no zeroing first): off-diagonal blocks s_ij I, diagonal
+// blocks s_ii I + block_scale B_i (lower triangle).
+void BlockBandLdlt::SetFromScalar(const BandLdlt& scalar, const double* diagonal_blocks,
+                                  double block_scale) {
+  FISH_ASSERT(scalar.size() == n_ && scalar.half_bandwidth() == w_);
+  double* a = storage_.data();
+  const double* s = scalar.band();
+  for (int i = 0; i < n_; ++i) {
+    for (int j = std::max(0, i - w_); j < first_column_[i]; ++j)
+      FISH_ASSERT(s[scalar.Slot(i, j)] == 0.0);      // nothing outside the envelope
+    const double* s_row = s + scalar.Slot(i, 0);     // s_row[j] is entry (i, j)
+    double* row0 = a + (3 * i + 1) * (stride_ - 1);  // row_r[C] is entry (3i + r, C)
+    double* row1 = row0 + (stride_ - 1);
+    double* row2 = row1 + (stride_ - 1);
+    for (int c = 3 * first_column_[i]; c < 3 * i; c += 3) {
+      const double v = s_row[c / 3];
+      row0[c] = v;
+      row0[c + 1] = row0[c + 2] = 0.0;
+      row1[c] = row1[c + 2] = 0.0;
+      row1[c + 1] = v;
+      row2[c] = row2[c + 1] = 0.0;
+      row2[c + 2] = v;
     }
+    const double* b = diagonal_blocks + 9 * i;
+    const double sii = s_row[i];
+    const int c = 3 * i;
+    row0[c] = sii + b[0] * block_scale;
+    row1[c] = b[3] * block_scale;
+    row1[c + 1] = sii + b[4] * block_scale;
+    row2[c] = b[6] * block_scale;
+    row2[c + 1] = b[7] * block_scale;
+    row2[c + 2] = sii + b[8] * block_scale;
+  }
 }
 
 Eigen::MatrixXd BlockBandLdlt::ToDense() const {
@@ -75,47 +128,66 @@ Eigen::MatrixXd BlockBandLdlt::ToDense() const {
 // 3k+3 <= C <= R (only the lower triangle of diagonal blocks): independent updates, no chains.
 int BlockBandLdlt::Factor() {
   double* __restrict a = storage_.data();
-  const int rows = 3 * w_;
+  const int step = stride_ - 1;             // row R's entry (R, C) is at a[(R + 1) * step + C]
   double* __restrict wt0 = column_.data();  // wt_q[C - 3k - 3] = W(C, 3k + q)
-  double* __restrict wt1 = wt0 + rows;
-  double* __restrict wt2 = wt1 + rows;
+  double* __restrict wt1 = wt0 + 3 * w_;
+  double* __restrict wt2 = wt1 + 3 * w_;
   for (int k = 0; k < n_; ++k) {
     const int pivot = 3 * k;
-    const double* d0 = a + Slot(pivot, pivot);
-    const double* d1 = a + Slot(pivot + 1, pivot);
-    const double* d2 = a + Slot(pivot + 2, pivot);
+    const double* d0 = a + (pivot + 1) * step + pivot;
+    const double* d1 = d0 + step;
+    const double* d2 = d1 + step;
     const double dk[9] = {d0[0], d1[0], d2[0], d1[0], d1[1], d2[1], d2[0], d2[1], d2[2]};
-    double* inv = inverse_diagonal_.data() + 9 * k;
-    if (!InverseSpd(dk, inv)) return k;
-    const int last = std::min(n_ - 1, k + w_);
-    // W and L = W D_k^-1 for the block rows below (zero W outside the envelope).
+    double* inv_k = inverse_diagonal_.data() + 9 * k;
+    if (!InverseSpd(dk, inv_k)) return k;
+    const Eigen::Array2d inv0(inv_k[0], inv_k[1]), inv1(inv_k[3], inv_k[4]),
+        inv2(inv_k[6], inv_k[7]);
+    const double i02 = inv_k[2], i12 = inv_k[5], i22 = inv_k[8];
+    const int last = last_row_[k];
+    // Block row by block row: W(i,k) (zero outside the envelope), L(i,k) = W(i,k) D_k^-1, then
+    // the update of block row i, which needs W(j,k) for k < j <= i only.
     for (int i = k + 1; i <= last; ++i) {
-      const bool inside = first_column_[i] <= k;
-      for (int r = 0; r < 3; ++r) {
-        const int row = 3 * i + r, m = row - pivot - 3;
-        if (!inside) {
-          wt0[m] = wt1[m] = wt2[m] = 0.0;
-          continue;
-        }
-        double* l = a + Slot(row, pivot);
-        const double w0 = l[0], w1 = l[1], w2 = l[2];
-        wt0[m] = w0;
-        wt1[m] = w1;
-        wt2[m] = w2;
-        for (int q = 0; q < 3; ++q) l[q] = w0 * inv[q] + w1 * inv[3 + q] + w2 * inv[6 + q];
+      const int m0 = 3 * (i - k - 1);
+      if (first_column_[i] > k) {
+        for (int q = 0; q < 3; ++q) wt0[m0 + q] = wt1[m0 + q] = wt2[m0 + q] = 0.0;
+        continue;
       }
-    }
-    // Schur complement update of the trailing envelope.
-    for (int i = k + 1; i <= last; ++i) {
-      if (first_column_[i] > k) continue;
+      double* p0 = a + (3 * i + 1) * step + pivot;  // (3i + r, 3k ..) at p_r[0 ..]
+      double* p1 = p0 + step;
+      double* p2 = p1 + step;
+      double l[9];
+      double* rows[3] = {p0, p1, p2};
       for (int r = 0; r < 3; ++r) {
-        const int row = 3 * i + r;
-        const double* l = a + Slot(row, pivot);
-        const double l0 = l[0], l1 = l[1], l2 = l[2];
-        double* __restrict target = a + Slot(row, pivot + 3);
-        const int count = row - pivot - 2;
-        for (int m = 0; m < count; ++m) target[m] -= l0 * wt0[m] + l1 * wt1[m] + l2 * wt2[m];
+        double* p = rows[r];
+        const double w0 = p[0], w1 = p[1], w2 = p[2];
+        wt0[m0 + r] = w0;
+        wt1[m0 + r] = w1;
+        wt2[m0 + r] = w2;
+        // L(r, 0..1) as a pair, L(r, 2) alone; each w0 inv(0,q) + w1 inv(1,q) + w2 inv(2,q).
+        Pair{p} = w0 * inv0 + w1 * inv1 + w2 * inv2;
+        p[2] = w0 * i02 + w1 * i12 + w2 * i22;
+        l[3 * r] = p[0];
+        l[3 * r + 1] = p[1];
+        l[3 * r + 2] = p[2];
       }
+      // Columns 3k+3 .. 3i-1 (the blocks between), and column 3i too when that makes the count
+      // even (it is in every row's lower triangle); then the rest of the diagonal block.
+      double* t0 = p0 + 3;
+      double* t1 = p1 + 3;
+      double* t2 = p2 + 3;
+      const int c = m0, even = m0 + (m0 & 1);
+      SchurRows(even, l, wt0, wt1, wt2, t0, t1, t2);
+      if (even == c) {  // columns 3i and 3i + 1 left
+        t0[c] -= l[0] * wt0[c] + l[1] * wt1[c] + l[2] * wt2[c];
+        Pair(t1 + c) -=
+            l[3] * ConstPair(wt0 + c) + l[4] * ConstPair(wt1 + c) + l[5] * ConstPair(wt2 + c);
+        Pair(t2 + c) -=
+            l[6] * ConstPair(wt0 + c) + l[7] * ConstPair(wt1 + c) + l[8] * ConstPair(wt2 + c);
+      } else {  // column 3i + 1 left
+        t1[c + 1] -= l[3] * wt0[c + 1] + l[4] * wt1[c + 1] + l[5] * wt2[c + 1];
+        t2[c + 1] -= l[6] * wt0[c + 1] + l[7] * wt1[c + 1] + l[8] * wt2[c + 1];
+      }
+      t2[c + 2] -= l[6] * wt0[c + 2] + l[7] * wt1[c + 2] + l[8] * wt2[c + 2];
     }
   }
   return -1;
@@ -124,18 +196,23 @@ int BlockBandLdlt::Factor() {
 void BlockBandLdlt::Solve(NodeMatrix& rhs) const {
   FISH_ASSERT(rhs.rows() == n_);
   const double* a = storage_.data();
-  double* b = rhs.data();  // row-major: node i's (x, y, z) at b[3i..3i+2]
-  // Forward: y_i -= L(i,k) y_k once y_k is final (block column by block column).
-  for (int k = 0; k < n_; ++k) {
-    const double y0 = b[3 * k], y1 = b[3 * k + 1], y2 = b[3 * k + 2];
-    const int last = std::min(n_ - 1, k + w_);
-    for (int i = k + 1; i <= last; ++i) {
-      if (first_column_[i] > k) continue;
-      for (int r = 0; r < 3; ++r) {
-        const double* l = a + Slot(3 * i + r, 3 * k);
-        b[3 * i + r] -= l[0] * y0 + l[1] * y1 + l[2] * y2;
-      }
+  const int step = stride_ - 1;  // row R's entry (R, C) is at a[(R + 1) * step + C]
+  double* b = rhs.data();        // row-major: node i's (x, y, z) at b[3i..3i+2]
+  // Forward: y_i -= L(i,k) y_k for k = first(i), ..., i - 1 in turn (y_k final by then).
+  for (int i = 1; i < n_; ++i) {
+    const double* p0 = a + (3 * i + 1) * step;
+    const double* p1 = p0 + step;
+    const double* p2 = p1 + step;
+    double y0 = b[3 * i], y1 = b[3 * i + 1], y2 = b[3 * i + 2];
+    for (int c = 3 * first_column_[i]; c < 3 * i; c += 3) {
+      const double x0 = b[c], x1 = b[c + 1], x2 = b[c + 2];
+      y0 -= p0[c] * x0 + p0[c + 1] * x1 + p0[c + 2] * x2;
+      y1 -= p1[c] * x0 + p1[c + 1] * x1 + p1[c + 2] * x2;
+      y2 -= p2[c] * x0 + p2[c + 1] * x1 + p2[c + 2] * x2;
     }
+    b[3 * i] = y0;
+    b[3 * i + 1] = y1;
+    b[3 * i + 2] = y2;
   }
   // Diagonal: z_i = D_i^-1 y_i.
   for (int i = 0; i < n_; ++i) {
@@ -145,12 +222,12 @@ void BlockBandLdlt::Solve(NodeMatrix& rhs) const {
       b[3 * i + r] = inv[3 * r] * y0 + inv[3 * r + 1] * y1 + inv[3 * r + 2] * y2;
   }
   // Back: x_k -= L(i,k)^T x_i once x_i is final; block row i's L spans contiguous columns.
-  for (int i = n_ - 1; i >= 0; --i) {
+  for (int i = n_ - 1; i > 0; --i) {
     const double x0 = b[3 * i], x1 = b[3 * i + 1], x2 = b[3 * i + 2];
     const int first = 3 * first_column_[i], count = 3 * i - first;
-    const double* __restrict l0 = a + Slot(3 * i, first);
-    const double* __restrict l1 = a + Slot(3 * i + 1, first);
-    const double* __restrict l2 = a + Slot(3 * i + 2, first);
+    const double* __restrict l0 = a + (3 * i + 1) * step + first;
+    const double* __restrict l1 = l0 + step;
+    const double* __restrict l2 = l1 + step;
     double* __restrict x = b + first;
     for (int c = 0; c < count; ++c) x[c] -= l0[c] * x0 + l1[c] * x1 + l2[c] * x2;
   }

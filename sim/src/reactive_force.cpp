@@ -105,11 +105,15 @@ void ComputeReactiveForces(const FishModel& model, const NodeMatrix& x, const No
     const std::vector<int>& nodes = model.stations[j].nodes;
     const double share = 1.0 / static_cast<double>(nodes.size());
     const double ma = s.m[j] * s.ds[j] * share;
+    const Vec3 nj = s.n[j], ma_n = ma * nj;
+    double nn[9];  // ma n n^T, row-major
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) nn[3 * r + c] = ma_n[r] * nj[c];
+    const Vec3 fk = share * f;
     for (int k : nodes) {
-      force.row(k) += (share * f).transpose();
+      force.row(k) += fk.transpose();
       double* block = added_mass.data() + 9 * k;
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) block[3 * r + c] += ma * s.n[j][r] * s.n[j][c];
+      for (int e = 0; e < 9; ++e) block[e] += nn[e];
     }
   }
 }

@@ -8,22 +8,14 @@
 namespace fish::sim {
 namespace {
 
-// Assembles Tu's system (reference sections f and m), divided through by dt:
-//   A = M/dt + dt K~,  K~_ii = sum_j k_ij, K~_ij = -k_ij;
-//   B = F_ext + F_units + (M/dt) v,  with F_units = sum_j k_ij r_ij.
-// B is written into workspace.next_velocities (solved in place).
-void AssembleSemiImplicit(const FishModel& model, double dt, const FishState& state,
-                          Workspace& ws) {
+// Assembles the matrix of Tu's system (reference sections f and m), divided through by dt,
+// into workspace.system: A = M/dt + dt K~,  K~_ii = sum_j k_ij, K~_ij = -k_ij.
+void AssembleScalarMatrix(const FishModel& model, double dt, Workspace& ws) {
   ws.system.SetZero();
   double* a = ws.system.band();
   const int n = model.num_nodes();
   const double inv_dt = 1.0 / dt;
-  for (int i = 0; i < n; ++i) {
-    const double m_over_dt = model.masses[i] * inv_dt;
-    a[ws.system.Slot(i, i)] = m_over_dt;
-    ws.next_velocities.row(i) =
-        ws.unit_force.row(i) + ws.water_force.row(i) + m_over_dt * state.velocities.row(i);
-  }
+  for (int i = 0; i < n; ++i) a[ws.system.Slot(i, i)] = model.masses[i] * inv_dt;
   const int num_units = model.num_units();
   for (int u = 0; u < num_units; ++u) {
     const UnitBandSlots& s = model.band_slots[u];
@@ -31,6 +23,21 @@ void AssembleSemiImplicit(const FishModel& model, double dt, const FishState& st
     a[s.ii] += dk;
     a[s.jj] += dk;
     a[s.ij] -= dk;
+  }
+}
+
+// Assembles Tu's system: the matrix above, and
+//   B = F_ext + F_units + (M/dt) v,  with F_units = sum_j k_ij r_ij,
+// written into workspace.next_velocities (solved in place).
+void AssembleSemiImplicit(const FishModel& model, double dt, const FishState& state,
+                          Workspace& ws) {
+  AssembleScalarMatrix(model, dt, ws);
+  const int n = model.num_nodes();
+  const double inv_dt = 1.0 / dt;
+  for (int i = 0; i < n; ++i) {
+    const double m_over_dt = model.masses[i] * inv_dt;
+    ws.next_velocities.row(i) =
+        ws.unit_force.row(i) + ws.water_force.row(i) + m_over_dt * state.velocities.row(i);
   }
 }
 
@@ -48,41 +55,21 @@ void SymplecticVelocities(const FishModel& model, double dt, const FishState& st
 // Tu's scheme with the added mass of the reactive model (reference section o): the same system
 // as AssembleSemiImplicit with each node's mass m_i I replaced by m_i I + A_i (A_i its 3 x 3
 // added-mass block), so x, y and z couple and the solve is one 3n x 3n system banded in 3 x 3
-// blocks: diagonal blocks (m_i I + A_i)/dt + dt sum_j k_ij I, off-diagonal -dt k_ij I;
-// right-hand side F + (m_i I + A_i) v_i / dt. Written straight into the block system's scalar
-// rows (only the lower triangle of each diagonal block is stored).
+// blocks: A = S (x) I_3 + blockdiag(A_i / dt), S Tu's scalar matrix (diagonal m_i/dt + dt sum_j
+// k_ij, off-diagonal -dt k_ij); right-hand side F + (m_i I + A_i) v_i / dt.
 void AssembleLighthill(const FishModel& model, double dt, const FishState& state, Workspace& ws) {
-  BlockBandLdlt& system = ws.block_system;
-  system.SetZero();
-  double* a = system.data();
-  const int stride = system.stride();
-  const int n = model.num_nodes();
+  AssembleScalarMatrix(model, dt, ws);
   const double inv_dt = 1.0 / dt;
+  ws.block_system.SetFromScalar(ws.system, ws.added_mass.data(), inv_dt);
+  const int n = model.num_nodes();
   for (int i = 0; i < n; ++i) {
     const double* am = ws.added_mass.data() + 9 * i;
     const Vec3 vi = state.velocities.row(i).transpose();
     Vec3 momentum = model.masses[i] * vi;
-    for (int r = 0; r < 3; ++r) {
-      double* row = a + system.Slot(3 * i + r, 3 * i);
-      for (int c = 0; c <= r; ++c) row[c] = am[3 * r + c] * inv_dt;
-      row[r] += model.masses[i] * inv_dt;
+    for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 3; ++c) momentum[r] += am[3 * r + c] * vi[c];
-    }
     ws.next_velocities.row(i) = ws.unit_force.row(i) + ws.water_force.row(i) +
                                 ws.reactive_force.row(i) + inv_dt * momentum.transpose();
-  }
-  for (int u = 0; u < model.num_units(); ++u) {
-    const Unit& unit = model.units[u];
-    const double dk = dt * ws.stiffness[u];
-    const int hi = std::max(unit.i, unit.j), lo = std::min(unit.i, unit.j);
-    double* ii = a + system.Slot(3 * unit.i, 3 * unit.i);
-    double* jj = a + system.Slot(3 * unit.j, 3 * unit.j);
-    double* ij = a + system.Slot(3 * hi, 3 * lo);
-    for (int r = 0; r < 3; ++r) {
-      ii[r * stride] += dk;
-      jj[r * stride] += dk;
-      ij[r * stride] -= dk;
-    }
   }
 }
 

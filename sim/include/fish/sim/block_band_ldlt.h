@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "fish/sim/band_ldlt.h"
 #include "fish/sim/types.h"
 
 namespace fish::sim {
@@ -40,8 +41,13 @@ class BlockBandLdlt {
   int Slot(int row, int col) const { return row * stride_ + (col - row + stride_ - 1); }
   /// The storage, for assembly before Factor(); holds L and D afterwards.
   double* data() { return storage_.data(); }
-  /// Sets every entry of the envelope to zero.
+  /// Sets every entry to zero.
   void SetZero();
+  /// Sets the matrix to scalar (x) I_3 plus block_scale times diagonal_blocks[9i .. 9i + 8] (row
+  /// major, lower triangle used) on each diagonal block i: the semi-implicit system with a 3 x 3
+  /// added mass per node (reference section o). scalar must have this size and half-bandwidth
+  /// and nothing outside this profile. Units: those of scalar (mass / time in the step).
+  void SetFromScalar(const BandLdlt& scalar, const double* diagonal_blocks, double block_scale);
   /// Adds a to the (block-row, block-col) block's entry (r, c); block-row >= block-col, inside
   /// the envelope. In a diagonal block only the lower triangle (c <= r) is stored: adding to an
   /// entry above it does nothing.
@@ -68,6 +74,7 @@ class BlockBandLdlt {
   std::vector<double> inverse_diagonal_;  // D_k^-1, 9 doubles per block row
   std::vector<double> column_;            // Factor's scratch: W = A(:, 3k..3k+2), transposed
   std::vector<int> first_column_;         // skyline profile, per block row
+  std::vector<int> last_row_;             // last block row inside the envelope, per block column
 };
 
 }  // namespace fish::sim
