@@ -20,12 +20,7 @@ namespace {
 
 using sim::NodeMatrix;
 
-NodeMatrix RestNodes(const sim::FishModel& m) {
-  NodeMatrix x(static_cast<Eigen::Index>(m.rest_positions.size()), 3);
-  for (size_t i = 0; i < m.rest_positions.size(); ++i)
-    x.row(static_cast<Eigen::Index>(i)) = m.rest_positions[i].transpose();
-  return x;
-}
+NodeMatrix RestNodes(const sim::FishModel& m) { return sim::RestState(m).positions; }
 
 // The default fish after swimming 3 s at 1 Hz, full depth: a strongly bent body.
 NodeMatrix SwimmingNodes(const sim::FishModel& m) {

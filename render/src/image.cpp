@@ -3,6 +3,7 @@
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -20,6 +21,19 @@ Image Image::Filled(int width, int height, int channels, std::uint8_t r, std::ui
                    static_cast<size_t>(channels));
   const std::uint8_t c[4] = {r, g, b, a};
   for (size_t i = 0; i < im.pixels.size(); ++i) im.pixels[i] = c[i % static_cast<size_t>(channels)];
+  return im;
+}
+
+Image FromBottomUpRgb(const std::vector<std::uint8_t>& rgb, int width, int height) {
+  Image im;
+  im.width = width;
+  im.height = height;
+  im.channels = 3;
+  im.pixels.resize(rgb.size());
+  const size_t row = static_cast<size_t>(width) * 3;
+  for (int y = 0; y < height; ++y)
+    std::copy_n(rgb.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(height - 1 - y) * row),
+                row, im.pixels.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(y) * row));
   return im;
 }
 

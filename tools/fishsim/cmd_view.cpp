@@ -401,20 +401,11 @@ int Run(ViewArgs& a) {
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
       const bool last_frame = a.frames > 0 && frame + 1 >= a.frames;
       if (last_frame && !a.screenshot.empty()) {
-        fish::render::Image im;
-        im.width = fw;
-        im.height = fh;
-        im.channels = 3;
         std::vector<std::uint8_t> raw(static_cast<size_t>(fw) * static_cast<size_t>(fh) * 3);
         glPixelStorei(GL_PACK_ALIGNMENT, 1);
         glReadBuffer(GL_BACK);
         glReadPixels(0, 0, fw, fh, GL_RGB, GL_UNSIGNED_BYTE, raw.data());
-        im.pixels.resize(raw.size());
-        const size_t row = static_cast<size_t>(fw) * 3;
-        for (int y = 0; y < fh; ++y)
-          std::copy_n(
-              raw.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(fh - 1 - y) * row), row,
-              im.pixels.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(y) * row));
+        const fish::render::Image im = fish::render::FromBottomUpRgb(raw, fw, fh);
         auto w = fish::render::WritePng(a.screenshot, im);
         if (!w.ok()) {
           std::cerr << "fishsim view: --screenshot " << w.error().message << "\n";

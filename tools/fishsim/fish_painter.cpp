@@ -4,16 +4,6 @@
 #include <iostream>
 
 namespace fishsim {
-namespace {
-
-fish::sim::NodeMatrix RestNodes(const fish::sim::FishModel& m) {
-  fish::sim::NodeMatrix x(static_cast<Eigen::Index>(m.rest_positions.size()), 3);
-  for (size_t i = 0; i < m.rest_positions.size(); ++i)
-    x.row(static_cast<Eigen::Index>(i)) = m.rest_positions[i].transpose();
-  return x;
-}
-
-}  // namespace
 
 std::unique_ptr<FishPainter> FishPainter::Create(const LiveSim& sim, const DisplayOptions& o) {
   auto layout = fish::render::BuildSkinLayout(sim.model());
@@ -21,7 +11,7 @@ std::unique_ptr<FishPainter> FishPainter::Create(const LiveSim& sim, const Displ
     std::cerr << "fishsim: skin: " << layout.error().message << "\n";
     return nullptr;
   }
-  const fish::sim::NodeMatrix rest = RestNodes(sim.model());
+  const fish::sim::NodeMatrix rest = fish::sim::RestState(sim.model()).positions;
   std::unique_ptr<FishPainter> p(new FishPainter(
       fish::render::SkinTessellator(layout.value(), rest, o.tessellation, o.tessellation), o));
   p->tess_.Update(rest, &p->mesh_);

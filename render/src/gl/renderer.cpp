@@ -459,17 +459,7 @@ void OffscreenTarget::Read(unsigned format, int bytes_per_pixel, std::vector<std
 Image OffscreenTarget::ReadImage() {
   std::vector<std::uint8_t> raw;
   ReadRgbBottomUp(&raw);
-  Image im;
-  im.width = width_;
-  im.height = height_;
-  im.channels = 3;
-  im.pixels.resize(raw.size());
-  const size_t row = static_cast<size_t>(width_) * 3;
-  for (int y = 0; y < height_; ++y)
-    std::copy_n(
-        raw.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(height_ - 1 - y) * row), row,
-        im.pixels.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(y) * row));
-  return im;
+  return FromBottomUpRgb(raw, width_, height_);
 }
 
 }  // namespace fish::render::gl

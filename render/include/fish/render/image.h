@@ -35,6 +35,9 @@ struct Image {
   }
 };
 
+/// An RGB image from rows stored bottom to top (OpenGL's glReadPixels order).
+Image FromBottomUpRgb(const std::vector<std::uint8_t>& rgb, int width, int height);
+
 /// Loads a PNG or JPEG (anything stb_image reads) as RGBA. The error names the file and why.
 sim::Result<Image> LoadImage(const std::string& path);
 
