@@ -46,7 +46,7 @@ Camera ViewCamera(ViewMode view, const Vec3& focus, double yaw_rad, double body_
       // Heading yaw: forward = (cos yaw, 0, -sin yaw) (a left turn, toward -z, is positive).
       const Vec3 forward(std::cos(yaw_rad), 0, -std::sin(yaw_rad));
       const Vec3 right = forward.cross(Vec3(0, 1, 0));
-      c.eye = focus - 0.9 * d * forward + 0.45 * d * Vec3(0, 1, 0) + 0.35 * d * right;
+      c.eye = focus - 0.9 * d * forward + 0.45 * d * Vec3(0, 1, 0) + 0.1 * d * right;
       break;
     }
   }

@@ -32,8 +32,9 @@ Image FromBottomUpRgb(const std::vector<std::uint8_t>& rgb, int width, int heigh
   im.pixels.resize(rgb.size());
   const size_t row = static_cast<size_t>(width) * 3;
   for (int y = 0; y < height; ++y)
-    std::copy_n(rgb.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(height - 1 - y) * row),
-                row, im.pixels.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(y) * row));
+    std::copy_n(
+        rgb.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(height - 1 - y) * row), row,
+        im.pixels.begin() + static_cast<std::ptrdiff_t>(static_cast<size_t>(y) * row));
   return im;
 }
 

@@ -101,7 +101,7 @@ Image GenerateFishTexture(const SkinMesh& mesh, int width, int height) {
         const double jx = (gx + 0.2 + 0.6 * Hash(gx, gy)) * cell,
                      jy = (gy + 0.2 + 0.6 * Hash(gy, gx + 7)) * 0.12;
         const double d = std::hypot((s - jx) / cell, (q - jy) / 0.12);
-        if (q < 0.45 && s > 0.2 && Hash(gx + 3, gy) > 0.35)
+        if (q < 0.36 && s > 0.2 && Hash(gx + 3, gy) > 0.35)
           c = Mix(c, spot, 0.75 * (1 - Smooth(0.25, 0.4, d)));
         // Lateral line, gill arc, eye.
         const double line = 0.40 + 0.05 * s;
@@ -114,9 +114,9 @@ Image GenerateFishTexture(const SkinMesh& mesh, int width, int height) {
         if (eye < r_eye)
           c = Mix(Rgb{0.85, 0.7, 0.25}, Rgb{0.02, 0.02, 0.02}, Smooth(0.45, 0.6, eye / r_eye));
       } else if (m == 2) {
-        // Rays: thin darker stripes, fading to a darker edge away from the body.
-        const double ray = 0.5 + 0.5 * std::sin(x * 0.35 + y * 0.9);
-        c = Mix(fin, fin_edge, 0.35 * ray);
+        // Darker toward the fin's edge (away from the body's midline row).
+        const double mid = 0.5 * h;
+        c = Mix(fin, fin_edge, 0.6 * std::abs(y - mid) / mid);
       }
       std::uint8_t* p = im.at(x, y);
       for (int k = 0; k < 3; ++k)

@@ -27,6 +27,7 @@ struct RenderArgs {
   double time_s = -1;      // < 0: the scenario's end
   double duration_s = -1;  // < 0: the whole scenario
   double fps = 30;
+  bool fps_given = false;
   bool quiet = false;
   DisplayOptions display;
 };
@@ -35,6 +36,10 @@ struct RenderArgs {
 bool ParentExists(const std::string& path, const char* option) {
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    std::cerr << "fishsim render: " << option << " " << path << ": is a folder; give a file name\n";
+    return false;
+  }
   if (!parent.empty() && !std::filesystem::is_directory(parent, ec)) {
     std::cerr << "fishsim render: " << option << " " << path << ": the folder " << parent.string()
               << " does not exist\n";
@@ -55,6 +60,20 @@ int Run(RenderArgs& a) {
   if (a.png.empty() && a.video.empty() && a.plot.empty()) {
     std::cerr << "fishsim render: nothing to write: give --png FILE, --video FILE.mp4 and/or "
                  "--plot FILE (see fishsim render --help)\n";
+    return kExitBadInput;
+  }
+  // Options that only one output uses are refused without it, so none is silently ignored.
+  if (a.time_s >= 0 && a.png.empty()) {
+    std::cerr << "fishsim render: --time sets the moment of --png; give --png FILE\n";
+    return kExitBadInput;
+  }
+  if ((a.duration_s >= 0 || a.fps_given) && a.video.empty()) {
+    std::cerr << "fishsim render: --duration and --fps are for --video; give --video FILE.mp4\n";
+    return kExitBadInput;
+  }
+  if (!a.video.empty() && std::filesystem::path(a.video).extension() != ".mp4") {
+    std::cerr << "fishsim render: --video " << a.video
+              << ": the file must end in .mp4 (H.264 in MP4)\n";
     return kExitBadInput;
   }
   auto sc = fish::config::LoadScenarioFile(a.scenario, a.sets);
@@ -222,7 +241,10 @@ void RegisterRender(CLI::App& app, int* exit_code) {
                   "turns marked) to this PNG file, at --size");
   cmd->add_flag("--quiet", a->quiet, "no progress bar");
   AddDisplayOptions(cmd, a->display);
-  cmd->callback([=] { *exit_code = Run(*a); });
+  cmd->callback([=] {
+    a->fps_given = cmd->count("--fps") > 0;
+    *exit_code = Run(*a);
+  });
 }
 
 }  // namespace fishsim

@@ -60,6 +60,7 @@ struct Viewer {
   std::string save_path;
   double last_x = 0, last_y = 0;
   bool dragging = false;
+  bool save_failed = false;
 
   // One key, by name: the same handler serves GLFW and --keys.
   void Key(const std::string& k) {
@@ -122,18 +123,21 @@ struct Viewer {
           << fish::config::ScenarioToYaml(s);
       if (!out.flush()) {
         v.message = "cannot write " + tmp;
+        save_failed = true;
         return;
       }
     }
     std::error_code ec;
     std::filesystem::rename(tmp, save_path, ec);
     v.message = ec ? "cannot write " + save_path : "saved " + save_path;
+    if (ec) save_failed = true;
   }
 
   void Panel() {
     ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(ImVec2(390, 0), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(420, 0), ImGuiCond_FirstUseEver);
     ImGui::Begin("fishsim");
+    ImGui::PushItemWidth(170);
     const fish::sim::FishState& s = sim->state();
     ImGui::Text("t = %.2f s   %s", s.time, fish::sim::ActionName(sim->controller().action()));
     ImGui::Text("speed %.3f BL/s   heading %.1f deg", sim->speed_bl_per_s(),
@@ -169,7 +173,7 @@ struct Viewer {
       e.action = fish::sim::Action::kGlide;
       sim->controller().Command(e, s.time);
     }
-    if (ImGui::CollapsingHeader("controller parameters", ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (ImGui::CollapsingHeader("controller parameters")) {
       fish::sim::ControllerParams p = sim->controller().params();
       bool changed = false;
       auto edit = [&](const char* label, double* x, double lo, double hi, const char* fmt) {
@@ -187,9 +191,9 @@ struct Viewer {
       edit("turn frequency, Hz", &p.turn_frequency_hz, 0.1, 10, "%.2f");
       for (size_t i = 0; i < p.swim_map.size(); ++i) {
         char label[48];
-        std::snprintf(label, sizeof label, "map %.2f: Hz", p.swim_map[i].speed);
+        std::snprintf(label, sizeof label, "swim map, speed %.2f: Hz", p.swim_map[i].speed);
         edit(label, &p.swim_map[i].frequency_hz, 0.1, 10, "%.2f");
-        std::snprintf(label, sizeof label, "map %.2f: depth", p.swim_map[i].speed);
+        std::snprintf(label, sizeof label, "swim map, speed %.2f: depth", p.swim_map[i].speed);
         edit(label, &p.swim_map[i].depth, 0, 1, "%.2f");
       }
       if (changed) sim->controller().SetParams(p);
@@ -203,6 +207,7 @@ struct Viewer {
           ".: one step   W wireframe   F fins   T texture   N nodes and units   C camera "
           "follows   R reset   S save   Esc quit   mouse: drag to orbit, wheel to zoom");
     }
+    ImGui::PopItemWidth();
     ImGui::End();
   }
 };
@@ -275,6 +280,21 @@ int Run(ViewArgs& a) {
     return kExitBadInput;
   }
   if (!ResolveDisplayOptions(a.display, "view")) return kExitBadInput;
+  if (!a.screenshot.empty() && a.frames == 0) {
+    std::cerr << "fishsim view: --screenshot needs --frames N (the frame to save is the last)\n";
+    return kExitBadInput;
+  }
+  // Files are written into existing folders only: checked before the window opens.
+  for (auto [path, option] :
+       {std::pair{&a.screenshot, "--screenshot"}, std::pair{&a.save, "--save"}}) {
+    const std::filesystem::path parent = std::filesystem::path(*path).parent_path();
+    std::error_code ec;
+    if (!path->empty() && !parent.empty() && !std::filesystem::is_directory(parent, ec)) {
+      std::cerr << "fishsim view: " << option << " " << *path << ": the folder " << parent.string()
+                << " does not exist\n";
+      return kExitBadInput;
+    }
+  }
   // Keys given on the command line are checked before a window opens.
   std::vector<std::string> keys;
   {
@@ -291,10 +311,14 @@ int Run(ViewArgs& a) {
       keys.push_back(k);
     }
   }
+  // GLFW's own report of a missing display is replaced by the one below.
+  static bool initializing = true;
   glfwSetErrorCallback([](int code, const char* what) {
-    std::cerr << "fishsim view: GLFW error " << code << ": " << what << "\n";
+    if (!initializing) std::cerr << "fishsim view: GLFW error " << code << ": " << what << "\n";
   });
-  if (glfwInit() != GLFW_TRUE) {
+  const bool initialized = glfwInit() == GLFW_TRUE;
+  initializing = false;
+  if (!initialized) {
     std::cerr << "fishsim view: no display (set DISPLAY, or run it under xvfb-run; headless "
                  "pictures and videos: fishsim render)\n";
     return kExitBadInput;
@@ -328,7 +352,12 @@ int Run(ViewArgs& a) {
     viewer.save_path = a.save;
     viewer.v.turn_angle_deg = a.turn_angle_deg;
     viewer.v.distance = a.display.distance_bl;
+    // The starting camera of --view: side from +z, top from above, front from +x, follow from
+    // behind (then turning with the fish).
     viewer.v.follow = a.display.view_mode == fish::render::ViewMode::kFollow;
+    if (a.display.view_mode == fish::render::ViewMode::kTop) viewer.v.elevation = 1.5;
+    if (a.display.view_mode == fish::render::ViewMode::kFront)
+      viewer.v.azimuth = 0.5 * std::numbers::pi;
     if (!sc.value().schedule.empty()) viewer.v.speed_command = sc.value().schedule.front().speed;
     g_viewer = &viewer;
 
@@ -424,6 +453,10 @@ int Run(ViewArgs& a) {
               << " frames/s)";
     if (!viewer.v.message.empty()) std::cout << " (" << viewer.v.message << ")";
     std::cout << "\n";
+    if (viewer.save_failed) {
+      std::cerr << "fishsim view: --save " << a.save << ": " << viewer.v.message << "\n";
+      status = kExitBadInput;
+    }
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();

@@ -9,11 +9,15 @@
 namespace fishsim {
 
 void AddDisplayOptions(CLI::App* cmd, DisplayOptions& o) {
-  cmd->add_option("--size", o.size, "picture size WIDTHxHEIGHT, pixels")->capture_default_str();
+  cmd->add_option("--size", o.size,
+                  "picture or window size WIDTHxHEIGHT, pixels, each 16-8192 (even for video)")
+      ->capture_default_str();
   cmd->add_option("--view", o.view,
-                  "camera: side (from the fish's right, nose to the right), top (from above, "
-                  "x to the right, the fish's left up), front (from ahead) or follow (behind "
-                  "and above, turning with the fish); all keep the centre of mass in the middle")
+                  "camera: side (from +z, the fish's right at the start: nose to the right while "
+                  "it heads along +x), top (from above: x to the right, -z up, a left turn turns "
+                  "counter-clockwise), front (from +x), all three fixed in the world, or follow "
+                  "(behind and above, turning with the fish); all keep the centre of mass in the "
+                  "middle")
       ->check(CLI::IsMember({"side", "top", "front", "follow"}))
       ->capture_default_str();
   cmd->add_option("--distance", o.distance_bl,
@@ -24,8 +28,8 @@ void AddDisplayOptions(CLI::App* cmd, DisplayOptions& o) {
                   "skin texture, PNG or JPEG: a side view of a fish, nose to the left, filling "
                   "the picture (default: a texture generated in code)");
   cmd->add_option("--samples", o.samples,
-                  "multisampling anti-aliasing samples, 1 = off; default 4 for a picture, 1 for "
-                  "video (4 costs about 2.3x the frame time on llvmpipe; README, Display)")
+                  "multisampling anti-aliasing samples, 1 = off; default: render 4 for a picture "
+                  "and 1 for video, view 1 (4 costs about 2x the frame time on llvmpipe)")
       ->check(CLI::Range(1, 16));
   cmd->add_option("--tessellation", o.tessellation,
                   "grid steps per Bezier patch along each parameter (20 = Tu's 0.05 steps)")

@@ -31,6 +31,7 @@ struct DisplayOptions {
   fish::render::gl::DrawOptions Draw() const {
     fish::render::gl::DrawOptions d;
     d.texture = !no_texture;
+    d.fin_tint = texture_file.empty();
     d.fins = !no_fins;
     d.floor = !no_floor;
     d.wireframe = wireframe;

@@ -82,12 +82,12 @@ Image PlotTrajectory(const LiveSim& sim, int width, int height, const std::strin
   const int step = scale < 25 ? 5 : 1;
   const Rgb grid{220, 222, 226}, label{120, 120, 130};
   for (int X = static_cast<int>(std::floor(cx - half_w * 2)); X <= cx + half_w * 2; ++X) {
-    if (X % step != 0 || px(X) < 0 || px(X) >= width) continue;
+    if (X % step != 0 || px(X) < 30 || px(X) >= width - 30) continue;
     Line(im, px(X), top, px(X), height - 1, 0, grid);
     Text(im, static_cast<int>(px(X)) + 3, height - margin + 4, std::to_string(X), 2, label);
   }
   for (int Y = static_cast<int>(std::floor(cy - half_h * 2)); Y <= cy + half_h * 2; ++Y) {
-    if (Y % step != 0 || py(Y) < top || py(Y) >= height) continue;
+    if (Y % step != 0 || py(Y) < top + 10 || py(Y) >= height - margin - 10) continue;
     Line(im, 0, py(Y), width - 1, py(Y), 0, grid);
     Text(im, 3, static_cast<int>(py(Y)) + 3, std::to_string(Y), 2, label);
   }
@@ -104,7 +104,9 @@ Image PlotTrajectory(const LiveSim& sim, int width, int height, const std::strin
     const double yaw = sim.trail_yaw()[i];
     const double X = path[i].x() / L, Y = -path[i].z() / L;
     // Heading yaw (left positive): forward = (cos yaw, 0, -sin yaw), so Y grows with sin yaw.
-    Line(im, px(X), py(Y), px(X + 0.25 * std::cos(yaw)), py(Y + 0.25 * std::sin(yaw)), 0, tick_c);
+    const int thick = width >= 1000 ? 1 : 0;
+    Line(im, px(X), py(Y), px(X + 0.4 * std::cos(yaw)), py(Y + 0.4 * std::sin(yaw)), thick, tick_c);
+    Dot(im, static_cast<int>(px(X)), static_cast<int>(py(Y)), 1 + 2 * thick, tick_c);
   }
   // Turns: where each began (green) and ended (red).
   auto at_time = [&](double t) {
@@ -132,10 +134,17 @@ Image PlotTrajectory(const LiveSim& sim, int width, int height, const std::strin
                 "left up)",
                 name.c_str(), sim.state().time);
   Text(im, margin, 6, title, text_scale, {30, 30, 40});
-  Text(im, margin, 6 + 12 * text_scale, "start: black   heading every 1 s: orange tick", text_scale,
-       tick_c);
-  Text(im, margin + 50 * 6 * text_scale, 6 + 12 * text_scale, "turn start: green   turn end: red",
-       text_scale, {40, 140, 60});
+  // Legend, each entry in its own colour.
+  int lx = margin;
+  const int ly = 6 + 12 * text_scale;
+  for (auto [entry, colour] : {std::pair<const char*, Rgb>{"path", path_c},
+                               {"start", {20, 20, 20}},
+                               {"heading, every 1 s", tick_c},
+                               {"turn start", {40, 170, 60}},
+                               {"turn end", {210, 50, 40}}}) {
+    Text(im, lx, ly, entry, text_scale, colour);
+    lx += (static_cast<int>(std::string(entry).size()) + 4) * 6 * text_scale;
+  }
   return im;
 }
 

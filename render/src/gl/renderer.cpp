@@ -43,6 +43,7 @@ in vec2 v_uv;
 in float v_fin;
 uniform sampler2D u_texture;
 uniform int u_textured;
+uniform float u_fin_tint;
 uniform vec3 u_eye;
 uniform vec3 u_fog;
 uniform float u_fog_density;
@@ -51,7 +52,7 @@ void main() {
   vec3 n = normalize(v_normal);
   if (!gl_FrontFacing) n = -n;
   vec3 base = u_textured != 0 ? texture(u_texture, v_uv).rgb : vec3(0.55, 0.6, 0.62);
-  base = mix(base, vec3(0.9, 0.5, 0.22) * (0.6 + 0.5 * base.g), 0.75 * v_fin);
+  base = mix(base, vec3(0.9, 0.5, 0.22) * (0.6 + 0.5 * base.g), u_fin_tint * v_fin);
   vec3 l = normalize(vec3(0.3, 1.0, 0.45));
   vec3 view = normalize(u_eye - v_pos);
   float diffuse = max(dot(n, l), 0.0) + 0.25 * max(dot(n, -l), 0.0);
@@ -365,6 +366,8 @@ void Renderer::Draw(const Frame& frame, const Camera& camera, const DrawOptions&
     glBindTexture(GL_TEXTURE_2D, m.texture);
     glUniform1i(glGetUniformLocation(m.skin_program, "u_texture"), 0);
     glUniform1i(glGetUniformLocation(m.skin_program, "u_textured"), options.texture ? 1 : 0);
+    glUniform1f(glGetUniformLocation(m.skin_program, "u_fin_tint"),
+                options.fin_tint || !options.texture ? 0.75f : 0.0f);
     glBindVertexArray(m.skin_vao);
     if (options.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(m.index_count), GL_UNSIGNED_INT, nullptr);

@@ -21,10 +21,11 @@ struct Camera {
   double fov_y_deg = 35;  ///< Vertical field of view, degrees.
 };
 
-/// The standard views. side: from the fish's right (+z), nose to the right of the picture; top:
-/// from above, x to the right and the fish's left (-z) up, so a left turn is counter-clockwise;
-/// front: from ahead (+x); follow: behind and above the fish, turning with its heading. All keep
-/// the centre of mass in the middle of the picture.
+/// The standard views. side, top and front are fixed in the world and follow the centre of mass:
+/// side from +z (the fish's right at the start; nose to the right while it heads along +x); top
+/// from above, x to the right and -z up, so a left turn is counter-clockwise; front from +x.
+/// follow: behind and above the fish, turning with its heading. All keep the centre of mass in
+/// the middle of the picture.
 enum class ViewMode { kSide, kTop, kFront, kFollow };
 
 /// "side", "top", "front", "follow".

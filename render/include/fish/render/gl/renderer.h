@@ -23,10 +23,13 @@ struct DrawOptions {
   bool wireframe = false;  ///< Skin as lines instead of lit surfaces.
   bool fins = true;        ///< Dorsal, anal and pectoral fins (the caudal fin is always drawn).
   bool texture = true;     ///< Texture-mapped skin; off = one flat colour.
-  bool skin = true;        ///< The skin at all (off: only the overlay).
-  bool nodes = false;      ///< Overlay: nodes as points, units as lines.
-  bool trail = false;      ///< The path swum (centre of mass), as a line.
-  bool floor = true;       ///< The floor grid, one body length per square.
+  /// Tint the thin fins orange (for the generated texture, whose side view paints the pectorals'
+  /// place as flank); off keeps a texture file's own colours.
+  bool fin_tint = true;
+  bool skin = true;    ///< The skin at all (off: only the overlay).
+  bool nodes = false;  ///< Overlay: nodes as points, units as lines.
+  bool trail = false;  ///< The path swum (centre of mass), as a line.
+  bool floor = true;   ///< The floor grid, one body length per square.
 };
 
 /// One frame's content.
