@@ -8,6 +8,7 @@ add_library(fish_sim
   src/metrics.cpp
   src/model.cpp
   src/muscle.cpp
+  src/pectoral_fin.cpp
   src/reactive_force.cpp
   src/sine_drive.cpp
   src/state.cpp

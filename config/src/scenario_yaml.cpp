@@ -105,6 +105,28 @@ sim::ControllerParams ParseController(const Doc& doc, const YAML::Node& node) {
   return c;
 }
 
+// fins: the pectoral fins' physics (into fins) and the balance controller's gains (into
+// balance). Optional; absent = fins off.
+void ParseFins(const Doc& doc, const YAML::Node& node, sim::PectoralFinParams& fins,
+               sim::BalanceParams& balance) {
+  MapReader m(doc, node, "fins",
+              {"enabled", "area", "coefficient", "roll_gain", "roll_rate_gain_s", "pitch_gain",
+               "pitch_rate_gain_s", "max_angle_deg"});
+  if (auto v = m.Get("enabled"); v.IsDefined())
+    fins.enabled = internal::ReadBool(doc, v, "fins.enabled");
+  auto number = [&](const char* key, const std::string& what, double& out, double lo, double hi) {
+    if (auto v = m.Get(key); v.IsDefined()) out = ReadNumber(doc, v, what, lo, hi);
+  };
+  number("area", "fins.area (body lengths^2)", fins.area_bl2, 0, 1);
+  number("coefficient", "fins.coefficient (mass / (length^2 s))", fins.coefficient, 0, 1e12);
+  number("roll_gain", "fins.roll_gain (rad / rad)", balance.roll_gain, 0, 1e3);
+  number("roll_rate_gain_s", "fins.roll_rate_gain_s (s)", balance.roll_rate_gain_s, 0, 1e3);
+  number("pitch_gain", "fins.pitch_gain (rad / rad)", balance.pitch_gain, 0, 1e3);
+  number("pitch_rate_gain_s", "fins.pitch_rate_gain_s (s)", balance.pitch_rate_gain_s, 0, 1e3);
+  number("max_angle_deg", "fins.max_angle_deg (degrees)", balance.max_angle_deg, 0, 45);
+  m.Done();
+}
+
 std::vector<sim::ScheduleEntry> ParseSchedule(const Doc& doc, const YAML::Node& node) {
   std::vector<sim::ScheduleEntry> out;
   RequireSequence(doc, node, "schedule");
@@ -189,7 +211,7 @@ ScenarioDef Parse(const std::string& path, const std::vector<std::string>& overr
   }
 
   MapReader m(doc, root, "scenario",
-              {"fish", "simulation", "water", "controller", "schedule", "output"});
+              {"fish", "simulation", "water", "fins", "controller", "schedule", "output"});
   const YAML::Node fish_node = m.Require("fish");
   if (fish_doc) {
     sc.fish = internal::ParseFish(*fish_doc, fish_root);
@@ -201,6 +223,7 @@ ScenarioDef Parse(const std::string& path, const std::vector<std::string>& overr
   sc.simulation = ParseSimulation(doc, m.Require("simulation"));
   sc.water = ParseWater(doc, m.Require("water"));
   sc.controller = ParseController(doc, m.Require("controller"));
+  if (auto v = m.Get("fins"); v.IsDefined()) ParseFins(doc, v, sc.fins, sc.controller.balance);
   sc.schedule = ParseSchedule(doc, m.Require("schedule"));
   {
     const YAML::Node out = m.Require("output");
@@ -277,6 +300,16 @@ std::string ScenarioToYaml(const ScenarioDef& sc) {
       << YAML::Flow << YAML::BeginSeq << internal::Num(sc.water.current.x())
       << internal::Num(sc.water.current.y()) << internal::Num(sc.water.current.z()) << YAML::EndSeq
       << YAML::EndMap;
+  const sim::BalanceParams& b = sc.controller.balance;
+  out << YAML::Key << "fins" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+      << "enabled" << YAML::Value << sc.fins.enabled << YAML::Key << "area" << YAML::Value
+      << internal::Num(sc.fins.area_bl2) << YAML::Key << "coefficient" << YAML::Value
+      << internal::Num(sc.fins.coefficient) << YAML::Key << "roll_gain" << YAML::Value
+      << internal::Num(b.roll_gain) << YAML::Key << "roll_rate_gain_s" << YAML::Value
+      << internal::Num(b.roll_rate_gain_s) << YAML::Key << "pitch_gain" << YAML::Value
+      << internal::Num(b.pitch_gain) << YAML::Key << "pitch_rate_gain_s" << YAML::Value
+      << internal::Num(b.pitch_rate_gain_s) << YAML::Key << "max_angle_deg" << YAML::Value
+      << internal::Num(b.max_angle_deg) << YAML::EndMap;
   const sim::ControllerParams& c = sc.controller;
   out << YAML::Key << "controller" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "swim_map" << YAML::Value << YAML::BeginSeq;

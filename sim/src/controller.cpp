@@ -23,6 +23,27 @@ void Bend(MuscleCommand& c, int segment, double a) {
 
 }  // namespace
 
+FinCommand BalanceFins(const BalanceParams& g, double pitch, double roll, double pitch_rate,
+                       double roll_rate) {
+  const double max = g.max_angle_deg * kDegToRad;
+  // Differential: more lift on the side that is down; common: nose back to level.
+  const double differential = g.roll_gain * roll + g.roll_rate_gain_s * roll_rate;
+  const double common = -(g.pitch_gain * pitch + g.pitch_rate_gain_s * pitch_rate);
+  FinCommand c;
+  c.left = std::clamp(common - 0.5 * differential, -max, max);
+  c.right = std::clamp(common + 0.5 * differential, -max, max);
+  return c;
+}
+
+FinCommand MotorController::Fins(const FishModel& model, const FishState& state) const {
+  const BodyFrame frame = ComputeBodyFrame(model, state);
+  const Attitude a = ComputeAttitude(frame);
+  const Vec3 omega = BodyFrameAngularVelocity(model, state, frame);
+  // Nose-up pitch is a rotation about +right, right-side-down roll one about +forward.
+  return BalanceFins(params_.balance, a.pitch, a.roll, omega.dot(frame.right),
+                     omega.dot(frame.forward));
+}
+
 const char* ActionName(Action a) {
   switch (a) {
     case Action::kSwim:

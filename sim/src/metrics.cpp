@@ -86,6 +86,40 @@ BodyFrame ComputeBodyFrame(const FishModel& model, const FishState& state) {
   return f;
 }
 
+Vec3 BodyFrameAngularVelocity(const FishModel& model, const FishState& state, const BodyFrame& f) {
+  const size_t mid = model.rings.size() / 2;
+  auto centroid = [](const NodeMatrix& m, const RingDef& ring) -> Vec3 {
+    Vec3 c = Vec3::Zero();
+    for (int k : ring) c += m.row(k).transpose();
+    return c / 4.0;
+  };
+  // forward = a / |a| with a = c_first - c_mid: df = (I - f f^T) da / |a|.
+  const Vec3 a =
+      centroid(state.positions, model.rings.front()) - centroid(state.positions, model.rings[mid]);
+  const Vec3 a_dot = centroid(state.velocities, model.rings.front()) -
+                     centroid(state.velocities, model.rings[mid]);
+  const Vec3 f_dot = (a_dot - a_dot.dot(f.forward) * f.forward) / a.norm();
+  // up = w / |w| with w = U - (U . f) f, U the summed top-minus-bottom vectors.
+  Vec3 u_sum = Vec3::Zero(), u_sum_dot = Vec3::Zero();
+  for (size_t r = 0; r <= mid; ++r) {
+    const RingDef& ring = model.rings[r];
+    u_sum += (state.positions.row(ring[0]) + state.positions.row(ring[1]) -
+              state.positions.row(ring[2]) - state.positions.row(ring[3]))
+                 .transpose();
+    u_sum_dot += (state.velocities.row(ring[0]) + state.velocities.row(ring[1]) -
+                  state.velocities.row(ring[2]) - state.velocities.row(ring[3]))
+                     .transpose();
+  }
+  const double uf = u_sum.dot(f.forward);
+  const Vec3 w = u_sum - uf * f.forward;
+  const Vec3 w_dot =
+      u_sum_dot - (u_sum_dot.dot(f.forward) + u_sum.dot(f_dot)) * f.forward - uf * f_dot;
+  const Vec3 up_dot = (w_dot - w_dot.dot(f.up) * f.up) / w.norm();
+  const Vec3 right_dot = f_dot.cross(f.up) + f.forward.cross(up_dot);
+  // omega = 1/2 sum_e e x de/dt over the three unit axes.
+  return 0.5 * (f.forward.cross(f_dot) + f.up.cross(up_dot) + f.right.cross(right_dot));
+}
+
 Attitude ComputeAttitude(const BodyFrame& f) {
   Attitude a;
   // Positive rotation about +y takes +x toward -z (the fish's left).

@@ -163,12 +163,18 @@ Workspace::Workspace(const FishModel& model)
       reactive_force(NodeMatrix::Zero(model.num_nodes(), 3)),
       added_mass(static_cast<size_t>(9 * model.num_nodes()), 0.0),
       reactive(model),
-      block_system(model.num_nodes(), model.half_bandwidth) {
+      block_system(model.num_nodes(), model.half_bandwidth),
+      fin_force(NodeMatrix::Zero(model.num_nodes(), 3)) {
   for (size_t u = 0; u < model.units.size(); ++u) rest_lengths[u] = model.units[u].rest_length;
 }
 
 StepStatus Step(const FishModel& model, const StepParams& params, const MuscleCommand& command,
                 FishState& state, Workspace& ws) {
+  return Step(model, params, command, FinCommand{}, state, ws);
+}
+
+StepStatus Step(const FishModel& model, const StepParams& params, const MuscleCommand& command,
+                const FinCommand& fins, FishState& state, Workspace& ws) {
   FISH_ASSERT(state.positions.rows() == model.num_nodes());
   FISH_ASSERT(ws.system.size() == model.num_nodes());
   StepStatus status;
@@ -193,6 +199,13 @@ StepStatus Step(const FishModel& model, const StepParams& params, const MuscleCo
 
   // Water forces at t.
   ComputeWaterForces(model, state.positions, state.velocities, params.water, ws.water_force);
+
+  // Pectoral-fin forces at t (reference section g), counted with the water forces.
+  if (params.fins.enabled) {
+    ComputeFinForces(model, state.positions, state.velocities, params.water.current, params.fins,
+                     fins, ws.fin_force);
+    ws.water_force += ws.fin_force;
+  }
 
   // A factorisation that met a non-positive pivot fails the step at that node (row).
   auto not_positive_definite = [&status](int row) {

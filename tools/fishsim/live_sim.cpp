@@ -18,6 +18,7 @@ LiveSim::LiveSim(const fish::config::ScenarioDef& scenario)
   params_.dt = scenario.simulation.dt_s;
   params_.integrator = scenario.simulation.integrator;
   params_.water = scenario.water;
+  params_.fins = scenario.fins;
   Reset();
 }
 
@@ -34,7 +35,9 @@ void LiveSim::Reset() {
 
 std::string LiveSim::StepOnce() {
   const fish::sim::MuscleCommand cmd = controller_.Update(state_.time, params_.dt, yaw_);
-  const fish::sim::StepStatus st = fish::sim::Step(model_, params_, cmd, state_, ws_);
+  const fish::sim::FinCommand fins =
+      params_.fins.enabled ? controller_.Fins(model_, state_) : fish::sim::FinCommand{};
+  const fish::sim::StepStatus st = fish::sim::Step(model_, params_, cmd, fins, state_, ws_);
   if (!st.ok()) return st.Describe(model_);
   const double y = fish::sim::ComputeAttitude(fish::sim::ComputeBodyFrame(model_, state_)).yaw;
   yaw_ += fish::sim::AngleStep(yaw_prev_, y);

@@ -58,6 +58,7 @@ RunOutcome RunScenario(const fish::config::ScenarioDef& sc, const ScenarioRunOpt
   params.dt = sc.simulation.dt_s;
   params.integrator = sc.simulation.integrator;
   params.water = sc.water;
+  params.fins = sc.fins;
   fish::sim::MotorController controller(sc.controller, sc.schedule);
   fish::sim::FishState state = fish::sim::RestState(model);
   fish::sim::Workspace ws(model);
@@ -161,7 +162,10 @@ RunOutcome RunScenario(const fish::config::ScenarioDef& sc, const ScenarioRunOpt
     const fish::sim::MuscleCommand cmd = controller.Update(state.time, params.dt, yaw);
     const fish::sim::Action action = controller.action();
     last_action = action;
-    const fish::sim::StepStatus st = fish::sim::Step(model, params, cmd, state, ws);
+    // The balance controller sets the pectoral fins from the attitude at the start of the step.
+    const fish::sim::FinCommand fins =
+        params.fins.enabled ? controller.Fins(model, state) : fish::sim::FinCommand{};
+    const fish::sim::StepStatus st = fish::sim::Step(model, params, cmd, fins, state, ws);
     if (!st.ok()) {
       failure = st.Describe(model);
       break;

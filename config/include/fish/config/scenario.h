@@ -33,6 +33,9 @@ struct ScenarioDef {
   sim::FishDef fish;      ///< The fish body.
   SimulationDef simulation;
   sim::WaterParams water;
+  /// fins: the pectoral fins' physics (off by default); their balance gains are in
+  /// controller.balance.
+  sim::PectoralFinParams fins;
   sim::ControllerParams controller;
   std::vector<sim::ScheduleEntry> schedule;  ///< In non-decreasing time order.
   OutputDef output;

@@ -11,7 +11,11 @@
 #include <vector>
 
 #include "fish/sim/fish_def.h"
+#include "fish/sim/metrics.h"
+#include "fish/sim/model.h"
 #include "fish/sim/muscle.h"
+#include "fish/sim/pectoral_fin.h"
+#include "fish/sim/state.h"
 
 namespace fish::sim {
 
@@ -35,6 +39,35 @@ struct SwimMapPoint {
   double frequency_hz = 1.0;  ///< Drive (tail-beat) frequency, Hz; > 0.
   double depth = 0.0;         ///< Peak activation of the swim segments, [0, 1].
 };
+
+/// Gains of the pectoral-fin balance controller (reference section g), set from the scenario's
+/// `fins` block. Angles in radians; a gain of 1 turns one radian of error into one radian of fin
+/// angle.
+struct BalanceParams {
+  /// Differential angle per radian of roll, rad/rad (>= 0; section g: k_p = 1).
+  double roll_gain = 1.0;
+  /// Differential angle per rad/s of roll rate, s (>= 0; section g: k_d = 0.2).
+  double roll_rate_gain_s = 0.2;
+  /// Common (pitch-hold) angle per radian of pitch error, rad/rad (>= 0).
+  double pitch_gain = 1.0;
+  /// Common angle per rad/s of pitch rate, s (>= 0).
+  double pitch_rate_gain_s = 0.2;
+  /// Largest fin angle either way, degrees in [0, 45] (section g's range).
+  double max_angle_deg = 45.0;
+};
+
+/// The balance controller (reference section g), used in every action. With roll positive
+/// when the right side is down and pitch positive nose-up (metrics.h), the fins get
+///   d = roll_gain roll + roll_rate_gain_s roll_rate            (differential, phi_R - phi_L),
+///   c = -(pitch_gain pitch + pitch_rate_gain_s pitch_rate)     (common, holding pitch 0),
+///   phi_L = clamp(c - d / 2), phi_R = clamp(c + d / 2)          (to +-max_angle_deg).
+/// A fin with its leading edge up lifts while the fish swims forward: more lift on the low side
+/// rights a rolled fish, and since the fins are ahead of the centre of mass, a common angle
+/// down pitches the nose down. Section g writes phi_L - phi_R = k_p roll + k_d roll-rate, with
+/// roll of the opposite sign (left side down positive); this is the same restoring law.
+/// Angles and rates in radians and rad/s.
+FinCommand BalanceFins(const BalanceParams& gains, double pitch, double roll, double pitch_rate,
+                       double roll_rate);
 
 /// Controller parameters (all plain data, set from YAML). Defaults suit the shipped tu fish.
 struct ControllerParams {
@@ -73,6 +106,8 @@ struct ControllerParams {
   /// A turn also ends early when the heading rate would reach the target within this time, s.
   double turn_lead_s = 0.0;
   double turn_timeout_s = 30.0;  ///< A turn that has not finished by then ends anyway, s.
+  /// Pectoral-fin balance gains (used only when the scenario's fins are on).
+  BalanceParams balance;
 };
 
 /// The outcome of one turn command.
@@ -116,6 +151,11 @@ class MotorController {
 
   /// The command for the step starting at t (s), of length dt (s).
   MuscleCommand Update(double t, double dt, double yaw_rad);
+
+  /// The fin angles for the step starting in this state: BalanceFins on the state's body-frame
+  /// pitch, roll and their rates (BodyFrameAngularVelocity). Holds no state of its own, so it
+  /// may be called in any action (section g: balance in every state).
+  FinCommand Fins(const FishModel& model, const FishState& state) const;
 
   /// The action in progress (swim before the first entry).
   Action action() const { return s_.action; }

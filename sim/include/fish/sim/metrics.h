@@ -40,6 +40,13 @@ struct BodyFrame {
 /// The body frame of a state.
 BodyFrame ComputeBodyFrame(const FishModel& model, const FishState& state);
 
+/// Angular velocity of the body frame, rad/s (world frame): with e the frame's unit axes,
+/// omega = 1/2 sum_e e x de/dt, the rates de/dt differentiated exactly from the node velocities
+/// through ComputeBodyFrame's construction. frame must be ComputeBodyFrame(model, state).
+/// omega . right is the nose-up pitch rate, omega . forward the roll rate (right side down).
+Vec3 BodyFrameAngularVelocity(const FishModel& model, const FishState& state,
+                              const BodyFrame& frame);
+
 /// Orientation angles of a body frame, radians.
 struct Attitude {
   double yaw = 0;    ///< Heading about +y from world +x, in (-pi, pi]; positive = turned left.

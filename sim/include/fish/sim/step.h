@@ -13,6 +13,7 @@
 #include "fish/sim/block_band_ldlt.h"
 #include "fish/sim/model.h"
 #include "fish/sim/muscle.h"
+#include "fish/sim/pectoral_fin.h"
 #include "fish/sim/reactive_force.h"
 #include "fish/sim/result.h"
 #include "fish/sim/state.h"
@@ -47,6 +48,7 @@ struct StepParams {
   Integrator integrator = Integrator::kSemiImplicit;  ///< Which scheme.
   WaterParams water;                                  ///< The water.
   StretchLimits limits;                               ///< Failure thresholds.
+  PectoralFinParams fins;                             ///< The pectoral fins (off by default).
 };
 
 /// Checks dt > 0, finite water values, viscosity >= 0 and sensible limits.
@@ -96,6 +98,9 @@ struct Workspace {
   std::vector<double> added_mass;    ///< Lighthill: per-node 3 x 3 added-mass blocks, mass units.
   ReactiveScratch reactive;          ///< Lighthill: per-station scratch.
   BlockBandLdlt block_system;        ///< Lighthill: the 3n x 3n system in 3 x 3 blocks.
+  /// Pectoral-fin forces at t, force units (zero while the fins are off). Step adds them to
+  /// water_force, which then holds the faces' and the fins' hydrodynamic forces together.
+  NodeMatrix fin_force;
 };
 
 /// Advances state by params.dt under the given muscle command. On success the state holds the
@@ -103,5 +108,10 @@ struct Workspace {
 /// status says what went wrong. The workspace must have been made for this model.
 StepStatus Step(const FishModel& model, const StepParams& params, const MuscleCommand& command,
                 FishState& state, Workspace& workspace);
+
+/// The same with the pectoral fins set at the given angles (used when params.fins.enabled; the
+/// overload above passes both fins at 0).
+StepStatus Step(const FishModel& model, const StepParams& params, const MuscleCommand& command,
+                const FinCommand& fins, FishState& state, Workspace& workspace);
 
 }  // namespace fish::sim
