@@ -20,6 +20,7 @@ fish_test(step_test)
 fish_test(physics_test)
 fish_test(controller_test)
 fish_test(reactive_force_test)
+fish_test(pectoral_fin_test)
 
 # CLI tests drive the real executable.
 add_executable(cli_test cli_test.cpp)

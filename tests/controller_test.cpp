@@ -8,6 +8,9 @@
 #include <numbers>
 
 #include "fish/sim/gait.h"
+#include "fish/sim/pectoral_fin.h"
+#include "fish/sim/state.h"
+#include "test_fish.h"
 
 namespace fish::sim {
 namespace {
@@ -168,6 +171,78 @@ TEST(Gait, CircleHasItsRadiusAndALineHasNone) {
   }
   EXPECT_NEAR(MinTurnRadius(circle, 0.5), 5.0, 1e-3);
   EXPECT_TRUE(std::isinf(MinTurnRadius(line, 0.5)));
+}
+
+TEST(BalanceFins, ARolledFishGetsARestoringDifferentialAngle) {
+  const BalanceParams g;  // section g: k_p = 1, k_d = 0.2 s
+  // Right side down (roll > 0): the right fin raises its leading edge more than the left.
+  const FinCommand c = BalanceFins(g, 0, 0.1, 0, 0);
+  EXPECT_DOUBLE_EQ(c.right - c.left, 0.1);
+  EXPECT_DOUBLE_EQ(c.right, -c.left);
+  // Rolling on toward the right (rate > 0) adds k_d x rate; the mirror gives the mirror.
+  const FinCommand r = BalanceFins(g, 0, 0.1, 0, 0.5);
+  EXPECT_DOUBLE_EQ(r.right - r.left, 0.1 + 0.2 * 0.5);
+  const FinCommand m = BalanceFins(g, 0, -0.1, 0, -0.5);
+  EXPECT_DOUBLE_EQ(m.left, r.right);
+  EXPECT_DOUBLE_EQ(m.right, r.left);
+}
+
+TEST(BalanceFins, NoseUpGivesBothFinsLeadingEdgeDownAndAnglesAreClamped) {
+  BalanceParams g;
+  g.pitch_gain = 2;
+  const FinCommand c = BalanceFins(g, 0.1, 0, 0.5, 0);
+  EXPECT_DOUBLE_EQ(c.left, -(2 * 0.1 + 0.2 * 0.5));
+  EXPECT_DOUBLE_EQ(c.right, c.left);
+  // Far off: both at -45 degrees, the differential cut by the clamp.
+  const FinCommand big = BalanceFins(g, 3, 2, 0, 0);
+  const double max = std::numbers::pi / 4;
+  EXPECT_DOUBLE_EQ(big.left, -max);
+  EXPECT_DOUBLE_EQ(big.right, -max);
+  g.max_angle_deg = 10;
+  EXPECT_DOUBLE_EQ(BalanceFins(g, 0, 5, 0, 0).right, 10 * std::numbers::pi / 180);
+}
+
+// The fins' moment about the centre of mass on a fish swimming forward with a given attitude:
+// the controller's command must turn it back (the sign of the whole loop: controller, kernel,
+// geometry).
+Vec3 FinMoment(const FishModel& m, const Eigen::Matrix3d& rot, const BalanceParams& g,
+               BodyFrame* frame) {
+  FishState s = RestState(m);
+  for (int i = 0; i < m.num_nodes(); ++i) {
+    s.positions.row(i) = (rot * m.rest_positions[i]).transpose();
+    s.velocities.row(i) = (rot * Vec3(30, 0, 0)).transpose();  // forward along the body
+  }
+  ControllerParams params;
+  params.balance = g;
+  const MotorController ctl(params, {});
+  const FinCommand cmd = ctl.Fins(m, s);
+  PectoralFinParams p;
+  p.enabled = true;
+  NodeMatrix f(m.num_nodes(), 3);
+  ComputeFinForces(m, s.positions, s.velocities, Vec3::Zero(), p, cmd, f);
+  const Vec3 com = CenterOfMass(m, s);
+  Vec3 moment = Vec3::Zero();
+  for (int i = 0; i < m.num_nodes(); ++i)
+    moment += (s.positions.row(i).transpose() - com).cross(f.row(i).transpose());
+  *frame = ComputeBodyFrame(m, s);
+  return moment;
+}
+
+TEST(BalanceFins, TheFinsTurnARolledOrPitchedFishBack) {
+  const FishModel m = testing::DefaultModel();
+  BodyFrame f;
+  for (double roll : {0.2, -0.2}) {
+    const Vec3 mo = FinMoment(m, Eigen::AngleAxisd(roll, Vec3::UnitX()).toRotationMatrix(),
+                              BalanceParams{}, &f);
+    // Roll is right-handed about forward: a restoring moment has the opposite sign.
+    EXPECT_LT(mo.dot(f.forward) * roll, 0) << roll;
+  }
+  for (double pitch : {0.2, -0.2}) {
+    const Vec3 mo = FinMoment(m, Eigen::AngleAxisd(pitch, Vec3::UnitZ()).toRotationMatrix(),
+                              BalanceParams{}, &f);
+    // Nose-up pitch is right-handed about right.
+    EXPECT_LT(mo.dot(f.right) * pitch, 0) << pitch;
+  }
 }
 
 }  // namespace

@@ -74,6 +74,19 @@ TEST(Metrics, PitchIsNoseUpAndRollIsRightSideDown) {
   EXPECT_NEAR(c.roll, 0.5, 1e-12);
 }
 
+TEST(Metrics, BodyFrameAngularVelocityOfARigidRotationIsItsOmega) {
+  const FishModel m = testing::DefaultModel();
+  // A rotated, moved fish spinning rigidly about an arbitrary point, plus a drift.
+  FishState s = Transformed(m, Rot(0.7, Vec3(0.3, 1, -0.4)), Vec3(2, -1, 5));
+  const Vec3 omega(0.4, -1.3, 2.1), pivot(1, 1, 1), drift(3, 0, -2);
+  for (int i = 0; i < m.num_nodes(); ++i) {
+    const Vec3 r = s.positions.row(i).transpose() - pivot;
+    s.velocities.row(i) = (omega.cross(r) + drift).transpose();
+  }
+  const BodyFrame f = ComputeBodyFrame(m, s);
+  EXPECT_NEAR((BodyFrameAngularVelocity(m, s, f) - omega).norm(), 0, 1e-12);
+}
+
 TEST(Metrics, TailOffsetIsPositiveToTheRight) {
   const FishModel m = testing::DefaultModel();
   FishState s = RestState(m);

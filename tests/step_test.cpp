@@ -102,6 +102,12 @@ TEST(Step, AllocatesNoHeapMemory) {
       for (int k = 0; k < 500; ++k)
         ASSERT_TRUE(Step(m, p, SineDriveCommand(d, s.time), s, ws).ok());
       EXPECT_EQ(g_allocations.load(), before) << IntegratorName(integ);
+      // The same with the pectoral fins on.
+      p.fins.enabled = true;
+      const long with_fins = g_allocations.load();
+      for (int k = 0; k < 500; ++k)
+        ASSERT_TRUE(Step(m, p, SineDriveCommand(d, s.time), FinCommand{0.1, -0.1}, s, ws).ok());
+      EXPECT_EQ(g_allocations.load(), with_fins) << IntegratorName(integ) << " with fins";
     }
 }
 
