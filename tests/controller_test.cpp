@@ -190,6 +190,7 @@ TEST(BalanceFins, ARolledFishGetsARestoringDifferentialAngle) {
 TEST(BalanceFins, NoseUpGivesBothFinsLeadingEdgeDownAndAnglesAreClamped) {
   BalanceParams g;
   g.pitch_gain = 2;
+  g.pitch_rate_gain_s = 0.2;
   const FinCommand c = BalanceFins(g, 0.1, 0, 0.5, 0);
   EXPECT_DOUBLE_EQ(c.left, -(2 * 0.1 + 0.2 * 0.5));
   EXPECT_DOUBLE_EQ(c.right, c.left);

@@ -5,9 +5,16 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
 
 #include "fish/config/scenario.h"
+#include "fish/sim/controller.h"
+#include "fish/sim/metrics.h"
+#include "fish/sim/step.h"
 #include "fishsim/scenario_run.h"
 
 namespace {
@@ -152,6 +159,111 @@ TEST(SwimBehaviour, LighthillTurnsAreAccurateAndQuick) {
                     1e-9);
       }
     }
+  }
+}
+
+// The largest |pitch| and |roll| (degrees) in trajectory.csv of a run in dir from time t0 on.
+std::pair<double, double> MaxPitchRoll(const std::string& dir, double t0 = 0) {
+  std::ifstream in(fs::path(dir) / "trajectory.csv");
+  std::string line;
+  std::getline(in, line);
+  int t_col = -1, pitch_col = -1, roll_col = -1, col = 0;
+  std::stringstream header(line);
+  for (std::string name; std::getline(header, name, ','); ++col) {
+    if (name == "t") t_col = col;
+    if (name == "pitch_deg") pitch_col = col;
+    if (name == "roll_deg") roll_col = col;
+  }
+  EXPECT_GE(std::min({t_col, pitch_col, roll_col}), 0) << line;
+  double pitch = 0, roll = 0;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    double t = 0, p = 0, r = 0;
+    for (int k = 0; std::getline(row, cell, ','); ++k) {
+      if (k == t_col) t = std::stod(cell);
+      if (k == pitch_col) p = std::stod(cell);
+      if (k == roll_col) r = std::stod(cell);
+    }
+    if (t < t0) continue;
+    pitch = std::max(pitch, std::abs(p));
+    roll = std::max(roll, std::abs(r));
+  }
+  return {pitch, roll};
+}
+
+// Without fins the lighthill fish pitches over from round-off (README, Decisions: e-folding
+// 0.8 s at command 1, 68 degrees at 32 s); with the pectoral fins and the balance controller
+// of reference section g it stays level and upright for 60 s.
+TEST(SwimBehaviour, LighthillSprintWithFinsStaysLevelAndUprightFor60s) {
+  const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  auto sc = fish::config::LoadScenarioFile(kScenarios + "lighthill_sprint.yaml",
+                                           {"simulation.duration=60"});
+  ASSERT_TRUE(sc.ok()) << sc.error().message;
+  ASSERT_TRUE(sc.value().fins.enabled);
+  fishsim::ScenarioRunOptions opt;
+  opt.out_dir =
+      (fs::path(::testing::TempDir()) / ("swim_behaviour_" + std::to_string(getpid()) + "_" + name))
+          .string();
+  opt.quiet = true;
+  const auto s = fishsim::RunScenario(sc.value(), opt).summary;
+  ASSERT_TRUE(s["complete"].get<bool>()) << s.value("failure", "");
+  const auto [pitch, roll] = MaxPitchRoll(opt.out_dir);
+  EXPECT_LT(pitch, 2.0);
+  EXPECT_LT(roll, 2.0);
+  EXPECT_LT(std::abs(s["heading_change_deg"].get<double>()), 2.0);
+}
+
+// The fish tilted at the start (rigidly rotated about its centre of mass, 10 degrees of roll
+// and 5 of pitch), swimming at command `speed`: the largest |pitch| and |roll| (degrees) over
+// [t_from, t_to] s, with the lighthill_sprint scenario's fish, water and fins.
+std::pair<double, double> RecoveryFromATilt(double speed, double t_from, double t_to,
+                                            const std::vector<std::string>& sets = {}) {
+  namespace sim = fish::sim;
+  auto sc = fish::config::LoadScenarioFile(kScenarios + "lighthill_sprint.yaml", sets);
+  EXPECT_TRUE(sc.ok()) << sc.error().message;
+  const sim::FishModel model = sim::BuildModel(sc.value().fish).value();
+  sim::StepParams params;
+  params.dt = sc.value().simulation.dt_s;
+  params.water = sc.value().water;
+  params.fins = sc.value().fins;
+  std::vector<sim::ScheduleEntry> schedule{{0.0, sim::Action::kSwim, speed}};
+  sim::MotorController controller(sc.value().controller, schedule);
+  sim::FishState state = sim::RestState(model);
+  const sim::Vec3 com = sim::CenterOfMass(model, state);
+  const Eigen::Matrix3d rot = (Eigen::AngleAxisd(5 * std::numbers::pi / 180, sim::Vec3::UnitZ()) *
+                               Eigen::AngleAxisd(10 * std::numbers::pi / 180, sim::Vec3::UnitX()))
+                                  .toRotationMatrix();
+  for (int i = 0; i < model.num_nodes(); ++i)
+    state.positions.row(i) = (com + rot * (model.rest_positions[i] - com)).transpose();
+  sim::Workspace ws(model);
+  double pitch = 0, roll = 0, yaw = 0, yaw_prev = 0;
+  yaw = yaw_prev = sim::ComputeAttitude(sim::ComputeBodyFrame(model, state)).yaw;
+  while (state.time < t_to) {
+    const sim::MuscleCommand cmd = controller.Update(state.time, params.dt, yaw);
+    const sim::FinCommand fins =
+        params.fins.enabled ? controller.Fins(model, state) : sim::FinCommand{};
+    const sim::StepStatus st = sim::Step(model, params, cmd, fins, state, ws);
+    EXPECT_TRUE(st.ok()) << st.Describe(model);
+    if (!st.ok()) break;
+    const sim::Attitude a = sim::ComputeAttitude(sim::ComputeBodyFrame(model, state));
+    yaw += sim::AngleStep(yaw_prev, a.yaw);
+    yaw_prev = a.yaw;
+    if (state.time >= t_from) {
+      pitch = std::max(pitch, std::abs(a.pitch) * 180 / std::numbers::pi);
+      roll = std::max(roll, std::abs(a.roll) * 180 / std::numbers::pi);
+    }
+  }
+  return {pitch, roll};
+}
+
+// A tilted fish (10 degrees of roll, 5 of pitch) rights itself with its fins at the slow end
+// of the lighthill range (command 0.3, 1 Hz: the fins' lift grows with speed) and at full speed.
+TEST(SwimBehaviour, LighthillFinsRightATiltedFish) {
+  for (double speed : {0.3, 1.0}) {
+    const auto [pitch, roll] = RecoveryFromATilt(speed, 5.0, 10.0);
+    EXPECT_LT(pitch, 1.0) << speed;
+    EXPECT_LT(roll, 1.0) << speed;
   }
 }
 

@@ -11,4 +11,5 @@ controller:
   swim_map: [[0, 0.8, 0], [0.3, 1.0, 1], [1, 3.0, 0.9]]
 schedule:
   - {at: 0, action: swim, speed: 0.6}
+fins: {enabled: true}
 output: {every: 40}

@@ -16,4 +16,5 @@ controller:
 schedule:
   - {at: 0, action: swim, speed: 0.6}
   - {at: 8, action: turn, direction: right, angle: 180}
+fins: {enabled: true}
 output: {every: 40}

@@ -17,4 +17,5 @@ schedule:
   - {at: 9, action: turn, direction: right, angle: 45}
   - {at: 12, action: turn, direction: left, angle: 45}
   - {at: 15, action: turn, direction: right, angle: 45}
+fins: {enabled: true}
 output: {every: 40}

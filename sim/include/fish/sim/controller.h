@@ -48,8 +48,10 @@ struct BalanceParams {
   double roll_gain = 1.0;
   /// Differential angle per rad/s of roll rate, s (>= 0; section g: k_d = 0.2).
   double roll_rate_gain_s = 0.2;
-  /// Common (pitch-hold) angle per radian of pitch error, rad/rad (>= 0).
-  double pitch_gain = 1.0;
+  /// Common (pitch-hold) angle per radian of pitch error, rad/rad (>= 0; section g gives no
+  /// figure: 4, measured, rights a fish pitched 5 degrees to under 0.6 degrees within 5 s at
+  /// command 0.3, where 1 still leaves 7 degrees; README, fins).
+  double pitch_gain = 4.0;
   /// Common angle per rad/s of pitch rate, s (>= 0).
   double pitch_rate_gain_s = 0.2;
   /// Largest fin angle either way, degrees in [0, 45] (section g's range).
