@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -42,7 +43,28 @@ fs::path RunGoldenScenario(const std::string& name, std::vector<std::string> set
   return opt.out_dir;
 }
 
-const char* kScenarios[] = {"cruise", "sprint", "turn_left", "turn_right", "zigzag", "glide"};
+const char* kScenarios[] = {"cruise",
+                            "sprint",
+                            "turn_left",
+                            "turn_right",
+                            "zigzag",
+                            "glide",
+                            "lighthill_cruise",
+                            "lighthill_sprint",
+                            "lighthill_turn_left",
+                            "lighthill_turn_right",
+                            "lighthill_zigzag"};
+
+TEST(Golden, EveryShippedScenarioHasAGolden) {
+  for (const auto& e : fs::directory_iterator(kRoot + "/config/scenarios")) {
+    if (e.path().extension() != ".yaml") continue;
+    const std::string name = e.path().stem().string();
+    EXPECT_TRUE(std::find_if(std::begin(kScenarios), std::end(kScenarios),
+                             [&](const char* k) { return name == k; }) != std::end(kScenarios))
+        << name << " is shipped but not in golden_test's list";
+    EXPECT_TRUE(fs::exists(kRoot + "/tests/golden/" + name + ".csv")) << name;
+  }
+}
 
 class Golden : public ::testing::TestWithParam<const char*> {};
 
