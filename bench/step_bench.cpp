@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
 #include <vector>
 
 #include "fish/sim/default_fish.h"
@@ -15,42 +16,96 @@ namespace {
 
 using namespace fish::sim;
 
-void BM_Step(benchmark::State& bench, Integrator integrator, WaterModel water) {
-  const FishModel model = BuildModel(DefaultFishDef()).value();
+// Back to the swimming start every kRestartSteps steps (100 s at dt 0.01): the loops measure a
+// step of a swimming fish, not thousands of seconds of one trajectory. (The uncalibrated
+// lighthill model at this dt on the unscaled fish is not stable over such spans: one rounding of
+// its system collapsed the body after 364 s.)
+constexpr int kRestartSteps = 10000;
+
+// One fish swimming with the default fish, water and muscles active (all three segments).
+struct Swimmer {
+  FishModel model = BuildModel(DefaultFishDef()).value();
   StepParams params;
-  params.integrator = integrator;
-  params.water.viscosity = 1.0;
-  params.water.model = water;
   SineDrive drive;
-  drive.front_depth = 0.3;  // all three segments active
-  Workspace ws(model);
+  Workspace ws{model};
   FishState state = RestState(model);
-  // Start from a swimming, deformed body, not the rest pose.
-  for (int k = 0; k < 1000; ++k)
-    Step(model, params, SineDriveCommand(drive, state.time), state, ws);
-  const FishState start = state;
-  // Back to the swimming start every kRestartSteps steps (100 s at dt 0.01): the loop measures a
-  // step of a swimming fish, not thousands of seconds of one trajectory. (The uncalibrated
-  // lighthill model at this dt on the unscaled fish is not stable over such spans: one rounding
-  // of its system collapsed the body after 364 s.)
-  constexpr int kRestartSteps = 10000;
+  FishState start;
   int steps = 0;
-  for (auto _ : bench) {
+  Swimmer(Integrator integrator, WaterModel water) {
+    params.integrator = integrator;
+    params.water.viscosity = 1.0;
+    params.water.model = water;
+    drive.front_depth = 0.3;
+    // Start from a swimming, deformed body, not the rest pose.
+    for (int k = 0; k < 1000; ++k)
+      Step(model, params, SineDriveCommand(drive, state.time), state, ws);
+    start = state;
+  }
+  // One step; false (and the state back at the start) if it failed, which is never expected.
+  bool Advance() {
     if (++steps == kRestartSteps) {
       steps = 0;
       state = start;
     }
     const StepStatus st = Step(model, params, SineDriveCommand(drive, state.time), state, ws);
-    if (!st.ok()) {
-      state = start;  // never expected; keeps the loop honest if it ever happens
-      bench.SkipWithError(st.Describe(model).c_str());
+    benchmark::DoNotOptimize(state.positions.data());
+    if (st.ok()) return true;
+    state = start;
+    return false;
+  }
+};
+
+void BM_Step(benchmark::State& bench, Integrator integrator, WaterModel water) {
+  Swimmer fish(integrator, water);
+  for (auto _ : bench) {
+    if (!fish.Advance()) {
+      bench.SkipWithError("a step failed");
       break;
     }
-    benchmark::DoNotOptimize(state.positions.data());
   }
   bench.SetItemsProcessed(bench.iterations());
   bench.counters["steps_per_s"] =
       benchmark::Counter(static_cast<double>(bench.iterations()), benchmark::Counter::kIsRate);
+}
+
+// The lighthill step's cost over the tu step's (issue 6: at most 2x), both semi-implicit, in
+// alternating blocks of kBlock steps of each, so that both see the same machine load; the
+// counters are the median over the blocks of the ratio and of each step's time (ns).
+void BM_LighthillOverTu(benchmark::State& bench) {
+  constexpr int kBlock = 2000, kPairs = 151;
+  Swimmer tu(Integrator::kSemiImplicit, WaterModel::kTu);
+  Swimmer lighthill(Integrator::kSemiImplicit, WaterModel::kLighthill);
+  std::vector<double> ratio, tu_ns, lighthill_ns;
+  auto block = [&](Swimmer& fish) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < kBlock; ++k)
+      if (!fish.Advance()) bench.SkipWithError("a step failed");
+    return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() /
+           kBlock;
+  };
+  for (auto _ : bench) {
+    for (int p = 0; p < kPairs; ++p) {
+      // Alternate which goes first, so neither always follows the other.
+      double a, b;
+      if (p % 2 == 0) {
+        a = block(tu);
+        b = block(lighthill);
+      } else {
+        b = block(lighthill);
+        a = block(tu);
+      }
+      tu_ns.push_back(a);
+      lighthill_ns.push_back(b);
+      ratio.push_back(b / a);
+    }
+  }
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  bench.counters["ratio"] = median(ratio);
+  bench.counters["tu_ns"] = median(tu_ns);
+  bench.counters["lighthill_ns"] = median(lighthill_ns);
 }
 
 // Stage costs, on the same swimming state, to see where a step's time goes.
@@ -106,6 +161,7 @@ BENCHMARK_CAPTURE(BM_Step, symplectic, Integrator::kSymplectic, WaterModel::kTu)
 BENCHMARK_CAPTURE(BM_Step, semi_implicit_lighthill, Integrator::kSemiImplicit,
                   WaterModel::kLighthill);
 BENCHMARK_CAPTURE(BM_Step, symplectic_lighthill, Integrator::kSymplectic, WaterModel::kLighthill);
+BENCHMARK(BM_LighthillOverTu)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -1,5 +1,6 @@
 # fish::sim: the biomechanical fish. Depends on Eigen only (DESIGN.md section 1).
 add_library(fish_sim
+  src/added_mass.cpp
   src/band_ldlt.cpp
   src/block_band_ldlt.cpp
   src/controller.cpp

@@ -11,6 +11,7 @@ endfunction()
 
 fish_test(model_test)
 fish_test(band_ldlt_test)
+fish_test(added_mass_test)
 fish_test(block_band_ldlt_test)
 fish_test(unit_force_test)
 fish_test(water_force_test)

@@ -74,8 +74,8 @@ TEST(BlockBandLdlt, ReportsTheFirstBlockThatIsNotPositiveDefinite) {
 }
 
 // The reactive step's system, A = S (x) I_3 + blockdiag(B_i) with S a random SPD matrix in the
-// fish's skyline profile and B_i random SPD 3 x 3 blocks: SetFromScalar gives the same matrix as
-// entry-by-entry assembly, and the skyline factorisation solves it like a dense LDL^T.
+// fish's skyline profile and B_i random SPD 3 x 3 blocks: SetFromScalar and Add give the same
+// matrix as entry-by-entry assembly, and the skyline factorisation solves it like a dense LDL^T.
 TEST(BlockBandLdlt, SetFromScalarAndSkylineSolveMatchDenseOnTheFishProfile) {
   const FishModel model = BuildModel(DefaultFishDef()).value();
   const int n = model.num_nodes(), w = model.half_bandwidth;
@@ -101,7 +101,10 @@ TEST(BlockBandLdlt, SetFromScalarAndSkylineSolveMatchDenseOnTheFishProfile) {
     }
     const double scale = 0.5 + std::abs(u(rng));
     BlockBandLdlt a(n, w, model.profile_first_column);
-    a.SetFromScalar(scalar, blocks.data(), scale);
+    a.SetFromScalar(scalar);
+    for (int i = 0; i < n; ++i)
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) a.Add(i, i, r, c, blocks[9 * i + 3 * r + c] * scale);
     BlockBandLdlt b(n, w, model.profile_first_column);
     b.SetZero();
     for (int i = 0; i < n; ++i) {

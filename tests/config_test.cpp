@@ -95,5 +95,16 @@ TEST(Scenarios, LoadSaveLoadGivesTheSameScenario) {
   }
 }
 
+TEST(Scenarios, AddedMassSolverIsReadAndSaved) {
+  const std::string file = kRoot + "/config/scenarios/lighthill_cruise.yaml";
+  auto a = LoadScenarioFile(file);
+  ASSERT_TRUE(a.ok()) << a.error().message;
+  EXPECT_EQ(a.value().simulation.added_mass_solver, sim::AddedMassSolver::kWoodbury);
+  auto b = LoadScenarioFile(file, {"simulation.added_mass_solver=block-band"});
+  ASSERT_TRUE(b.ok()) << b.error().message;
+  EXPECT_EQ(b.value().simulation.added_mass_solver, sim::AddedMassSolver::kBlockBand);
+  EXPECT_NE(ScenarioToYaml(b.value()).find("added_mass_solver: block-band"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace fish::config

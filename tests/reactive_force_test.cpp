@@ -29,9 +29,8 @@ struct Reactive {
   FishModel model = testing::DefaultModel();
   ReactiveScratch scratch{model};
   NodeMatrix force = NodeMatrix::Zero(model.num_nodes(), 3);
-  std::vector<double> added_mass = std::vector<double>(9 * 23, 0.0);
   void Run(const FishState& s, const WaterParams& w) {
-    ComputeReactiveForces(model, s.positions, s.velocities, w, scratch, force, added_mass);
+    ComputeReactiveForces(model, s.positions, s.velocities, w, scratch, force);
   }
 };
 
@@ -61,9 +60,13 @@ TEST(ReactiveForce, HeavingAddedMassIsLateralAndSumsTheStations) {
   // At rest every normal is +z: the added mass acts on lateral (z) motion only, and its total is
   // the exact integral of m(s) = beta (pi/4) rho d(s)^2 along the backbone with the span linear
   // between stations: over a segment of length l between spans a and b, l (a^2 + a b + b^2) / 3.
-  double zz = 0, other = 0, lumped = 0, expected = 0;
-  for (int i = 0; i < 23; ++i)
-    for (int k = 0; k < 9; ++k) (k == 8 ? zz : other) += std::abs(r.added_mass[9 * i + k]);
+  // A heave at unit speed carries momentum A v of that total, all along z.
+  double lumped = 0, expected = 0;
+  NodeMatrix heave = NodeMatrix::Zero(23, 3), momentum = NodeMatrix::Zero(23, 3);
+  heave.col(2).setOnes();
+  AddAddedMassProduct(r.model, r.scratch, heave, 1.0, momentum);
+  const double zz = momentum.col(2).sum();
+  const double other = momentum.leftCols(2).cwiseAbs().sum();
   const double coeff = 0.5 * 0.25 * std::numbers::pi * ReactiveDensity(r.model, Lighthill());
   const double x[7] = {-26, -22, -20, -15, -10, -5, 0};  // tail edge, rings 5..1, nose
   for (int j = 0; j + 1 < 7; ++j) {

@@ -91,17 +91,19 @@ TEST(Step, SemiImplicitSolvesTusSystemAsWrittenInSectionF) {
 TEST(Step, AllocatesNoHeapMemory) {
   const FishModel m = testing::DefaultModel();
   for (Integrator integ : {Integrator::kSemiImplicit, Integrator::kSymplectic})
-    for (WaterModel model : {WaterModel::kTu, WaterModel::kLighthill}) {
+    for (int variant = 0; variant < 3; ++variant) {
+      // tu; lighthill by Woodbury; lighthill by the block-banded solve.
       StepParams p;
       p.integrator = integ;
-      p.water.model = model;
+      p.water.model = variant == 0 ? WaterModel::kTu : WaterModel::kLighthill;
+      p.added_mass_solver = variant == 2 ? AddedMassSolver::kBlockBand : AddedMassSolver::kWoodbury;
       Workspace ws(m);
       FishState s = RestState(m);
       SineDrive d;
       const long before = g_allocations.load();
       for (int k = 0; k < 500; ++k)
         ASSERT_TRUE(Step(m, p, SineDriveCommand(d, s.time), s, ws).ok());
-      EXPECT_EQ(g_allocations.load(), before) << IntegratorName(integ);
+      EXPECT_EQ(g_allocations.load(), before) << IntegratorName(integ) << " " << variant;
       // The same with the pectoral fins on.
       p.fins.enabled = true;
       const long with_fins = g_allocations.load();

@@ -17,18 +17,24 @@ using internal::ReadNumber;
 using internal::RequireSequence;
 
 const std::vector<std::string> kIntegrators = {"semi-implicit", "symplectic"};
+const std::vector<std::string> kAddedMassSolvers = {"woodbury", "block-band"};
 const std::vector<std::string> kActions = {"swim", "turn", "glide"};
 const std::vector<std::string> kSides = {"left", "right"};
 
 SimulationDef ParseSimulation(const Doc& doc, const YAML::Node& node) {
   SimulationDef s;
-  MapReader m(doc, node, "simulation", {"dt", "duration", "integrator"});
+  MapReader m(doc, node, "simulation", {"dt", "duration", "integrator", "added_mass_solver"});
   s.dt_s = ReadNumber(doc, m.Require("dt"), "simulation.dt (s)", 0, 10, true);
   s.duration_s = ReadNumber(doc, m.Require("duration"), "simulation.duration (s)", 0, 1e7, true);
   if (auto v = m.Get("integrator"); v.IsDefined())
     s.integrator = ReadChoice(doc, v, "simulation.integrator", kIntegrators) == 0
                        ? sim::Integrator::kSemiImplicit
                        : sim::Integrator::kSymplectic;
+  if (auto v = m.Get("added_mass_solver"); v.IsDefined())
+    s.added_mass_solver =
+        ReadChoice(doc, v, "simulation.added_mass_solver", kAddedMassSolvers) == 0
+            ? sim::AddedMassSolver::kWoodbury
+            : sim::AddedMassSolver::kBlockBand;
   m.Done();
   if (s.duration_s / s.dt_s > 1e9) doc.Fail(node, "simulation: duration / dt exceeds 1e9 steps");
   if (s.duration_s < s.dt_s) doc.Fail(node, "simulation: duration is shorter than one step (dt)");
@@ -291,7 +297,9 @@ std::string ScenarioToYaml(const ScenarioDef& sc) {
   out << YAML::Key << "simulation" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
       << "dt" << YAML::Value << internal::Num(sc.simulation.dt_s) << YAML::Key << "duration"
       << YAML::Value << internal::Num(sc.simulation.duration_s) << YAML::Key << "integrator"
-      << YAML::Value << sim::IntegratorName(sc.simulation.integrator) << YAML::EndMap;
+      << YAML::Value << sim::IntegratorName(sc.simulation.integrator) << YAML::Key
+      << "added_mass_solver" << YAML::Value
+      << sim::AddedMassSolverName(sc.simulation.added_mass_solver) << YAML::EndMap;
   out << YAML::Key << "water" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "model"
       << YAML::Value << (sc.water.model == sim::WaterModel::kTu ? "tu" : "lighthill") << YAML::Key
       << "added_mass_beta" << YAML::Value << internal::Num(sc.water.added_mass_beta) << YAML::Key

@@ -77,40 +77,57 @@ int BandLdlt::Factor() {
   return -1;
 }
 
-void BandLdlt::Solve(NodeMatrix& rhs) const {
-  FISH_ASSERT(rhs.rows() == n_);
-  const double* a = band_.data();
-  double* b = rhs.data();  // row-major: node i's (x, y, z) at b[3i..3i+2]
+namespace {
+
+// Forward substitution, diagonal and back substitution for right-hand sides stored row-major,
+// `width` doubles a row: Width > 0 fixes the width at compile time (the x, y, z columns of
+// every step); Width == 0 takes `chunks` chunks of 4 columns a row, so that the inner loops are
+// fixed-length and vectorise.
+template <int Width>
+[[gnu::always_inline]] inline void SolveRows(int n, int w, const double* a,
+                                             const double* inverse_diagonal,
+                                             const int* first_column, double* b, int chunks) {
+  constexpr int kChunk = Width > 0 ? Width : 4;
+  const int width = Width > 0 ? Width : 4 * chunks;
+  const int count = Width > 0 ? 1 : chunks;
+  auto slot = [w](int row, int col) { return row * (w + 1) + (col - row + w); };
+  // dst -= l src over one row of the right-hand sides.
+  auto axpy = [count](double l, const double* __restrict src, double* __restrict dst) {
+    for (int q = 0; q < count; ++q)
+      for (int c = 0; c < kChunk; ++c) dst[kChunk * q + c] -= l * src[kChunk * q + c];
+  };
   // Forward substitution with the unit lower triangle L, column by column (independent updates).
-  for (int k = 0; k < n_; ++k) {
-    const double bx = b[3 * k], by = b[3 * k + 1], bz = b[3 * k + 2];
-    const int last = std::min(n_ - 1, k + w_);
+  for (int k = 0; k < n; ++k) {
+    const int last = std::min(n - 1, k + w);
     for (int i = k + 1; i <= last; ++i) {
-      if (first_column_[i] > k) continue;
-      const double l = a[Slot(i, k)];
-      b[3 * i] -= l * bx;
-      b[3 * i + 1] -= l * by;
-      b[3 * i + 2] -= l * bz;
+      if (first_column[i] > k) continue;
+      axpy(a[slot(i, k)], b + width * k, b + width * i);
     }
   }
   // Diagonal: z = D^-1 y.
-  for (int i = 0; i < n_; ++i) {
-    const double inv = inverse_diagonal_[i];
-    b[3 * i] *= inv;
-    b[3 * i + 1] *= inv;
-    b[3 * i + 2] *= inv;
+  for (int i = 0; i < n; ++i) {
+    const double inv = inverse_diagonal[i];
+    double* bi = b + width * i;
+    for (int c = 0; c < width; ++c) bi[c] *= inv;
   }
   // Back substitution with L^T, column by column: once x_i is final, x_k -= L(i,k) x_i for k < i.
-  for (int i = n_ - 1; i >= 0; --i) {
-    const double bx = b[3 * i], by = b[3 * i + 1], bz = b[3 * i + 2];
-    const double* row_i = a + Slot(i, 0);
-    for (int k = first_column_[i]; k < i; ++k) {
-      const double l = row_i[k];
-      b[3 * k] -= l * bx;
-      b[3 * k + 1] -= l * by;
-      b[3 * k + 2] -= l * bz;
-    }
+  for (int i = n - 1; i >= 0; --i) {
+    const double* row_i = a + slot(i, 0);
+    for (int k = first_column[i]; k < i; ++k) axpy(row_i[k], b + width * i, b + width * k);
   }
+}
+
+}  // namespace
+
+void BandLdlt::Solve(NodeMatrix& rhs) const {
+  FISH_ASSERT(rhs.rows() == n_);
+  SolveRows<3>(n_, w_, band_.data(), inverse_diagonal_.data(), first_column_.data(), rhs.data(), 1);
+}
+
+__attribute__((target_clones("avx2", "default"))) void BandLdlt::Solve(double* rhs,
+                                                                       int cols) const {
+  FISH_ASSERT(cols >= 0 && cols % 4 == 0);
+  SolveRows<0>(n_, w_, band_.data(), inverse_diagonal_.data(), first_column_.data(), rhs, cols / 4);
 }
 
 }  // namespace fish::sim

@@ -78,10 +78,9 @@ BlockBandLdlt::BlockBandLdlt(int n, int half_bandwidth, std::vector<int> first_c
 
 void BlockBandLdlt::SetZero() { std::fill(storage_.begin(), storage_.end(), 0.0); }
 
-// Writes every entry of the envelope (so no zeroing first): off-diagonal blocks s_ij I, diagonal
-// blocks s_ii I + block_scale B_i (lower triangle).
-void BlockBandLdlt::SetFromScalar(const BandLdlt& scalar, const double* diagonal_blocks,
-                                  double block_scale) {
+// Writes every entry of the envelope (so no zeroing first): blocks s_ij I (diagonal blocks'
+// lower triangles).
+void BlockBandLdlt::SetFromScalar(const BandLdlt& scalar) {
   FISH_ASSERT(scalar.size() == n_ && scalar.half_bandwidth() == w_);
   double* a = storage_.data();
   const double* s = scalar.band();
@@ -101,15 +100,13 @@ void BlockBandLdlt::SetFromScalar(const BandLdlt& scalar, const double* diagonal
       row2[c] = row2[c + 1] = 0.0;
       row2[c + 2] = v;
     }
-    const double* b = diagonal_blocks + 9 * i;
     const double sii = s_row[i];
     const int c = 3 * i;
-    row0[c] = sii + b[0] * block_scale;
-    row1[c] = b[3] * block_scale;
-    row1[c + 1] = sii + b[4] * block_scale;
-    row2[c] = b[6] * block_scale;
-    row2[c + 1] = b[7] * block_scale;
-    row2[c + 2] = sii + b[8] * block_scale;
+    row0[c] = sii;
+    row1[c] = 0.0;
+    row1[c + 1] = sii;
+    row2[c] = row2[c + 1] = 0.0;
+    row2[c + 2] = sii;
   }
 }
 

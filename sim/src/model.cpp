@@ -234,25 +234,6 @@ Result<FishModel> BuildModel(const FishDef& def) {
   }
   if (auto err = CheckClosedOutwardSkin(model.faces, rest, model.skin_volume)) return *err;
 
-  // Band pattern of the system matrix, built once: half-bandwidth and each unit's slots.
-  // Storage is the lower band, row-major, (half_bandwidth + 1) entries per row, diagonal last.
-  for (const Unit& u : model.units)
-    model.half_bandwidth = std::max(model.half_bandwidth, std::abs(u.i - u.j));
-  const int w = model.half_bandwidth;
-  auto slot = [w](int row, int col) { return row * (w + 1) + (col - row + w); };
-  for (const Unit& u : model.units) {
-    // Ring-closing units have i > j: always address the lower triangle (row = max, col = min).
-    const int hi = std::max(u.i, u.j), lo = std::min(u.i, u.j);
-    model.band_slots.push_back({slot(u.i, u.i), slot(u.j, u.j), slot(hi, lo)});
-  }
-
-  model.profile_first_column.resize(static_cast<size_t>(n));
-  for (int i = 0; i < n; ++i) model.profile_first_column[i] = i;
-  for (const Unit& u : model.units) {
-    const int hi = std::max(u.i, u.j), lo = std::min(u.i, u.j);
-    model.profile_first_column[hi] = std::min(model.profile_first_column[hi], lo);
-  }
-
   // Backbone stations for the reactive water model (reference section o), tail to nose: the
   // tail edge, the rings from the last to the first, the nose; each with its rest span d.
   {
@@ -274,6 +255,61 @@ Result<FishModel> BuildModel(const FishDef& def) {
     tip.nodes = {def.nose};
     tip.span = 0.0;
     model.stations.push_back(tip);
+  }
+  // Lighthill's added mass, one rank-1 term per motion of a cross-section (added_mass.h). The
+  // sideways motion of station K is the mean of its nodes' velocities along n_K: weights 1/N_K,
+  // the station's whole lumped added mass M_K. A section that is a flat plate of span d = 2a
+  // rolling at rate omega about the backbone carries the water's added moment of inertia
+  // (pi/8) rho a^4 = m a^2 / 8 per length (m = pi rho a^2; Newman 1977, Marine Hydrodynamics,
+  // section 4.13), and omega = (v_top - v_bottom) . n / d: kinetic energy (1/2)(M_K / 32)
+  // ((v_top - v_bottom) . n)^2, the top and bottom the means of their nodes (the rings' first
+  // and last two, the tail edge's two).
+  for (size_t k = 0; k < model.stations.size(); ++k) {
+    const BackboneStation& st = model.stations[k];
+    AddedMassTerm sideways;
+    sideways.station = static_cast<int>(k);
+    sideways.nodes = st.nodes;
+    sideways.weights.assign(st.nodes.size(), 1.0 / static_cast<double>(st.nodes.size()));
+    model.added_mass_terms.push_back(sideways);
+  }
+  for (size_t k = 0; k < model.stations.size(); ++k) {
+    const BackboneStation& st = model.stations[k];
+    if (st.nodes.size() < 2) continue;  // the nose: a point
+    AddedMassTerm roll;
+    roll.station = static_cast<int>(k);
+    roll.factor = 1.0 / 32.0;
+    roll.nodes = st.nodes;
+    const double half = 1.0 / static_cast<double>(st.nodes.size() / 2);
+    for (size_t a = 0; a < st.nodes.size(); ++a)
+      roll.weights.push_back(a < st.nodes.size() / 2 ? half : -half);
+    model.added_mass_terms.push_back(roll);
+  }
+
+  // Band pattern of the system matrix, built once: half-bandwidth and each unit's slots.
+  // Storage is the lower band, row-major, (half_bandwidth + 1) entries per row, diagonal last.
+  // The added mass couples the nodes of each of its terms (added_mass.h): their pairs are in
+  // the pattern too (in the section m fish every such pair is already a unit).
+  std::vector<std::pair<int, int>> pairs;
+  for (const Unit& u : model.units) pairs.emplace_back(u.i, u.j);
+  for (const AddedMassTerm& term : model.added_mass_terms)
+    for (int a : term.nodes)
+      for (int b : term.nodes)
+        if (a < b) pairs.emplace_back(a, b);
+  for (const auto& [i, j] : pairs)
+    model.half_bandwidth = std::max(model.half_bandwidth, std::abs(i - j));
+  const int w = model.half_bandwidth;
+  auto slot = [w](int row, int col) { return row * (w + 1) + (col - row + w); };
+  for (const Unit& u : model.units) {
+    // Ring-closing units have i > j: always address the lower triangle (row = max, col = min).
+    const int hi = std::max(u.i, u.j), lo = std::min(u.i, u.j);
+    model.band_slots.push_back({slot(u.i, u.i), slot(u.j, u.j), slot(hi, lo)});
+  }
+
+  model.profile_first_column.resize(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) model.profile_first_column[i] = i;
+  for (const auto& [i, j] : pairs) {
+    const int hi = std::max(i, j), lo = std::min(i, j);
+    model.profile_first_column[hi] = std::min(model.profile_first_column[hi], lo);
   }
 
   model.rings = def.rings;

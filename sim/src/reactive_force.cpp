@@ -37,10 +37,8 @@ double ReactiveDensity(const FishModel& model, const WaterParams& water) {
 }
 
 void ComputeReactiveForces(const FishModel& model, const NodeMatrix& x, const NodeMatrix& v,
-                           const WaterParams& water, ReactiveScratch& s, NodeMatrix& force,
-                           std::vector<double>& added_mass) {
+                           const WaterParams& water, ReactiveScratch& s, NodeMatrix& force) {
   force.setZero();
-  std::fill(added_mass.begin(), added_mass.end(), 0.0);
   const int count = static_cast<int>(model.stations.size());
   const double rho = ReactiveDensity(model, water);
   const double coeff = water.added_mass_beta * 0.25 * std::numbers::pi * rho;
@@ -113,18 +111,8 @@ void ComputeReactiveForces(const FishModel& model, const NodeMatrix& x, const No
     const Vec3 behind = j > 0 ? 0.5 * (s.q[j - 1] + s.q[j]) : s.q[j];
     f += ahead - behind;
     const std::vector<int>& nodes = model.stations[j].nodes;
-    const double share = 1.0 / static_cast<double>(nodes.size());
-    const double ma = s.lumped[j] * share;
-    const Vec3 nj = s.n[j], ma_n = ma * nj;
-    double nn[9];  // ma n n^T, row-major
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) nn[3 * r + c] = ma_n[r] * nj[c];
-    const Vec3 fk = share * f;
-    for (int k : nodes) {
-      force.row(k) += fk.transpose();
-      double* block = added_mass.data() + 9 * k;
-      for (int e = 0; e < 9; ++e) block[e] += nn[e];
-    }
+    const Vec3 fk = f / static_cast<double>(nodes.size());
+    for (int k : nodes) force.row(k) += fk.transpose();
   }
 }
 

@@ -1,21 +1,23 @@
 #include "fish/sim/step.h"
 
-#include <Eigen/Cholesky>
 #include <cmath>
 
+#include "fish/sim/added_mass.h"
 #include "fish/sim/unit_force.h"
 
 namespace fish::sim {
 namespace {
 
 // Assembles the matrix of Tu's system (reference sections f and m), divided through by dt,
-// into workspace.system: A = M/dt + dt K~,  K~_ii = sum_j k_ij, K~_ij = -k_ij.
-void AssembleScalarMatrix(const FishModel& model, double dt, Workspace& ws) {
+// into workspace.system: A = M/dt + dt K~,  K~_ii = sum_j k_ij, K~_ij = -k_ij; only M/dt when
+// with_stiffness is false (symplectic Euler with the added mass).
+void AssembleScalarMatrix(const FishModel& model, double dt, bool with_stiffness, Workspace& ws) {
   ws.system.SetZero();
   double* a = ws.system.band();
   const int n = model.num_nodes();
   const double inv_dt = 1.0 / dt;
   for (int i = 0; i < n; ++i) a[ws.system.Slot(i, i)] = model.masses[i] * inv_dt;
+  if (!with_stiffness) return;
   const int num_units = model.num_units();
   for (int u = 0; u < num_units; ++u) {
     const UnitBandSlots& s = model.band_slots[u];
@@ -31,7 +33,7 @@ void AssembleScalarMatrix(const FishModel& model, double dt, Workspace& ws) {
 // written into workspace.next_velocities (solved in place).
 void AssembleSemiImplicit(const FishModel& model, double dt, const FishState& state,
                           Workspace& ws) {
-  AssembleScalarMatrix(model, dt, ws);
+  AssembleScalarMatrix(model, dt, true, ws);
   const int n = model.num_nodes();
   const double inv_dt = 1.0 / dt;
   for (int i = 0; i < n; ++i) {
@@ -52,41 +54,43 @@ void SymplecticVelocities(const FishModel& model, double dt, const FishState& st
   }
 }
 
-// Tu's scheme with the added mass of the reactive model (reference section o): the same system
-// as AssembleSemiImplicit with each node's mass m_i I replaced by m_i I + A_i (A_i its 3 x 3
-// added-mass block), so x, y and z couple and the solve is one 3n x 3n system banded in 3 x 3
-// blocks: A = S (x) I_3 + blockdiag(A_i / dt), S Tu's scalar matrix (diagonal m_i/dt + dt sum_j
-// k_ij, off-diagonal -dt k_ij); right-hand side F + (m_i I + A_i) v_i / dt.
-void AssembleLighthill(const FishModel& model, double dt, const FishState& state, Workspace& ws) {
-  AssembleScalarMatrix(model, dt, ws);
-  const double inv_dt = 1.0 / dt;
-  ws.block_system.SetFromScalar(ws.system, ws.added_mass.data(), inv_dt);
+// Tu's scheme with Lighthill's added mass A (reference section o; added_mass.h): the system of
+// AssembleSemiImplicit with the mass M (x) I_3 replaced by M (x) I_3 + A,
+//   (P (x) I_3 + A / dt) v' = F + (M (x) I_3 + A) v / dt,
+// P Tu's scalar matrix (M/dt + dt K~). Symplectic Euler is the same system without the
+// stiffness (P = M/dt): (M + A)(v' - v) = dt F. A couples x, y and z within each station, so
+// the solve is either Woodbury's on P's scalar factor or one 3n x 3n block-banded LDL^T.
+// Returns -1 on success, else the row (node; -2 for the capacitance) that was not positive.
+int SolveLighthill(const FishModel& model, const StepParams& params, const FishState& state,
+                   Workspace& ws) {
+  const double dt = params.dt, inv_dt = 1.0 / dt;
+  const bool semi = params.integrator == Integrator::kSemiImplicit;
+  NodeMatrix& rhs = ws.next_velocities;
   const int n = model.num_nodes();
-  for (int i = 0; i < n; ++i) {
-    const double* am = ws.added_mass.data() + 9 * i;
-    const Vec3 vi = state.velocities.row(i).transpose();
-    Vec3 momentum = model.masses[i] * vi;
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) momentum[r] += am[3 * r + c] * vi[c];
-    ws.next_velocities.row(i) = ws.unit_force.row(i) + ws.water_force.row(i) +
-                                ws.reactive_force.row(i) + inv_dt * momentum.transpose();
-  }
-}
+  for (int i = 0; i < n; ++i)
+    rhs.row(i) = ws.unit_force.row(i) + ws.water_force.row(i) + ws.reactive_force.row(i) +
+                 (model.masses[i] * inv_dt) * state.velocities.row(i);
+  AddAddedMassProduct(model, ws.reactive, state.velocities, inv_dt, rhs);
 
-// Symplectic Euler with the added mass: (m_i I + A_i)(v' - v) = dt F_i, one 3 x 3 solve a node.
-bool SymplecticLighthillVelocities(const FishModel& model, double dt, const FishState& state,
-                                   Workspace& ws) {
-  for (int i = 0; i < model.num_nodes(); ++i) {
-    Eigen::Matrix3d mass = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
-        ws.added_mass.data() + 9 * i);
-    mass.diagonal().array() += model.masses[i];
-    const Vec3 f =
-        (ws.unit_force.row(i) + ws.water_force.row(i) + ws.reactive_force.row(i)).transpose();
-    const Eigen::LLT<Eigen::Matrix3d> llt(mass);
-    if (llt.info() != Eigen::Success) return false;
-    ws.next_velocities.row(i) = state.velocities.row(i) + dt * llt.solve(f).transpose();
+  if (params.added_mass_solver == AddedMassSolver::kBlockBand) {
+    AssembleScalarMatrix(model, dt, semi, ws);
+    ws.block_system.SetFromScalar(ws.system);
+    AddAddedMassBlocks(model, ws.reactive, inv_dt, ws.block_system);
+    if (const int bad = ws.block_system.Factor(); bad >= 0) return bad;
+    ws.block_system.Solve(rhs);
+    return -1;
   }
-  return true;
+  // Woodbury: P^-1 [b E] with the scalar P in one solve, then the rank-r correction.
+  WoodburyScratch& w = ws.woodbury;
+  SetWoodburyColumns(model, rhs, w);
+  if (semi) {
+    AssembleScalarMatrix(model, dt, true, ws);
+    if (const int bad = ws.system.Factor(); bad >= 0) return bad;
+    ws.system.Solve(w.columns.data(), static_cast<int>(w.columns.cols()));
+  } else {
+    for (int i = 0; i < n; ++i) w.columns.row(i) *= dt * model.inverse_masses[i];
+  }
+  return WoodburyCorrect(model, ws.reactive, inv_dt, ws.woodbury, rhs) ? -1 : -2;
 }
 
 // Finite-value and unit-length checks on the candidate state at t + dt.
@@ -153,8 +157,8 @@ Workspace::Workspace(const FishModel& model)
       next_positions(NodeMatrix::Zero(model.num_nodes(), 3)),
       system(model.num_nodes(), model.half_bandwidth, model.profile_first_column),
       reactive_force(NodeMatrix::Zero(model.num_nodes(), 3)),
-      added_mass(static_cast<size_t>(9 * model.num_nodes()), 0.0),
       reactive(model),
+      woodbury(model),
       block_system(model.num_nodes(), model.half_bandwidth, model.profile_first_column),
       fin_force(NodeMatrix::Zero(model.num_nodes(), 3)) {
   for (size_t u = 0; u < model.units.size(); ++u) rest_lengths[u] = model.units[u].rest_length;
@@ -206,20 +210,13 @@ StepStatus Step(const FishModel& model, const StepParams& params, const MuscleCo
     return status;
   };
 
-  // Reactive forces at t (Lighthill only).
+  // Reactive forces at t and the velocities at t + dt with the added mass (Lighthill only).
   const double dt = params.dt;
   if (params.water.model == WaterModel::kLighthill) {
     ComputeReactiveForces(model, state.positions, state.velocities, params.water, ws.reactive,
-                          ws.reactive_force, ws.added_mass);
-    // Velocities at t + dt with the added mass: block solve or per-node 3 x 3 solves.
-    if (params.integrator == Integrator::kSemiImplicit) {
-      AssembleLighthill(model, dt, state, ws);
-      if (const int bad_row = ws.block_system.Factor(); bad_row >= 0)
-        return not_positive_definite(bad_row);
-      ws.block_system.Solve(ws.next_velocities);
-    } else if (!SymplecticLighthillVelocities(model, dt, state, ws)) {
-      return not_positive_definite(-1);
-    }
+                          ws.reactive_force);
+    if (const int bad_row = SolveLighthill(model, params, state, ws); bad_row != -1)
+      return not_positive_definite(bad_row < 0 ? -1 : bad_row);
   } else if (params.integrator == Integrator::kSemiImplicit) {
     AssembleSemiImplicit(model, dt, state, ws);
     if (const int bad_row = ws.system.Factor(); bad_row >= 0) return not_positive_definite(bad_row);

@@ -106,6 +106,7 @@ void RegisterInfo(CLI::App& app, int* exit_code) {
         def = sc.value().fish;
         params.dt = sc.value().simulation.dt_s;
         params.integrator = sc.value().simulation.integrator;
+        params.added_mass_solver = sc.value().simulation.added_mass_solver;
         params.water = sc.value().water;
       } else {
         auto f = fish::config::LoadFishFile(*file);

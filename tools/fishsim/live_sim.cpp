@@ -17,6 +17,7 @@ LiveSim::LiveSim(const fish::config::ScenarioDef& scenario)
       ws_(model_) {
   params_.dt = scenario.simulation.dt_s;
   params_.integrator = scenario.simulation.integrator;
+  params_.added_mass_solver = scenario.simulation.added_mass_solver;
   params_.water = scenario.water;
   params_.fins = scenario.fins;
   Reset();

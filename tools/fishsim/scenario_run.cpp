@@ -57,6 +57,7 @@ RunOutcome RunScenario(const fish::config::ScenarioDef& sc, const ScenarioRunOpt
   fish::sim::StepParams params;
   params.dt = sc.simulation.dt_s;
   params.integrator = sc.simulation.integrator;
+  params.added_mass_solver = sc.simulation.added_mass_solver;
   params.water = sc.water;
   params.fins = sc.fins;
   fish::sim::MotorController controller(sc.controller, sc.schedule);

@@ -14,11 +14,14 @@
 
 namespace fish::config {
 
-/// simulation: {dt, duration, integrator}.
+/// simulation: {dt, duration, integrator, added_mass_solver}.
 struct SimulationDef {
   double dt_s = 0.01;                                           ///< Time step, s; > 0.
   double duration_s = 20.0;                                     ///< Simulated time, s; > 0.
   sim::Integrator integrator = sim::Integrator::kSemiImplicit;  ///< Time integrator.
+  /// Lighthill only: how the system with the added mass is solved ("woodbury" or "block-band";
+  /// both exact, added_mass.h).
+  sim::AddedMassSolver added_mass_solver = sim::AddedMassSolver::kWoodbury;
 };
 
 /// output: {every, nodes}.

@@ -45,6 +45,10 @@ class BandLdlt {
 
   /// Solves A X = B in place for B with n rows and 3 columns (x, y, z); call after Factor().
   void Solve(NodeMatrix& rhs) const;
+  /// Solves A X = B in place for B with n rows and cols columns, cols a multiple of 4 (pad with
+  /// zero columns), row-major (row i's entries at rhs[cols i .. cols i + cols - 1]); call after
+  /// Factor(). Units: those of B over A's.
+  void Solve(double* rhs, int cols) const;
 
  private:
   int n_;

@@ -2,9 +2,10 @@
 /// \file
 /// Block LDL^T of a symmetric matrix banded in 3 x 3 blocks (n x n blocks, block half-bandwidth
 /// w, optionally a skyline profile of blocks inside the band), in place, for the reactive water
-/// model's 69 x 69 system (reference section o: the added mass m n n^T per station couples x, y
+/// model's 69 x 69 system (reference section o: the added mass M n n^T per station couples x, y
 /// and z, so the scalar 23 x 23 solve with three right-hand sides becomes one solve banded in
-/// 3 x 3 blocks). Storage is allocated once by the constructor; Factor and Solve never allocate.
+/// 3 x 3 blocks; AddedMassSolver::kBlockBand). Storage is allocated once by the constructor;
+/// Factor and Solve never allocate.
 
 #include <Eigen/Core>
 #include <vector>
@@ -43,11 +44,10 @@ class BlockBandLdlt {
   double* data() { return storage_.data(); }
   /// Sets every entry to zero.
   void SetZero();
-  /// Sets the matrix to scalar (x) I_3 plus block_scale times diagonal_blocks[9i .. 9i + 8] (row
-  /// major, lower triangle used) on each diagonal block i: the semi-implicit system with a 3 x 3
-  /// added mass per node (reference section o). scalar must have this size and half-bandwidth
-  /// and nothing outside this profile. Units: those of scalar (mass / time in the step).
-  void SetFromScalar(const BandLdlt& scalar, const double* diagonal_blocks, double block_scale);
+  /// Sets the matrix to scalar (x) I_3 (every entry of the envelope written): Tu's system for x,
+  /// y and z, to which the step adds the added mass (AddAddedMassBlocks). scalar must have this
+  /// size and half-bandwidth and nothing outside this profile. Units: those of scalar.
+  void SetFromScalar(const BandLdlt& scalar);
   /// Adds a to the (block-row, block-col) block's entry (r, c); block-row >= block-col, inside
   /// the envelope. In a diagonal block only the lower triangle (c <= r) is stored: adding to an
   /// entry above it does nothing.

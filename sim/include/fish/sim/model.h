@@ -45,6 +45,16 @@ struct BackboneStation {
   int ring = -1;           ///< Ring index, or -1 for the tail edge and the nose.
 };
 
+/// One rank-1 term of Lighthill's added mass (reference section o; added_mass.h): the water's
+/// kinetic energy (1/2) factor M_K (n_K . sum_k c_k v_k)^2, with M_K and n_K the lumped added mass
+/// and lateral normal of station K at the step's time, and c_k the weights of the term's nodes.
+struct AddedMassTerm {
+  int station = 0;              ///< Index into FishModel::stations.
+  double factor = 1.0;          ///< Multiplies M_K: 1 for the section's sideways motion.
+  std::vector<int> nodes;       ///< The nodes whose velocities the term reads.
+  std::vector<double> weights;  ///< Their weights c_k (dimensionless).
+};
+
 /// Where one unit's entries live in the band storage of the 23 x 23 system matrix.
 struct UnitBandSlots {
   int ii = 0;  ///< Offset of the (i,i) diagonal entry.
@@ -68,6 +78,9 @@ struct FishModel {
   double skin_volume = 0.0;            ///< Volume enclosed by the faces at rest, length units^3.
   /// Backbone stations: the tail edge first, then the rings from the last to the first, the nose.
   std::vector<BackboneStation> stations;
+  /// Lighthill's added mass as rank-1 terms (added_mass.h): each station's sideways motion, then
+  /// the roll of each station with a top and a bottom (the rings and the tail edge).
+  std::vector<AddedMassTerm> added_mass_terms;
   int half_bandwidth = 0;                 ///< max |i - j| over units.
   std::vector<UnitBandSlots> band_slots;  ///< Per unit, its slots in the band system matrix.
   /// Skyline profile of the system matrix: per node i, the smallest j <= i that shares a unit

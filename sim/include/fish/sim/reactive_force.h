@@ -31,16 +31,16 @@ double ReactiveDensity(const FishModel& model, const WaterParams& water);
 /// Reactive-force kernel (reference section o). At each backbone station, with v the station
 /// velocity minus the current, u = v . t, w = v . n and added mass per length
 /// m = beta (pi/4) rho d^2, the force per length is f = -d/dt(m w n) + d/ds(m u w n - m w^2 t / 2).
-/// The part -m (a . n) n is an added mass: each station's M n n^T, with M the integral of m(s)
-/// over the station's share of the backbone (the span linear between stations), is lumped
-/// equally onto its nodes' 3 x 3 blocks in added_mass (9 doubles per node, row-major, mass
-/// units) for the implicit solve. The rest is explicit and goes to force (per node, force
-/// units): -M ((v . n_dot) n + w n_dot) from the rotating normal, and the flux term, the difference
-/// of the flux between the midpoints around each station, which sums over the body to -(m u w n - m
-/// w^2 t / 2) at the tail edge (m = 0 at the nose). Writes both outputs whole.
+/// The part -m (a . n) n is an added mass, left to the implicit solve: station K, with M_K the
+/// integral of m(s) over its share of the backbone (the span linear between stations; in
+/// scratch.lumped) and n_K its normal (scratch.n), adds M_K (n_K . a_K) n_K to the inertia of its
+/// centroid, whose acceleration a_K is the mean of its N_K nodes' (added_mass.h). The rest is
+/// explicit and goes to force (per node, force units), each station's share split equally among
+/// its nodes: -M ((v . n_dot) n + w n_dot) from the rotating normal, and the flux term, the
+/// difference of the flux between the midpoints around each station, which sums over the body to
+/// -(m u w n - m w^2 t / 2) at the tail edge (m = 0 at the nose). Writes force whole.
 void ComputeReactiveForces(const FishModel& model, const NodeMatrix& positions,
                            const NodeMatrix& velocities, const WaterParams& water,
-                           ReactiveScratch& scratch, NodeMatrix& force,
-                           std::vector<double>& added_mass);
+                           ReactiveScratch& scratch, NodeMatrix& force);
 
 }  // namespace fish::sim

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "fish/sim/added_mass.h"
 #include "fish/sim/band_ldlt.h"
 #include "fish/sim/block_band_ldlt.h"
 #include "fish/sim/model.h"
@@ -49,6 +50,8 @@ struct StepParams {
   WaterParams water;                                  ///< The water.
   StretchLimits limits;                               ///< Failure thresholds.
   PectoralFinParams fins;                             ///< The pectoral fins (off by default).
+  /// Lighthill: how the system with the added mass is solved (both exact; added_mass.h).
+  AddedMassSolver added_mass_solver = AddedMassSolver::kWoodbury;
 };
 
 /// Checks dt > 0, finite water values, viscosity >= 0 and sensible limits.
@@ -95,9 +98,10 @@ struct Workspace {
   NodeMatrix next_positions;         ///< Positions at t + dt.
   BandLdlt system;                   ///< The semi-implicit system matrix (band storage).
   NodeMatrix reactive_force;         ///< Lighthill: explicit reactive forces at t, force units.
-  std::vector<double> added_mass;    ///< Lighthill: per-node 3 x 3 added-mass blocks, mass units.
-  ReactiveScratch reactive;          ///< Lighthill: per-station scratch.
-  BlockBandLdlt block_system;        ///< Lighthill: the 3n x 3n system in 3 x 3 blocks.
+  /// Lighthill: per-station scratch, with each station's added mass and normal at t.
+  ReactiveScratch reactive;
+  WoodburyScratch woodbury;    ///< Lighthill, AddedMassSolver::kWoodbury: the r x r solve.
+  BlockBandLdlt block_system;  ///< Lighthill, kBlockBand: the 3n x 3n system in 3 x 3 blocks.
   /// Pectoral-fin forces at t, force units (zero while the fins are off). Step adds them to
   /// water_force, which then holds the faces' and the fins' hydrodynamic forces together.
   NodeMatrix fin_force;
