@@ -139,6 +139,40 @@ TEST(MotorController, HeldBendTurnHoldsTheFrontAndBeatsTheTailAroundABias) {
   }
 }
 
+// The two-sided tail beat (turn_tail_swing): the back segment's signed activation is
+// depth x (bias + swing x sin), its positive part on the turn side and its negative part on the
+// other, each at most 1; front and middle still hold the bend.
+TEST(MotorController, TailSwingBeatsTheBackToBothSidesAroundTheBias) {
+  ControllerParams p;
+  p.turn_bend = 0.8;
+  p.turn_tail_bias = 0.5;
+  p.turn_tail_swing = 1.5;
+  p.turn_depth = 0.6;
+  p.turn_frequency_hz = 4;
+  p.slew_per_s = 1000;  // follow the targets closely
+  for (Side side : {Side::kLeft, Side::kRight}) {
+    const Side far = side == Side::kLeft ? Side::kRight : Side::kLeft;
+    MotorController c(
+        p, {{0.0, Action::kSwim, 0.6, Side::kLeft, 0}, {1.0, Action::kTurn, 0.6, side, 90}});
+    const double dt = 0.0005;
+    double near_hi = 0, far_hi = 0;
+    for (double t = 0; t < 3; t += dt) {
+      const MuscleCommand cmd = c.Update(t, dt, 0.0);  // never gets there: the turn goes on
+      if (t < 1.1) continue;                           // past the slew-limited change
+      ASSERT_EQ(c.action(), Action::kTurn);
+      for (int seg : {0, 1}) {
+        EXPECT_NEAR(cmd.at(seg, side), 0.8 * 0.6, 1e-12) << t;
+        EXPECT_EQ(cmd.at(seg, far), 0.0) << t;
+      }
+      EXPECT_EQ(std::min(cmd.at(2, side), cmd.at(2, far)), 0.0) << t;  // one side at a time
+      near_hi = std::max(near_hi, cmd.at(2, side));
+      far_hi = std::max(far_hi, cmd.at(2, far));
+    }
+    EXPECT_NEAR(near_hi, std::min(1.0, 0.6 * (0.5 + 1.5)), 1e-3);
+    EXPECT_NEAR(far_hi, 0.6 * (1.5 - 0.5), 1e-3);
+  }
+}
+
 TEST(MotorController, SwimMapInterpolatesLinearly) {
   ControllerParams p;
   p.swim_map = {{0.0, 1.0, 0.0}, {0.5, 2.0, 0.8}, {1.0, 2.5, 1.0}};

@@ -215,6 +215,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "controller.turn_bend must be in [0, 1]"},
         BadCase{"TurnTailBiasNegative", ReplaceLine(4, "controller: {turn_tail_bias: -0.1}"), 4,
                 "controller.turn_tail_bias must be in [0, 1]"},
+        BadCase{"TurnTailSwingTooLarge", ReplaceLine(4, "controller: {turn_tail_swing: 5}"), 4,
+                "controller.turn_tail_swing must be in [0, 4]"},
         BadCase{"FinAngleTooLarge",
                 ReplaceLine(4, "controller: {}\nfins: {enabled: true, max_angle_deg: 50}"), 5,
                 "fins.max_angle_deg (degrees) must be in [0, 45]"},

@@ -162,6 +162,23 @@ TEST(SwimBehaviour, LighthillTurnsAreAccurateAndQuick) {
   }
 }
 
+// The same target at the top cruise command (1.0, 3 Hz): the turn's two-sided tail beat
+// (turn_tail_swing) keeps 180 degrees within 8 beats there too (README, Lighthill turns).
+TEST(SwimBehaviour, LighthillTurnsAreQuickAtTheTopCommand) {
+  for (const char* side : {"left", "right"}) {
+    const auto s = RunScenarioFile("lighthill_turn_left.yaml",
+                                   {"schedule.0.speed=1.0",
+                                    "schedule.1.direction=" + std::string(side)});
+    ASSERT_TRUE(s["complete"].get<bool>()) << side;
+    const auto& turn = s["turns"][0];
+    const double sign = std::string(side) == "left" ? 1.0 : -1.0;
+    EXPECT_NEAR(turn["achieved_deg"].get<double>(), sign * 180.0, 10.0) << side;
+    EXPECT_FALSE(turn["timed_out"].get<bool>());
+    EXPECT_NEAR(s["tail_beat_frequency_hz"].get<double>(), 3.0, 0.03) << side;
+    EXPECT_LE(turn["tail_beats"].get<double>(), 8.0) << side;
+  }
+}
+
 // The largest |pitch| and |roll| (degrees) in trajectory.csv of a run in dir from time t0 on.
 std::pair<double, double> MaxPitchRoll(const std::string& dir, double t0 = 0) {
   std::ifstream in(fs::path(dir) / "trajectory.csv");

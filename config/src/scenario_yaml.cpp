@@ -64,7 +64,8 @@ sim::ControllerParams ParseController(const Doc& doc, const YAML::Node& node) {
       doc, node, "controller",
       {"swim_map", "phase_lag_deg", "slew_per_s", "heading_gain_per_deg", "heading_max",
        "heading_filter_s", "turn_gain_per_deg", "turn_depth", "turn_frequency_hz",
-       "turn_tolerance_deg", "turn_lead_s", "turn_timeout_s", "turn_bend", "turn_tail_bias"});
+       "turn_tolerance_deg", "turn_lead_s", "turn_timeout_s", "turn_bend", "turn_tail_bias",
+       "turn_tail_swing"});
   if (auto v = m.Get("swim_map"); v.IsDefined()) {
     RequireSequence(doc, v, "controller.swim_map");
     if (v.size() < 2)
@@ -101,6 +102,7 @@ sim::ControllerParams ParseController(const Doc& doc, const YAML::Node& node) {
   number("turn_timeout_s", c.turn_timeout_s, 0, 1e7, true);
   number("turn_bend", c.turn_bend, 0, 1);
   number("turn_tail_bias", c.turn_tail_bias, 0, 1);
+  number("turn_tail_swing", c.turn_tail_swing, 0, 4);
   m.Done();
   return c;
 }
@@ -331,6 +333,7 @@ std::string ScenarioToYaml(const ScenarioDef& sc) {
   out << YAML::Key << "turn_timeout_s" << YAML::Value << internal::Num(c.turn_timeout_s);
   out << YAML::Key << "turn_bend" << YAML::Value << internal::Num(c.turn_bend);
   out << YAML::Key << "turn_tail_bias" << YAML::Value << internal::Num(c.turn_tail_bias);
+  out << YAML::Key << "turn_tail_swing" << YAML::Value << internal::Num(c.turn_tail_swing);
   out << YAML::EndMap;
   out << YAML::Key << "schedule" << YAML::Value << YAML::BeginSeq;
   for (const sim::ScheduleEntry& e : sc.schedule) {

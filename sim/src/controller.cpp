@@ -166,7 +166,15 @@ MuscleCommand MotorController::Update(double t, double dt, double yaw_rad) {
       if (params_.turn_bend > 0) {
         target.at(0, near) = target.at(1, near) = params_.turn_bend * depth;
       }
-      if (params_.turn_tail_bias > 0) {
+      if (params_.turn_tail_swing > 0) {
+        // The tail beats on both sides around the bias: the positive part of the signed
+        // activation contracts the turn side, the negative part the other side.
+        const Side far = near == Side::kLeft ? Side::kRight : Side::kLeft;
+        const double a =
+            depth * (params_.turn_tail_bias + params_.turn_tail_swing * std::sin(theta[2]));
+        target.at(2, near) = std::clamp(a, 0.0, 1.0);
+        target.at(2, far) = std::clamp(-a, 0.0, 1.0);
+      } else if (params_.turn_tail_bias > 0) {
         target.at(2, near) = std::min(1.0, depth * params_.turn_tail_bias + target.at(2, near));
       }
       s_.turn_phase += 2.0 * std::numbers::pi * params_.turn_frequency_hz * dt;

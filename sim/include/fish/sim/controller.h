@@ -102,8 +102,18 @@ struct ControllerParams {
   double turn_bend = 0.0;
   /// Bias of the back segment's turn wave: its turn side's activation is the turn depth x
   /// (turn_tail_bias + the one-sided wave), at most 1 ([0, 1]; 0 = the plain wave): the tail
-  /// beats while held bent toward the turn.
+  /// beats while held bent toward the turn. With turn_tail_swing > 0 it is the centre of the
+  /// two-sided beat below instead.
   double turn_tail_bias = 0.0;
+  /// Swing of the back segment's turn wave to both sides, in activation units (>= 0, at most 4;
+  /// 0 = off, the one-sided wave above): when > 0 the back segment's signed activation, turn
+  /// side positive, is the turn depth x (turn_tail_bias + turn_tail_swing x sin(wave phase)),
+  /// its positive part contracting the turn side and its negative part the other side, each at
+  /// most 1 (slew_per_s turns a large swing into ramps from one side to the other). The tail
+  /// then sweeps across the body's axis while held bent toward the turn, and under Lighthill's
+  /// reactive water its thrust grows with the square of its lateral speed, so the fish keeps
+  /// its speed through the held bend instead of slowing in it (README, Lighthill turns).
+  double turn_tail_swing = 0.0;
   double turn_tolerance_deg = 3.0;  ///< A turn ends when this close to its target, degrees.
   /// A turn also ends early when the heading rate would reach the target within this time, s.
   double turn_lead_s = 0.0;
