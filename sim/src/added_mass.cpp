@@ -56,13 +56,24 @@ WoodburyScratch::WoodburyScratch(const FishModel& model)
     : rank(static_cast<int>(model.added_mass_terms.size())),
       // 3 + r columns, padded with zeros to a multiple of 4 (BandLdlt::Solve's fast path).
       columns(StationMatrix::Zero(model.num_nodes(), (3 + rank + 3) / 4 * 4)),
+      leading_chunks(static_cast<size_t>(model.num_nodes()), 0),
       capacitance(static_cast<size_t>(rank * rank), 0.0),
       projection(static_cast<size_t>(rank), 0.0),
       weight(static_cast<size_t>(rank), 0.0),
       push(static_cast<size_t>(4 * rank), 0.0),
       row_sum(static_cast<size_t>(columns.cols()), 0.0),
       inverse_pivot(static_cast<size_t>(rank), 0.0),
-      normal_dots(model.stations.size() * model.stations.size(), 0.0) {}
+      normal_dots(model.stations.size() * model.stations.size(), 0.0) {
+  // Column 3 + a is zero above term a's first node; the b columns (0-2) are not.
+  for (int k = 0; k < model.num_nodes(); ++k) {
+    int last = 2;  // last column that may be nonzero in rows 0..k
+    for (int a = 0; a < rank; ++a) {
+      const std::vector<int>& nodes = model.added_mass_terms[a].nodes;
+      if (*std::min_element(nodes.begin(), nodes.end()) <= k) last = std::max(last, 3 + a);
+    }
+    leading_chunks[k] = last / 4 + 1;
+  }
+}
 
 void SetWoodburyColumns(const FishModel& model, const NodeMatrix& rhs, WoodburyScratch& w) {
   w.columns.setZero();

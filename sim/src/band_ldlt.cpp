@@ -82,26 +82,30 @@ namespace {
 // Forward substitution, diagonal and back substitution for right-hand sides stored row-major,
 // `width` doubles a row: Width > 0 fixes the width at compile time (the x, y, z columns of
 // every step); Width == 0 takes `chunks` chunks of 4 columns a row, so that the inner loops are
-// fixed-length and vectorise.
+// fixed-length and vectorise. leading_chunks (Width == 0, may be null): at pivot k the forward
+// substitution updates only the first leading_chunks[k] chunks (the others are still zero in
+// rows 0..k, so L^-1 leaves them zero there).
 template <int Width>
 [[gnu::always_inline]] inline void SolveRows(int n, int w, const double* a,
                                              const double* inverse_diagonal,
-                                             const int* first_column, double* b, int chunks) {
+                                             const int* first_column, double* b, int chunks,
+                                             const int* leading_chunks) {
   constexpr int kChunk = Width > 0 ? Width : 4;
   const int width = Width > 0 ? Width : 4 * chunks;
-  const int count = Width > 0 ? 1 : chunks;
+  const int all = Width > 0 ? 1 : chunks;
   auto slot = [w](int row, int col) { return row * (w + 1) + (col - row + w); };
-  // dst -= l src over one row of the right-hand sides.
-  auto axpy = [count](double l, const double* __restrict src, double* __restrict dst) {
+  // dst -= l src over the first `count` chunks of one row of the right-hand sides.
+  auto axpy = [](int count, double l, const double* __restrict src, double* __restrict dst) {
     for (int q = 0; q < count; ++q)
       for (int c = 0; c < kChunk; ++c) dst[kChunk * q + c] -= l * src[kChunk * q + c];
   };
   // Forward substitution with the unit lower triangle L, column by column (independent updates).
   for (int k = 0; k < n; ++k) {
+    const int count = leading_chunks != nullptr ? leading_chunks[k] : all;
     const int last = std::min(n - 1, k + w);
     for (int i = k + 1; i <= last; ++i) {
       if (first_column[i] > k) continue;
-      axpy(a[slot(i, k)], b + width * k, b + width * i);
+      axpy(count, a[slot(i, k)], b + width * k, b + width * i);
     }
   }
   // Diagonal: z = D^-1 y.
@@ -113,7 +117,7 @@ template <int Width>
   // Back substitution with L^T, column by column: once x_i is final, x_k -= L(i,k) x_i for k < i.
   for (int i = n - 1; i >= 0; --i) {
     const double* row_i = a + slot(i, 0);
-    for (int k = first_column[i]; k < i; ++k) axpy(row_i[k], b + width * i, b + width * k);
+    for (int k = first_column[i]; k < i; ++k) axpy(all, row_i[k], b + width * i, b + width * k);
   }
 }
 
@@ -121,13 +125,17 @@ template <int Width>
 
 void BandLdlt::Solve(NodeMatrix& rhs) const {
   FISH_ASSERT(rhs.rows() == n_);
-  SolveRows<3>(n_, w_, band_.data(), inverse_diagonal_.data(), first_column_.data(), rhs.data(), 1);
+  SolveRows<3>(n_, w_, band_.data(), inverse_diagonal_.data(), first_column_.data(), rhs.data(), 1,
+               nullptr);
 }
 
-__attribute__((target_clones("avx2", "default"))) void BandLdlt::Solve(double* rhs,
-                                                                       int cols) const {
+// Compiled for AVX2 and for the baseline, chosen at run time: the same elementwise IEEE
+// operations in the same order (no contraction), so the same bits, in half the instructions.
+__attribute__((target_clones("avx2", "default"))) void BandLdlt::Solve(
+    double* rhs, int cols, const int* leading_chunks) const {
   FISH_ASSERT(cols >= 0 && cols % 4 == 0);
-  SolveRows<0>(n_, w_, band_.data(), inverse_diagonal_.data(), first_column_.data(), rhs, cols / 4);
+  SolveRows<0>(n_, w_, band_.data(), inverse_diagonal_.data(), first_column_.data(), rhs, cols / 4,
+               leading_chunks);
 }
 
 }  // namespace fish::sim

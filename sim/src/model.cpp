@@ -264,17 +264,16 @@ Result<FishModel> BuildModel(const FishDef& def) {
   // section 4.13), and omega = (v_top - v_bottom) . n / d: kinetic energy (1/2)(M_K / 32)
   // ((v_top - v_bottom) . n)^2, the top and bottom the means of their nodes (the rings' first
   // and last two, the tail edge's two).
-  for (size_t k = 0; k < model.stations.size(); ++k) {
+  // Terms in the order of their first node (the nose's first, the tail edge's last), so that a
+  // forward substitution of their columns can skip the rows above each (WoodburyScratch).
+  for (size_t k = model.stations.size(); k-- > 0;) {
     const BackboneStation& st = model.stations[k];
     AddedMassTerm sideways;
     sideways.station = static_cast<int>(k);
     sideways.nodes = st.nodes;
     sideways.weights.assign(st.nodes.size(), 1.0 / static_cast<double>(st.nodes.size()));
     model.added_mass_terms.push_back(sideways);
-  }
-  for (size_t k = 0; k < model.stations.size(); ++k) {
-    const BackboneStation& st = model.stations[k];
-    if (st.nodes.size() < 2) continue;  // the nose: a point
+    if (st.nodes.size() < 2) continue;  // the nose: a point, no roll
     AddedMassTerm roll;
     roll.station = static_cast<int>(k);
     roll.factor = 1.0 / 32.0;

@@ -86,7 +86,7 @@ int SolveLighthill(const FishModel& model, const StepParams& params, const FishS
   if (semi) {
     AssembleScalarMatrix(model, dt, true, ws);
     if (const int bad = ws.system.Factor(); bad >= 0) return bad;
-    ws.system.Solve(w.columns.data(), static_cast<int>(w.columns.cols()));
+    ws.system.Solve(w.columns.data(), static_cast<int>(w.columns.cols()), w.leading_chunks.data());
   } else {
     for (int i = 0; i < n; ++i) w.columns.row(i) *= dt * model.inverse_masses[i];
   }

@@ -62,6 +62,9 @@ struct WoodburyScratch {
   /// place by the caller: y = P^-1 b and P^-1 E, one solve with 3 + r columns (padded with
   /// zero columns to a multiple of 4).
   StationMatrix columns;
+  /// For BandLdlt::Solve: at row k only the first leading_chunks[k] chunks of 4 columns can be
+  /// nonzero in rows 0..k (the terms are in the order of their first node; FishModel).
+  std::vector<int> leading_chunks;
   std::vector<double> capacitance;    ///< I + W G W, r x r row-major, dimensionless.
   std::vector<double> projection;     ///< W u_a^T y, then the capacitance's solution.
   std::vector<double> weight;         ///< W_a = sqrt(scale M_a), sqrt(mass / time).

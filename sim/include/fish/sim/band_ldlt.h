@@ -47,8 +47,10 @@ class BandLdlt {
   void Solve(NodeMatrix& rhs) const;
   /// Solves A X = B in place for B with n rows and cols columns, cols a multiple of 4 (pad with
   /// zero columns), row-major (row i's entries at rhs[cols i .. cols i + cols - 1]); call after
-  /// Factor(). Units: those of B over A's.
-  void Solve(double* rhs, int cols) const;
+  /// Factor(). Units: those of B over A's. leading_chunks, if given (n entries, non-decreasing,
+  /// each in [1, cols / 4]), says that the columns from 4 leading_chunks[k] on are zero in rows
+  /// 0..k, so the forward substitution skips them there.
+  void Solve(double* rhs, int cols, const int* leading_chunks = nullptr) const;
 
  private:
   int n_;
