@@ -96,7 +96,7 @@ TEST(Scenarios, LoadSaveLoadGivesTheSameScenario) {
 }
 
 TEST(Scenarios, AddedMassSolverIsReadAndSaved) {
-  const std::string file = kRoot + "/config/scenarios/lighthill_cruise.yaml";
+  const std::string file = kRoot + "/config/scenarios/cruise.yaml";
   auto a = LoadScenarioFile(file);
   ASSERT_TRUE(a.ok()) << a.error().message;
   EXPECT_EQ(a.value().simulation.added_mass_solver, sim::AddedMassSolver::kWoodbury);

@@ -43,17 +43,9 @@ fs::path RunGoldenScenario(const std::string& name, std::vector<std::string> set
   return opt.out_dir;
 }
 
-const char* kScenarios[] = {"cruise",
-                            "sprint",
-                            "turn_left",
-                            "turn_right",
-                            "zigzag",
-                            "glide",
-                            "lighthill_cruise",
-                            "lighthill_sprint",
-                            "lighthill_turn_left",
-                            "lighthill_turn_right",
-                            "lighthill_zigzag"};
+const char* kScenarios[] = {"cruise",       "sprint",        "turn_left", "turn_right",
+                            "zigzag",       "glide",         "tu_cruise", "tu_sprint",
+                            "tu_turn_left", "tu_turn_right", "tu_zigzag", "tu_glide"};
 
 TEST(Golden, EveryShippedScenarioHasAGolden) {
   for (const auto& e : fs::directory_iterator(kRoot + "/config/scenarios")) {
@@ -92,10 +84,10 @@ INSTANTIATE_TEST_SUITE_P(ShippedScenarios, Golden, ::testing::ValuesIn(kScenario
 
 // Mutation check: one physical constant changed by 1e-6 relative must fail the comparison.
 TEST(GoldenMutation, AMillionthChangeOfOneConstantIsCaught) {
-  const fs::path golden = kRoot + "/tests/golden/cruise.csv";
+  const fs::path golden = kRoot + "/tests/golden/tu_cruise.csv";
   for (const char* mutation : {"fish.classes.cross.stiffness=38.000038", "fish.nodes.0.3=1.1000011",
                                "water.viscosity=0.1000001"}) {
-    const fs::path out = RunGoldenScenario("cruise", {mutation}, "mutant");
+    const fs::path out = RunGoldenScenario("tu_cruise", {mutation}, "mutant");
     const fishsim::CompareResult r = fishsim::CompareCsv(
         golden.string(), (out / "trajectory.csv").string(), GoldenTolerance(), {});
     EXPECT_EQ(r.status, 1) << mutation << " went unnoticed";

@@ -16,7 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 const std::string kSrc = FISH_SOURCE_DIR;
-const std::string kCruise = kSrc + "/config/scenarios/cruise.yaml";
+const std::string kCruise = kSrc + "/config/scenarios/tu_cruise.yaml";
 const std::string kGolden = kSrc + "/tests/golden/render/cruise_side_t5.png";
 
 class RenderCli : public ::testing::Test {
@@ -139,7 +139,7 @@ TEST_F(RenderCli, VideoHasOneFramePerStepOfOneOverFps) {
 }
 
 TEST_F(RenderCli, PlotDrawsThePath) {
-  const ExecResult r = Run("render " + kSrc + "/config/scenarios/zigzag.yaml --plot " + P("p.png") +
+  const ExecResult r = Run("render " + kSrc + "/config/scenarios/tu_zigzag.yaml --plot " + P("p.png") +
                            " --size 640x360");
   ASSERT_EQ(r.status, 0) << r.err;
   const render::Image im = render::LoadImage(P("p.png")).value();

@@ -89,9 +89,9 @@ TEST_F(ScenarioCli, EveryShippedScenarioRuns) {
         << e.path();
     ++count;
   }
-  // cruise, sprint, turn_left, turn_right, zigzag, glide, lighthill_cruise, lighthill_sprint,
-  // lighthill_turn_left, lighthill_turn_right, lighthill_zigzag
-  EXPECT_EQ(count, 11);
+  // cruise, sprint, turn_left, turn_right, zigzag, glide (Lighthill's water) and tu_cruise,
+  // tu_sprint, tu_turn_left, tu_turn_right, tu_zigzag, tu_glide (Tu's model)
+  EXPECT_EQ(count, 12);
 }
 
 TEST_F(ScenarioCli, RunsAreByteIdentical) {
@@ -310,7 +310,7 @@ std::string Field(const std::string& json, const std::string& key) {
 }
 
 TEST_F(ScenarioCli, ResumeFromACheckpointIsBitIdentical) {
-  const std::string sc = std::string(FISH_SOURCE_DIR) + "/config/scenarios/zigzag.yaml";
+  const std::string sc = std::string(FISH_SOURCE_DIR) + "/config/scenarios/tu_zigzag.yaml";
   const fs::path full = dir_ / "full", resumed = dir_ / "resumed";
   ASSERT_EQ(Exec("run " + sc + " --quiet --checkpoint-every 5 --out " + full.string(), dir_).status,
             0);
@@ -337,7 +337,7 @@ TEST_F(ScenarioCli, ResumeFromACheckpointIsBitIdentical) {
 }
 
 TEST_F(ScenarioCli, BadCheckpointsAreRefused) {
-  const std::string sc = std::string(FISH_SOURCE_DIR) + "/config/scenarios/cruise.yaml";
+  const std::string sc = std::string(FISH_SOURCE_DIR) + "/config/scenarios/tu_cruise.yaml";
   const fs::path full = dir_ / "full";
   ASSERT_EQ(
       Exec("run " + sc + " --quiet --checkpoint-every 10 --out " + full.string(), dir_).status, 0);

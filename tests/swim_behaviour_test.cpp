@@ -40,7 +40,7 @@ TEST(SwimBehaviour, SpeedRisesStrictlyWithTheCommand) {
   double prev = 0;
   for (int k = 1; k <= 10; ++k) {
     const double cmd = 0.1 * k;
-    const auto s = RunScenarioFile("cruise.yaml", {"schedule.0.speed=" + std::to_string(cmd)});
+    const auto s = RunScenarioFile("tu_cruise.yaml", {"schedule.0.speed=" + std::to_string(cmd)});
     ASSERT_TRUE(s["complete"].get<bool>());
     const double u = s["mean_speed_bl_per_s"].get<double>();
     EXPECT_GT(u, prev) << "speed command " << cmd;
@@ -50,7 +50,8 @@ TEST(SwimBehaviour, SpeedRisesStrictlyWithTheCommand) {
 
 TEST(SwimBehaviour, NoAcceptedSpeedCommandTearsTheBody) {
   for (int k = 0; k <= 20; ++k) {
-    const auto s = RunScenarioFile("sprint.yaml", {"schedule.0.speed=" + std::to_string(0.05 * k)});
+    const auto s =
+        RunScenarioFile("tu_sprint.yaml", {"schedule.0.speed=" + std::to_string(0.05 * k)});
     EXPECT_TRUE(s["complete"].get<bool>()) << 0.05 * k << ": " << s.value("failure", "");
   }
 }
@@ -58,13 +59,13 @@ TEST(SwimBehaviour, NoAcceptedSpeedCommandTearsTheBody) {
 TEST(SwimBehaviour, TheTailBeatsAtTheDriveFrequency) {
   // The default swim map: 1.2 Hz at speed 0 to 2.0 Hz at speed 1, linearly.
   for (double cmd : {0.3, 0.6, 1.0}) {
-    const auto s = RunScenarioFile("cruise.yaml", {"schedule.0.speed=" + std::to_string(cmd)});
+    const auto s = RunScenarioFile("tu_cruise.yaml", {"schedule.0.speed=" + std::to_string(cmd)});
     EXPECT_NEAR(s["tail_beat_frequency_hz"].get<double>(), 1.2 + 0.8 * cmd, 0.01) << cmd;
   }
 }
 
 TEST(SwimBehaviour, CruiseAndSprintHoldTheirHeading) {
-  for (const char* sc : {"cruise.yaml", "sprint.yaml"}) {
+  for (const char* sc : {"tu_cruise.yaml", "tu_sprint.yaml"}) {
     const auto s = RunScenarioFile(sc, {});
     EXPECT_LT(std::abs(s["heading_change_deg"].get<double>()), 2.0) << sc;
   }
@@ -73,9 +74,10 @@ TEST(SwimBehaviour, CruiseAndSprintHoldTheirHeading) {
 TEST(SwimBehaviour, TurnsReachTheCommandedAngleBothWays) {
   for (const char* side : {"left", "right"}) {
     for (double angle : {15.0, 30.0, 60.0, 90.0, 135.0, 180.0}) {
-      const auto s = RunScenarioFile("turn_left.yaml", {"schedule.1.direction=" + std::string(side),
-                                                        "schedule.1.angle=" + std::to_string(angle),
-                                                        "simulation.duration=40"});
+      const auto s =
+          RunScenarioFile("tu_turn_left.yaml",
+                          {"schedule.1.direction=" + std::string(side),
+                           "schedule.1.angle=" + std::to_string(angle), "simulation.duration=40"});
       ASSERT_TRUE(s["complete"].get<bool>());
       const auto& turn = s["turns"][0];
       const double sign = std::string(side) == "left" ? 1.0 : -1.0;
@@ -87,14 +89,14 @@ TEST(SwimBehaviour, TurnsReachTheCommandedAngleBothWays) {
 }
 
 TEST(SwimBehaviour, MirroredTurnsGiveMirroredHeadings) {
-  const auto l = RunScenarioFile("turn_left.yaml", {});
-  const auto r = RunScenarioFile("turn_right.yaml", {});
+  const auto l = RunScenarioFile("tu_turn_left.yaml", {});
+  const auto r = RunScenarioFile("tu_turn_right.yaml", {});
   EXPECT_NEAR(l["heading_change_deg"].get<double>(), -r["heading_change_deg"].get<double>(), 1.0);
   EXPECT_GT(l["heading_change_deg"].get<double>(), 80.0);
 }
 
 TEST(SwimBehaviour, GlidingFishCoastsAndSlows) {
-  const auto s = RunScenarioFile("glide.yaml", {});
+  const auto s = RunScenarioFile("tu_glide.yaml", {});
   ASSERT_TRUE(s["complete"].get<bool>());
   const double cruising = s["mean_speed_bl_per_s"].get<double>();
   const double final_speed = s["final_speed_bl_per_s"].get<double>();
@@ -105,7 +107,7 @@ TEST(SwimBehaviour, GlidingFishCoastsAndSlows) {
 }
 
 // Issue 6's biology targets under Lighthill's reactive water
-// (config/scenarios/lighthill_cruise.yaml, its 20 s run: figures over the settled second half):
+// (config/scenarios/cruise.yaml, its 20 s run: figures over the settled second half):
 // over commands 0.3-1.0 (1-3 Hz) Strouhal 0.2-0.4, stride 0.4-0.8 body lengths per beat, tail
 // amplitude 0.1-0.3 body lengths peak to peak, speed rising strictly, and the tail beating at the
 // drive frequency (no self-excitation).
@@ -113,8 +115,7 @@ TEST(SwimBehaviour, LighthillCruiseMeetsTheBiologyTargets) {
   // The scenario's swim map: 1.0 Hz at command 0.3 to 3.0 Hz at 1.0, linearly.
   double prev = 0;
   for (double cmd : {0.3, 0.5, 0.7, 0.85, 1.0}) {
-    const auto s =
-        RunScenarioFile("lighthill_cruise.yaml", {"schedule.0.speed=" + std::to_string(cmd)});
+    const auto s = RunScenarioFile("cruise.yaml", {"schedule.0.speed=" + std::to_string(cmd)});
     ASSERT_TRUE(s["complete"].get<bool>()) << cmd << ": " << s.value("failure", "");
     const double hz = 1.0 + (cmd - 0.3) / 0.7 * 2.0;
     EXPECT_NEAR(s["tail_beat_frequency_hz"].get<double>(), hz, 0.01 * hz) << cmd;
@@ -135,15 +136,15 @@ TEST(SwimBehaviour, LighthillCruiseMeetsTheBiologyTargets) {
 }
 
 // Issue 6's turn target under Lighthill's reactive water
-// (config/scenarios/lighthill_turn_left.yaml: cruise at 0.6, the turn at 8 s, 18 s): 15 to 180
+// (config/scenarios/turn_left.yaml: cruise at 0.6, the turn at 8 s, 18 s): 15 to 180
 // degrees both ways within 10 degrees, and 180 degrees in at most 8 tail beats, counted at the
 // cruise beat frequency (1.86 Hz, measured).
 TEST(SwimBehaviour, LighthillTurnsAreAccurateAndQuick) {
   for (const char* side : {"left", "right"}) {
     for (double angle : {15.0, 45.0, 90.0, 180.0}) {
-      const auto s = RunScenarioFile("lighthill_turn_left.yaml",
-                                     {"schedule.1.direction=" + std::string(side),
-                                      "schedule.1.angle=" + std::to_string(angle)});
+      const auto s =
+          RunScenarioFile("turn_left.yaml", {"schedule.1.direction=" + std::string(side),
+                                             "schedule.1.angle=" + std::to_string(angle)});
       ASSERT_TRUE(s["complete"].get<bool>()) << side << " " << angle;
       const auto& turn = s["turns"][0];
       const double sign = std::string(side) == "left" ? 1.0 : -1.0;
@@ -166,9 +167,8 @@ TEST(SwimBehaviour, LighthillTurnsAreAccurateAndQuick) {
 // (turn_tail_swing) keeps 180 degrees within 8 beats there too (README, Lighthill turns).
 TEST(SwimBehaviour, LighthillTurnsAreQuickAtTheTopCommand) {
   for (const char* side : {"left", "right"}) {
-    const auto s = RunScenarioFile("lighthill_turn_left.yaml",
-                                   {"schedule.0.speed=1.0",
-                                    "schedule.1.direction=" + std::string(side)});
+    const auto s = RunScenarioFile(
+        "turn_left.yaml", {"schedule.0.speed=1.0", "schedule.1.direction=" + std::string(side)});
     ASSERT_TRUE(s["complete"].get<bool>()) << side;
     const auto& turn = s["turns"][0];
     const double sign = std::string(side) == "left" ? 1.0 : -1.0;
@@ -214,8 +214,7 @@ std::pair<double, double> MaxPitchRoll(const std::string& dir, double t0 = 0) {
 // of reference section g it stays level and upright for 60 s.
 TEST(SwimBehaviour, LighthillSprintWithFinsStaysLevelAndUprightFor60s) {
   const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  auto sc = fish::config::LoadScenarioFile(kScenarios + "lighthill_sprint.yaml",
-                                           {"simulation.duration=60"});
+  auto sc = fish::config::LoadScenarioFile(kScenarios + "sprint.yaml", {"simulation.duration=60"});
   ASSERT_TRUE(sc.ok()) << sc.error().message;
   ASSERT_TRUE(sc.value().fins.enabled);
   fishsim::ScenarioRunOptions opt;
@@ -233,11 +232,11 @@ TEST(SwimBehaviour, LighthillSprintWithFinsStaysLevelAndUprightFor60s) {
 
 // The fish tilted at the start (rigidly rotated about its centre of mass, 10 degrees of roll
 // and 5 of pitch), swimming at command `speed`: the largest |pitch| and |roll| (degrees) over
-// [t_from, t_to] s, with the lighthill_sprint scenario's fish, water and fins.
+// [t_from, t_to] s, with the sprint scenario's fish, water and fins.
 std::pair<double, double> RecoveryFromATilt(double speed, double t_from, double t_to,
                                             const std::vector<std::string>& sets = {}) {
   namespace sim = fish::sim;
-  auto sc = fish::config::LoadScenarioFile(kScenarios + "lighthill_sprint.yaml", sets);
+  auto sc = fish::config::LoadScenarioFile(kScenarios + "sprint.yaml", sets);
   EXPECT_TRUE(sc.ok()) << sc.error().message;
   const sim::FishModel model = sim::BuildModel(sc.value().fish).value();
   sim::StepParams params;
@@ -282,6 +281,30 @@ TEST(SwimBehaviour, LighthillFinsRightATiltedFish) {
     EXPECT_LT(pitch, 1.0) << speed;
     EXPECT_LT(roll, 1.0) << speed;
   }
+}
+
+// The same under Lighthill's water (glide.yaml: 10 s at 0.6, then 10 s of coasting): the face
+// drag at mu = 0.02 slows it by about a third, and the fins keep it level and on course.
+TEST(SwimBehaviour, LighthillGlidingFishCoastsAndSlows) {
+  const std::string name = "lighthill_glide";
+  auto sc = fish::config::LoadScenarioFile(kScenarios + "glide.yaml", {});
+  ASSERT_TRUE(sc.ok()) << sc.error().message;
+  fishsim::ScenarioRunOptions opt;
+  opt.out_dir =
+      (fs::path(::testing::TempDir()) / ("swim_behaviour_" + std::to_string(getpid()) + "_" + name))
+          .string();
+  opt.quiet = true;
+  const auto s = fishsim::RunScenario(sc.value(), opt).summary;
+  ASSERT_TRUE(s["complete"].get<bool>());
+  const double cruising = s["mean_speed_bl_per_s"].get<double>();
+  const double final_speed = s["final_speed_bl_per_s"].get<double>();
+  EXPECT_GT(cruising, 0.5);
+  EXPECT_LT(final_speed, 0.85 * cruising);
+  EXPECT_GT(final_speed, 0.3 * cruising);  // coasting, not stopped
+  EXPECT_LT(std::abs(s["heading_change_deg"].get<double>()), 5.0);
+  const auto [pitch, roll] = MaxPitchRoll(opt.out_dir);
+  EXPECT_LT(pitch, 1.0);
+  EXPECT_LT(roll, 1.0);
 }
 
 }  // namespace

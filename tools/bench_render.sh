@@ -15,12 +15,12 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 for r in $(seq "$rounds"); do
   start=$(date +%s.%N)
-  build/release/tools/fishsim render config/scenarios/turn_left.yaml --video "$tmp/v.mp4" \
+  build/release/tools/fishsim render config/scenarios/tu_turn_left.yaml --video "$tmp/v.mp4" \
     --duration 10 --fps 30 --size 1280x720 --quiet >/dev/null
   end=$(date +%s.%N)
   awk -v a="$start" -v b="$end" 'BEGIN{printf "%.3f\n", b - a}' >> "$tmp/video.txt"
   echo "video round $r/$rounds: $(tail -1 "$tmp/video.txt") s" >&2
 done
 median=$(sort -g "$tmp/video.txt" | awk '{a[NR]=$1} END{ if (NR%2) print a[(NR+1)/2]; else print (a[NR/2]+a[NR/2+1])/2 }')
-printf 'video: 10 s at 30 fps (301 frames), 1280x720, turn_left.yaml: median %.2f s wall over %d runs\n' "$median" "$rounds"
+printf 'video: 10 s at 30 fps (301 frames), 1280x720, tu_turn_left.yaml: median %.2f s wall over %d runs\n' "$median" "$rounds"
 echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"

@@ -34,5 +34,5 @@ JSON
 done
 # The golden picture of the headless renderer (render_cli_test compares against it).
 mkdir -p tests/golden/render
-$fishsim render config/scenarios/cruise.yaml --png tests/golden/render/cruise_side_t5.png \
+$fishsim render config/scenarios/tu_cruise.yaml --png tests/golden/render/cruise_side_t5.png \
   --time 5 --size 320x180 >&2

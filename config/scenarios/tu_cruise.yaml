@@ -1,0 +1,8 @@
+# Cruise: swim at speed 0.6 for 20 s, holding the heading.
+fish: ../fish/tu.yaml
+simulation: {dt: 0.002, duration: 20, integrator: semi-implicit}
+water: {viscosity: 0.1, current: [0, 0, 0]}
+controller: {}
+schedule:
+  - {at: 0, action: swim, speed: 0.6}
+output: {every: 10}
