@@ -31,8 +31,10 @@ struct Swimmer {
   FishState state = RestState(model);
   FishState start;
   int steps = 0;
-  Swimmer(Integrator integrator, WaterModel water) {
+  Swimmer(Integrator integrator, WaterModel water,
+          AddedMassSolver solver = AddedMassSolver::kWoodbury) {
     params.integrator = integrator;
+    params.added_mass_solver = solver;
     params.water.viscosity = 1.0;
     params.water.model = water;
     drive.front_depth = 0.3;
@@ -55,8 +57,9 @@ struct Swimmer {
   }
 };
 
-void BM_Step(benchmark::State& bench, Integrator integrator, WaterModel water) {
-  Swimmer fish(integrator, water);
+void BM_Step(benchmark::State& bench, Integrator integrator, WaterModel water,
+             AddedMassSolver solver = AddedMassSolver::kWoodbury) {
+  Swimmer fish(integrator, water, solver);
   for (auto _ : bench) {
     if (!fish.Advance()) {
       bench.SkipWithError("a step failed");
@@ -161,6 +164,8 @@ BENCHMARK_CAPTURE(BM_Step, symplectic, Integrator::kSymplectic, WaterModel::kTu)
 BENCHMARK_CAPTURE(BM_Step, semi_implicit_lighthill, Integrator::kSemiImplicit,
                   WaterModel::kLighthill);
 BENCHMARK_CAPTURE(BM_Step, symplectic_lighthill, Integrator::kSymplectic, WaterModel::kLighthill);
+BENCHMARK_CAPTURE(BM_Step, semi_implicit_lighthill_block_band, Integrator::kSemiImplicit,
+                  WaterModel::kLighthill, AddedMassSolver::kBlockBand);
 BENCHMARK(BM_LighthillOverTu)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -23,6 +23,8 @@ for r in $(seq "$rounds"); do
   # real_time is in ns per step
   awk '{printf "%.0f\n", 1e9/$1}' "$tmp/semi.txt.tmp" >> "$tmp/semi.txt"
   awk '{printf "%.0f\n", 1e9/$1}' "$tmp/sym.txt.tmp" >> "$tmp/sym.txt"
+  $bench --benchmark_filter=BM_LighthillOverTu --benchmark_format=csv 2>/dev/null |
+    awk -F, 'NR==1{for(i=1;i<=NF;i++) if($i=="\"ratio\"") c=i} /^"BM_LighthillOverTu/{print $c}' >> "$tmp/lighthill.txt"
   $peer > "$tmp/peer.out"
   awk '/^symplectic Euler/{print $3}' "$tmp/peer.out" >> "$tmp/peer_sym.txt"
   awk '/^Tu semi-implicit/{for(i=1;i<=NF;i++) if($i=="steps/s") print $(i-1)}' "$tmp/peer.out" >> "$tmp/peer_dense.txt"
@@ -41,3 +43,4 @@ paste "$tmp/sym.txt" "$tmp/peer_sym.txt" | awk '{printf "%.4f\n", $1/$2}' > "$tm
 sort_join() { sort -n "$1" | awk '{printf "%s%.2f", (NR>1?" ":""), $1} END{print ""}'; }
 echo "ratio semi-implicit / peer dense Tu solve: median $(median "$tmp/r_semi.txt")x  (rounds: $(sort_join "$tmp/r_semi.txt"))"
 echo "ratio symplectic / peer symplectic:       median $(median "$tmp/r_sym.txt")x  (rounds: $(sort_join "$tmp/r_sym.txt"))"
+echo "lighthill step / tu step (BM_LighthillOverTu): median $(median "$tmp/lighthill.txt")x  (rounds: $(sort_join "$tmp/lighthill.txt"))"
