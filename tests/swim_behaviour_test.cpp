@@ -179,6 +179,17 @@ TEST(SwimBehaviour, LighthillTurnsAreQuickAtTheTopCommand) {
   }
 }
 
+// Runs a scenario into a fresh folder under the test temp dir; its summary and the folder.
+std::pair<nlohmann::ordered_json, std::string> RunIntoTempDir(const fish::config::ScenarioDef& sc,
+                                                              const std::string& name) {
+  fishsim::ScenarioRunOptions opt;
+  opt.out_dir =
+      (fs::path(::testing::TempDir()) / ("swim_behaviour_" + std::to_string(getpid()) + "_" + name))
+          .string();
+  opt.quiet = true;
+  return {fishsim::RunScenario(sc, opt).summary, opt.out_dir};
+}
+
 // The largest |pitch| and |roll| (degrees) in trajectory.csv of a run in dir from time t0 on.
 std::pair<double, double> MaxPitchRoll(const std::string& dir, double t0 = 0) {
   std::ifstream in(fs::path(dir) / "trajectory.csv");
@@ -217,14 +228,9 @@ TEST(SwimBehaviour, LighthillSprintWithFinsStaysLevelAndUprightFor60s) {
   auto sc = fish::config::LoadScenarioFile(kScenarios + "sprint.yaml", {"simulation.duration=60"});
   ASSERT_TRUE(sc.ok()) << sc.error().message;
   ASSERT_TRUE(sc.value().fins.enabled);
-  fishsim::ScenarioRunOptions opt;
-  opt.out_dir =
-      (fs::path(::testing::TempDir()) / ("swim_behaviour_" + std::to_string(getpid()) + "_" + name))
-          .string();
-  opt.quiet = true;
-  const auto s = fishsim::RunScenario(sc.value(), opt).summary;
+  const auto [s, out_dir] = RunIntoTempDir(sc.value(), name);
   ASSERT_TRUE(s["complete"].get<bool>()) << s.value("failure", "");
-  const auto [pitch, roll] = MaxPitchRoll(opt.out_dir);
+  const auto [pitch, roll] = MaxPitchRoll(out_dir);
   EXPECT_LT(pitch, 2.0);
   EXPECT_LT(roll, 2.0);
   EXPECT_LT(std::abs(s["heading_change_deg"].get<double>()), 2.0);
@@ -289,12 +295,7 @@ TEST(SwimBehaviour, LighthillGlidingFishCoastsAndSlows) {
   const std::string name = "lighthill_glide";
   auto sc = fish::config::LoadScenarioFile(kScenarios + "glide.yaml", {});
   ASSERT_TRUE(sc.ok()) << sc.error().message;
-  fishsim::ScenarioRunOptions opt;
-  opt.out_dir =
-      (fs::path(::testing::TempDir()) / ("swim_behaviour_" + std::to_string(getpid()) + "_" + name))
-          .string();
-  opt.quiet = true;
-  const auto s = fishsim::RunScenario(sc.value(), opt).summary;
+  const auto [s, out_dir] = RunIntoTempDir(sc.value(), name);
   ASSERT_TRUE(s["complete"].get<bool>());
   const double cruising = s["mean_speed_bl_per_s"].get<double>();
   const double final_speed = s["final_speed_bl_per_s"].get<double>();
@@ -302,7 +303,7 @@ TEST(SwimBehaviour, LighthillGlidingFishCoastsAndSlows) {
   EXPECT_LT(final_speed, 0.85 * cruising);
   EXPECT_GT(final_speed, 0.3 * cruising);  // coasting, not stopped
   EXPECT_LT(std::abs(s["heading_change_deg"].get<double>()), 5.0);
-  const auto [pitch, roll] = MaxPitchRoll(opt.out_dir);
+  const auto [pitch, roll] = MaxPitchRoll(out_dir);
   EXPECT_LT(pitch, 1.0);
   EXPECT_LT(roll, 1.0);
 }
