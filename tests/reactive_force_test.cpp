@@ -136,7 +136,7 @@ TEST(ReactiveStep, BothIntegratorsSwimAndAgreeAtSmallDt) {
 }
 
 TEST(ReactiveStep, WaterOffConservesCentreOfMassAndMomentum) {
-  // The lighthill path (3 x 3-block solve, reactive kernel) with no face drag and no added mass
+  // The lighthill path (Woodbury solve, reactive kernel) with no face drag and no added mass
   // (beta 0): only internal forces act, so the centre of mass stays put and the momentum stays
   // zero, as with Tu's law (physics_test), for 10 s of a three-segment drive.
   FishDef def = DefaultFishDef();

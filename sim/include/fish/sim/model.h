@@ -81,10 +81,11 @@ struct FishModel {
   /// Lighthill's added mass as rank-1 terms (added_mass.h): each station's sideways motion, then
   /// the roll of each station with a top and a bottom (the rings and the tail edge).
   std::vector<AddedMassTerm> added_mass_terms;
-  int half_bandwidth = 0;                 ///< max |i - j| over units.
+  int half_bandwidth = 0;  ///< max |i - j| over units and added-mass term node pairs.
   std::vector<UnitBandSlots> band_slots;  ///< Per unit, its slots in the band system matrix.
-  /// Skyline profile of the system matrix: per node i, the smallest j <= i that shares a unit
-  /// with i (or i itself). Row widths 4-7 for the default fish against the band's 7.
+  /// Skyline profile of the system matrix: per node i, the smallest j <= i that shares a unit or
+  /// an added-mass term with i (or i itself). Row widths 4-7 for the default fish against the
+  /// band's 7.
   std::vector<int> profile_first_column;
 
   /// Number of nodes.

@@ -34,7 +34,8 @@ double ReactiveDensity(const FishModel& model, const WaterParams& water);
 /// The part -m (a . n) n is an added mass, left to the implicit solve: station K, with M_K the
 /// integral of m(s) over its share of the backbone (the span linear between stations; in
 /// scratch.lumped) and n_K its normal (scratch.n), adds M_K (n_K . a_K) n_K to the inertia of its
-/// centroid, whose acceleration a_K is the mean of its N_K nodes' (added_mass.h). The rest is
+/// centroid, whose acceleration a_K is the mean of its N_K nodes', and a section's roll its added
+/// moment of inertia (added_mass.h). The rest is
 /// explicit and goes to force (per node, force units), each station's share split equally among
 /// its nodes: -M ((v . n_dot) n + w n_dot) from the rotating normal, and the flux term, the
 /// difference of the flux between the midpoints around each station, which sums over the body to

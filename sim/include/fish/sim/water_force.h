@@ -20,7 +20,7 @@ struct WaterParams {
   WaterModel model = WaterModel::kTu;  ///< Force model.
   /// Lighthill: three-dimensional correction beta of the added mass, in [0, 1] (section o: 0.5
   /// was free of self-excitation in the prototype); 0 turns the reactive force off while the
-  /// lighthill step (the 3 x 3-block solve) still runs.
+  /// lighthill step (its added-mass solve) still runs.
   double added_mass_beta = 0.5;
   /// Lighthill: water density rho, mass units / length units^3; 0 = neutral buoyancy, the fish's
   /// mass over its skin volume (0.312 for the section m fish).
