@@ -1,7 +1,9 @@
 #pragma once
 /// \file
 /// Lighthill's added mass in the step's implicit solve (reference section o; Lighthill 1971,
-/// Proc. R. Soc. B 179:125). The water's kinetic energy, (1/2) sum_K M_K (n_K . v_K)^2 over the
+/// Proc. R. Soc. B 179:125; Candelier, Boyer & Leroyer 2011, J. Fluid Mech. 674:196, for the
+/// three-dimensional elongated body; the sections' roll inertia: Newman 1977, Marine
+/// Hydrodynamics, section 4.13). The water's kinetic energy, (1/2) sum_K M_K (n_K . v_K)^2 over the
 /// backbone stations K (M_K the station's lumped added mass, n_K its lateral normal, v_K the
 /// velocity of its centroid, the mean of its N_K nodes'), plus (1/2) sum_K (M_K / 32) ((v_top -
 /// v_bottom) . n_K)^2 for the roll of each section with a top and a bottom (FishModel::
