@@ -45,19 +45,31 @@ struct Swimming {
     Workspace ws(model);
     while (state.time < 0.3)
       EXPECT_TRUE(Step(model, p, SineDriveCommand(drive, state.time), state, ws).ok());
+    // And rolling at 0.5 rad/s about the body's axis (through the nose along -x), so that the
+    // sections' roll terms carry momentum too.
+    const Vec3 omega(0.5, 0, 0), nose = state.positions.row(model.nose).transpose();
+    for (int i = 0; i < model.num_nodes(); ++i)
+      state.velocities.row(i) += omega.cross(state.positions.row(i).transpose() - nose).transpose();
   }
 };
 
 // The dense added-mass matrix from its definition: A = sum_K M_K u_K u_K^T, u_K the mean over
-// station K's nodes (x) n_K.
+// station K's nodes (x) n_K (its sideways motion), plus (M_K / 32) r_K r_K^T for the stations with
+// a top and a bottom (the rings: top-right, top-left, bottom-left, bottom-right; the tail edge:
+// top, bottom), r_K = (mean of the top nodes - mean of the bottom nodes) (x) n_K (its roll).
 Eigen::MatrixXd DenseAddedMass(const FishModel& m, const ReactiveScratch& s) {
   const int n = m.num_nodes();
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(3 * n, 3 * n);
   for (size_t j = 0; j < m.stations.size(); ++j) {
-    Eigen::VectorXd u = Eigen::VectorXd::Zero(3 * n);
     const auto& nodes = m.stations[j].nodes;
-    for (int k : nodes) u.segment<3>(3 * k) = s.n[j] / static_cast<double>(nodes.size());
-    a += s.lumped[j] * u * u.transpose();
+    const size_t count = nodes.size();
+    Eigen::VectorXd u = Eigen::VectorXd::Zero(3 * n), r = u;
+    for (size_t q = 0; q < count; ++q) {
+      u.segment<3>(3 * nodes[q]) = s.n[j] / static_cast<double>(count);
+      if (count >= 2)
+        r.segment<3>(3 * nodes[q]) = (q < count / 2 ? 1.0 : -1.0) * s.n[j] / (count / 2.0);
+    }
+    a += s.lumped[j] * (u * u.transpose() + r * r.transpose() / 32.0);
   }
   return a;
 }
@@ -97,10 +109,26 @@ TEST(AddedMass, ActsOnEachStationsCentroidOnly) {
             1e-12);
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(dense);
   EXPECT_GT(eig.eigenvalues().minCoeff(), -1e-12 * eig.eigenvalues().maxCoeff());
-  // Its rank is the number of stations with added mass (7: the nose's share is not zero).
+  // Its rank is the number of terms: 7 stations' sideways motions (the nose's share is not zero)
+  // and 6 sections' rolls.
   int rank = 0;
   for (double e : eig.eigenvalues()) rank += e > 1e-12 * eig.eigenvalues().maxCoeff();
-  EXPECT_EQ(rank, 7);
+  EXPECT_EQ(rank, 13);
+  // The ring rolling (its top moving along n, its bottom against) carries M_K / 32 on each side:
+  // (M_K / 32) ((v_top - v_bottom) . n) / 2 = M_K / 32 on each top node along n.
+  v.setZero();
+  v.row(ring[0]) = v.row(ring[1]) = n.transpose();
+  v.row(ring[2]) = v.row(ring[3]) = -n.transpose();
+  out.setZero();
+  AddAddedMassProduct(sw.model, s, v, 1.0, out);
+  for (int q = 0; q < 4; ++q)
+    EXPECT_NEAR(
+        (out.row(ring[q]).transpose() - (q < 2 ? 1 : -1) * s.lumped[station] / 32 * n).norm(), 0.0,
+        1e-12 * s.lumped[station]);
+  EXPECT_LT((dense * flat_v - Eigen::Map<const Eigen::VectorXd>(out.data(), out.size()))
+                .cwiseAbs()
+                .maxCoeff(),
+            1e-12);
 }
 
 // One step by both solvers and both integrators, against the dense solve of
