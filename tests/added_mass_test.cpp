@@ -67,7 +67,8 @@ Eigen::MatrixXd DenseAddedMass(const FishModel& m, const ReactiveScratch& s) {
     for (size_t q = 0; q < count; ++q) {
       u.segment<3>(3 * nodes[q]) = s.n[j] / static_cast<double>(count);
       if (count >= 2)
-        r.segment<3>(3 * nodes[q]) = (q < count / 2 ? 1.0 : -1.0) * s.n[j] / (count / 2.0);
+        r.segment<3>(3 * nodes[q]) =
+            (q < count / 2 ? 1.0 : -1.0) * s.n[j] / (static_cast<double>(count) / 2.0);
     }
     a += s.lumped[j] * (u * u.transpose() + r * r.transpose() / 32.0);
   }

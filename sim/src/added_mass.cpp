@@ -55,7 +55,7 @@ void AddAddedMassBlocks(const FishModel& model, const ReactiveScratch& s, double
 WoodburyScratch::WoodburyScratch(const FishModel& model)
     : rank(static_cast<int>(model.added_mass_terms.size())),
       // 3 + r columns, padded with zeros to a multiple of 4 (BandLdlt::Solve's fast path).
-      columns(StationMatrix::Zero(model.num_nodes(), (3 + rank + 3) / 4 * 4)),
+      columns(NodeColumns::Zero(model.num_nodes(), (3 + rank + 3) / 4 * 4)),
       leading_chunks(static_cast<size_t>(model.num_nodes()), 0),
       capacitance(static_cast<size_t>(rank * rank), 0.0),
       projection(static_cast<size_t>(rank), 0.0),

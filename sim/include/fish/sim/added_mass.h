@@ -51,8 +51,8 @@ void AddAddedMassProduct(const FishModel& model, const ReactiveScratch& scratch,
 void AddAddedMassBlocks(const FishModel& model, const ReactiveScratch& scratch, double scale,
                         BlockBandLdlt& system);
 
-/// Row-major matrix of per-node columns (n rows).
-using StationMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+/// Row-major matrix of per-node columns (n rows, any number of columns).
+using NodeColumns = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 /// Scratch of the Woodbury solve, allocated once for a model (r = its number of added-mass terms).
 struct WoodburyScratch {
@@ -63,7 +63,7 @@ struct WoodburyScratch {
   /// (column 3 + a: c_k of term a on its nodes, dimensionless), solved with the scalar P in
   /// place by the caller: y = P^-1 b and P^-1 E, one solve with 3 + r columns (padded with
   /// zero columns to a multiple of 4).
-  StationMatrix columns;
+  NodeColumns columns;
   /// For BandLdlt::Solve: at row k only the first leading_chunks[k] chunks of 4 columns can be
   /// nonzero in rows 0..k (the terms are in the order of their first node; FishModel).
   std::vector<int> leading_chunks;
