@@ -4,6 +4,9 @@
 /// "FILE:LINE:COL: what is wrong" (or "--set KEY=VALUE: what is wrong" for an override), with
 /// the fix where there is one. No exception leaves this library.
 
+#include <cstdint>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +14,7 @@
 #include "fish/sim/fish_def.h"
 #include "fish/sim/result.h"
 #include "fish/sim/step.h"
+#include "fish/sim/types.h"
 
 namespace fish::config {
 
@@ -24,11 +28,66 @@ struct SimulationDef {
   sim::AddedMassSolver added_mass_solver = sim::AddedMassSolver::kWoodbury;
 };
 
-/// output: {every, nodes}.
+/// Whether trajectory.csv is written.
+enum class TrajectoryOutput {
+  kAuto,  ///< Written for up to kAutoTrajectoryFish fish, not for more.
+  kOn,    ///< Always written (one file, a `fish` column when there are several fish).
+  kOff,   ///< Never written (the summary still is).
+};
+/// output.trajectory: auto writes trajectory.csv for at most this many fish.
+inline constexpr int kAutoTrajectoryFish = 8;
+
+/// output: {every, nodes, trajectory}.
 struct OutputDef {
   int every = 10;      ///< Write every Nth step to trajectory.csv; >= 1.
   bool nodes = false;  ///< Also write every node's position.
+  TrajectoryOutput trajectory = TrajectoryOutput::kAuto;  ///< Whether to write trajectory.csv.
 };
+
+/// One fish of a scenario's `swimmers` list (or one laid out by a school): its body, where it
+/// starts, which way it faces and what it is told to do. Fish do not interact: each is an
+/// independent body in one world.
+struct SwimmerDef {
+  /// The body: null = the scenario's `fish`; otherwise this swimmer's own fish file, one object
+  /// shared by every swimmer that names the same file (so the world builds one model for them).
+  std::shared_ptr<const sim::FishDef> fish;
+  std::string fish_file;  ///< The swimmer's own fish file as resolved; "" = the scenario's fish.
+  /// Where its centre of mass starts, length units; absent = where the fish file puts it.
+  std::optional<sim::Vec3> position;
+  /// Initial heading: the fish-file pose turned about the vertical through its centre of mass,
+  /// degrees, left positive (yaw, metrics.h); 0 = as in the fish file.
+  double heading_deg = 0.0;
+  /// Its own schedule; empty = the scenario's schedule.
+  std::vector<sim::ScheduleEntry> schedule;
+  /// Added to every swim speed command of its schedule, the sum clamped to [0, 1] (a school's
+  /// per-fish variation); 0 = the commands as written.
+  double speed_delta = 0.0;
+};
+
+/// The region a school fills.
+enum class SchoolShape { kBox, kSphere };
+
+/// school: `count` fish of the scenario's body, centres of mass placed uniformly at random
+/// (seeded) in a box or a sphere so that no two fish overlap, with per-fish variation of the
+/// initial heading and the swim speed command. Each fish's random numbers come from its own
+/// generator seeded by (seed, fish index), so a layout depends only on the definition.
+struct SchoolDef {
+  int count = 0;                          ///< Number of fish, [1, kMaxFish].
+  SchoolShape shape = SchoolShape::kBox;  ///< Box or sphere.
+  sim::Vec3 center = sim::Vec3::Zero();   ///< Centre of the region, length units.
+  sim::Vec3 size = sim::Vec3::Zero();     ///< Box: edge lengths along x, y, z, length units; > 0.
+  double radius = 0.0;                    ///< Sphere: radius, length units; > 0.
+  double heading_deg = 0.0;         ///< Mean initial heading, degrees, left positive.
+  double heading_spread_deg = 0.0;  ///< Each heading is heading_deg + U(-spread, spread), [0, 180].
+  double speed_spread = 0.0;  ///< Each fish's SwimmerDef::speed_delta is U(-spread, spread), [0, 1].
+  /// Smallest gap between two fish's bounding capsules (the nose-to-tail segment of the rest
+  /// pose, radius the farthest node from it), length units; >= 0.
+  double clearance = 0.0;
+  std::uint64_t seed = 1;  ///< Seed of the layout and the variation (recorded in the summary).
+};
+
+/// The most fish a scenario may hold (swimmers and school together).
+inline constexpr int kMaxFish = 100000;
 
 /// A whole scenario, as in the file.
 struct ScenarioDef {
@@ -42,7 +101,19 @@ struct ScenarioDef {
   sim::ControllerParams controller;
   std::vector<sim::ScheduleEntry> schedule;  ///< In non-decreasing time order.
   OutputDef output;
+  /// swimmers: fish placed one by one (optional; with neither swimmers nor a school the world
+  /// holds one fish of `fish`, in the fish file's pose, on `schedule`).
+  std::vector<SwimmerDef> swimmers;
+  std::optional<SchoolDef> school;  ///< school: many fish of `fish` laid out at random.
 };
+
+/// Every fish of a scenario, in world order: the swimmers as listed, then the school's fish; or
+/// one SwimmerDef{} (the scenario's fish as in its file) when there are neither. Each result has
+/// its position and heading resolved (school fish get position, heading_deg and speed_delta from
+/// the layout). Fails when the school cannot be placed without overlap (the region is too small
+/// for count fish with the clearance) or when two swimmers overlap; the message names the
+/// school or the swimmer, and LoadScenarioFile reports it at the key's FILE:LINE:COL.
+sim::Result<std::vector<SwimmerDef>> LayOutSwimmers(const ScenarioDef& scenario);
 
 /// Loads and validates a fish file. The body is also built (BuildModel) so that a bad body is
 /// reported against the file.
