@@ -21,6 +21,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(sim)
 add_subdirectory(config)
+add_subdirectory(world)
 add_subdirectory(render)
 add_subdirectory(tools)
 if(FISH_BUILD_TESTS)

@@ -18,3 +18,8 @@ endif()
 add_executable(fishsim_render_bench render_bench.cpp)
 target_link_libraries(fishsim_render_bench PRIVATE fish::render_gl benchmark::benchmark fish_warnings)
 target_compile_definitions(fishsim_render_bench PRIVATE GL_GLEXT_PROTOTYPES)
+
+# The world library: many fish, threads (docs/world.md).
+add_executable(fishsim_world_bench world_bench.cpp)
+target_link_libraries(fishsim_world_bench PRIVATE fish::world benchmark::benchmark fish_warnings)
+target_compile_definitions(fishsim_world_bench PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

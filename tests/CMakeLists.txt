@@ -45,19 +45,16 @@ target_link_libraries(config_test PRIVATE fish::config GTest::gtest_main fish_wa
 target_compile_definitions(config_test PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(config_test DISCOVERY_TIMEOUT 60)
 
-# The shipped fish and controllers, run through the same code as `fishsim run`.
-find_package(nlohmann_json 3 REQUIRED)
-add_executable(swim_behaviour_test swim_behaviour_test.cpp ${CMAKE_SOURCE_DIR}/tools/fishsim/scenario_run.cpp ${CMAKE_SOURCE_DIR}/tools/fishsim/checkpoint.cpp)
-target_include_directories(swim_behaviour_test PRIVATE ${CMAKE_SOURCE_DIR}/tools)
-target_link_libraries(swim_behaviour_test PRIVATE fish::config nlohmann_json::nlohmann_json GTest::gtest_main fish_warnings)
+# The shipped fish and controllers, run through the world library as `fishsim run` runs them.
+add_executable(swim_behaviour_test swim_behaviour_test.cpp)
+target_link_libraries(swim_behaviour_test PRIVATE fish::world GTest::gtest_main fish_warnings)
 target_compile_definitions(swim_behaviour_test PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(swim_behaviour_test DISCOVERY_TIMEOUT 60)
 
 # Golden-trajectory regression through the same comparison as `fishsim compare`.
-add_executable(golden_test golden_test.cpp ${CMAKE_SOURCE_DIR}/tools/fishsim/scenario_run.cpp ${CMAKE_SOURCE_DIR}/tools/fishsim/checkpoint.cpp
-                           ${CMAKE_SOURCE_DIR}/tools/fishsim/csv_compare.cpp)
+add_executable(golden_test golden_test.cpp ${CMAKE_SOURCE_DIR}/tools/fishsim/csv_compare.cpp)
 target_include_directories(golden_test PRIVATE ${CMAKE_SOURCE_DIR}/tools)
-target_link_libraries(golden_test PRIVATE fish::config nlohmann_json::nlohmann_json GTest::gtest_main fish_warnings)
+target_link_libraries(golden_test PRIVATE fish::world GTest::gtest_main fish_warnings)
 target_compile_definitions(golden_test PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(golden_test DISCOVERY_TIMEOUT 60)
 
@@ -75,3 +72,16 @@ target_compile_definitions(render_cli_test PRIVATE FISHSIM_EXE="$<TARGET_FILE:fi
 target_include_directories(render_cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(render_cli_test fishsim)
 gtest_discover_tests(render_cli_test DISCOVERY_TIMEOUT 60)
+
+# The world library: streaming meters, many fish, threads, checkpoints (world/).
+add_executable(beat_meter_test beat_meter_test.cpp)
+target_link_libraries(beat_meter_test PRIVATE fish::world GTest::gtest_main fish_warnings)
+gtest_discover_tests(beat_meter_test DISCOVERY_TIMEOUT 60)
+
+add_executable(world_test world_test.cpp)
+target_link_libraries(world_test PRIVATE fish::world GTest::gtest_main fish_warnings)
+target_include_directories(world_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(world_test PRIVATE FISHSIM_EXE="$<TARGET_FILE:fishsim>"
+                                              FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(world_test fishsim)
+gtest_discover_tests(world_test DISCOVERY_TIMEOUT 60)

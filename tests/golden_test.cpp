@@ -10,8 +10,8 @@
 #include <sstream>
 
 #include "fish/config/scenario.h"
+#include "fish/world/run.h"
 #include "fishsim/csv_compare.h"
-#include "fishsim/scenario_run.h"
 
 namespace {
 
@@ -34,12 +34,11 @@ fs::path RunGoldenScenario(const std::string& name, std::vector<std::string> set
   sets.push_back("output.every=50");
   auto sc = fish::config::LoadScenarioFile(kRoot + "/config/scenarios/" + name + ".yaml", sets);
   EXPECT_TRUE(sc.ok()) << (sc.ok() ? "" : sc.error().message);
-  fishsim::ScenarioRunOptions opt;
+  fish::world::RunOptions opt;
   opt.out_dir = (fs::path(::testing::TempDir()) /
                  ("golden_" + std::to_string(getpid()) + "_" + name + "_" + tag))
                     .string();
-  opt.quiet = true;
-  EXPECT_EQ(fishsim::RunScenario(sc.value(), opt).exit_code, 0);
+  EXPECT_EQ(fish::world::RunScenario(sc.value(), opt).value().exit_code, 0);
   return opt.out_dir;
 }
 

@@ -1,5 +1,5 @@
 // How the shipped fish swims under the shipped controllers: speed, heading, turns, glide and
-// robustness over the whole command range (tools/fishsim/scenario_run.cpp on config/scenarios).
+// robustness over the whole command range (the world library's run loop on config/scenarios).
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -15,7 +15,7 @@
 #include "fish/sim/controller.h"
 #include "fish/sim/metrics.h"
 #include "fish/sim/step.h"
-#include "fishsim/scenario_run.h"
+#include "fish/world/run.h"
 
 namespace {
 
@@ -26,14 +26,13 @@ nlohmann::ordered_json RunScenarioFile(const std::string& scenario,
                                        const std::vector<std::string>& sets) {
   auto sc = fish::config::LoadScenarioFile(kScenarios + scenario, sets);
   EXPECT_TRUE(sc.ok()) << (sc.ok() ? "" : sc.error().message);
-  fishsim::ScenarioRunOptions opt;
+  fish::world::RunOptions opt;
   // One folder per test: ctest runs the tests of this file in parallel processes.
   opt.out_dir = (fs::path(::testing::TempDir()) /
                  ("swim_behaviour_" + std::to_string(getpid()) + "_" +
                   ::testing::UnitTest::GetInstance()->current_test_info()->name()))
                     .string();
-  opt.quiet = true;
-  return fishsim::RunScenario(sc.value(), opt).summary;
+  return fish::world::RunScenario(sc.value(), opt).value().summary;
 }
 
 TEST(SwimBehaviour, SpeedRisesStrictlyWithTheCommand) {
@@ -182,12 +181,11 @@ TEST(SwimBehaviour, LighthillTurnsAreQuickAtTheTopCommand) {
 // Runs a scenario into a fresh folder under the test temp dir; its summary and the folder.
 std::pair<nlohmann::ordered_json, std::string> RunIntoTempDir(const fish::config::ScenarioDef& sc,
                                                               const std::string& name) {
-  fishsim::ScenarioRunOptions opt;
+  fish::world::RunOptions opt;
   opt.out_dir =
       (fs::path(::testing::TempDir()) / ("swim_behaviour_" + std::to_string(getpid()) + "_" + name))
           .string();
-  opt.quiet = true;
-  return {fishsim::RunScenario(sc, opt).summary, opt.out_dir};
+  return {fish::world::RunScenario(sc, opt).value().summary, opt.out_dir};
 }
 
 // The largest |pitch| and |roll| (degrees) in trajectory.csv of a run in dir from time t0 on.

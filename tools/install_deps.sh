@@ -7,7 +7,8 @@ packages=(
   libeigen3-dev          # sim
   libyaml-cpp-dev        # config
   libcli11-dev           # fishsim CLI
-  nlohmann-json3-dev     # fishsim JSON output
+  nlohmann-json3-dev     # summary JSON (world, fishsim)
+  libtbb-dev             # world: fish stepped on threads (oneTBB)
   libgtest-dev           # tests
   libbenchmark-dev       # bench
   libglm-dev libstb-dev  # render: matrices, PNG/JPEG

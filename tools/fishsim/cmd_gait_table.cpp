@@ -5,8 +5,8 @@
 #include <sstream>
 
 #include "fish/config/scenario.h"
+#include "fish/world/run.h"
 #include "fishsim/commands.h"
-#include "fishsim/scenario_run.h"
 
 namespace fishsim {
 
@@ -59,10 +59,15 @@ void RegisterGaitTable(CLI::App& app, int* exit_code) {
         *exit_code = kExitBadInput;
         return;
       }
-      ScenarioRunOptions opt;
+      fish::world::RunOptions opt;
       opt.out_dir.clear();
-      opt.quiet = true;
-      const RunOutcome r = RunScenario(sc.value(), opt);
+      auto run = fish::world::RunScenario(sc.value(), opt);
+      if (!run.ok()) {
+        std::cerr << *scenario << ": " << run.error().message << "\n";
+        *exit_code = kExitBadInput;
+        return;
+      }
+      const fish::world::RunOutcome& r = run.value();
       const auto& s = r.summary;
       if (r.exit_code != 0) {
         std::printf("| %.2f | diverged: %s | | | | | |\n", v,

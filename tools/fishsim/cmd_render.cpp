@@ -109,7 +109,12 @@ int Run(RenderArgs& a) {
     }
   }
 
-  LiveSim sim(sc.value());
+  auto live = LiveSim::Create(sc.value());
+  if (!live.ok()) {
+    std::cerr << live.error().message << "\n";
+    return kExitBadInput;
+  }
+  LiveSim& sim = live.value();
   std::shared_ptr<fish::render::gl::EglContext> context;
   std::unique_ptr<FishPainter> painter;
   std::unique_ptr<fish::render::gl::OffscreenTarget> target;

@@ -1,15 +1,123 @@
-// fishsim run: run a scenario file.
+// fishsim run: run a scenario file through the world library (fish::world::Run).
 
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 #include "fish/config/scenario.h"
-#include "fishsim/checkpoint.h"
+#include "fish/world/checkpoint.h"
+#include "fish/world/run.h"
 #include "fishsim/cli_options.h"
 #include "fishsim/commands.h"
-#include "fishsim/scenario_run.h"
 
 namespace fishsim {
+namespace {
+
+// SIGINT / SIGTERM: the run stops at the next step boundary and writes what it has.
+std::atomic<bool> g_stop{false};
+std::atomic<int> g_signal{0};
+extern "C" void OnStopSignal(int sig) {
+  g_signal.store(sig);
+  g_stop.store(true);
+}
+
+struct RunArgs {
+  std::string scenario;
+  std::vector<std::string> sets;
+  std::string resume;
+  bool quiet = false;
+  fish::world::RunOptions options;
+};
+
+// "run:  42.0%  t = 8.40 s" on stderr, at most four times a second.
+std::function<void(const fish::world::World&, double)> ProgressLine() {
+  auto last = std::make_shared<std::chrono::steady_clock::time_point>();
+  return [last](const fish::world::World& world, double done) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - *last < std::chrono::milliseconds(250) && done < 1.0) return;
+    *last = now;
+    std::fprintf(stderr, "\rrun: %5.1f%%  t = %.2f s", 100.0 * done, world.time());
+  };
+}
+
+// The summary as printed: with many fish, per_fish stays in summary.json.
+nlohmann::ordered_json Printed(const nlohmann::ordered_json& summary) {
+  if (!summary.contains("per_fish") ||
+      summary["fish"].get<int>() <= fish::config::kAutoTrajectoryFish)
+    return summary;
+  nlohmann::ordered_json s = summary;
+  s["per_fish"] = "(" + std::to_string(summary["fish"].get<int>()) + " fish: see summary.json)";
+  return s;
+}
+
+int Run(RunArgs& a) {
+  auto sc = fish::config::LoadScenarioFile(a.scenario, a.sets);
+  if (!sc.ok()) {
+    std::cerr << sc.error().message << "\n";
+    return kExitBadInput;
+  }
+  auto world = fish::world::World::Create(sc.value());
+  if (!world.ok()) {
+    std::cerr << a.scenario << ": " << world.error().message << "\n";
+    return kExitBadInput;
+  }
+  if (!a.resume.empty()) {
+    auto c = fish::world::LoadCheckpoint(a.resume, fish::world::ScenarioFingerprint(sc.value()),
+                                         world.value());
+    if (!c.ok()) {
+      std::cerr << c.error().message << "\n";
+      return kExitBadInput;
+    }
+    const double t = c.value().fish.front().state.time;
+    if (t >= sc.value().simulation.duration_s) {
+      std::cerr << a.resume << ": the checkpoint is at t = " << t
+                << " s, not before the scenario's end (simulation.duration = "
+                << sc.value().simulation.duration_s << " s)\n";
+      return kExitBadInput;
+    }
+    if (!fish::world::RestoreCheckpoint(world.value(), c.value())) {
+      std::cerr << a.resume << ": the checkpoint does not fit this scenario's fish\n";
+      return kExitBadInput;
+    }
+  }
+  // The output folder must be a folder (or not exist yet); checked before anything is written.
+  std::error_code ec;
+  const std::string& out = a.options.out_dir;
+  if (std::filesystem::exists(out, ec) && !std::filesystem::is_directory(out, ec)) {
+    std::cerr << "fishsim run: --out " << out << ": exists and is not a folder\n";
+    return kExitBadInput;
+  }
+  if (!a.quiet) a.options.progress = ProgressLine();
+  a.options.stop = &g_stop;
+  std::signal(SIGINT, OnStopSignal);
+  std::signal(SIGTERM, OnStopSignal);
+  fish::world::RunOutcome r;
+  try {
+    r = fish::world::Run(world.value(), a.options);
+  } catch (const std::exception& e) {
+    if (!a.quiet) std::fprintf(stderr, "\n");
+    std::cerr << "fishsim run: cannot write the output: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  if (!a.quiet) std::fprintf(stderr, "\n");
+  std::cout << Printed(r.summary).dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
+            << "\n";
+  if (r.exit_code == kExitDiverged)
+    std::cerr << "fishsim: simulation diverged: " << r.summary["failure"].get<std::string>()
+              << "\n";
+  if (r.exit_code == 130) {
+    std::cerr << "fishsim run: interrupted at t = " << r.summary["sim_time_s"].get<double>()
+              << " s; the rows so far, summary.json and a checkpoint are written (--resume)\n";
+    if (g_signal.load() == SIGTERM) return 143;
+  }
+  return r.exit_code;
+}
+
+}  // namespace
 
 void RegisterRun(CLI::App& app, int* exit_code) {
   auto* cmd = app.add_subcommand(
@@ -17,71 +125,29 @@ void RegisterRun(CLI::App& app, int* exit_code) {
       "run a scenario (YAML; see README 'Scenario files') and write DIR/trajectory.csv and\n"
       "DIR/summary.json; the summary is also printed. Exit 0 done, 2 bad input (nothing is\n"
       "written), 3 the simulation diverged (the rows so far are kept, complete: false).");
-  auto* scenario = new std::string();
-  auto* opts = new ScenarioRunOptions();
-  auto* sets = new std::vector<std::string>();
-  cmd->add_option("SCENARIO", *scenario, "scenario file (.yaml)")->required();
-  cmd->add_option("--out", opts->out_dir, "output folder (created)")->capture_default_str();
-  cmd->add_option("--set", *sets,
+  auto a = std::make_shared<RunArgs>();
+  cmd->add_option("SCENARIO", a->scenario, "scenario file (.yaml)")->required();
+  cmd->add_option("--out", a->options.out_dir, "output folder (created)")->capture_default_str();
+  cmd->add_option("--set", a->sets,
                   "override a value, KEY.PATH=VALUE (list indices as numbers: schedule.1.angle=45;"
                   " fish.classes.cross.stiffness=40 reaches into the fish file); repeatable")
       ->take_all();
-  cmd->add_flag("--quiet", opts->quiet, "no progress on stderr");
-  cmd->add_flag("--nodes", opts->nodes, "also write every node's position (n<i>_x, ...)");
-  auto* resume = new std::string();
-  cmd->add_option("--checkpoint-every", opts->checkpoint_every_s,
+  cmd->add_flag("--quiet", a->quiet, "no progress on stderr");
+  cmd->add_flag("--nodes", a->options.nodes, "also write every node's position (n<i>_x, ...)");
+  a->options.threads = 0;
+  cmd->add_option("--threads", a->options.threads,
+                  "threads to step the fish on (0 = every core); the results are bit-identical "
+                  "whatever the number")
+      ->check(CLI::Range(0, 1024))
+      ->default_str("0 (every core)");
+  cmd->add_option("--checkpoint-every", a->options.checkpoint_every_s,
                   "write a checkpoint of the full state to DIR/checkpoints/ every this many "
                   "simulated seconds (ckpt_<step>.txt, sorting in time order)")
       ->check(Positive());
-  cmd->add_option("--resume", *resume,
-                  "continue from a checkpoint of this scenario: rows and final state_hash are "
-                  "bit-identical to the uninterrupted run's from that time on");
-  cmd->callback([=] {
-    auto sc = fish::config::LoadScenarioFile(*scenario, *sets);
-    if (!sc.ok()) {
-      std::cerr << sc.error().message << "\n";
-      *exit_code = kExitBadInput;
-      return;
-    }
-    if (!resume->empty()) {
-      auto c = LoadCheckpoint(*resume, ScenarioFingerprint(sc.value()),
-                              static_cast<int>(sc.value().fish.nodes.size()));
-      if (!c.ok()) {
-        std::cerr << c.error().message << "\n";
-        *exit_code = kExitBadInput;
-        return;
-      }
-      if (c.value().state.time >= sc.value().simulation.duration_s) {
-        std::cerr << *resume << ": the checkpoint is at t = " << c.value().state.time
-                  << " s, not before the scenario's end (simulation.duration = "
-                  << sc.value().simulation.duration_s << " s)\n";
-        *exit_code = kExitBadInput;
-        return;
-      }
-      opts->resume = c.value();
-    }
-    // The output folder must be a folder (or not exist yet); checked before anything is written.
-    std::error_code ec;
-    if (std::filesystem::exists(opts->out_dir, ec) &&
-        !std::filesystem::is_directory(opts->out_dir, ec)) {
-      std::cerr << "fishsim run: --out " << opts->out_dir << ": exists and is not a folder\n";
-      *exit_code = kExitBadInput;
-      return;
-    }
-    RunOutcome r;
-    try {
-      r = RunScenario(sc.value(), *opts);
-    } catch (const std::exception& e) {
-      std::cerr << "fishsim run: cannot write the output: " << e.what() << "\n";
-      *exit_code = kExitBadInput;
-      return;
-    }
-    std::cout << r.summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
-    if (r.exit_code != 0)
-      std::cerr << "fishsim: simulation diverged: " << r.summary["failure"].get<std::string>()
-                << "\n";
-    *exit_code = r.exit_code;
-  });
+  cmd->add_option("--resume", a->resume,
+                  "continue from a checkpoint of this scenario: rows, summary and final "
+                  "state_hash are bit-identical to the uninterrupted run's from that time on");
+  cmd->callback([a, exit_code] { *exit_code = Run(*a); });
 }
 
 }  // namespace fishsim

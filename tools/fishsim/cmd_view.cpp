@@ -311,6 +311,12 @@ int Run(ViewArgs& a) {
       keys.push_back(k);
     }
   }
+  // The world is made before a window opens (a school that cannot be laid out is bad input).
+  auto live = LiveSim::Create(sc.value());
+  if (!live.ok()) {
+    std::cerr << live.error().message << "\n";
+    return kExitBadInput;
+  }
   // GLFW's own report of a missing display is replaced by the one below.
   static bool initializing = true;
   glfwSetErrorCallback([](int code, const char* what) {
@@ -339,7 +345,7 @@ int Run(ViewArgs& a) {
   glfwSwapInterval(a.frames > 0 ? 0 : 1);
   int status = kExitOk;
   {
-    LiveSim sim(sc.value());
+    LiveSim& sim = live.value();
     auto painter = FishPainter::Create(sim, a.display);
     if (!painter) {
       glfwDestroyWindow(window);

@@ -1,0 +1,98 @@
+// The world library: one world step of N fish (1, 100, 10,000) on 1 and 2 threads, against the
+// bare sim::Step of the same fish in the same run (so the ratio is the world's overhead:
+// controller, fins, heading and the streaming meters). Fish of config/scenarios/tu_cruise.yaml
+// (Tu's water, dt 2 ms) and cruise.yaml (Lighthill's, dt 0.25 ms), swimming when measured.
+
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
+#include <string>
+
+#include "fish/config/scenario.h"
+#include "fish/world/world.h"
+
+namespace {
+
+using fish::world::World;
+
+// n fish of a shipped scenario in a row 2 body lengths apart, 2 s into their swim.
+World MakeWorld(const std::string& scenario, int n) {
+  auto sc =
+      fish::config::LoadScenarioFile(std::string(FISH_SOURCE_DIR) + "/config/scenarios/" + scenario)
+          .value();
+  for (int i = 0; i < n; ++i) {
+    fish::config::SwimmerDef s;
+    s.position = fish::sim::Vec3(0, 0, 52.0 * i);
+    sc.swimmers.push_back(s);
+  }
+  World w = World::Create(sc).value();
+  w.SetThreads(2);
+  while (w.time() < 2.0) w.Step();
+  return w;
+}
+
+long PeakRssKb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss;
+}
+
+// args: fish, threads.
+void BM_World(benchmark::State& state, const char* scenario) {
+  const int n = static_cast<int>(state.range(0));
+  const long rss0 = PeakRssKb();
+  World w = MakeWorld(scenario, n);
+  const long rss1 = PeakRssKb();
+  w.SetThreads(static_cast<int>(state.range(1)));
+  for (auto _ : state) {
+    const auto st = w.Step();
+    benchmark::DoNotOptimize(st);
+    if (!st.ok()) state.SkipWithError("a fish failed");
+  }
+  const double fish_steps = static_cast<double>(state.iterations()) * n;
+  state.counters["fish_steps_per_s"] = benchmark::Counter(fish_steps, benchmark::Counter::kIsRate);
+  state.counters["ns_per_fish_step"] = benchmark::Counter(
+      fish_steps * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["realtime_factor"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * w.params().dt, benchmark::Counter::kIsRate);
+  // Peak-RSS growth while the world was made (a lower bound once the process has peaked).
+  state.counters["kb_per_fish"] = static_cast<double>(rss1 - rss0) / n;
+}
+BENCHMARK_CAPTURE(BM_World, tu, "tu_cruise.yaml")
+    ->ArgsProduct({{1, 100, 10000}, {1, 2}})
+    ->ArgNames({"fish", "threads"})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_World, lighthill, "cruise.yaml")
+    ->ArgsProduct({{1, 100, 10000}, {1, 2}})
+    ->ArgNames({"fish", "threads"})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
+
+// The same fish stepped by sim::Step alone (fish 0 of the world, its controller's command held):
+// the floor the world's per-fish cost is compared with.
+void BM_BareStep(benchmark::State& state, const char* scenario) {
+  World w = MakeWorld(scenario, 1);
+  const fish::sim::FishModel& model = w.fish(0).model();
+  fish::sim::FishState s = w.fish(0).state();
+  fish::sim::Workspace ws(model);
+  const fish::sim::MuscleCommand cmd = w.fish(0).last_command();
+  const fish::sim::FishState start = s;
+  int k = 0;
+  for (auto _ : state) {
+    if (++k == 2000) {  // back to the swimming start: a step of a swimming fish
+      k = 0;
+      s = start;
+    }
+    benchmark::DoNotOptimize(fish::sim::Step(model, w.params(), cmd, s, ws));
+  }
+  state.counters["ns_per_fish_step"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * 1e-9,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK_CAPTURE(BM_BareStep, tu, "tu_cruise.yaml")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_BareStep, lighthill, "cruise.yaml")->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,141 @@
+// The streaming gait meters on synthetic signals with known answers (world/src/beat_meter.cpp,
+// path_meter.cpp).
+
+#include "fish/world/beat_meter.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "fish/sim/gait.h"
+#include "fish/world/path_meter.h"
+
+namespace fish::world {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// A fish swimming along +x at speed(t), its tail swinging at f Hz with peak-to-peak 2 a,
+// sampled every dt from dt to t_end; swimming only inside [on, off).
+template <typename Speed>
+void Feed(BeatMeter& m, double f, double a, Speed speed, double dt, double t_end, double on = 0,
+          double off = 1e9) {
+  double x = 0;
+  for (int k = 1; k * dt <= t_end + 1e-12; ++k) {
+    const double t = k * dt;
+    x += speed(t) * dt;
+    GaitSample s;
+    s.t = t;
+    s.swimming = t >= on && t < off;
+    s.tail_offset = a * std::sin(2 * kPi * f * t - 0.3);
+    s.com = sim::Vec3(x, 0, 0);
+    s.tail_tip = sim::Vec3(x - 1, 0, s.tail_offset);
+    m.Observe(s);
+  }
+}
+
+TEST(BeatMeter, MeasuresASteadyBeatExactly) {
+  BeatMeter m;
+  Feed(
+      m, 2.0, 0.5, [](double) { return 3.0; }, 1e-3, 10.0);
+  const StretchFigures g = m.Longest();
+  EXPECT_TRUE(g.steady);
+  EXPECT_NEAR(g.frequency_hz, 2.0, 1e-6);
+  EXPECT_NEAR(g.peak_to_peak, 1.0, 1e-4);
+  EXPECT_NEAR(g.excursion, 1.0, 1e-4);  // straight along x: world lateral = z
+  EXPECT_NEAR(g.speed, 3.0, 1e-9);
+  // Settled from the first beats: the window starts within the first three beats.
+  EXPECT_LT(g.window_start_s, 0.2 + 1.5);
+  EXPECT_GE(g.beats, 17);
+}
+
+TEST(BeatMeter, AnAcceleratingFishIsNotSteadyUntilItSettles) {
+  // Speed 1 - exp(-t / 4): at 2 Hz the relative change per beat is about
+  // e^(-t/4) / (8 (1 - e^(-t/4))), below 1% after 4 ln(13.5) = 10.4 s.
+  BeatMeter m;
+  Feed(
+      m, 2.0, 0.5, [](double t) { return 1.0 - std::exp(-t / 4.0); }, 1e-3, 8.0);
+  EXPECT_FALSE(m.Longest().steady);
+  EXPECT_EQ(m.Longest().beats, BeatMeter::kTransientBeats);
+  BeatMeter longer;
+  Feed(
+      longer, 2.0, 0.5, [](double t) { return 1.0 - std::exp(-t / 4.0); }, 1e-3, 30.0);
+  const StretchFigures g = longer.Longest();
+  ASSERT_TRUE(g.steady);
+  EXPECT_GT(g.window_start_s, 9.0);
+  EXPECT_LT(g.window_start_s, 11.5);
+}
+
+TEST(BeatMeter, KeepsTheLongestStretchOfSwimming) {
+  // Swimming 1-4 s at 1 Hz, then 5-15 s: the second stretch's figures are kept.
+  BeatMeter m;
+  Feed(
+      m, 1.0, 0.5, [](double) { return 2.0; }, 1e-3, 16.0, 1.0, 4.0);
+  BeatMeter n;
+  Feed(
+      n, 1.0, 0.5, [](double) { return 2.0; }, 1e-3, 16.0, 5.0, 15.0);
+  EXPECT_NEAR(n.Longest().start_s, 5.0, 1e-9);
+  BeatMeter both;
+  double x = 0;
+  for (int k = 1; k <= 16000; ++k) {
+    const double t = k * 1e-3;
+    x += 2.0 * 1e-3;
+    GaitSample s;
+    s.t = t;
+    s.swimming = (t >= 1 && t < 4) || (t >= 5 && t < 15);
+    s.tail_offset = 0.5 * std::sin(2 * kPi * t);
+    s.com = sim::Vec3(x, 0, 0);
+    s.tail_tip = s.com;
+    both.Observe(s);
+  }
+  EXPECT_NEAR(both.Longest().start_s, 5.0, 1e-9);
+  EXPECT_NEAR(both.Longest().end_s, n.Longest().end_s, 1e-9);
+  EXPECT_EQ(both.Longest().beats, n.Longest().beats);
+}
+
+TEST(BeatMeter, PackAndUnpackContinueExactly) {
+  BeatMeter a;
+  Feed(
+      a, 2.0, 0.5, [](double t) { return 1.0 + 0.1 * t; }, 1e-3, 3.0);
+  BeatMeter b;
+  size_t pos = 0;
+  const std::vector<double> packed = a.Pack();
+  ASSERT_TRUE(b.Unpack(packed, pos));
+  EXPECT_EQ(pos, packed.size());
+  EXPECT_EQ(b.Pack(), packed);
+}
+
+TEST(TurnRadiusMeter, AgreesWithMinTurnRadiusOnACircle) {
+  std::vector<sim::Vec3> path;
+  for (int k = 0; k <= 2000; ++k) {
+    const double a = 0.002 * k;
+    path.emplace_back(10 * std::sin(a), 0, 10 * (1 - std::cos(a)));
+  }
+  TurnRadiusMeter m(0.5, path[0]);
+  for (size_t k = 1; k < path.size(); ++k) m.Observe(path[k]);
+  EXPECT_EQ(m.MinRadius(), sim::MinTurnRadius(path, 0.5));
+  EXPECT_NEAR(m.MinRadius(), 10.0, 1e-3);
+  TurnRadiusMeter straight(0.5, sim::Vec3::Zero());
+  for (int k = 1; k < 100; ++k) straight.Observe(sim::Vec3(0.1 * k, 0, 0));
+  EXPECT_TRUE(std::isinf(straight.MinRadius()));
+}
+
+TEST(RecentPath, SpeedAndHeadingOverTheLastSecond) {
+  GaitSample s0;
+  RecentPath r(1e-3, s0);
+  for (int k = 1; k <= 5000; ++k) {
+    GaitSample s;
+    s.t = k * 1e-3;
+    s.com = sim::Vec3(2.0 * s.t, 0, 0);
+    s.yaw = 0.1 * s.t;
+    r.Observe(s);
+  }
+  EXPECT_NEAR(r.Speed(1.0), 2.0, 1e-9);
+  // Mean heading over the last second (bin means): about 0.1 x 4.5.
+  EXPECT_NEAR(r.MeanYaw(1.0), 0.45, 0.002);
+}
+
+}  // namespace
+}  // namespace fish::world

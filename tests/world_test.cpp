@@ -1,0 +1,247 @@
+// The world library (world/): one fish through it equals fishsim run; many fish are stepped
+// bit-identically whatever the thread count and the order; memory does not grow with the
+// simulated time; checkpoints resume exactly, summary included.
+
+#include "fish/world/world.h"
+
+#include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <numeric>
+#include <random>
+
+#include "exec_util.h"
+#include "fish/config/scenario.h"
+#include "fish/sim/metrics.h"
+#include "fish/world/checkpoint.h"
+#include "fish/world/run.h"
+#include "fish/world/summary.h"
+
+namespace fish::world {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kScenarios = std::string(FISH_SOURCE_DIR) + "/config/scenarios/";
+
+fs::path TempDir(const std::string& name) {
+  return fs::path(::testing::TempDir()) / ("world_" + std::to_string(getpid()) + "_" + name);
+}
+
+config::ScenarioDef Load(const std::string& name, const std::vector<std::string>& sets = {}) {
+  auto sc = config::LoadScenarioFile(kScenarios + name, sets);
+  EXPECT_TRUE(sc.ok()) << (sc.ok() ? "" : sc.error().message);
+  return sc.value();
+}
+
+// n swimmers of the scenario's body, in a row along z, each turned and sped up a little.
+config::ScenarioDef Swimmers(config::ScenarioDef sc, int n) {
+  for (int i = 0; i < n; ++i) {
+    config::SwimmerDef s;
+    s.position = sim::Vec3(0, 0, 40.0 * i);
+    s.heading_deg = 7.0 * i - 20.0;
+    s.speed_delta = 0.02 * (i % 5) - 0.04;
+    sc.swimmers.push_back(s);
+  }
+  return sc;
+}
+
+World Make(const config::ScenarioDef& sc) {
+  auto w = World::Create(sc);
+  EXPECT_TRUE(w.ok()) << (w.ok() ? "" : w.error().message);
+  return std::move(w).value();
+}
+
+bool SameState(const sim::FishState& a, const sim::FishState& b) {
+  return a.time == b.time && a.step == b.step && a.positions == b.positions &&
+         a.velocities == b.velocities && a.activation.values == b.activation.values;
+}
+
+TEST(World, OneFishThroughTheLibraryEqualsFishsimRun) {
+  const fs::path cli = TempDir("cli"), lib = TempDir("lib");
+  const auto r =
+      testing::Exec("run " + kScenarios + "tu_turn_left.yaml --quiet --out " + cli.string(),
+                    ::testing::TempDir());
+  ASSERT_EQ(r.status, 0) << r.err;
+  RunOptions opt;
+  opt.out_dir = lib.string();
+  const auto run = RunScenario(Load("tu_turn_left.yaml"), opt);
+  ASSERT_TRUE(run.ok());
+  EXPECT_EQ(testing::Slurp(cli / "trajectory.csv"), testing::Slurp(lib / "trajectory.csv"));
+  auto a = nlohmann::ordered_json::parse(testing::Slurp(cli / "summary.json"));
+  auto b = run.value().summary;
+  for (auto* j : {&a, &b}) {
+    j->erase("wall_s");
+    j->erase("threads");
+  }
+  EXPECT_EQ(a, b);
+}
+
+TEST(World, ManyFishAreBitIdenticalWhateverTheThreadCount) {
+  const config::ScenarioDef sc = Swimmers(Load("tu_zigzag.yaml"), 13);
+  std::vector<World> worlds;
+  for (int threads : {1, 2, 3, 8}) {
+    worlds.push_back(Make(sc));
+    worlds.back().SetThreads(threads);
+  }
+  for (int k = 0; k < 400; ++k)
+    for (World& w : worlds) ASSERT_TRUE(w.Step().ok());
+  for (size_t w = 1; w < worlds.size(); ++w)
+    for (int i = 0; i < worlds[0].size(); ++i)
+      EXPECT_TRUE(SameState(worlds[0].fish(i).state(), worlds[w].fish(i).state()))
+          << "fish " << i << ", world " << w;
+  EXPECT_EQ(WorldStateHash(worlds[0]), WorldStateHash(worlds[3]));
+}
+
+TEST(World, AFishsResultDoesNotDependOnItsPlaceInTheWorld) {
+  // The same swimmers in reverse order: fish i of one world is fish n-1-i of the other.
+  const config::ScenarioDef sc = Swimmers(Load("tu_zigzag.yaml"), 9);
+  config::ScenarioDef reversed = sc;
+  std::reverse(reversed.swimmers.begin(), reversed.swimmers.end());
+  World a = Make(sc), b = Make(reversed);
+  b.SetThreads(2);
+  for (int k = 0; k < 300; ++k) {
+    ASSERT_TRUE(a.Step().ok());
+    ASSERT_TRUE(b.Step().ok());
+  }
+  const int n = a.size();
+  for (int i = 0; i < n; ++i)
+    EXPECT_TRUE(SameState(a.fish(i).state(), b.fish(n - 1 - i).state())) << i;
+  // And a fish alone swims exactly as it does among others.
+  config::ScenarioDef alone = sc;
+  alone.swimmers = {sc.swimmers[4]};
+  World c = Make(alone);
+  for (int k = 0; k < 300; ++k) ASSERT_TRUE(c.Step().ok());
+  EXPECT_TRUE(SameState(c.fish(0).state(), a.fish(4).state()));
+}
+
+TEST(World, SwimmersStartWhereAndHowTheyAreTold) {
+  const config::ScenarioDef sc = Swimmers(Load("tu_cruise.yaml"), 4);
+  const World w = Make(sc);
+  ASSERT_EQ(w.size(), 4);
+  for (int i = 0; i < 4; ++i) {
+    const Swimmer& f = w.fish(i);
+    const sim::Vec3 c = sim::CenterOfMass(f.model(), f.state());
+    EXPECT_NEAR((c - *sc.swimmers[static_cast<size_t>(i)].position).norm(), 0, 1e-12);
+    EXPECT_NEAR(f.yaw() * 180 / std::numbers::pi, sc.swimmers[static_cast<size_t>(i)].heading_deg,
+                1e-9);
+  }
+  // The fish of one body share one model.
+  EXPECT_EQ(w.fish(0).shared_model(), w.fish(3).shared_model());
+}
+
+TEST(World, ASpeedDeltaShiftsTheSwimCommand) {
+  config::ScenarioDef sc = Load("tu_cruise.yaml");
+  config::SwimmerDef slow, fast;
+  slow.speed_delta = -0.3;
+  fast.position = sim::Vec3(0, 0, 40);
+  fast.speed_delta = 0.3;
+  sc.swimmers = {slow, fast};
+  RunOptions opt;
+  opt.out_dir.clear();
+  const auto s = RunScenario(sc, opt).value().summary;
+  const double u0 = s["per_fish"][0]["mean_speed_bl_per_s"].get<double>();
+  const double u1 = s["per_fish"][1]["mean_speed_bl_per_s"].get<double>();
+  EXPECT_GT(u1, 1.5 * u0);
+  EXPECT_EQ(s["fish"].get<int>(), 2);
+  EXPECT_NEAR(s["aggregate"]["mean_speed_bl_per_s"]["mean"].get<double>(), 0.5 * (u0 + u1), 1e-12);
+  EXPECT_EQ(s["aggregate"]["mean_speed_bl_per_s"]["max"].get<double>(), u1);
+}
+
+long PeakRssKb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss;
+}
+
+TEST(World, MemoryDoesNotGrowWithSimulatedTime) {
+  // 10 s, then 100 times as long (1e6 steps): the peak resident memory must stay within 4 MB
+  // (the run loop before the world library kept every step's samples: 14 bytes a step).
+  RunOptions opt;
+  opt.out_dir.clear();
+  ASSERT_EQ(RunScenario(Load("tu_zigzag.yaml", {"simulation.duration=10"}), opt).value().exit_code,
+            0);
+  const long before = PeakRssKb();
+  const auto r = RunScenario(Load("tu_zigzag.yaml", {"simulation.duration=1000"}), opt);
+  ASSERT_EQ(r.value().exit_code, 0);
+  EXPECT_EQ(r.value().summary["steps"].get<long>(), 500000);
+  EXPECT_LT(PeakRssKb() - before, 4096) << "peak RSS grew from " << before << " kB";
+}
+
+TEST(World, ResumingFromACheckpointGivesTheSameRowsAndSummary) {
+  const config::ScenarioDef sc = Swimmers(Load("tu_zigzag.yaml", {"simulation.duration=20"}), 3);
+  const fs::path whole = TempDir("whole"), part = TempDir("part");
+  RunOptions opt;
+  opt.out_dir = whole.string();
+  opt.checkpoint_every_s = 9;
+  const auto full = RunScenario(sc, opt).value();
+  ASSERT_EQ(full.exit_code, 0);
+  const fs::path ckpt = whole / "checkpoints" / "ckpt_000000004500.txt";
+  ASSERT_TRUE(fs::exists(ckpt));
+  World w = Make(sc);
+  auto c = LoadCheckpoint(ckpt.string(), ScenarioFingerprint(sc), w);
+  ASSERT_TRUE(c.ok()) << (c.ok() ? "" : c.error().message);
+  ASSERT_TRUE(RestoreCheckpoint(w, c.value()));
+  RunOptions o2;
+  o2.out_dir = part.string();
+  const RunOutcome resumed = fish::world::Run(w, o2);
+  ASSERT_EQ(resumed.exit_code, 0);
+  // The resumed rows are the uninterrupted run's rows from t = 9 s on.
+  const std::string a = testing::Slurp(whole / "trajectory.csv");
+  const std::string b = testing::Slurp(part / "trajectory.csv");
+  const std::string rows_b = b.substr(b.find('\n') + 1);
+  ASSERT_GT(rows_b.size(), 1000u);
+  EXPECT_EQ(a.substr(a.size() - rows_b.size()), rows_b);
+  auto sa = full.summary, sb = resumed.summary;
+  for (auto* j : {&sa, &sb}) j->erase("wall_s");
+  EXPECT_EQ(sa, sb);
+}
+
+TEST(World, ACheckpointOfAnotherWorldIsRefused) {
+  const config::ScenarioDef sc = Swimmers(Load("tu_cruise.yaml", {"simulation.duration=1"}), 2);
+  const fs::path dir = TempDir("refuse");
+  RunOptions opt;
+  opt.out_dir = dir.string();
+  opt.checkpoint_every_s = 0.5;
+  ASSERT_EQ(RunScenario(sc, opt).value().exit_code, 0);
+  const std::string ckpt = (dir / "checkpoints" / "ckpt_000000000250.txt").string();
+  const World three = Make(Swimmers(Load("tu_cruise.yaml", {"simulation.duration=1"}), 3));
+  const auto r = LoadCheckpoint(ckpt, ScenarioFingerprint(three.scenario()), three);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("another number of fish"), std::string::npos)
+      << r.error().message;
+}
+
+TEST(World, ADivergingFishStopsTheRunAndIsNamed) {
+  // Fish 1 is torn by a time step far past the stable limit; the world stops at that step.
+  config::ScenarioDef sc = Swimmers(Load("tu_cruise.yaml"), 2);
+  sc.simulation.dt_s = 0.2;
+  RunOptions opt;
+  opt.out_dir.clear();
+  const RunOutcome r = RunScenario(sc, opt).value();
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_FALSE(r.summary["complete"].get<bool>());
+  EXPECT_EQ(r.summary["failure"].get<std::string>().rfind("fish ", 0), 0u);
+  EXPECT_GE(r.summary["failed_fish"].get<int>(), 0);
+}
+
+TEST(World, TrajectoriesOfManyFishGoToOneFileWithAFishColumn) {
+  config::ScenarioDef sc = Swimmers(Load("tu_cruise.yaml", {"simulation.duration=0.2"}), 3);
+  const fs::path dir = TempDir("columns");
+  RunOptions opt;
+  opt.out_dir = dir.string();
+  ASSERT_EQ(RunScenario(sc, opt).value().exit_code, 0);
+  const std::string csv = testing::Slurp(dir / "trajectory.csv");
+  EXPECT_EQ(csv.rfind("fish,t,com_x,", 0), 0u);
+  // 0.2 s at dt 2 ms, every 10th step: 11 written steps of 3 fish, plus the header.
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 11 * 3);
+  // Off: no trajectory, the summary still written.
+  sc.output.trajectory = config::TrajectoryOutput::kOff;
+  ASSERT_EQ(RunScenario(sc, opt).value().exit_code, 0);
+  EXPECT_FALSE(fs::exists(dir / "trajectory.csv"));
+  EXPECT_TRUE(fs::exists(dir / "summary.json"));
+}
+
+}  // namespace
+}  // namespace fish::world

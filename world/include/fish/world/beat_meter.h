@@ -1,0 +1,117 @@
+#pragma once
+/// \file
+/// Streaming gait figures of one fish (O(1) memory whatever the duration): tail beats found as
+/// they happen, grouped into stretches of uninterrupted swimming, with the steady state of each
+/// stretch detected from its beat-averaged speed. Nothing of the per-step history is kept.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "fish/sim/types.h"
+
+namespace fish::world {
+
+/// What the meter sees of a fish after each step.
+struct GaitSample {
+  double t = 0.0;            ///< Time, s.
+  bool swimming = false;     ///< The controller's action for the step was swim.
+  double tail_offset = 0.0;  ///< Lateral tail-tip offset from the body axis, length units.
+  sim::Vec3 com;             ///< Centre of mass, length units.
+  sim::Vec3 tail_tip;        ///< Tail tip in the world, length units.
+  double yaw = 0.0;          ///< Unwrapped heading, radians, left positive.
+};
+
+/// One tail beat: from an upward crossing of the tail's lateral offset through the previous
+/// beat's mean offset to the next such crossing (times and positions interpolated linearly
+/// between the samples on either side of the crossing). A crossing counts only after the offset
+/// has fallen below the level by BeatMeter::kHysteresis of the last beat's peak to peak.
+struct Beat {
+  double t0 = 0.0, t1 = 0.0;  ///< Start and end, s.
+  double x0 = 0.0, z0 = 0.0;  ///< Centre of mass at the start (horizontal), length units.
+  double x1 = 0.0, z1 = 0.0;  ///< Centre of mass at the end, length units.
+  double peak_to_peak = 0.0;  ///< Max - min of the lateral offset (body frame), length units.
+  /// Max - min of the tail tip's world position across the mean swimming direction (the
+  /// previous beat's displacement, or the heading at the beat's start for a stretch's first
+  /// beat), length units: the wake width of Taylor, Nudds & Thomas (2003).
+  double excursion = 0.0;
+  double mean_yaw = 0.0;  ///< Mean heading over the beat's samples, radians.
+  /// Beat-averaged horizontal speed of the centre of mass, length units / s.
+  double Speed() const;
+};
+
+/// Gait figures of one stretch of swimming.
+struct StretchFigures {
+  double start_s = 0.0, end_s = 0.0;  ///< The stretch, s (first and last swimming sample).
+  std::int64_t samples = 0;           ///< Swimming samples in it.
+  bool steady = false;  ///< A steady state was detected (otherwise the figures are transient).
+  int beats = 0;        ///< Whole beats in the window below.
+  double window_start_s = 0.0, window_end_s = 0.0;  ///< The beats the figures average, s.
+  double speed = 0.0;         ///< Chord speed of the centre of mass over the window, length/s.
+  double frequency_hz = 0.0;  ///< beats / window length, Hz.
+  double peak_to_peak = 0.0;  ///< Mean body-frame tail offset peak to peak, length units.
+  double excursion = 0.0;     ///< Mean world-frame tail excursion, length units.
+};
+
+/// Finds beats and stretches in a stream of samples and keeps the figures of the longest
+/// stretch (the first of equal ones). A stretch's steady window starts at the first of three
+/// consecutive beats whose beat-averaged speeds differ by less than kSteadyChange of the later
+/// one, beat to beat, and runs to the stretch's end; a stretch that never settles reports its
+/// last kTransientBeats beats with steady = false.
+class BeatMeter {
+ public:
+  /// Relative change of the beat-averaged speed per beat below which the speed is settled.
+  static constexpr double kSteadyChange = 0.01;
+  /// Beats a stretch that never settles reports.
+  static constexpr int kTransientBeats = 5;
+  /// Hysteresis of the crossing detector, as a fraction of the last beat's peak to peak.
+  static constexpr double kHysteresis = 0.25;
+
+  /// Feeds the sample after a step (times strictly increasing).
+  void Observe(const GaitSample& s);
+  /// The figures of the longest stretch so far (the stretch in progress counted as if it ended
+  /// now); all zero when the fish never swam a whole beat.
+  StretchFigures Longest() const;
+
+  /// The meter's state as numbers (for checkpoints); Unpack(Pack()) restores it exactly.
+  std::vector<double> Pack() const;
+  /// Restores a Pack()ed state; false when the numbers do not fit.
+  bool Unpack(const std::vector<double>& v, size_t& pos);
+
+ private:
+  void CloseBeat(double tc, const sim::Vec3& com_c);
+  void StartStretch(const GaitSample& s);
+  void EndStretch();
+  StretchFigures CurrentFigures() const;
+
+  // The sample before, for interpolating crossings.
+  GaitSample prev_;
+  bool have_prev_ = false;
+  // The stretch in progress.
+  bool in_stretch_ = false;
+  double stretch_start_s_ = 0.0, stretch_last_s_ = 0.0;
+  std::int64_t stretch_samples_ = 0;
+  double ref_ = 0.0;         // crossing level: the previous beat's mean offset (0 before the first)
+  double hysteresis_ = 0.0;  // how far below ref_ the offset must go to arm the next crossing
+  bool armed_ = false;
+  // The beat in progress (since the last upward crossing).
+  bool in_beat_ = false;
+  Beat open_;
+  double open_min_ = 0, open_max_ = 0, open_sum_ = 0, open_yaw_sum_ = 0;
+  double open_emin_ = 0, open_emax_ = 0, open_nx_ = 0, open_nz_ = 0;
+  std::int64_t open_n_ = 0;
+  // The stretch's recent whole beats (newest last) and its steady window.
+  std::array<Beat, kTransientBeats> recent_{};
+  int recent_count_ = 0;
+  std::int64_t beats_in_stretch_ = 0;
+  bool steady_ = false;
+  Beat window_first_;  // first beat of the steady window
+  Beat window_last_;   // last beat of the steady window so far
+  int window_beats_ = 0;
+  double window_p2p_sum_ = 0, window_exc_sum_ = 0;
+  // The longest finished stretch.
+  StretchFigures best_;
+  bool have_best_ = false;
+};
+
+}  // namespace fish::world

@@ -1,0 +1,58 @@
+#pragma once
+/// \file
+/// A run: a world stepped to its scenario's end, with trajectory.csv streamed, checkpoints, and
+/// summary.json. The front ends (fishsim run, gait-table, tests, and later tune and Python) call
+/// this; they parse arguments and print.
+
+#include <atomic>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "fish/config/scenario.h"
+#include "fish/sim/result.h"
+#include "fish/world/checkpoint.h"
+#include "fish/world/world.h"
+
+namespace fish::world {
+
+/// How to run.
+struct RunOptions {
+  std::string out_dir = "out";  ///< Output folder (created); empty = write no files.
+  bool nodes = false;           ///< Also write every node's position (or output.nodes).
+  /// Write DIR/checkpoints/ckpt_<step>.txt every this many simulated seconds (0 = never).
+  double checkpoint_every_s = 0;
+  /// Threads to step the fish on: >= 1, or 0 for every core. The results do not depend on it.
+  int threads = 1;
+  /// Called about every 64 steps and after the last, with the world and the fraction done in
+  /// [0, 1] (for progress lines); may be empty.
+  std::function<void(const World&, double)> progress;
+  /// When set and it turns true, the run stops at the next step boundary: the rows so far are
+  /// kept, a checkpoint of that step is written (with files), and the summary says complete:
+  /// false, interrupted: true.
+  const std::atomic<bool>* stop = nullptr;
+};
+
+/// What a run produced.
+struct RunOutcome {
+  int exit_code = 0;               ///< 0 complete, 3 diverged, 130 interrupted.
+  nlohmann::ordered_json summary;  ///< summary.json's content.
+};
+
+/// Runs a world from its current step (0, or a restored checkpoint's) to its scenario's
+/// simulation.duration. The first row written is the current state when its step is a
+/// multiple of output.every, so a resumed run's rows agree with the uninterrupted run's. Files
+/// are written as DIR/NAME.tmp and renamed into place, so no file is ever left torn; a diverged
+/// run keeps its rows and says complete: false. Throws std::exception
+/// (std::filesystem::filesystem_error, std::runtime_error) when the output cannot be written.
+RunOutcome Run(World& world, const RunOptions& options);
+
+/// World::Create of the scenario, then Run.
+sim::Result<RunOutcome> RunScenario(const config::ScenarioDef& scenario, const RunOptions& options);
+
+/// Whether a run of this world writes trajectory.csv (output.trajectory; auto: up to
+/// config::kAutoTrajectoryFish fish).
+bool WritesTrajectory(const World& world);
+
+}  // namespace fish::world

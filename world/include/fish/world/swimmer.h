@@ -1,0 +1,105 @@
+#pragma once
+/// \file
+/// One fish of a world (DESIGN.md section 11): its body (a model shared with every fish of the
+/// same body), its state and workspace, its motor controller and schedule, the unwrapping of its
+/// heading, and the streaming meters of its gait and path. Advance() is one step of the
+/// scenario loop: controller -> fins -> sim::Step -> heading -> meters.
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "fish/config/scenario.h"
+#include "fish/sim/controller.h"
+#include "fish/sim/model.h"
+#include "fish/sim/state.h"
+#include "fish/sim/step.h"
+#include "fish/world/beat_meter.h"
+#include "fish/world/path_meter.h"
+
+namespace fish::world {
+
+/// The summary figures of one fish (summary.json; units in the names: BL = body lengths).
+struct FishFigures {
+  double distance_bl = 0.0;  ///< Start to now, horizontal chord of the centre of mass.
+  /// The gait of the longest stretch of swimming (BeatMeter): steady window, speed, beat.
+  StretchFigures gait;
+  double mean_speed_bl_per_s = 0.0;     ///< gait.speed in body lengths / s.
+  double tail_beat_frequency_hz = 0.0;  ///< gait.frequency_hz.
+  double tail_beat_amplitude_bl = 0.0;  ///< Body-frame tail offset peak to peak.
+  double stride_length_bl = 0.0;        ///< Speed / frequency, body lengths per beat.
+  double strouhal = 0.0;                ///< frequency x body-frame amplitude / speed.
+  double tail_excursion_bl = 0.0;       ///< World-frame tail excursion peak to peak.
+  double strouhal_world = 0.0;          ///< frequency x world-frame excursion / speed.
+  /// Mean heading over the last beat period (1 / frequency, or 1 s) minus the initial heading.
+  double heading_change_deg = 0.0;
+  std::optional<double> min_turn_radius_bl;  ///< Smallest turn radius; none when straight.
+  double final_speed_bl_per_s = 0.0;         ///< Chord speed over the last beat period (or 1 s).
+};
+
+/// One fish in a world.
+class Swimmer {
+ public:
+  /// A fish of `model` starting in `initial`, driven by `controller` on `schedule`; dt is the
+  /// world's step (s), for the meters' bins.
+  Swimmer(std::shared_ptr<const sim::FishModel> model, const sim::ControllerParams& controller,
+          std::vector<sim::ScheduleEntry> schedule, sim::FishState initial, double dt);
+
+  /// One step of length params.dt: the controller's command for the heading now, the fins'
+  /// balance (when on), sim::Step, then the heading and the meters. On failure the state is
+  /// unchanged and the status says why.
+  sim::StepStatus Advance(const sim::StepParams& params);
+
+  const sim::FishModel& model() const { return *model_; }  ///< The body.
+  /// The shared body.
+  const std::shared_ptr<const sim::FishModel>& shared_model() const { return model_; }
+  const sim::FishState& state() const { return state_; }                  ///< Its state now.
+  sim::MotorController& controller() { return controller_; }              ///< Its controller.
+  const sim::MotorController& controller() const { return controller_; }  ///< Its controller.
+  /// The action of the last step (glide before the first).
+  sim::Action last_action() const { return last_action_; }
+  /// The muscle command of the last step (the activations before the first).
+  const sim::MuscleCommand& last_command() const { return last_command_; }
+  double yaw() const { return yaw_; }    ///< Unwrapped heading now, radians, left positive.
+  double yaw0() const { return yaw0_; }  ///< Initial heading, radians.
+  /// Centre of mass where it started, length units.
+  const sim::Vec3& start_com() const { return start_com_; }
+
+  /// The summary figures so far (O(1): from the meters).
+  FishFigures Figures() const;
+
+  /// Everything that changes as it runs (state, controller, heading, meters), for checkpoints.
+  struct Snapshot {
+    sim::FishState state;                           ///< The fish.
+    sim::ControllerState controller;                ///< Its controller, schedule position included.
+    double yaw_prev = 0, yaw = 0;                   ///< Heading unwrapping, radians.
+    sim::Action last_action = sim::Action::kGlide;  ///< Action of the last step.
+    sim::MuscleCommand last_command;                ///< Command of the last step.
+    std::vector<double> meters;                     ///< The meters' packed state.
+  };
+  /// The running state.
+  Snapshot Save() const;
+  /// Continues from a Save() of a swimmer with the same body, controller and schedule; false
+  /// when the snapshot does not fit (wrong sizes).
+  bool Restore(const Snapshot& s);
+
+ private:
+  std::shared_ptr<const sim::FishModel> model_;
+  sim::MotorController controller_;
+  sim::FishState state_;
+  sim::Workspace ws_;
+  double yaw_prev_ = 0, yaw_ = 0, yaw0_ = 0;
+  sim::Action last_action_ = sim::Action::kGlide;
+  sim::MuscleCommand last_command_;
+  sim::Vec3 start_com_;
+  BeatMeter beats_;
+  TurnRadiusMeter radius_;
+  RecentPath recent_;
+};
+
+/// The initial state of a swimmer of `model`: the rest pose turned by heading_deg about the
+/// vertical through its centre of mass (left positive), then moved so the centre of mass is at
+/// position; untouched when heading_deg is 0 and there is no position.
+sim::FishState PlacedState(const sim::FishModel& model, const config::SwimmerDef& swimmer);
+
+}  // namespace fish::world

@@ -1,0 +1,79 @@
+#pragma once
+/// \file
+/// The world (DESIGN.md section 11): every fish of a scenario, one clock, one water, stepped
+/// together. Fish do not interact (not through the water, not by sight): each is an independent
+/// body, so a world step advances each fish exactly as it would advance alone, and the results
+/// are bit-identical whatever the number of threads and whatever order the fish are stepped in.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fish/config/scenario.h"
+#include "fish/sim/result.h"
+#include "fish/sim/step.h"
+#include "fish/world/swimmer.h"
+
+namespace fish::world {
+
+/// The outcome of a world step.
+struct WorldStepStatus {
+  int fish = -1;           ///< The lowest-numbered fish whose step failed; -1 when all went.
+  sim::StepStatus status;  ///< That fish's failure.
+  /// True when every fish stepped.
+  bool ok() const { return fish < 0; }
+};
+
+/// Every fish of a scenario. Not copyable (each fish owns its workspace); movable.
+class World {
+ public:
+  /// The world of a validated scenario at its start: one model per body (shared by the fish of
+  /// that body), each fish placed by config::LayOutSwimmers, on its own schedule (its speed
+  /// commands shifted by its speed_delta). Fails when a body does not build or the layout fails.
+  static sim::Result<World> Create(const config::ScenarioDef& scenario);
+
+  World(World&&) = default;
+  World& operator=(World&&) = default;
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// Advances every fish by one dt. With threads() > 1 the fish are stepped in parallel
+  /// (oneTBB, fixed chunks by index); the result does not depend on it. When a fish fails, the
+  /// others have still taken the step, the failed fish keeps its state, and the status names
+  /// the lowest-numbered failed fish: the run should stop there.
+  WorldStepStatus Step();
+
+  /// How many threads Step uses (>= 1; default 1).
+  int threads() const { return threads_; }
+  /// Sets the thread count: n >= 1, or 0 for every core.
+  void SetThreads(int n);
+
+  int size() const { return static_cast<int>(fish_.size()); }     ///< Number of fish.
+  Swimmer& fish(int i) { return fish_[static_cast<size_t>(i)]; }  ///< Fish i, in world order.
+  const Swimmer& fish(int i) const { return fish_[static_cast<size_t>(i)]; }  ///< Fish i.
+  const sim::StepParams& params() const { return params_; }  ///< dt, integrator, water, fins.
+  /// Step settings (the viewer edits them live; dt must stay the same for every fish).
+  sim::StepParams& params() { return params_; }
+  /// Simulated time, s: step() x dt after the steps so far (fish 0's clock).
+  double time() const { return fish_.front().state().time; }
+  /// Steps taken.
+  std::int64_t step() const { return fish_.front().state().step; }
+  /// The scenario it was made from.
+  const config::ScenarioDef& scenario() const { return *scenario_; }
+
+ private:
+  World() = default;
+
+  std::shared_ptr<const config::ScenarioDef> scenario_;
+  sim::StepParams params_;
+  std::vector<Swimmer> fish_;
+  std::vector<sim::StepStatus> status_;  // per fish, the last step's
+  int threads_ = 1;
+  std::shared_ptr<struct ThreadPool> pool_;  // the oneTBB arena of threads_ (null for 1)
+};
+
+/// The number of cores (at least 1).
+int HardwareThreads();
+
+}  // namespace fish::world

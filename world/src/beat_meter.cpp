@@ -1,0 +1,240 @@
+#include "fish/world/beat_meter.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "pack.h"
+
+namespace fish::world {
+namespace {
+
+using internal::Packer;
+using internal::Unpacker;
+
+void PackBeat(Packer& p, const Beat& b) {
+  p << b.t0 << b.t1 << b.x0 << b.z0 << b.x1 << b.z1 << b.peak_to_peak << b.excursion << b.mean_yaw;
+}
+void UnpackBeat(Unpacker& u, Beat& b) {
+  u >> b.t0 >> b.t1 >> b.x0 >> b.z0 >> b.x1 >> b.z1 >> b.peak_to_peak >> b.excursion >> b.mean_yaw;
+}
+void PackSample(Packer& p, const GaitSample& s) {
+  p << s.t << s.swimming << s.tail_offset << s.com << s.tail_tip << s.yaw;
+}
+void UnpackSample(Unpacker& u, GaitSample& s) {
+  u >> s.t >> s.swimming >> s.tail_offset >> s.com >> s.tail_tip >> s.yaw;
+}
+void PackFigures(Packer& p, const StretchFigures& f) {
+  p << f.start_s << f.end_s << f.samples << f.steady << f.beats << f.window_start_s
+    << f.window_end_s << f.speed << f.frequency_hz << f.peak_to_peak << f.excursion;
+}
+void UnpackFigures(Unpacker& u, StretchFigures& f) {
+  u >> f.start_s >> f.end_s >> f.samples >> f.steady >> f.beats >> f.window_start_s >>
+      f.window_end_s >> f.speed >> f.frequency_hz >> f.peak_to_peak >> f.excursion;
+}
+
+// Figures over the beats first..last (in time order, count of them), with the given sums.
+StretchFigures Average(const Beat& first, const Beat& last, int count, double p2p_sum,
+                       double exc_sum) {
+  StretchFigures f;
+  f.beats = count;
+  f.window_start_s = first.t0;
+  f.window_end_s = last.t1;
+  const double span = last.t1 - first.t0;
+  f.speed = std::hypot(last.x1 - first.x0, last.z1 - first.z0) / span;
+  f.frequency_hz = count / span;
+  f.peak_to_peak = p2p_sum / count;
+  f.excursion = exc_sum / count;
+  return f;
+}
+
+// Settled: the later speed differs from the earlier by less than kSteadyChange of itself.
+bool Settled(const Beat& earlier, const Beat& later) {
+  const double u = later.Speed();
+  return std::abs(u - earlier.Speed()) < BeatMeter::kSteadyChange * u;
+}
+
+}  // namespace
+
+double Beat::Speed() const { return std::hypot(x1 - x0, z1 - z0) / (t1 - t0); }
+
+void BeatMeter::Observe(const GaitSample& s) {
+  if (!s.swimming) {
+    if (in_stretch_) EndStretch();
+  } else {
+    if (!in_stretch_) StartStretch(s);
+    ++stretch_samples_;
+    stretch_last_s_ = s.t;
+    // An upward crossing of the reference level between the last sample and this one, counted
+    // once the offset has been below the level by the hysteresis since the last crossing (the
+    // level moves at each crossing, and must not make the same rise cross it twice).
+    const double a = prev_.tail_offset - ref_, b = s.tail_offset - ref_;
+    if (b < -hysteresis_) armed_ = true;
+    if (stretch_samples_ > 1 && armed_ && a < 0 && b >= 0) {
+      armed_ = false;
+      const double u = -a / (b - a);
+      const double tc = prev_.t + (s.t - prev_.t) * u;
+      const sim::Vec3 com_c = prev_.com + (s.com - prev_.com) * u;
+      if (in_beat_) CloseBeat(tc, com_c);
+      // A new beat starts with this sample; its excursion is measured across the direction
+      // swum in the last beat (or the heading, for the stretch's first).
+      in_beat_ = true;
+      open_ = Beat{};
+      open_.t0 = tc;
+      open_.x0 = com_c.x();
+      open_.z0 = com_c.z();
+      if (recent_count_ > 0) {
+        const Beat& last = recent_[static_cast<size_t>(recent_count_ - 1)];
+        const double dx = last.x1 - last.x0, dz = last.z1 - last.z0, n = std::hypot(dx, dz);
+        open_nx_ = n > 0 ? -dz / n : 0.0;
+        open_nz_ = n > 0 ? dx / n : 0.0;
+      } else {
+        open_nx_ = std::sin(s.yaw);
+        open_nz_ = std::cos(s.yaw);
+      }
+      const double e = s.tail_tip.x() * open_nx_ + s.tail_tip.z() * open_nz_;
+      open_min_ = open_max_ = open_sum_ = s.tail_offset;
+      open_emin_ = open_emax_ = e;
+      open_yaw_sum_ = s.yaw;
+      open_n_ = 1;
+    } else if (in_beat_) {
+      const double e = s.tail_tip.x() * open_nx_ + s.tail_tip.z() * open_nz_;
+      open_min_ = std::min(open_min_, s.tail_offset);
+      open_max_ = std::max(open_max_, s.tail_offset);
+      open_emin_ = std::min(open_emin_, e);
+      open_emax_ = std::max(open_emax_, e);
+      open_sum_ += s.tail_offset;
+      open_yaw_sum_ += s.yaw;
+      ++open_n_;
+    }
+  }
+  prev_ = s;
+  have_prev_ = true;
+}
+
+void BeatMeter::StartStretch(const GaitSample& s) {
+  in_stretch_ = true;
+  stretch_start_s_ = s.t;
+  stretch_samples_ = 0;
+  ref_ = 0.0;
+  hysteresis_ = 0.0;
+  armed_ = false;
+  in_beat_ = false;
+  recent_count_ = 0;
+  beats_in_stretch_ = 0;
+  steady_ = false;
+  window_beats_ = 0;
+  window_p2p_sum_ = window_exc_sum_ = 0.0;
+}
+
+void BeatMeter::CloseBeat(double tc, const sim::Vec3& com_c) {
+  Beat b = open_;
+  b.t1 = tc;
+  b.x1 = com_c.x();
+  b.z1 = com_c.z();
+  b.peak_to_peak = open_max_ - open_min_;
+  b.excursion = open_emax_ - open_emin_;
+  b.mean_yaw = open_yaw_sum_ / static_cast<double>(open_n_);
+  ref_ = open_sum_ / static_cast<double>(open_n_);
+  hysteresis_ = kHysteresis * b.peak_to_peak;
+  ++beats_in_stretch_;
+  // The recent beats, newest last.
+  if (recent_count_ == kTransientBeats) {
+    std::rotate(recent_.begin(), recent_.begin() + 1, recent_.end());
+    --recent_count_;
+  }
+  recent_[static_cast<size_t>(recent_count_++)] = b;
+  if (steady_) {
+    window_last_ = b;
+    ++window_beats_;
+    window_p2p_sum_ += b.peak_to_peak;
+    window_exc_sum_ += b.excursion;
+    return;
+  }
+  // Steady once three consecutive beats have settled speeds; the window starts at the first.
+  if (recent_count_ < 3) return;
+  const Beat& b0 = recent_[static_cast<size_t>(recent_count_ - 3)];
+  const Beat& b1 = recent_[static_cast<size_t>(recent_count_ - 2)];
+  if (Settled(b0, b1) && Settled(b1, b)) {
+    steady_ = true;
+    window_first_ = b0;
+    window_last_ = b;
+    window_beats_ = 3;
+    window_p2p_sum_ = b0.peak_to_peak + b1.peak_to_peak + b.peak_to_peak;
+    window_exc_sum_ = b0.excursion + b1.excursion + b.excursion;
+  }
+}
+
+StretchFigures BeatMeter::CurrentFigures() const {
+  StretchFigures f;
+  if (steady_) {
+    f = Average(window_first_, window_last_, window_beats_, window_p2p_sum_, window_exc_sum_);
+    f.steady = true;
+  } else if (recent_count_ > 0) {
+    double p2p = 0, exc = 0;
+    for (int k = 0; k < recent_count_; ++k) {
+      p2p += recent_[static_cast<size_t>(k)].peak_to_peak;
+      exc += recent_[static_cast<size_t>(k)].excursion;
+    }
+    f = Average(recent_[0], recent_[static_cast<size_t>(recent_count_ - 1)], recent_count_, p2p,
+                exc);
+  }
+  f.start_s = stretch_start_s_;
+  f.end_s = stretch_last_s_;
+  f.samples = stretch_samples_;
+  return f;
+}
+
+void BeatMeter::EndStretch() {
+  const StretchFigures f = CurrentFigures();
+  if (!have_best_ || f.samples > best_.samples) best_ = f;
+  have_best_ = true;
+  in_stretch_ = false;
+  in_beat_ = false;
+}
+
+StretchFigures BeatMeter::Longest() const {
+  if (in_stretch_) {
+    const StretchFigures f = CurrentFigures();
+    if (!have_best_ || f.samples > best_.samples) return f;
+  }
+  return have_best_ ? best_ : StretchFigures{};
+}
+
+std::vector<double> BeatMeter::Pack() const {
+  std::vector<double> v;
+  Packer p(v);
+  PackSample(p, prev_);
+  p << have_prev_ << in_stretch_ << stretch_start_s_ << stretch_last_s_ << stretch_samples_ << ref_
+    << hysteresis_ << armed_ << in_beat_;
+  PackBeat(p, open_);
+  p << open_min_ << open_max_ << open_sum_ << open_yaw_sum_ << open_emin_ << open_emax_ << open_nx_
+    << open_nz_ << open_n_ << recent_count_;
+  for (const Beat& b : recent_) PackBeat(p, b);
+  p << beats_in_stretch_ << steady_;
+  PackBeat(p, window_first_);
+  PackBeat(p, window_last_);
+  p << window_beats_ << window_p2p_sum_ << window_exc_sum_;
+  PackFigures(p, best_);
+  p << have_best_;
+  return v;
+}
+
+bool BeatMeter::Unpack(const std::vector<double>& v, size_t& pos) {
+  Unpacker u(v, pos);
+  UnpackSample(u, prev_);
+  u >> have_prev_ >> in_stretch_ >> stretch_start_s_ >> stretch_last_s_ >> stretch_samples_ >>
+      ref_ >> hysteresis_ >> armed_ >> in_beat_;
+  UnpackBeat(u, open_);
+  u >> open_min_ >> open_max_ >> open_sum_ >> open_yaw_sum_ >> open_emin_ >> open_emax_ >>
+      open_nx_ >> open_nz_ >> open_n_ >> recent_count_;
+  for (Beat& b : recent_) UnpackBeat(u, b);
+  u >> beats_in_stretch_ >> steady_;
+  UnpackBeat(u, window_first_);
+  UnpackBeat(u, window_last_);
+  u >> window_beats_ >> window_p2p_sum_ >> window_exc_sum_;
+  UnpackFigures(u, best_);
+  u >> have_best_;
+  return u.ok() && recent_count_ >= 0 && recent_count_ <= kTransientBeats;
+}
+
+}  // namespace fish::world

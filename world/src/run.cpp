@@ -1,0 +1,132 @@
+#include "fish/world/run.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "fish/world/summary.h"
+#include "fish/world/trajectory_writer.h"
+
+namespace fish::world {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Writes text to tmp; throws std::runtime_error when it cannot be written whole.
+void WriteTemp(const fs::path& tmp, const std::string& text) {
+  std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.flush();
+  if (!out) throw std::runtime_error("cannot write " + tmp.string());
+}
+
+// DIR/checkpoints/ckpt_<step>.txt, written whole then renamed.
+void WriteCheckpoint(const fs::path& dir, const World& world, std::uint64_t fingerprint) {
+  char name[40];
+  std::snprintf(name, sizeof name, "ckpt_%012lld.txt", static_cast<long long>(world.step()));
+  fs::create_directories(dir);
+  const fs::path path = dir / name;
+  WriteTemp(path.string() + ".tmp", SerializeCheckpoint(TakeCheckpoint(world, fingerprint)));
+  fs::rename(path.string() + ".tmp", path);
+}
+
+}  // namespace
+
+bool WritesTrajectory(const World& world) {
+  switch (world.scenario().output.trajectory) {
+    case config::TrajectoryOutput::kOn:
+      return true;
+    case config::TrajectoryOutput::kOff:
+      return false;
+    case config::TrajectoryOutput::kAuto:
+      break;
+  }
+  return world.size() <= config::kAutoTrajectoryFish;
+}
+
+RunOutcome Run(World& world, const RunOptions& opt) {
+  const config::ScenarioDef& sc = world.scenario();
+  world.SetThreads(opt.threads);
+  const double dt = world.params().dt;
+  const bool files = !opt.out_dir.empty();
+  const bool rows = files && WritesTrajectory(world);
+  const fs::path dir(opt.out_dir);
+  const fs::path csv_path = dir / "trajectory.csv", csv_tmp = csv_path.string() + ".tmp";
+  const fs::path summary_path = dir / "summary.json";
+  std::ofstream csv;
+  if (files) {
+    fs::create_directories(dir);
+    // Files left from an earlier run must not sit next to this run's.
+    fs::remove(summary_path);
+    if (!rows) fs::remove(csv_path);
+  }
+  if (rows) {
+    csv.open(csv_tmp, std::ios::binary | std::ios::trunc);
+    if (!csv) throw std::runtime_error("cannot write " + csv_tmp.string());
+  }
+  TrajectoryWriter writer(csv, world, world.size() > 1, opt.nodes || sc.output.nodes);
+  if (rows) writer.Header();
+
+  const std::uint64_t fingerprint = ScenarioFingerprint(sc);
+  const std::int64_t checkpoint_steps =
+      opt.checkpoint_every_s > 0
+          ? std::max<std::int64_t>(1, std::llround(opt.checkpoint_every_s / dt))
+          : 0;
+  const std::int64_t total = std::llround(sc.simulation.duration_s / dt);
+  const std::int64_t every = sc.output.every;
+  const auto wall0 = std::chrono::steady_clock::now();
+  RunInfo info;
+  // The first row: the state now (a resumed run's only if the uninterrupted run wrote it).
+  if (rows && world.step() % every == 0) writer.Rows(world);
+  for (std::int64_t k = world.step(); k < total; ++k) {
+    if (opt.stop && opt.stop->load(std::memory_order_relaxed)) {
+      info.interrupted = true;
+      break;
+    }
+    const WorldStepStatus st = world.Step();
+    if (!st.ok()) {
+      info.failed_fish = st.fish;
+      info.failure = st.status.Describe(world.fish(st.fish).model());
+      if (world.size() > 1) info.failure = "fish " + std::to_string(st.fish) + ": " + info.failure;
+      break;
+    }
+    const std::int64_t step = world.step();
+    if (rows && step % every == 0) writer.Rows(world);
+    if (files && checkpoint_steps > 0 && step % checkpoint_steps == 0 && step < total)
+      WriteCheckpoint(dir / "checkpoints", world, fingerprint);
+    if (opt.progress && (step % 64 == 0 || step == total))
+      opt.progress(world, static_cast<double>(step) / static_cast<double>(total));
+  }
+  // Interrupted: a checkpoint of the step reached, so --resume can continue from it.
+  if (files && info.interrupted) WriteCheckpoint(dir / "checkpoints", world, fingerprint);
+  if (rows) {
+    csv.flush();
+    if (!csv) throw std::runtime_error("cannot write " + csv_tmp.string() + " (disk full?)");
+    csv.close();
+  }
+  info.complete = info.failure.empty() && !info.interrupted;
+  info.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  RunOutcome outcome;
+  outcome.summary = Summary(world, info);
+  // Every file complete as .tmp, then renamed: never a torn file, never a stale summary.
+  if (files) {
+    const fs::path summary_tmp = summary_path.string() + ".tmp";
+    WriteTemp(summary_tmp, outcome.summary.dump(2) + "\n");
+    if (rows) fs::rename(csv_tmp, csv_path);
+    fs::rename(summary_tmp, summary_path);
+  }
+  outcome.exit_code = info.interrupted ? 130 : info.failure.empty() ? 0 : 3;
+  return outcome;
+}
+
+sim::Result<RunOutcome> RunScenario(const config::ScenarioDef& scenario,
+                                    const RunOptions& options) {
+  auto world = World::Create(scenario);
+  if (!world.ok()) return world.error();
+  return Run(world.value(), options);
+}
+
+}  // namespace fish::world

@@ -1,0 +1,142 @@
+#include "fish/world/summary.h"
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace fish::world {
+namespace {
+
+std::string Hex(std::uint64_t h) {
+  char buf[19];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+nlohmann::ordered_json Turns(const Swimmer& s, double frequency_hz) {
+  nlohmann::ordered_json turns = nlohmann::ordered_json::array();
+  const double now = s.state().time;
+  for (const sim::TurnRecord& r : s.controller().turns()) {
+    const double end = r.ended ? r.end_s : now;
+    turns.push_back({{"commanded_deg", r.commanded_deg},
+                     {"achieved_deg", r.achieved_deg},
+                     {"start_s", r.start_s},
+                     {"duration_s", end - r.start_s},
+                     {"tail_beats", frequency_hz > 0 ? (end - r.start_s) * frequency_hz : 0.0},
+                     {"timed_out", r.timed_out}});
+  }
+  return turns;
+}
+
+// The run's own keys, first in every summary.
+void RunKeys(nlohmann::ordered_json& s, const World& world, const RunInfo& info) {
+  s["complete"] = info.complete;
+  if (info.interrupted) s["interrupted"] = true;
+  if (!info.failure.empty()) s["failure"] = info.failure;
+  if (world.size() > 1 && info.failed_fish >= 0) s["failed_fish"] = info.failed_fish;
+  s["steps"] = world.step();
+  s["sim_time_s"] = world.time();
+  s["dt"] = world.params().dt;
+  s["integrator"] = sim::IntegratorName(world.params().integrator);
+}
+
+// mean, std (population), min, max of one figure over the fish.
+nlohmann::ordered_json Spread(const std::vector<double>& v) {
+  double sum = 0, lo = v.front(), hi = v.front();
+  for (double x : v) {
+    sum += x;
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+  }
+  const double mean = sum / static_cast<double>(v.size());
+  double ss = 0;
+  for (double x : v) ss += (x - mean) * (x - mean);
+  return {{"mean", mean},
+          {"std", std::sqrt(ss / static_cast<double>(v.size()))},
+          {"min", lo},
+          {"max", hi}};
+}
+
+}  // namespace
+
+nlohmann::ordered_json FishSummary(const World& world, int i) {
+  const Swimmer& s = world.fish(i);
+  const FishFigures f = s.Figures();
+  nlohmann::ordered_json j;
+  j["body_length"] = s.model().body_length;
+  j["distance_bl"] = f.distance_bl;
+  j["steady"] = f.gait.steady;
+  if (f.gait.beats > 0) {
+    j["time_to_steady_s"] = f.gait.steady
+                                ? nlohmann::ordered_json(f.gait.window_start_s - f.gait.start_s)
+                                : nlohmann::ordered_json(nullptr);
+    j["steady_window_s"] = {f.gait.window_start_s, f.gait.window_end_s};
+    j["steady_window_beats"] = f.gait.beats;
+  }
+  j["mean_speed_bl_per_s"] = f.mean_speed_bl_per_s;
+  j["tail_beat_frequency_hz"] = f.tail_beat_frequency_hz;
+  j["tail_beat_amplitude_bl"] = f.tail_beat_amplitude_bl;
+  j["stride_length_bl"] = f.stride_length_bl;
+  j["strouhal"] = f.strouhal;
+  j["tail_excursion_bl"] = f.tail_excursion_bl;
+  j["strouhal_world"] = f.strouhal_world;
+  j["heading_change_deg"] = f.heading_change_deg;
+  j["turns"] = Turns(s, f.tail_beat_frequency_hz);
+  j["min_turn_radius_bl"] = f.min_turn_radius_bl ? nlohmann::ordered_json(*f.min_turn_radius_bl)
+                                                 : nlohmann::ordered_json(nullptr);
+  j["final_speed_bl_per_s"] = f.final_speed_bl_per_s;
+  return j;
+}
+
+nlohmann::ordered_json Summary(const World& world, const RunInfo& info) {
+  nlohmann::ordered_json s;
+  RunKeys(s, world, info);
+  if (world.size() == 1) {
+    const nlohmann::ordered_json f = FishSummary(world, 0);
+    for (const auto& [k, v] : f.items()) s[k] = v;
+  } else {
+    s["fish"] = world.size();
+    if (world.scenario().school) s["school_seed"] = world.scenario().school->seed;
+    nlohmann::ordered_json per = nlohmann::ordered_json::array();
+    for (int i = 0; i < world.size(); ++i) {
+      nlohmann::ordered_json f = {{"fish", i}};
+      const nlohmann::ordered_json figures = FishSummary(world, i);
+      for (const auto& [k, v] : figures.items()) f[k] = v;
+      per.push_back(std::move(f));
+    }
+    // Aggregates over the fish of every numeric figure, in index order.
+    nlohmann::ordered_json agg;
+    for (const char* key :
+         {"distance_bl", "mean_speed_bl_per_s", "tail_beat_frequency_hz", "tail_beat_amplitude_bl",
+          "stride_length_bl", "strouhal", "tail_excursion_bl", "strouhal_world",
+          "heading_change_deg", "final_speed_bl_per_s"}) {
+      std::vector<double> v;
+      for (const auto& f : per) v.push_back(f[key].get<double>());
+      agg[key] = Spread(v);
+    }
+    int steady = 0;
+    for (const auto& f : per) steady += f["steady"].get<bool>() ? 1 : 0;
+    agg["steady_fish"] = steady;
+    s["aggregate"] = agg;
+    s["per_fish"] = per;
+  }
+  s["threads"] = world.threads();
+  s["wall_s"] = info.wall_s;
+  s["state_hash"] = Hex(WorldStateHash(world));
+  return s;
+}
+
+std::uint64_t WorldStateHash(const World& world) {
+  if (world.size() == 1) return sim::StateHash(world.fish(0).state());
+  std::uint64_t h = 14695981039346656037ull;
+  for (int i = 0; i < world.size(); ++i) {
+    const std::uint64_t f = sim::StateHash(world.fish(i).state());
+    for (int b = 0; b < 8; ++b) {
+      h ^= (f >> (8 * b)) & 0xff;
+      h *= 1099511628211ull;
+    }
+  }
+  return h;
+}
+
+}  // namespace fish::world

@@ -1,0 +1,135 @@
+#include "fish/world/swimmer.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "fish/sim/metrics.h"
+
+namespace fish::world {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+GaitSample Sample(const sim::FishModel& model, const sim::FishState& state, bool swimming,
+                  double yaw, const sim::BodyFrame& frame) {
+  return {state.time,
+          swimming,
+          sim::TailLateralOffset(model, state, frame),
+          sim::CenterOfMass(model, state),
+          sim::TailTip(model, state),
+          yaw};
+}
+
+// The heading of a state, radians in (-pi, pi].
+double Yaw(const sim::FishModel& model, const sim::FishState& state) {
+  return sim::ComputeAttitude(sim::ComputeBodyFrame(model, state)).yaw;
+}
+
+}  // namespace
+
+Swimmer::Swimmer(std::shared_ptr<const sim::FishModel> model,
+                 const sim::ControllerParams& controller, std::vector<sim::ScheduleEntry> schedule,
+                 sim::FishState initial, double dt)
+    : model_(std::move(model)),
+      controller_(controller, std::move(schedule)),
+      state_(std::move(initial)),
+      ws_(*model_),
+      yaw_prev_(Yaw(*model_, state_)),
+      yaw_(yaw_prev_),
+      yaw0_(yaw_prev_),
+      last_command_(state_.activation),
+      start_com_(sim::CenterOfMass(*model_, state_)),
+      radius_(0.5 * model_->body_length, start_com_),
+      recent_(dt, Sample(*model_, state_, false, yaw_, sim::ComputeBodyFrame(*model_, state_))) {}
+
+sim::StepStatus Swimmer::Advance(const sim::StepParams& params) {
+  const sim::MuscleCommand cmd = controller_.Update(state_.time, params.dt, yaw_);
+  const sim::Action action = controller_.action();
+  last_action_ = action;
+  last_command_ = cmd;
+  // The balance controller sets the pectoral fins from the attitude at the start of the step.
+  const sim::FinCommand fins =
+      params.fins.enabled ? controller_.Fins(*model_, state_) : sim::FinCommand{};
+  const sim::StepStatus st = sim::Step(*model_, params, cmd, fins, state_, ws_);
+  if (!st.ok()) return st;
+  // Heading, unwrapped across the +-pi cut.
+  const sim::BodyFrame frame = sim::ComputeBodyFrame(*model_, state_);
+  const double y = sim::ComputeAttitude(frame).yaw;
+  yaw_ += sim::AngleStep(yaw_prev_, y);
+  yaw_prev_ = y;
+  const GaitSample s = Sample(*model_, state_, action == sim::Action::kSwim, yaw_, frame);
+  beats_.Observe(s);
+  radius_.Observe(s.com);
+  recent_.Observe(s);
+  return st;
+}
+
+FishFigures Swimmer::Figures() const {
+  const double L = model_->body_length;
+  FishFigures f;
+  const sim::Vec3 c = sim::CenterOfMass(*model_, state_);
+  f.distance_bl = std::hypot(c.x() - start_com_.x(), c.z() - start_com_.z()) / L;
+  f.gait = beats_.Longest();
+  const StretchFigures& g = f.gait;
+  if (g.beats > 0) {
+    f.mean_speed_bl_per_s = g.speed / L;
+    f.tail_beat_frequency_hz = g.frequency_hz;
+    f.tail_beat_amplitude_bl = g.peak_to_peak / L;
+    f.tail_excursion_bl = g.excursion / L;
+    f.stride_length_bl = f.mean_speed_bl_per_s / g.frequency_hz;
+    if (g.speed > 0) {
+      f.strouhal = g.frequency_hz * g.peak_to_peak / g.speed;
+      f.strouhal_world = g.frequency_hz * g.excursion / g.speed;
+    }
+  }
+  // The end: means over the last beat period (or second), which average out the body's sway.
+  const double window = f.tail_beat_frequency_hz > 0 ? 1.0 / f.tail_beat_frequency_hz : 1.0;
+  f.heading_change_deg = (recent_.MeanYaw(window) - yaw0_) * kRadToDeg;
+  f.final_speed_bl_per_s = recent_.Speed(window) / L;
+  const double radius = radius_.MinRadius();
+  if (std::isfinite(radius)) f.min_turn_radius_bl = radius / L;
+  return f;
+}
+
+Swimmer::Snapshot Swimmer::Save() const {
+  Snapshot s{state_, controller_.state(), yaw_prev_, yaw_, last_action_, last_command_, {}};
+  s.meters = beats_.Pack();
+  radius_.Pack(s.meters);
+  recent_.Pack(s.meters);
+  return s;
+}
+
+bool Swimmer::Restore(const Snapshot& s) {
+  if (s.state.positions.rows() != model_->num_nodes() ||
+      s.state.velocities.rows() != model_->num_nodes())
+    return false;
+  size_t pos = 0;
+  if (!beats_.Unpack(s.meters, pos) || !radius_.Unpack(s.meters, pos) ||
+      !recent_.Unpack(s.meters, pos) || pos != s.meters.size())
+    return false;
+  state_ = s.state;
+  controller_.Restore(s.controller);
+  yaw_prev_ = s.yaw_prev;
+  yaw_ = s.yaw;
+  last_action_ = s.last_action;
+  last_command_ = s.last_command;
+  return true;
+}
+
+sim::FishState PlacedState(const sim::FishModel& model, const config::SwimmerDef& swimmer) {
+  sim::FishState s = sim::RestState(model);
+  if (swimmer.heading_deg == 0.0 && !swimmer.position) return s;
+  const sim::Vec3 c = sim::CenterOfMass(model, s);
+  // Yaw a about +y: forward (1, 0, 0) goes to (cos a, 0, -sin a), a turn to the left.
+  const double a = swimmer.heading_deg / kRadToDeg;
+  const double ca = std::cos(a), sa = std::sin(a);
+  const sim::Vec3 target = swimmer.position.value_or(c);
+  for (int k = 0; k < s.positions.rows(); ++k) {
+    const sim::Vec3 r = s.positions.row(k).transpose() - c;
+    const sim::Vec3 turned(ca * r.x() + sa * r.z(), r.y(), -sa * r.x() + ca * r.z());
+    s.positions.row(k) = (target + turned).transpose();
+  }
+  return s;
+}
+
+}  // namespace fish::world
