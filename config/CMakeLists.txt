@@ -5,6 +5,7 @@ add_library(fish_config
   src/yaml_doc.cpp
   src/fish_yaml.cpp
   src/scenario_yaml.cpp
+  src/layout.cpp
 )
 add_library(fish::config ALIAS fish_config)
 target_include_directories(fish_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -45,6 +45,10 @@ target_link_libraries(config_test PRIVATE fish::config GTest::gtest_main fish_wa
 target_compile_definitions(config_test PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(config_test DISCOVERY_TIMEOUT 60)
 
+add_executable(layout_test layout_test.cpp)
+target_link_libraries(layout_test PRIVATE fish::config GTest::gtest_main fish_warnings)
+gtest_discover_tests(layout_test DISCOVERY_TIMEOUT 60)
+
 # The shipped fish and controllers, run through the same code as `fishsim run`.
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(swim_behaviour_test swim_behaviour_test.cpp ${CMAKE_SOURCE_DIR}/tools/fishsim/scenario_run.cpp ${CMAKE_SOURCE_DIR}/tools/fishsim/checkpoint.cpp)

@@ -77,9 +77,10 @@ struct SchoolDef {
   sim::Vec3 center = sim::Vec3::Zero();   ///< Centre of the region, length units.
   sim::Vec3 size = sim::Vec3::Zero();     ///< Box: edge lengths along x, y, z, length units; > 0.
   double radius = 0.0;                    ///< Sphere: radius, length units; > 0.
-  double heading_deg = 0.0;         ///< Mean initial heading, degrees, left positive.
+  double heading_deg = 0.0;               ///< Mean initial heading, degrees, left positive.
   double heading_spread_deg = 0.0;  ///< Each heading is heading_deg + U(-spread, spread), [0, 180].
-  double speed_spread = 0.0;  ///< Each fish's SwimmerDef::speed_delta is U(-spread, spread), [0, 1].
+  /// Each fish's SwimmerDef::speed_delta is U(-spread, spread); [0, 1].
+  double speed_spread = 0.0;
   /// Smallest gap between two fish's bounding capsules (the nose-to-tail segment of the rest
   /// pose, radius the farthest node from it), length units; >= 0.
   double clearance = 0.0;
@@ -113,6 +114,17 @@ struct ScenarioDef {
 /// the layout). Fails when the school cannot be placed without overlap (the region is too small
 /// for count fish with the clearance) or when two swimmers overlap; the message names the
 /// school or the swimmer, and LoadScenarioFile reports it at the key's FILE:LINE:COL.
+///
+/// Details (layout.cpp): swimmers are returned as written (one without a position keeps its
+/// fish file's centre of mass) and must not overlap each other (clearance 0). Each school fish
+/// draws up to 1000 candidates from its own std::mt19937_64, seeded with SplitMix64 of
+/// (SplitMix64(seed) xor its index in the school); doubles are the top 53 bits. A candidate is
+/// a centre of mass uniform in the region (box: x, y, z; sphere: points of the cube [-1, 1)^3
+/// until one lies in the ball) and a heading; it is kept when its capsule is at least the
+/// clearance from every fish placed before it, swimmers included; then speed_delta is drawn.
+/// Only the centre of mass is inside the region, not the whole body. Capsules come from the
+/// model's rest positions (body_length applied), rotated about the vertical through the rest
+/// centre of mass. 10,000 fish take 50-80 ms (README, Decisions).
 sim::Result<std::vector<SwimmerDef>> LayOutSwimmers(const ScenarioDef& scenario);
 
 /// Loads and validates a fish file. The body is also built (BuildModel) so that a bad body is
