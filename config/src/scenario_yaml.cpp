@@ -1,8 +1,12 @@
 #include <filesystem>
 #include <map>
+#include <optional>
 
 #include "fish/config/scenario.h"
 #include "fish_yaml.h"
+#include "layout.h"
+#include "schedule_yaml.h"
+#include "swimmers_yaml.h"
 #include "yaml_doc.h"
 
 namespace fish::config {
@@ -18,8 +22,6 @@ using internal::RequireSequence;
 
 const std::vector<std::string> kIntegrators = {"semi-implicit", "symplectic"};
 const std::vector<std::string> kAddedMassSolvers = {"woodbury", "block-band"};
-const std::vector<std::string> kActions = {"swim", "turn", "glide"};
-const std::vector<std::string> kSides = {"left", "right"};
 
 SimulationDef ParseSimulation(const Doc& doc, const YAML::Node& node) {
   SimulationDef s;
@@ -31,10 +33,9 @@ SimulationDef ParseSimulation(const Doc& doc, const YAML::Node& node) {
                        ? sim::Integrator::kSemiImplicit
                        : sim::Integrator::kSymplectic;
   if (auto v = m.Get("added_mass_solver"); v.IsDefined())
-    s.added_mass_solver =
-        ReadChoice(doc, v, "simulation.added_mass_solver", kAddedMassSolvers) == 0
-            ? sim::AddedMassSolver::kWoodbury
-            : sim::AddedMassSolver::kBlockBand;
+    s.added_mass_solver = ReadChoice(doc, v, "simulation.added_mass_solver", kAddedMassSolvers) == 0
+                              ? sim::AddedMassSolver::kWoodbury
+                              : sim::AddedMassSolver::kBlockBand;
   m.Done();
   if (s.duration_s / s.dt_s > 1e9) doc.Fail(node, "simulation: duration / dt exceeds 1e9 steps");
   if (s.duration_s < s.dt_s) doc.Fail(node, "simulation: duration is shorter than one step (dt)");
@@ -66,12 +67,11 @@ sim::WaterParams ParseWater(const Doc& doc, const YAML::Node& node) {
 
 sim::ControllerParams ParseController(const Doc& doc, const YAML::Node& node) {
   sim::ControllerParams c;
-  MapReader m(
-      doc, node, "controller",
-      {"swim_map", "phase_lag_deg", "slew_per_s", "heading_gain_per_deg", "heading_max",
-       "heading_filter_s", "turn_gain_per_deg", "turn_depth", "turn_frequency_hz",
-       "turn_tolerance_deg", "turn_lead_s", "turn_timeout_s", "turn_bend", "turn_tail_bias",
-       "turn_tail_swing"});
+  MapReader m(doc, node, "controller",
+              {"swim_map", "phase_lag_deg", "slew_per_s", "heading_gain_per_deg", "heading_max",
+               "heading_filter_s", "turn_gain_per_deg", "turn_depth", "turn_frequency_hz",
+               "turn_tolerance_deg", "turn_lead_s", "turn_timeout_s", "turn_bend", "turn_tail_bias",
+               "turn_tail_swing"});
   if (auto v = m.Get("swim_map"); v.IsDefined()) {
     RequireSequence(doc, v, "controller.swim_map");
     if (v.size() < 2)
@@ -135,36 +135,72 @@ void ParseFins(const Doc& doc, const YAML::Node& node, sim::PectoralFinParams& f
   m.Done();
 }
 
-std::vector<sim::ScheduleEntry> ParseSchedule(const Doc& doc, const YAML::Node& node) {
-  std::vector<sim::ScheduleEntry> out;
-  RequireSequence(doc, node, "schedule");
-  for (size_t k = 0; k < node.size(); ++k) {
-    const std::string what = "schedule[" + std::to_string(k) + "]";
-    MapReader m(doc, node[k], what, {"at", "action", "speed", "direction", "angle"});
-    sim::ScheduleEntry e;
-    const YAML::Node at = m.Require("at");
-    e.at_s = ReadNumber(doc, at, what + ".at (s)", 0, 1e7);
-    if (!out.empty() && e.at_s < out.back().at_s)
-      doc.Fail(at, what + ".at goes back in time (" + internal::Num(e.at_s) + " s after " +
-                       internal::Num(out.back().at_s) + " s); list the schedule in time order");
-    e.action =
-        static_cast<sim::Action>(ReadChoice(doc, m.Require("action"), what + ".action", kActions));
-    switch (e.action) {
-      case sim::Action::kSwim:
-        e.speed = ReadNumber(doc, m.Require("speed"), what + ".speed", 0, 1);
-        break;
-      case sim::Action::kTurn:
-        e.direction = static_cast<sim::Side>(
-            ReadChoice(doc, m.Require("direction"), what + ".direction", kSides));
-        e.angle_deg = ReadNumber(doc, m.Require("angle"), what + ".angle (degrees)", 0, 360, true);
-        break;
-      case sim::Action::kGlide:
-        break;
-    }
-    m.Done();
-    out.push_back(e);
+// output.trajectory as written: auto, true or false.
+const char* TrajectoryName(TrajectoryOutput t) {
+  switch (t) {
+    case TrajectoryOutput::kOn:
+      return "true";
+    case TrajectoryOutput::kOff:
+      return "false";
+    case TrajectoryOutput::kAuto:
+      break;
   }
+  return "auto";
+}
+
+// output.trajectory: auto, true or false.
+TrajectoryOutput ReadTrajectory(const Doc& doc, const YAML::Node& node) {
+  const std::string what = "output.trajectory must be auto, true or false";
+  if (!node.IsScalar()) doc.Fail(node, what);
+  if (node.Scalar() == "auto") return TrajectoryOutput::kAuto;
+  try {
+    return node.as<bool>() ? TrajectoryOutput::kOn : TrajectoryOutput::kOff;
+  } catch (const YAML::Exception&) {
+    doc.Fail(node, what + " (got '" + node.Scalar() + "')");
+  }
+}
+
+OutputDef ParseOutput(const Doc& doc, const YAML::Node& node) {
+  OutputDef out;
+  MapReader o(doc, node, "output", {"every", "nodes", "trajectory"});
+  if (auto v = o.Get("every"); v.IsDefined())
+    out.every = ReadInt(doc, v, "output.every", 1, 1 << 30);
+  if (auto v = o.Get("nodes"); v.IsDefined())
+    out.nodes = internal::ReadBool(doc, v, "output.nodes");
+  if (auto v = o.Get("trajectory"); v.IsDefined()) out.trajectory = ReadTrajectory(doc, v);
+  o.Done();
   return out;
+}
+
+// Why the top-level schedule is needed (" (what follows it)", or "" for the single fish), or
+// nullopt when it is not: no school, and every swimmer has a schedule of its own.
+std::optional<std::string> ScheduleUser(const ScenarioDef& sc) {
+  if (sc.school) return " (the school's fish follow it)";
+  if (sc.swimmers.empty()) return "";
+  for (size_t k = 0; k < sc.swimmers.size(); ++k)
+    if (sc.swimmers[k].schedule.empty())
+      return " (swimmers[" + std::to_string(k) + "] has no schedule of its own)";
+  return std::nullopt;
+}
+
+// Where to report a key of a mapping: the key (or its value when an override made it).
+YAML::Node KeyNode(const YAML::Node& map, const std::string& key) {
+  for (const auto& kv : map)
+    if (kv.first.Scalar() == key) return MapReader::Locate(kv);
+  return map;
+}
+
+// The layout of every fish, its failure reported at the school key or the offending swimmer.
+void CheckLayout(const Doc& doc, const YAML::Node& root, const ScenarioDef& sc) {
+  const internal::Layout layout = internal::LayOut(sc);
+  if (!layout.failure) return;
+  const internal::LayoutFailure& f = *layout.failure;
+  if (f.swimmer != internal::kLayoutSchool) {
+    const YAML::Node swimmers = KeyNode(root, "swimmers");
+    const YAML::Node list = root["swimmers"];
+    doc.Fail(list.IsSequence() ? YAML::Node(list[f.swimmer]) : swimmers, f.message);
+  }
+  doc.Fail(KeyNode(root, sc.school ? "school" : "fish"), f.message);
 }
 
 ScenarioDef Parse(const std::string& path, const std::vector<std::string>& overrides) {
@@ -219,7 +255,8 @@ ScenarioDef Parse(const std::string& path, const std::vector<std::string>& overr
   }
 
   MapReader m(doc, root, "scenario",
-              {"fish", "simulation", "water", "fins", "controller", "schedule", "output"});
+              {"fish", "simulation", "water", "fins", "controller", "schedule", "output",
+               "swimmers", "school"});
   const YAML::Node fish_node = m.Require("fish");
   if (fish_doc) {
     sc.fish = internal::ParseFish(*fish_doc, fish_root);
@@ -232,17 +269,17 @@ ScenarioDef Parse(const std::string& path, const std::vector<std::string>& overr
   sc.water = ParseWater(doc, m.Require("water"));
   sc.controller = ParseController(doc, m.Require("controller"));
   if (auto v = m.Get("fins"); v.IsDefined()) ParseFins(doc, v, sc.fins, sc.controller.balance);
-  sc.schedule = ParseSchedule(doc, m.Require("schedule"));
-  {
-    const YAML::Node out = m.Require("output");
-    MapReader o(doc, out, "output", {"every", "nodes"});
-    if (auto v = o.Get("every"); v.IsDefined())
-      sc.output.every = ReadInt(doc, v, "output.every", 1, 1 << 30);
-    if (auto v = o.Get("nodes"); v.IsDefined())
-      sc.output.nodes = internal::ReadBool(doc, v, "output.nodes");
-    o.Done();
-  }
+  if (auto v = m.Get("swimmers"); v.IsDefined()) sc.swimmers = internal::ParseSwimmers(doc, v);
+  if (auto v = m.Get("school"); v.IsDefined())
+    sc.school = internal::ParseSchool(doc, v, static_cast<int>(sc.swimmers.size()));
+  // The schedule may be left out when every fish has its own.
+  if (auto v = m.Get("schedule"); v.IsDefined())
+    sc.schedule = internal::ParseSchedule(doc, v, "schedule");
+  else if (auto user = ScheduleUser(sc))
+    doc.Fail(root, "scenario: missing required key 'schedule'" + *user);
+  sc.output = ParseOutput(doc, m.Require("output"));
   m.Done();
+  CheckLayout(doc, root, sc);
   return sc;
 }
 
@@ -343,21 +380,20 @@ std::string ScenarioToYaml(const ScenarioDef& sc) {
   out << YAML::Key << "turn_tail_bias" << YAML::Value << internal::Num(c.turn_tail_bias);
   out << YAML::Key << "turn_tail_swing" << YAML::Value << internal::Num(c.turn_tail_swing);
   out << YAML::EndMap;
-  out << YAML::Key << "schedule" << YAML::Value << YAML::BeginSeq;
-  for (const sim::ScheduleEntry& e : sc.schedule) {
-    out << YAML::Flow << YAML::BeginMap << YAML::Key << "at" << YAML::Value << internal::Num(e.at_s)
-        << YAML::Key << "action" << YAML::Value << sim::ActionName(e.action);
-    if (e.action == sim::Action::kSwim)
-      out << YAML::Key << "speed" << YAML::Value << internal::Num(e.speed);
-    if (e.action == sim::Action::kTurn)
-      out << YAML::Key << "direction" << YAML::Value << sim::SideName(e.direction) << YAML::Key
-          << "angle" << YAML::Value << internal::Num(e.angle_deg);
-    out << YAML::EndMap;
+  out << YAML::Key << "schedule" << YAML::Value;
+  internal::EmitSchedule(out, sc.schedule);
+  if (!sc.swimmers.empty()) {
+    out << YAML::Key << "swimmers" << YAML::Value;
+    internal::EmitSwimmers(out, sc.swimmers);
   }
-  out << YAML::EndSeq;
+  if (sc.school) {
+    out << YAML::Key << "school" << YAML::Value;
+    internal::EmitSchool(out, *sc.school);
+  }
   out << YAML::Key << "output" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
       << "every" << YAML::Value << sc.output.every << YAML::Key << "nodes" << YAML::Value
-      << sc.output.nodes << YAML::EndMap;
+      << sc.output.nodes << YAML::Key << "trajectory" << YAML::Value
+      << TrajectoryName(sc.output.trajectory) << YAML::EndMap;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -139,6 +139,33 @@ int ReadInt(const Doc& doc, const YAML::Node& node, const std::string& what, int
   return static_cast<int>(v);
 }
 
+std::int64_t ReadWholeNumber(const Doc& doc, const YAML::Node& node, const std::string& what,
+                             std::int64_t lo, std::int64_t hi) {
+  if (!node.IsScalar()) doc.Fail(node, what + " must be an integer");
+  auto out_of_range = [&] {
+    doc.Fail(node, what + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                       "] (got " + node.Scalar() + ")");
+  };
+  // An integer literal: exact.
+  try {
+    const long long v = node.as<long long>();
+    if (v < lo || v > hi) out_of_range();
+    return v;
+  } catch (const YAML::Exception&) {
+  }
+  // Otherwise a number (1e9, 2.5): the range first, then the fraction.
+  double v = 0;
+  try {
+    v = node.as<double>();
+  } catch (const YAML::Exception&) {
+    doc.Fail(node, what + " must be an integer (got '" + node.Scalar() + "')");
+  }
+  if (!std::isfinite(v)) doc.Fail(node, what + " must be finite (got " + node.Scalar() + ")");
+  if (v < static_cast<double>(lo) || v > static_cast<double>(hi)) out_of_range();
+  if (v != std::floor(v)) doc.Fail(node, what + " must be an integer (got " + node.Scalar() + ")");
+  return static_cast<std::int64_t>(v);
+}
+
 bool ReadBool(const Doc& doc, const YAML::Node& node, const std::string& what) {
   if (!node.IsScalar()) doc.Fail(node, what + " must be true or false");
   try {

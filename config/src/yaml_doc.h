@@ -3,6 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -74,6 +75,11 @@ double ReadNumber(const Doc& doc, const YAML::Node& node, const std::string& wha
                   double hi, bool open_lo = false, bool open_hi = false);
 /// An integer in [lo, hi].
 int ReadInt(const Doc& doc, const YAML::Node& node, const std::string& what, int lo, int hi);
+/// A whole number in [lo, hi] written as an integer or as a number with no fraction (100, 1e3).
+/// The range is checked before the fraction, so 1e9 is refused as out of range (before any use
+/// of it) and 2.5 as not whole. Integer literals are exact up to 2^63, others up to 2^53.
+std::int64_t ReadWholeNumber(const Doc& doc, const YAML::Node& node, const std::string& what,
+                             std::int64_t lo, std::int64_t hi);
 /// A boolean (true/false).
 bool ReadBool(const Doc& doc, const YAML::Node& node, const std::string& what);
 /// A string scalar.

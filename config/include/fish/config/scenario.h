@@ -144,7 +144,8 @@ sim::Result<FileKind> DetectFileKind(const std::string& path);
 
 /// The fish as YAML (the fish file format).
 std::string FishToYaml(const sim::FishDef& fish);
-/// The scenario as YAML, fish inline; LoadScenarioFile of it gives the same scenario.
+/// The scenario as YAML, the scenario's fish inline and each swimmer's fish file as an absolute
+/// path (so swimmers of one file still share it); LoadScenarioFile of it gives the same scenario.
 std::string ScenarioToYaml(const ScenarioDef& scenario);
 
 }  // namespace fish::config

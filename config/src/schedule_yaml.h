@@ -1,0 +1,21 @@
+#pragma once
+// Schedules: timed commands, of the scenario and of each swimmer (internal to fish::config).
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+#include <vector>
+
+#include "fish/sim/controller.h"
+#include "yaml_doc.h"
+
+namespace fish::config::internal {
+
+/// Parses a schedule list (entries {at, action, speed | direction, angle}, at non-decreasing);
+/// what names it in messages ("schedule", "swimmers[2].schedule").
+std::vector<sim::ScheduleEntry> ParseSchedule(const Doc& doc, const YAML::Node& node,
+                                              const std::string& what);
+/// Writes a schedule list into an emitter (one flow mapping per entry).
+void EmitSchedule(YAML::Emitter& out, const std::vector<sim::ScheduleEntry>& schedule);
+
+}  // namespace fish::config::internal

@@ -1,0 +1,26 @@
+#pragma once
+// Many fish in one scenario: the swimmers list and the school (internal to fish::config).
+
+#include <yaml-cpp/yaml.h>
+
+#include <vector>
+
+#include "fish/config/scenario.h"
+#include "yaml_doc.h"
+
+namespace fish::config::internal {
+
+/// Parses the swimmers list. A swimmer's fish path is relative to the scenario file (doc.file())
+/// or absolute; swimmers naming the same file (after resolving, symbolic links followed) share
+/// one FishDef object. A fish mapping instead of a path gives that swimmer its own inline body.
+std::vector<SwimmerDef> ParseSwimmers(const Doc& doc, const YAML::Node& node);
+/// Parses the school mapping; num_swimmers counts toward kMaxFish with the school's count.
+SchoolDef ParseSchool(const Doc& doc, const YAML::Node& node, int num_swimmers);
+
+/// Writes the swimmers list: a swimmer's fish file as an absolute path (so the text loads from
+/// any folder and swimmers of one file still share it), an inline fish inline.
+void EmitSwimmers(YAML::Emitter& out, const std::vector<SwimmerDef>& swimmers);
+/// Writes the school mapping (size for a box, radius for a sphere).
+void EmitSchool(YAML::Emitter& out, const SchoolDef& school);
+
+}  // namespace fish::config::internal
