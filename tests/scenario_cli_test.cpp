@@ -89,9 +89,42 @@ TEST_F(ScenarioCli, EveryShippedScenarioRuns) {
         << e.path();
     ++count;
   }
-  // cruise, sprint, turn_left, turn_right, zigzag, glide (Lighthill's water) and tu_cruise,
-  // tu_sprint, tu_turn_left, tu_turn_right, tu_zigzag, tu_glide (Tu's model)
-  EXPECT_EQ(count, 12);
+  // cruise, sprint, turn_left, turn_right, zigzag, glide (Lighthill's water), tu_cruise,
+  // tu_sprint, tu_turn_left, tu_turn_right, tu_zigzag, tu_glide (Tu's model) and school (100
+  // fish, Lighthill's water)
+  EXPECT_EQ(count, 13);
+}
+
+// Ctrl-C stops a long run at a step boundary: exit 130 (143 for SIGTERM), the rows so far whole
+// and renamed into place, the summary interrupted, and a checkpoint that --resume continues.
+TEST_F(ScenarioCli, ASignalStopsTheRunCleanlyAndItResumes) {
+  const std::string scenario = std::string(FISH_SOURCE_DIR) + "/config/scenarios/tu_zigzag.yaml";
+  for (const char* sig : {"INT", "TERM"}) {
+    const fs::path out = dir_ / sig;
+    const ExecResult r = Exec("run " + scenario + " --out " + out.string() +
+                                  " --quiet --set simulation.duration=100000 > /dev/null & p=$!;"
+                                  " sleep 1; kill -" +
+                                  sig + " $p; wait $p; echo rc=$?",
+                              dir_);
+    EXPECT_EQ(r.out, std::string(sig) == "INT" ? "rc=130\n" : "rc=143\n") << r.err;
+    const std::string summary = Slurp(out / "summary.json");
+    EXPECT_NE(summary.find("\"complete\": false"), std::string::npos) << summary.substr(0, 200);
+    EXPECT_NE(summary.find("\"interrupted\": true"), std::string::npos);
+    EXPECT_FALSE(fs::exists(out / "trajectory.csv.tmp"));
+    const std::string csv = Slurp(out / "trajectory.csv");
+    ASSERT_GT(csv.size(), 1000u);
+    EXPECT_EQ(csv.back(), '\n');  // whole rows
+    // The checkpoint of the step reached: resumed for one more second it completes.
+    std::string ckpt;
+    for (const auto& e : fs::directory_iterator(out / "checkpoints")) ckpt = e.path().string();
+    ASSERT_FALSE(ckpt.empty());
+    const long step = std::stol(fs::path(ckpt).stem().string().substr(5));
+    const ExecResult resumed =
+        Exec("run " + scenario + " --out " + (out / "resumed").string() + " --quiet --resume " +
+                 ckpt + " --set simulation.duration=" + std::to_string(step * 0.002 + 1.0),
+             dir_);
+    EXPECT_EQ(resumed.status, 0) << resumed.err;
+  }
 }
 
 TEST_F(ScenarioCli, RunsAreByteIdentical) {

@@ -245,3 +245,51 @@ TEST(World, TrajectoriesOfManyFishGoToOneFileWithAFishColumn) {
 
 }  // namespace
 }  // namespace fish::world
+
+namespace fish::world {
+namespace {
+
+// config/scenarios/school.yaml: 100 fish laid out without overlap, each cruising on its own
+// speed command, the same bits on one thread and on two.
+TEST(School, TheShippedSchoolCruisesFishByFish) {
+  const config::ScenarioDef sc = Load("school.yaml", {"simulation.duration=3"});
+  const auto layout = config::LayOutSwimmers(sc);
+  ASSERT_TRUE(layout.ok());
+  ASSERT_EQ(layout.value().size(), 100u);
+  RunOptions opt;
+  opt.out_dir.clear();
+  opt.threads = 2;
+  const RunOutcome two = RunScenario(sc, opt).value();
+  opt.threads = 1;
+  const RunOutcome one = RunScenario(sc, opt).value();
+  ASSERT_EQ(two.exit_code, 0);
+  EXPECT_EQ(two.summary["state_hash"], one.summary["state_hash"]);
+  EXPECT_EQ(two.summary["per_fish"], one.summary["per_fish"]);
+  ASSERT_EQ(two.summary["fish"].get<int>(), 100);
+  // Every fish swims off along its own heading (held by its controller), and the fish told to
+  // swim faster do: the speed ranks follow the commands' (Spearman's rank correlation).
+  std::vector<double> speed, delta;
+  for (int i = 0; i < 100; ++i) {
+    const auto& f = two.summary["per_fish"][static_cast<size_t>(i)];
+    EXPECT_GT(f["distance_bl"].get<double>(), 1.0) << i;
+    EXPECT_LT(std::abs(f["heading_change_deg"].get<double>()), 2.0) << i;
+    speed.push_back(f["final_speed_bl_per_s"].get<double>());
+    delta.push_back(layout.value()[static_cast<size_t>(i)].speed_delta);
+  }
+  auto ranks = [](const std::vector<double>& v) {
+    std::vector<size_t> idx(v.size());
+    std::iota(idx.begin(), idx.end(), 0);
+    std::sort(idx.begin(), idx.end(), [&](size_t a, size_t b) { return v[a] < v[b]; });
+    std::vector<double> r(v.size());
+    for (size_t k = 0; k < idx.size(); ++k) r[idx[k]] = static_cast<double>(k);
+    return r;
+  };
+  const std::vector<double> rs = ranks(speed), rd = ranks(delta);
+  double d2 = 0;
+  for (size_t k = 0; k < rs.size(); ++k) d2 += (rs[k] - rd[k]) * (rs[k] - rd[k]);
+  const double rho = 1 - 6 * d2 / (100.0 * (100.0 * 100.0 - 1));
+  EXPECT_GT(rho, 0.95);
+}
+
+}  // namespace
+}  // namespace fish::world

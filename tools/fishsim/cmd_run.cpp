@@ -122,9 +122,12 @@ int Run(RunArgs& a) {
 void RegisterRun(CLI::App& app, int* exit_code) {
   auto* cmd = app.add_subcommand(
       "run",
-      "run a scenario (YAML; see README 'Scenario files') and write DIR/trajectory.csv and\n"
-      "DIR/summary.json; the summary is also printed. Exit 0 done, 2 bad input (nothing is\n"
-      "written), 3 the simulation diverged (the rows so far are kept, complete: false).");
+      "run a scenario (YAML; see README 'Scenario files'; one fish, swimmers or a school)\n"
+      "through the world library and write DIR/trajectory.csv (auto: up to 8 fish) and\n"
+      "DIR/summary.json; the summary is also printed (without per_fish above 8 fish). Exit 0\n"
+      "done, 2 bad input (nothing is written), 3 the simulation diverged (the rows so far are\n"
+      "kept, complete: false), 130 / 143 stopped by SIGINT / SIGTERM at a step boundary (rows,\n"
+      "summary with interrupted: true, and a checkpoint to --resume from).");
   auto a = std::make_shared<RunArgs>();
   cmd->add_option("SCENARIO", a->scenario, "scenario file (.yaml)")->required();
   cmd->add_option("--out", a->options.out_dir, "output folder (created)")->capture_default_str();
