@@ -28,13 +28,20 @@ std::string Slurp(const fs::path& p) {
   return ss.str();
 }
 
-// Runs a shipped scenario as the goldens were made; returns the folder written.
+// Runs a shipped scenario as the goldens were made (tools/update_goldens.sh: every 50th step;
+// the 100-fish school every 2000th, 1 s, with its trajectory on); returns the folder written.
 fs::path RunGoldenScenario(const std::string& name, std::vector<std::string> sets,
                            const std::string& tag) {
-  sets.push_back("output.every=50");
+  if (name == "school") {
+    sets.push_back("output.every=2000");
+    sets.push_back("output.trajectory=true");
+  } else {
+    sets.push_back("output.every=50");
+  }
   auto sc = fish::config::LoadScenarioFile(kRoot + "/config/scenarios/" + name + ".yaml", sets);
   EXPECT_TRUE(sc.ok()) << (sc.ok() ? "" : sc.error().message);
   fish::world::RunOptions opt;
+  opt.threads = 0;  // every core: the results do not depend on it
   opt.out_dir = (fs::path(::testing::TempDir()) /
                  ("golden_" + std::to_string(getpid()) + "_" + name + "_" + tag))
                     .string();
@@ -44,12 +51,13 @@ fs::path RunGoldenScenario(const std::string& name, std::vector<std::string> set
 
 const char* kScenarios[] = {"cruise",       "sprint",        "turn_left", "turn_right",
                             "zigzag",       "glide",         "tu_cruise", "tu_sprint",
-                            "tu_turn_left", "tu_turn_right", "tu_zigzag", "tu_glide"};
+                            "tu_turn_left", "tu_turn_right", "tu_zigzag", "tu_glide", "school"};
 
 TEST(Golden, EveryShippedScenarioHasAGolden) {
   for (const auto& e : fs::directory_iterator(kRoot + "/config/scenarios")) {
     if (e.path().extension() != ".yaml") continue;
     const std::string name = e.path().stem().string();
+
     EXPECT_TRUE(std::find_if(std::begin(kScenarios), std::end(kScenarios),
                              [&](const char* k) { return name == k; }) != std::end(kScenarios))
         << name << " is shipped but not in golden_test's list";

@@ -13,7 +13,13 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 for sc in config/scenarios/*.yaml; do
   name=$(basename "$sc" .yaml)
-  $fishsim run "$sc" --out "$tmp/$name" --quiet --set output.every=50 > "$tmp/$name.summary.json"
+  # The overrides golden_test uses: every 50th step; the 100-fish school every 2000th (1 s),
+  # with its trajectory on (auto leaves it off above 8 fish).
+  sets=(output.every=50)
+  [ "$name" = school ] && sets=(output.every=2000 output.trajectory=true)
+  args=()
+  for s in "${sets[@]}"; do args+=(--set "$s"); done
+  $fishsim run "$sc" --out "$tmp/$name" --quiet "${args[@]}" > "$tmp/$name.summary.json"
   cp "$tmp/$name/trajectory.csv" "tests/golden/$name.csv"
   dt=$(sed -n 's/^  "dt": \(.*\),$/\1/p' "$tmp/$name.summary.json")
   integrator=$(sed -n 's/^  "integrator": "\(.*\)",$/\1/p' "$tmp/$name.summary.json")
@@ -21,7 +27,7 @@ for sc in config/scenarios/*.yaml; do
   cat > "tests/golden/$name.provenance.json" <<JSON
 {
   "scenario": "$sc",
-  "overrides": ["output.every=50"],
+  "overrides": [$(printf '"%s", ' "${sets[@]}" | sed 's/, $//')],
   "dt": $dt,
   "integrator": "$integrator",
   "program_version": "$version",
