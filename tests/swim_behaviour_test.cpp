@@ -16,6 +16,7 @@
 #include "fish/sim/metrics.h"
 #include "fish/sim/step.h"
 #include "fish/world/run.h"
+#include "fish/world/world.h"
 
 namespace {
 
@@ -242,34 +243,27 @@ std::pair<double, double> RecoveryFromATilt(double speed, double t_from, double 
   namespace sim = fish::sim;
   auto sc = fish::config::LoadScenarioFile(kScenarios + "sprint.yaml", sets);
   EXPECT_TRUE(sc.ok()) << sc.error().message;
-  const sim::FishModel model = sim::BuildModel(sc.value().fish).value();
-  sim::StepParams params;
-  params.dt = sc.value().simulation.dt_s;
-  params.water = sc.value().water;
-  params.fins = sc.value().fins;
-  std::vector<sim::ScheduleEntry> schedule{{0.0, sim::Action::kSwim, speed}};
-  sim::MotorController controller(sc.value().controller, schedule);
-  sim::FishState state = sim::RestState(model);
+  fish::config::ScenarioDef def = sc.value();
+  def.schedule = {{0.0, sim::Action::kSwim, speed}};
+  fish::world::World world = fish::world::World::Create(def).value();
+  // Fish 0 starts rigidly rotated about its centre of mass.
+  const sim::FishModel& model = world.fish(0).model();
+  sim::FishState state = world.fish(0).state();
   const sim::Vec3 com = sim::CenterOfMass(model, state);
   const Eigen::Matrix3d rot = (Eigen::AngleAxisd(5 * std::numbers::pi / 180, sim::Vec3::UnitZ()) *
                                Eigen::AngleAxisd(10 * std::numbers::pi / 180, sim::Vec3::UnitX()))
                                   .toRotationMatrix();
   for (int i = 0; i < model.num_nodes(); ++i)
     state.positions.row(i) = (com + rot * (model.rest_positions[i] - com)).transpose();
-  sim::Workspace ws(model);
-  double pitch = 0, roll = 0, yaw = 0, yaw_prev = 0;
-  yaw = yaw_prev = sim::ComputeAttitude(sim::ComputeBodyFrame(model, state)).yaw;
-  while (state.time < t_to) {
-    const sim::MuscleCommand cmd = controller.Update(state.time, params.dt, yaw);
-    const sim::FinCommand fins =
-        params.fins.enabled ? controller.Fins(model, state) : sim::FinCommand{};
-    const sim::StepStatus st = sim::Step(model, params, cmd, fins, state, ws);
-    EXPECT_TRUE(st.ok()) << st.Describe(model);
+  world.fish(0).Reset(state);
+  double pitch = 0, roll = 0;
+  while (world.time() < t_to) {
+    const fish::world::WorldStepStatus st = world.Step();
+    EXPECT_TRUE(st.ok()) << st.status.Describe(model);
     if (!st.ok()) break;
-    const sim::Attitude a = sim::ComputeAttitude(sim::ComputeBodyFrame(model, state));
-    yaw += sim::AngleStep(yaw_prev, a.yaw);
-    yaw_prev = a.yaw;
-    if (state.time >= t_from) {
+    const sim::Attitude a =
+        sim::ComputeAttitude(sim::ComputeBodyFrame(model, world.fish(0).state()));
+    if (world.time() >= t_from) {
       pitch = std::max(pitch, std::abs(a.pitch) * 180 / std::numbers::pi);
       roll = std::max(roll, std::abs(a.roll) * 180 / std::numbers::pi);
     }

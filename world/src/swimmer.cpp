@@ -31,7 +31,10 @@ Swimmer::Swimmer(std::shared_ptr<const sim::FishModel> model,
                  const sim::ControllerParams& controller, std::vector<sim::ScheduleEntry> schedule,
                  sim::FishState initial, double dt)
     : model_(std::move(model)),
-      controller_(controller, std::move(schedule)),
+      params_(controller),
+      schedule_(std::move(schedule)),
+      dt_(dt),
+      controller_(params_, schedule_),
       state_(std::move(initial)),
       ws_(*model_),
       yaw_prev_(Yaw(*model_, state_)),
@@ -62,6 +65,10 @@ sim::StepStatus Swimmer::Advance(const sim::StepParams& params) {
   radius_.Observe(s.com);
   recent_.Observe(s);
   return st;
+}
+
+void Swimmer::Reset(sim::FishState initial) {
+  *this = Swimmer(model_, params_, schedule_, std::move(initial), dt_);
 }
 
 FishFigures Swimmer::Figures() const {

@@ -65,6 +65,10 @@ class Swimmer {
   /// Centre of mass where it started, length units.
   const sim::Vec3& start_com() const { return start_com_; }
 
+  /// Starts again from `initial` (any pose, e.g. a tilted one): a fresh controller on the same
+  /// parameters and schedule, the heading and the meters measured from `initial`.
+  void Reset(sim::FishState initial);
+
   /// The summary figures so far (O(1): from the meters).
   FishFigures Figures() const;
 
@@ -85,6 +89,9 @@ class Swimmer {
 
  private:
   std::shared_ptr<const sim::FishModel> model_;
+  sim::ControllerParams params_;              // as given, for Reset
+  std::vector<sim::ScheduleEntry> schedule_;  // as given, for Reset
+  double dt_;
   sim::MotorController controller_;
   sim::FishState state_;
   sim::Workspace ws_;
