@@ -1,5 +1,6 @@
 // fishsim info: the model's counts and figures.
 
+#include <algorithm>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -70,7 +71,11 @@ void PrintText(const nlohmann::ordered_json& j) {
             << "water mu:       "
             << (j["water_viscosity"].is_null() ? std::string("(set by a scenario)")
                                                : j["water_viscosity"].dump())
-            << "\n";
+            << "\n"
+            << "fish in world:  "
+            << (j["world_fish"].is_null() ? std::string("(set by a scenario)")
+                                          : j["world_fish"].dump())
+            << " (the scenario's body above; swimmers may have their own)\n";
 }
 
 }  // namespace
@@ -89,6 +94,7 @@ void RegisterInfo(CLI::App& app, int* exit_code) {
     fish::sim::StepParams params;
     std::string name = "built-in (reference section m)";
     bool fish_only = false;
+    int fish_count = 1;  // fish in the scenario's world
     if (!file->empty()) {
       auto kind = fish::config::DetectFileKind(*file);
       if (!kind.ok()) {
@@ -104,6 +110,9 @@ void RegisterInfo(CLI::App& app, int* exit_code) {
           return;
         }
         def = sc.value().fish;
+        fish_count = static_cast<int>(sc.value().swimmers.size()) +
+                     (sc.value().school ? sc.value().school->count : 0);
+        fish_count = std::max(fish_count, 1);
         params.dt = sc.value().simulation.dt_s;
         params.integrator = sc.value().simulation.integrator;
         params.added_mass_solver = sc.value().simulation.added_mass_solver;
@@ -135,6 +144,8 @@ void RegisterInfo(CLI::App& app, int* exit_code) {
       j["dt_s"] = nullptr;
     }
     j["time_scale"] = def.time_scale;
+    j["world_fish"] =
+        fish_only ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(fish_count);
     if (*json)
       std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     else
