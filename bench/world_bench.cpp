@@ -2,9 +2,10 @@
 // bare sim::Step of the same fish in the same run (so the ratio is the world's overhead:
 // controller, fins, heading and the streaming meters). Fish of config/scenarios/tu_cruise.yaml
 // (Tu's water, dt 2 ms) and cruise.yaml (Lighthill's, dt 0.25 ms), swimming when measured.
+// Run: build/release/bench/fishsim_world_bench (docs/world.md, Speed).
 
 #include <benchmark/benchmark.h>
-#include <sys/resource.h>
+#include <malloc.h>
 
 #include <string>
 
@@ -15,7 +16,8 @@ namespace {
 
 using fish::world::World;
 
-// n fish of a shipped scenario in a row 2 body lengths apart, 2 s into their swim.
+// n fish of a shipped scenario in a row 2 body lengths apart, 200 steps into their swim (the
+// activations reach their rhythm within 0.05 s: slew 20/s).
 World MakeWorld(const std::string& scenario, int n) {
   auto sc =
       fish::config::LoadScenarioFile(std::string(FISH_SOURCE_DIR) + "/config/scenarios/" + scenario)
@@ -27,22 +29,22 @@ World MakeWorld(const std::string& scenario, int n) {
   }
   World w = World::Create(sc).value();
   w.SetThreads(2);
-  while (w.time() < 2.0) w.Step();
+  for (int k = 0; k < 200; ++k) w.Step();
   return w;
 }
 
-long PeakRssKb() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_maxrss;
+// Bytes the heap holds now (glibc: small blocks and mmapped ones).
+double HeapBytes() {
+  const struct mallinfo2 m = mallinfo2();
+  return static_cast<double>(m.uordblks + m.hblkhd);
 }
 
 // args: fish, threads.
 void BM_World(benchmark::State& state, const char* scenario) {
   const int n = static_cast<int>(state.range(0));
-  const long rss0 = PeakRssKb();
+  const double heap0 = HeapBytes();
   World w = MakeWorld(scenario, n);
-  const long rss1 = PeakRssKb();
+  const double heap1 = HeapBytes();
   w.SetThreads(static_cast<int>(state.range(1)));
   for (auto _ : state) {
     const auto st = w.Step();
@@ -55,8 +57,8 @@ void BM_World(benchmark::State& state, const char* scenario) {
       fish_steps * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["realtime_factor"] = benchmark::Counter(
       static_cast<double>(state.iterations()) * w.params().dt, benchmark::Counter::kIsRate);
-  // Peak-RSS growth while the world was made (a lower bound once the process has peaked).
-  state.counters["kb_per_fish"] = static_cast<double>(rss1 - rss0) / n;
+  // The heap the world holds, per fish (the shared model counted once).
+  state.counters["bytes_per_fish"] = (heap1 - heap0) / n;
 }
 BENCHMARK_CAPTURE(BM_World, tu, "tu_cruise.yaml")
     ->ArgsProduct({{1, 100, 10000}, {1, 2}})
