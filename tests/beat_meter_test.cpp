@@ -68,6 +68,38 @@ TEST(BeatMeter, AnAcceleratingFishIsNotSteadyUntilItSettles) {
   EXPECT_LT(g.window_start_s, 11.5);
 }
 
+TEST(BeatMeter, FollowsABeatThatShrinksAfterABiasedStart) {
+  // A start transient (offset -1, amplitude 3, decaying) then a beat of amplitude 0.06: every
+  // swing is counted (a crossing level fixed by the first beats would never be reached again).
+  BeatMeter m(0.01);
+  double x = 0;
+  for (int k = 1; k <= 20000; ++k) {
+    const double t = k * 1e-3;
+    x += 1e-3;
+    const double fade = std::exp(-2 * t);
+    GaitSample s;
+    s.t = t;
+    s.swimming = true;
+    s.tail_offset = -fade + (0.06 + 3 * fade) * std::sin(2 * kPi * 0.93 * t);
+    s.com = sim::Vec3(x, 0, 0);
+    s.tail_tip = s.com;
+    m.Observe(s);
+  }
+  // The speed is steady from the start, so the window holds every beat: 18.6 cycles in 20 s,
+  // less the part before the first crossing.
+  const StretchFigures g = m.Longest();
+  ASSERT_TRUE(g.steady);
+  EXPECT_GE(g.beats, 17);
+  EXPECT_NEAR(g.frequency_hz, 0.93, 0.01);
+  EXPECT_LT(g.window_start_s, 1.5);
+}
+
+TEST(BeatMeter, WigglesBelowTheHysteresisAreNotBeats) {
+  BeatMeter m(0.1);
+  Feed(m, 2.0, 0.02, [](double) { return 1.0; }, 1e-3, 5.0);
+  EXPECT_EQ(m.Longest().beats, 0);
+}
+
 TEST(BeatMeter, KeepsTheLongestStretchOfSwimming) {
   // Swimming 1-4 s at 1 Hz, then 5-15 s: the second stretch's figures are kept.
   BeatMeter m;

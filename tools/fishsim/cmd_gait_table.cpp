@@ -14,8 +14,9 @@ void RegisterGaitTable(CLI::App& app, int* exit_code) {
   auto* cmd = app.add_subcommand(
       "gait-table",
       "run a swim scenario once per speed command (overriding schedule.0.speed) and print a\n"
-      "Markdown table of steady-swimming speed, tail-beat frequency and amplitude, stride and\n"
-      "Strouhal number, plus the net heading change (no files are written)");
+      "Markdown table of steady-swimming speed, tail-beat frequency and amplitude (body frame),\n"
+      "stride, Strouhal number, the tail's world-frame excursion and the Strouhal number from\n"
+      "it, the net heading change and when the gait settled (no files are written)");
   auto* scenario = new std::string();
   auto* speeds = new std::vector<double>{0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0};
   auto* sets = new std::vector<std::string>();
@@ -45,8 +46,9 @@ void RegisterGaitTable(CLI::App& app, int* exit_code) {
     }
     std::printf(
         "| speed command | speed (BL/s) | tail beat (Hz) | amplitude (BL p-p) | stride (BL/beat) | "
-        "Strouhal | heading change (deg) |\n");
-    std::printf("|---|---|---|---|---|---|---|\n");
+        "Strouhal | excursion, world (BL p-p) | Strouhal, world | heading change (deg) | steady "
+        "from (s) |\n");
+    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
     for (double v : *speeds) {
       std::vector<std::string> all = *sets;
       std::ostringstream os;
@@ -70,15 +72,20 @@ void RegisterGaitTable(CLI::App& app, int* exit_code) {
       const fish::world::RunOutcome& r = run.value();
       const auto& s = r.summary;
       if (r.exit_code != 0) {
-        std::printf("| %.2f | diverged: %s | | | | | |\n", v,
+        std::printf("| %.2f | diverged: %s | | | | | | | | |\n", v,
                     s["failure"].get<std::string>().c_str());
         *exit_code = kExitDiverged;
         continue;
       }
-      std::printf("| %.2f | %.3f | %.2f | %.3f | %.3f | %.2f | %.2f |\n", v,
+      // The window's start, or "not steady" (the figures are then the last beats').
+      char steady[32] = "not steady";
+      if (s["steady"].get<bool>())
+        std::snprintf(steady, sizeof steady, "%.1f", s["steady_window_s"][0].get<double>());
+      std::printf("| %.2f | %.3f | %.2f | %.3f | %.3f | %.2f | %.3f | %.2f | %.2f | %s |\n", v,
                   s["mean_speed_bl_per_s"].get<double>(), s["tail_beat_frequency_hz"].get<double>(),
                   s["tail_beat_amplitude_bl"].get<double>(), s["stride_length_bl"].get<double>(),
-                  s["strouhal"].get<double>(), s["heading_change_deg"].get<double>());
+                  s["strouhal"].get<double>(), s["tail_excursion_bl"].get<double>(),
+                  s["strouhal_world"].get<double>(), s["heading_change_deg"].get<double>(), steady);
     }
   });
 }

@@ -64,11 +64,10 @@ void BeatMeter::Observe(const GaitSample& s) {
     if (!in_stretch_) StartStretch(s);
     ++stretch_samples_;
     stretch_last_s_ = s.t;
-    // An upward crossing of the reference level between the last sample and this one, counted
-    // once the offset has been below the level by the hysteresis since the last crossing (the
-    // level moves at each crossing, and must not make the same rise cross it twice).
-    const double a = prev_.tail_offset - ref_, b = s.tail_offset - ref_;
-    if (b < -hysteresis_) armed_ = true;
+    // An upward crossing of the level (midway between the last peak and trough) between the
+    // last sample and this one, counted once per swing: the trough before it arms it.
+    TrackTurningPoints(s.tail_offset);
+    const double a = prev_.tail_offset - level_, b = s.tail_offset - level_;
     if (stretch_samples_ > 1 && armed_ && a < 0 && b >= 0) {
       armed_ = false;
       const double u = -a / (b - a);
@@ -92,7 +91,7 @@ void BeatMeter::Observe(const GaitSample& s) {
         open_nz_ = std::cos(s.yaw);
       }
       const double e = s.tail_tip.x() * open_nx_ + s.tail_tip.z() * open_nz_;
-      open_min_ = open_max_ = open_sum_ = s.tail_offset;
+      open_min_ = open_max_ = s.tail_offset;
       open_emin_ = open_emax_ = e;
       open_yaw_sum_ = s.yaw;
       open_n_ = 1;
@@ -102,7 +101,6 @@ void BeatMeter::Observe(const GaitSample& s) {
       open_max_ = std::max(open_max_, s.tail_offset);
       open_emin_ = std::min(open_emin_, e);
       open_emax_ = std::max(open_emax_, e);
-      open_sum_ += s.tail_offset;
       open_yaw_sum_ += s.yaw;
       ++open_n_;
     }
@@ -111,13 +109,40 @@ void BeatMeter::Observe(const GaitSample& s) {
   have_prev_ = true;
 }
 
+void BeatMeter::TrackTurningPoints(double x) {
+  // A peak (trough) is confirmed once the offset has come back from it by the hysteresis: a
+  // quarter of the swing so far (from the last trough up, or the last peak down), at least
+  // min_hysteresis. Measured on the swing in progress, it follows a beat that shrinks fast.
+  if (rising_) {
+    extreme_ = std::max(extreme_, x);
+    if (x < extreme_ - std::max(min_hysteresis_, kHysteresis * (extreme_ - trough_))) {
+      peak_ = extreme_;
+      have_peak_ = true;
+      rising_ = false;
+      extreme_ = x;
+    }
+    return;
+  }
+  extreme_ = std::min(extreme_, x);
+  if (x > extreme_ + std::max(min_hysteresis_, kHysteresis * (peak_ - extreme_))) {
+    trough_ = extreme_;
+    rising_ = true;
+    if (have_peak_) {
+      level_ = 0.5 * (peak_ + trough_);
+      armed_ = true;
+    }
+    extreme_ = x;
+  }
+}
+
 void BeatMeter::StartStretch(const GaitSample& s) {
   in_stretch_ = true;
   stretch_start_s_ = s.t;
   stretch_samples_ = 0;
-  ref_ = 0.0;
-  hysteresis_ = 0.0;
-  armed_ = false;
+  rising_ = false;
+  extreme_ = peak_ = trough_ = s.tail_offset;
+  have_peak_ = armed_ = false;
+  level_ = 0.0;
   in_beat_ = false;
   recent_count_ = 0;
   beats_in_stretch_ = 0;
@@ -134,8 +159,6 @@ void BeatMeter::CloseBeat(double tc, const sim::Vec3& com_c) {
   b.peak_to_peak = open_max_ - open_min_;
   b.excursion = open_emax_ - open_emin_;
   b.mean_yaw = open_yaw_sum_ / static_cast<double>(open_n_);
-  ref_ = open_sum_ / static_cast<double>(open_n_);
-  hysteresis_ = kHysteresis * b.peak_to_peak;
   ++beats_in_stretch_;
   // The recent beats, newest last.
   if (recent_count_ == kTransientBeats) {
@@ -204,11 +227,11 @@ std::vector<double> BeatMeter::Pack() const {
   std::vector<double> v;
   Packer p(v);
   PackSample(p, prev_);
-  p << have_prev_ << in_stretch_ << stretch_start_s_ << stretch_last_s_ << stretch_samples_ << ref_
-    << hysteresis_ << armed_ << in_beat_;
+  p << have_prev_ << in_stretch_ << stretch_start_s_ << stretch_last_s_ << stretch_samples_
+    << rising_ << extreme_ << peak_ << trough_ << have_peak_ << level_ << armed_ << in_beat_;
   PackBeat(p, open_);
-  p << open_min_ << open_max_ << open_sum_ << open_yaw_sum_ << open_emin_ << open_emax_ << open_nx_
-    << open_nz_ << open_n_ << recent_count_;
+  p << open_min_ << open_max_ << open_yaw_sum_ << open_emin_ << open_emax_ << open_nx_ << open_nz_
+    << open_n_ << recent_count_;
   for (const Beat& b : recent_) PackBeat(p, b);
   p << beats_in_stretch_ << steady_;
   PackBeat(p, window_first_);
@@ -223,10 +246,10 @@ bool BeatMeter::Unpack(const std::vector<double>& v, size_t& pos) {
   Unpacker u(v, pos);
   UnpackSample(u, prev_);
   u >> have_prev_ >> in_stretch_ >> stretch_start_s_ >> stretch_last_s_ >> stretch_samples_ >>
-      ref_ >> hysteresis_ >> armed_ >> in_beat_;
+      rising_ >> extreme_ >> peak_ >> trough_ >> have_peak_ >> level_ >> armed_ >> in_beat_;
   UnpackBeat(u, open_);
-  u >> open_min_ >> open_max_ >> open_sum_ >> open_yaw_sum_ >> open_emin_ >> open_emax_ >>
-      open_nx_ >> open_nz_ >> open_n_ >> recent_count_;
+  u >> open_min_ >> open_max_ >> open_yaw_sum_ >> open_emin_ >> open_emax_ >> open_nx_ >>
+      open_nz_ >> open_n_ >> recent_count_;
   for (Beat& b : recent_) UnpackBeat(u, b);
   u >> beats_in_stretch_ >> steady_;
   UnpackBeat(u, window_first_);

@@ -9,6 +9,9 @@ namespace fish::world {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+// Tail wiggles smaller than this (body lengths) are not beats: about a hundredth of a cruising
+// beat's 0.19 body lengths peak to peak.
+constexpr double kMinHysteresisBl = 0.002;
 
 GaitSample Sample(const sim::FishModel& model, const sim::FishState& state, bool swimming,
                   double yaw, const sim::BodyFrame& frame) {
@@ -42,6 +45,7 @@ Swimmer::Swimmer(std::shared_ptr<const sim::FishModel> model,
       yaw0_(yaw_prev_),
       last_command_(state_.activation),
       start_com_(sim::CenterOfMass(*model_, state_)),
+      beats_(kMinHysteresisBl * model_->body_length),
       radius_(0.5 * model_->body_length, start_com_),
       recent_(dt, Sample(*model_, state_, false, yaw_, sim::ComputeBodyFrame(*model_, state_))) {}
 

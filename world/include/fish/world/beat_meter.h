@@ -22,10 +22,13 @@ struct GaitSample {
   double yaw = 0.0;          ///< Unwrapped heading, radians, left positive.
 };
 
-/// One tail beat: from an upward crossing of the tail's lateral offset through the previous
-/// beat's mean offset to the next such crossing (times and positions interpolated linearly
-/// between the samples on either side of the crossing). A crossing counts only after the offset
-/// has fallen below the level by BeatMeter::kHysteresis of the last beat's peak to peak.
+/// One tail beat: from an upward crossing of the tail's lateral offset through the level midway
+/// between its last peak and trough to the next such crossing (times and positions interpolated
+/// linearly between the samples on either side of the crossing). Peaks and troughs are the
+/// offset's turning points, each confirmed once the offset has moved back from it by the
+/// hysteresis (BeatMeter::kHysteresis of the swing in progress, from the last trough up or the
+/// last peak down, at least the meter's min_hysteresis); a trough arms the next crossing, so each
+/// swing is counted once.
 struct Beat {
   double t0 = 0.0, t1 = 0.0;  ///< Start and end, s.
   double x0 = 0.0, z0 = 0.0;  ///< Centre of mass at the start (horizontal), length units.
@@ -64,8 +67,12 @@ class BeatMeter {
   static constexpr double kSteadyChange = 0.01;
   /// Beats a stretch that never settles reports.
   static constexpr int kTransientBeats = 5;
-  /// Hysteresis of the crossing detector, as a fraction of the last beat's peak to peak.
+  /// Hysteresis of the turning points, as a fraction of the swing in progress.
   static constexpr double kHysteresis = 0.25;
+
+  /// min_hysteresis: the smallest move of the offset that confirms a turning point, length
+  /// units (>= 0; wiggles smaller than this are not beats).
+  explicit BeatMeter(double min_hysteresis = 0.0) : min_hysteresis_(min_hysteresis) {}
 
   /// Feeds the sample after a step (times strictly increasing).
   void Observe(const GaitSample& s);
@@ -80,6 +87,7 @@ class BeatMeter {
 
  private:
   void CloseBeat(double tc, const sim::Vec3& com_c);
+  void TrackTurningPoints(double x);
   void StartStretch(const GaitSample& s);
   void EndStretch();
   StretchFigures CurrentFigures() const;
@@ -91,13 +99,17 @@ class BeatMeter {
   bool in_stretch_ = false;
   double stretch_start_s_ = 0.0, stretch_last_s_ = 0.0;
   std::int64_t stretch_samples_ = 0;
-  double ref_ = 0.0;         // crossing level: the previous beat's mean offset (0 before the first)
-  double hysteresis_ = 0.0;  // how far below ref_ the offset must go to arm the next crossing
-  bool armed_ = false;
+  double min_hysteresis_;
+  // Turning points of the offset: seeking a peak (rising) or a trough, the extreme so far.
+  bool rising_ = false;
+  double extreme_ = 0.0, peak_ = 0.0, trough_ = 0.0;  // the extreme so far, the last turns
+  bool have_peak_ = false;
+  double level_ = 0.0;  // crossing level: midway between the last peak and trough
+  bool armed_ = false;  // a trough since the last crossing
   // The beat in progress (since the last upward crossing).
   bool in_beat_ = false;
   Beat open_;
-  double open_min_ = 0, open_max_ = 0, open_sum_ = 0, open_yaw_sum_ = 0;
+  double open_min_ = 0, open_max_ = 0, open_yaw_sum_ = 0;
   double open_emin_ = 0, open_emax_ = 0, open_nx_ = 0, open_nz_ = 0;
   std::int64_t open_n_ = 0;
   // The stretch's recent whole beats (newest last) and its steady window.
