@@ -94,9 +94,28 @@ TEST(BeatMeter, FollowsABeatThatShrinksAfterABiasedStart) {
   EXPECT_LT(g.window_start_s, 1.5);
 }
 
+TEST(BeatMeter, ATailBeatingAboutABiasIsMeasured) {
+  // 0.5 + 0.3 sin(2 pi 2 t): the offset never goes below zero.
+  BeatMeter m(0.01);
+  double x = 0;
+  for (int k = 1; k <= 5000; ++k) {
+    const double t = k * 1e-3;
+    x += 1e-3;
+    GaitSample s;
+    s.t = t;
+    s.swimming = true;
+    s.tail_offset = 0.5 + 0.3 * std::sin(2 * kPi * 2 * t);
+    s.com = sim::Vec3(x, 0, 0);
+    m.Observe(s);
+  }
+  EXPECT_NEAR(m.Longest().frequency_hz, 2.0, 1e-6);
+  EXPECT_NEAR(m.Longest().peak_to_peak, 0.6, 1e-4);
+}
+
 TEST(BeatMeter, WigglesBelowTheHysteresisAreNotBeats) {
   BeatMeter m(0.1);
-  Feed(m, 2.0, 0.02, [](double) { return 1.0; }, 1e-3, 5.0);
+  Feed(
+      m, 2.0, 0.02, [](double) { return 1.0; }, 1e-3, 5.0);
   EXPECT_EQ(m.Longest().beats, 0);
 }
 
@@ -152,6 +171,20 @@ TEST(TurnRadiusMeter, AgreesWithMinTurnRadiusOnACircle) {
   TurnRadiusMeter straight(0.5, sim::Vec3::Zero());
   for (int k = 1; k < 100; ++k) straight.Observe(sim::Vec3(0.1 * k, 0, 0));
   EXPECT_TRUE(std::isinf(straight.MinRadius()));
+}
+
+TEST(RecentPath, HoldsASecondAtAnyStep) {
+  // dt 6.7 ms: whole-step bins of at least 10 ms (2 steps), so 128 bins still hold 1.28 s.
+  const double dt = 0.0067;
+  GaitSample s0;
+  RecentPath r(dt, s0);
+  for (int k = 1; k * dt <= 5.0; ++k) {
+    GaitSample s;
+    s.t = k * dt;
+    s.yaw = 0.1 * s.t;
+    r.Observe(s);
+  }
+  EXPECT_NEAR(r.MeanYaw(1.0), 0.1 * (5.0 - 0.5), 0.002);
 }
 
 TEST(RecentPath, SpeedAndHeadingOverTheLastSecond) {

@@ -9,8 +9,10 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <numeric>
 #include <random>
+#include <sstream>
 
 #include "exec_util.h"
 #include "fish/config/scenario.h"
@@ -289,6 +291,81 @@ TEST(School, TheShippedSchoolCruisesFishByFish) {
   for (size_t k = 0; k < rs.size(); ++k) d2 += (rs[k] - rd[k]) * (rs[k] - rd[k]);
   const double rho = 1 - 6 * d2 / (100.0 * (100.0 * 100.0 - 1));
   EXPECT_GT(rho, 0.95);
+}
+
+}  // namespace
+}  // namespace fish::world
+
+// Found by review: each of these failed before its fix.
+namespace fish::world {
+namespace {
+
+TEST(Checkpoint, AChangedSwimmerFishFileChangesTheFingerprint) {
+  const fs::path dir = TempDir("fp");
+  fs::create_directories(dir);
+  fs::copy_file(std::string(FISH_SOURCE_DIR) + "/config/fish/tu.yaml", dir / "own.yaml",
+                fs::copy_options::overwrite_existing);
+  std::string text = testing::Slurp(kScenarios + "tu_cruise.yaml");
+  text.replace(text.find("fish: ../fish/tu.yaml"), 21,
+               "fish: " + std::string(FISH_SOURCE_DIR) + "/config/fish/tu.yaml");
+  text += "swimmers:\n  - {}\n  - {fish: own.yaml, position: [0, 0, 100]}\n";
+  std::ofstream(dir / "two.yaml") << text;
+  auto load = [&] { return config::LoadScenarioFile((dir / "two.yaml").string()).value(); };
+  const std::uint64_t before = ScenarioFingerprint(load());
+  std::string fish = testing::Slurp(dir / "own.yaml");
+  fish.replace(fish.find("stiffness: 38"), 13, "stiffness: 5");
+  std::ofstream(dir / "own.yaml") << fish;
+  EXPECT_NE(ScenarioFingerprint(load()), before);
+}
+
+TEST(Checkpoint, RestoreKeepsWhereTheFishStartedAndChangesNothingWhenItDoesNotFit) {
+  // A fish Reset to another pose: its figures are measured from there, after a restore too.
+  config::ScenarioDef sc = Load("tu_cruise.yaml");
+  World a = Make(sc);
+  config::SwimmerDef turned;
+  turned.heading_deg = 40;
+  turned.position = sim::Vec3(5, 0, 5);
+  a.fish(0).Reset(PlacedState(a.fish(0).model(), turned));
+  for (int k = 0; k < 500; ++k) ASSERT_TRUE(a.Step().ok());
+  World b = Make(sc);
+  const WorldCheckpoint c = TakeCheckpoint(a, 0);
+  ASSERT_TRUE(RestoreCheckpoint(b, c));
+  EXPECT_EQ(FishSummary(a, 0), FishSummary(b, 0));
+  // A snapshot whose meters are cut short is refused and leaves the fish as it was.
+  WorldCheckpoint bad = c;
+  bad.fish[0].meters.pop_back();
+  World fresh = Make(sc);
+  const std::string untouched = SerializeCheckpoint(TakeCheckpoint(fresh, 0));
+  EXPECT_FALSE(RestoreCheckpoint(fresh, bad));
+  EXPECT_EQ(SerializeCheckpoint(TakeCheckpoint(fresh, 0)), untouched);
+  // A checkpoint of a world that has not stepped is the same text every time.
+  EXPECT_EQ(SerializeCheckpoint(TakeCheckpoint(Make(sc), 0)), untouched);
+}
+
+TEST(World, NodeColumnsOfBodiesWithDifferentNodeCountsStayRectangular) {
+  // A second body with one node more (tied to the head by five units).
+  config::ScenarioDef sc = Load("tu_cruise.yaml", {"simulation.duration=0.1"});
+  auto big = std::make_shared<sim::FishDef>(sc.fish);
+  big->nodes.push_back({{2, 0, 0}, 0.1});
+  for (int j = 0; j < 5; ++j) big->units.push_back({23, j, sim::UnitClass::kOther, {}, {}});
+  config::SwimmerDef a, b;
+  b.fish = big;
+  b.position = sim::Vec3(0, 0, 100);
+  sc.swimmers = {a, b};
+  const fs::path dir = TempDir("nodes");
+  RunOptions opt;
+  opt.out_dir = dir.string();
+  opt.nodes = true;
+  ASSERT_EQ(RunScenario(sc, opt).value().exit_code, 0);
+  std::istringstream csv(testing::Slurp(dir / "trajectory.csv"));
+  std::string line;
+  std::getline(csv, line);
+  const auto fields = std::count(line.begin(), line.end(), ',');
+  EXPECT_NE(line.find("n23_z"), std::string::npos);
+  int rows = 0;
+  for (; std::getline(csv, line); ++rows)
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), fields) << line.substr(0, 20);
+  EXPECT_EQ(rows, 2 * 6);
 }
 
 }  // namespace

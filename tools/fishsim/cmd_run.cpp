@@ -20,6 +20,8 @@ namespace {
 // SIGINT / SIGTERM: the run stops at the next step boundary and writes what it has.
 std::atomic<bool> g_stop{false};
 std::atomic<int> g_signal{0};
+static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free,
+              "the signal handler only stores to lock-free atomics");
 extern "C" void OnStopSignal(int sig) {
   g_signal.store(sig);
   g_stop.store(true);
@@ -77,6 +79,17 @@ int Run(RunArgs& a) {
       std::cerr << a.resume << ": the checkpoint is at t = " << t
                 << " s, not before the scenario's end (simulation.duration = "
                 << sc.value().simulation.duration_s << " s)\n";
+      return kExitBadInput;
+    }
+    // Resuming into the run the checkpoint came from would replace its rows before the
+    // checkpoint with none: a resumed run writes its own folder.
+    std::error_code ec;
+    const auto run_dir = std::filesystem::path(a.resume).parent_path().parent_path();
+    if (std::filesystem::exists(a.options.out_dir, ec) &&
+        std::filesystem::equivalent(run_dir.empty() ? "." : run_dir, a.options.out_dir, ec)) {
+      std::cerr << "fishsim run: --out " << a.options.out_dir
+                << " is the folder the checkpoint belongs to; resuming there would replace its "
+                   "rows before the checkpoint: give another --out\n";
       return kExitBadInput;
     }
     if (!fish::world::RestoreCheckpoint(world.value(), c.value())) {

@@ -229,6 +229,8 @@ std::uint64_t ScenarioFingerprint(const config::ScenarioDef& scenario) {
   s.simulation.duration_s = 0;
   s.output = {};
   s.fish_file.clear();
+  // Every body inline, so a changed swimmer's fish file changes the fingerprint too.
+  for (config::SwimmerDef& w : s.swimmers) w.fish_file.clear();
   return Fnv(config::ScenarioToYaml(s));
 }
 
@@ -242,8 +244,10 @@ WorldCheckpoint TakeCheckpoint(const World& world, std::uint64_t fingerprint) {
 
 bool RestoreCheckpoint(World& world, const WorldCheckpoint& c) {
   if (static_cast<int>(c.fish.size()) != world.size()) return false;
+  // Every fish checked before any is changed.
   for (int i = 0; i < world.size(); ++i)
-    if (!world.fish(i).Restore(c.fish[static_cast<size_t>(i)])) return false;
+    if (!world.fish(i).Fits(c.fish[static_cast<size_t>(i)])) return false;
+  for (int i = 0; i < world.size(); ++i) world.fish(i).Restore(c.fish[static_cast<size_t>(i)]);
   return true;
 }
 

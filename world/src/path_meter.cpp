@@ -62,7 +62,9 @@ bool TurnRadiusMeter::Unpack(const std::vector<double>& v, size_t& pos) {
 }
 
 RecentPath::RecentPath(double dt, const GaitSample& start)
-    : steps_per_bin_(std::max<std::int64_t>(1, std::llround(0.01 / dt))) {
+    // At least 10 ms a bin (rounded up to whole steps), so kBins bins hold at least 1.28 s.
+    : steps_per_bin_(
+          std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(0.01 / dt * (1 - 1e-9))))) {
   first_ = {start.t, start.com.x(), start.com.z(), start.yaw};
   yaw_now_ = start.yaw;
 }

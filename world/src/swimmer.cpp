@@ -107,17 +107,54 @@ Swimmer::Snapshot Swimmer::Save() const {
   s.meters = beats_.Pack();
   radius_.Pack(s.meters);
   recent_.Pack(s.meters);
+  s.meters.insert(s.meters.end(), {yaw0_, start_com_.x(), start_com_.y(), start_com_.z()});
   return s;
+}
+
+namespace {
+
+// The meters and the start of a snapshot, unpacked; ok is false when they do not fit.
+struct Unpacked {
+  BeatMeter beats;
+  TurnRadiusMeter radius;
+  RecentPath recent;
+  double yaw0 = 0;
+  sim::Vec3 start_com = sim::Vec3::Zero();
+  bool ok = false;
+};
+
+Unpacked UnpackMeters(const std::vector<double>& v, BeatMeter beats, TurnRadiusMeter radius,
+                      RecentPath recent) {
+  Unpacked u{std::move(beats), std::move(radius), std::move(recent)};
+  size_t pos = 0;
+  if (!u.beats.Unpack(v, pos) || !u.radius.Unpack(v, pos) || !u.recent.Unpack(v, pos) ||
+      pos + 4 != v.size())
+    return u;
+  u.yaw0 = v[pos];
+  u.start_com = sim::Vec3(v[pos + 1], v[pos + 2], v[pos + 3]);
+  u.ok = true;
+  return u;
+}
+
+}  // namespace
+
+bool Swimmer::Fits(const Snapshot& s) const {
+  return s.state.positions.rows() == model_->num_nodes() &&
+         s.state.velocities.rows() == model_->num_nodes() &&
+         UnpackMeters(s.meters, beats_, radius_, recent_).ok;
 }
 
 bool Swimmer::Restore(const Snapshot& s) {
   if (s.state.positions.rows() != model_->num_nodes() ||
       s.state.velocities.rows() != model_->num_nodes())
     return false;
-  size_t pos = 0;
-  if (!beats_.Unpack(s.meters, pos) || !radius_.Unpack(s.meters, pos) ||
-      !recent_.Unpack(s.meters, pos) || pos != s.meters.size())
-    return false;
+  Unpacked u = UnpackMeters(s.meters, beats_, radius_, recent_);
+  if (!u.ok) return false;
+  beats_ = std::move(u.beats);
+  radius_ = std::move(u.radius);
+  recent_ = std::move(u.recent);
+  yaw0_ = u.yaw0;
+  start_com_ = u.start_com;
   state_ = s.state;
   controller_.Restore(s.controller);
   yaw_prev_ = s.yaw_prev;

@@ -1,5 +1,6 @@
 #include "fish/world/trajectory_writer.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <numbers>
@@ -24,10 +25,10 @@ void Put(std::string& line, double v) {
 
 TrajectoryWriter::TrajectoryWriter(std::ostream& out, const World& world, bool fish_column,
                                    bool nodes)
-    : out_(out),
-      fish_column_(fish_column),
-      nodes_(nodes),
-      num_nodes_(world.fish(0).model().num_nodes()) {}
+    : out_(out), fish_column_(fish_column), nodes_(nodes), num_nodes_(0) {
+  for (int i = 0; i < world.size(); ++i)
+    num_nodes_ = std::max(num_nodes_, world.fish(i).model().num_nodes());
+}
 
 void TrajectoryWriter::Header() {
   line_ = fish_column_ ? "fish," : "";
@@ -68,11 +69,12 @@ void TrajectoryWriter::Row(const World& world, int i) {
     line_ += ',';
     Put(line_, g);
   }
+  // Node columns for the largest body; a smaller body's missing nodes are empty cells.
   if (nodes_)
-    for (int k = 0; k < model.num_nodes(); ++k)
+    for (int k = 0; k < num_nodes_; ++k)
       for (int q = 0; q < 3; ++q) {
         line_ += ',';
-        Put(line_, state.positions(k, q));
+        if (k < model.num_nodes()) Put(line_, state.positions(k, q));
       }
   out_ << line_ << "\n";
 }

@@ -14,12 +14,12 @@ namespace fish::world {
 
 /// What the meter sees of a fish after each step.
 struct GaitSample {
-  double t = 0.0;            ///< Time, s.
-  bool swimming = false;     ///< The controller's action for the step was swim.
-  double tail_offset = 0.0;  ///< Lateral tail-tip offset from the body axis, length units.
-  sim::Vec3 com;             ///< Centre of mass, length units.
-  sim::Vec3 tail_tip;        ///< Tail tip in the world, length units.
-  double yaw = 0.0;          ///< Unwrapped heading, radians, left positive.
+  double t = 0.0;                     ///< Time, s.
+  bool swimming = false;              ///< The controller's action for the step was swim.
+  double tail_offset = 0.0;           ///< Lateral tail-tip offset from the body axis, length units.
+  sim::Vec3 com = sim::Vec3::Zero();  ///< Centre of mass, length units.
+  sim::Vec3 tail_tip = sim::Vec3::Zero();  ///< Tail tip in the world, length units.
+  double yaw = 0.0;                        ///< Unwrapped heading, radians, left positive.
 };
 
 /// One tail beat: from an upward crossing of the tail's lateral offset through the level midway
@@ -77,7 +77,8 @@ class BeatMeter {
   /// Feeds the sample after a step (times strictly increasing).
   void Observe(const GaitSample& s);
   /// The figures of the longest stretch so far (the stretch in progress counted as if it ended
-  /// now); all zero when the fish never swam a whole beat.
+  /// now); beats 0 and the gait figures 0 when it holds no whole beat (start_s, end_s and
+  /// samples still say where it was).
   StretchFigures Longest() const;
 
   /// The meter's state as numbers (for checkpoints); Unpack(Pack()) restores it exactly.

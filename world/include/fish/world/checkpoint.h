@@ -23,7 +23,8 @@ struct WorldCheckpoint {
   std::vector<Swimmer::Snapshot> fish;  ///< Every fish, in world order.
 };
 
-/// FNV-1a of the scenario as YAML (fish inline) with its duration and output settings cleared:
+/// FNV-1a of the scenario as YAML (every body inline, the swimmers' own fish files too) with its
+/// duration and output settings cleared:
 /// the model and everything that shapes the trajectory, but not how long it runs or how often it
 /// is written, so a run may be resumed for longer or written differently.
 std::uint64_t ScenarioFingerprint(const config::ScenarioDef& scenario);
@@ -31,7 +32,7 @@ std::uint64_t ScenarioFingerprint(const config::ScenarioDef& scenario);
 /// The world's running state now.
 WorldCheckpoint TakeCheckpoint(const World& world, std::uint64_t fingerprint);
 /// Puts a checkpoint's state into a world made from the same scenario; false when it does not
-/// fit (another number of fish or nodes).
+/// fit (another number of fish or nodes, or meters of another size), and then nothing changed.
 bool RestoreCheckpoint(World& world, const WorldCheckpoint& checkpoint);
 
 /// The checkpoint as text: a version line, fields with doubles in hexadecimal (exact), and a

@@ -40,11 +40,12 @@ class TurnRadiusMeter {
   double best_;
 };
 
-/// The last second of the path in bins of a few steps (about 10 ms): where the centre of mass
-/// was and the mean heading in each bin, for figures over the end of a run.
+/// The last second of the path in bins of whole steps, at least 10 ms each (so the kBins bins
+/// hold at least 1.28 s): where the centre of mass was and the mean heading in each bin, for
+/// figures over the end of a run.
 class RecentPath {
  public:
-  /// Bins kept: at 10 ms a bin, a little over a second.
+  /// Bins kept: at least 1.28 s.
   static constexpr int kBins = 128;
   /// dt: the step, s; start: the first sample (t = its time).
   RecentPath(double dt, const GaitSample& start);

@@ -83,8 +83,10 @@ class Swimmer {
   };
   /// The running state.
   Snapshot Save() const;
+  /// Whether Restore(s) would succeed: the snapshot's sizes fit this swimmer's body and meters.
+  bool Fits(const Snapshot& s) const;
   /// Continues from a Save() of a swimmer with the same body, controller and schedule; false
-  /// when the snapshot does not fit (wrong sizes).
+  /// when the snapshot does not fit (wrong sizes), and then nothing changed.
   bool Restore(const Snapshot& s);
 
  private:

@@ -17,7 +17,8 @@ namespace fish::world {
 class TrajectoryWriter {
  public:
   /// Writes to `out` (opened binary); fish_column adds the `fish` column; nodes adds every
-  /// node's position (n<i>_x, n<i>_y, n<i>_z; the first fish's node count).
+  /// node's position (n<i>_x, n<i>_y, n<i>_z for the largest body's nodes; a fish with fewer
+  /// nodes leaves the rest of its row's node cells empty, so every row has the header's fields).
   TrajectoryWriter(std::ostream& out, const World& world, bool fish_column, bool nodes);
   /// The header row.
   void Header();

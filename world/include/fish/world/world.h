@@ -40,8 +40,10 @@ class World {
 
   /// Advances every fish by one dt. With threads() > 1 the fish are stepped in parallel
   /// (oneTBB, fixed chunks by index); the result does not depend on it. When a fish fails, the
-  /// others have still taken the step, the failed fish keeps its state, and the status names
-  /// the lowest-numbered failed fish: the run should stop there.
+  /// others have still taken the step, the failed fish keeps its state (its controller has
+  /// moved on), and the status names the lowest-numbered failed fish, with the failed step and
+  /// its time: the run should stop there. time() and step() are fish 0's clock, so after a
+  /// failure they may be one step past the failed fish's.
   WorldStepStatus Step();
 
   /// How many threads Step uses (>= 1; default 1).
