@@ -333,7 +333,9 @@ int Run(ViewArgs& a) {
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  glfwWindowHint(GLFW_SAMPLES, a.display.samples > 0 ? a.display.samples : 1);
+  // GLFW_SAMPLES 1 asks for a multisample buffer of one sample, which llvmpipe draws about 2.5x
+  // slower than none: --samples 1 (the default) means none.
+  glfwWindowHint(GLFW_SAMPLES, a.display.samples > 1 ? a.display.samples : 0);
   GLFWwindow* window = glfwCreateWindow(a.display.width, a.display.height,
                                         ("fishsim view " + a.scenario).c_str(), nullptr, nullptr);
   if (window == nullptr) {
