@@ -68,6 +68,12 @@ target_link_libraries(skin_test PRIVATE fish::render_surface GTest::gtest_main f
 target_include_directories(skin_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(skin_test DISCOVERY_TIMEOUT 60)
 
+# The display's bounded trails of every fish (tools/fishsim/trails.cpp).
+add_executable(trails_test trails_test.cpp ${CMAKE_SOURCE_DIR}/tools/fishsim/trails.cpp)
+target_link_libraries(trails_test PRIVATE fish::sim GTest::gtest_main fish_warnings)
+target_include_directories(trails_test PRIVATE ${CMAKE_SOURCE_DIR}/tools)
+gtest_discover_tests(trails_test DISCOVERY_TIMEOUT 60)
+
 # fishsim render and view (headless EGL; the viewer under xvfb-run).
 add_executable(render_cli_test render_cli_test.cpp)
 target_link_libraries(render_cli_test PRIVATE fish::render_surface GTest::gtest_main fish_warnings)

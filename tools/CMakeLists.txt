@@ -15,6 +15,7 @@ add_executable(fishsim
   fishsim/cmd_compare.cpp
   fishsim/csv_compare.cpp
   fishsim/live_sim.cpp
+  fishsim/trails.cpp
   fishsim/display_options.cpp
   fishsim/fish_painter.cpp
   fishsim/video_writer.cpp

@@ -9,6 +9,10 @@ namespace {
 constexpr double kTrailEveryS = 0.1;
 }
 
+LiveSim::LiveSim(fish::world::World world)
+    : world_(std::move(world)),
+      trails_(world_.size(), kTrailEveryS, TrailCapacity(world_.size())) {}
+
 fish::sim::Result<LiveSim> LiveSim::Create(const fish::config::ScenarioDef& scenario) {
   auto world = fish::world::World::Create(scenario);
   if (!world.ok()) return world.error();
@@ -24,10 +28,18 @@ void LiveSim::Reset() {
   world_ = fish::world::World::Create(world_.scenario()).value();  // made once already
   world_.params() = params;
   world_.SetThreads(threads);
-  trail_.assign(1, center_of_mass());
-  trail_t_.assign(1, 0.0);
-  trail_yaw_.assign(1, yaw());
-  next_trail_s_ = kTrailEveryS;
+  trails_.Clear();
+  RecordTrails();
+}
+
+void LiveSim::RecordTrails() {
+  com_scratch_.resize(static_cast<size_t>(size()));
+  yaw_scratch_.resize(com_scratch_.size());
+  for (int i = 0; i < size(); ++i) {
+    com_scratch_[static_cast<size_t>(i)] = center_of_mass(i);
+    yaw_scratch_[static_cast<size_t>(i)] = world_.fish(i).yaw();
+  }
+  trails_.Record(state().time, com_scratch_, yaw_scratch_);
 }
 
 std::string LiveSim::StepOnce() {
@@ -36,12 +48,7 @@ std::string LiveSim::StepOnce() {
     const std::string what = st.status.Describe(world_.fish(st.fish).model());
     return world_.size() > 1 ? "fish " + std::to_string(st.fish) + ": " + what : what;
   }
-  if (state().time >= next_trail_s_) {
-    trail_.push_back(center_of_mass());
-    trail_t_.push_back(state().time);
-    trail_yaw_.push_back(yaw());
-    next_trail_s_ += kTrailEveryS;
-  }
+  if (trails_.Due(state().time)) RecordTrails();
   return "";
 }
 
@@ -53,8 +60,9 @@ std::string LiveSim::AdvanceTo(double t) {
   return "";
 }
 
-fish::sim::Vec3 LiveSim::center_of_mass() const {
-  return fish::sim::CenterOfMass(model(), state());
+fish::sim::Vec3 LiveSim::center_of_mass(int i) const {
+  const fish::world::Swimmer& f = world_.fish(i);
+  return fish::sim::CenterOfMass(f.model(), f.state());
 }
 
 double LiveSim::speed_bl_per_s() const {

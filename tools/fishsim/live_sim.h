@@ -11,6 +11,7 @@
 #include "fish/sim/state.h"
 #include "fish/sim/step.h"
 #include "fish/world/world.h"
+#include "fishsim/trails.h"
 
 namespace fishsim {
 
@@ -43,23 +44,26 @@ class LiveSim {
   /// Fish 0's unwrapped heading, radians, left positive.
   double yaw() const { return world_.fish(0).yaw(); }
   /// Fish 0's centre of mass, length units.
-  fish::sim::Vec3 center_of_mass() const;
+  fish::sim::Vec3 center_of_mass() const { return center_of_mass(0); }
+  /// Fish i's centre of mass, length units (0 <= i < size()).
+  fish::sim::Vec3 center_of_mass(int i) const;
   /// Fish 0's speed of the centre of mass in the horizontal plane, body lengths / s.
   double speed_bl_per_s() const;
-  /// Fish 0's centre of mass every trail_every_s seconds so far, length units.
-  const std::vector<fish::sim::Vec3>& trail() const { return trail_; }
-  /// The time of each trail point, s.
-  const std::vector<double>& trail_time() const { return trail_t_; }
-  /// Fish 0's unwrapped heading at each trail point, radians.
-  const std::vector<double>& trail_yaw() const { return trail_yaw_; }
+  int size() const { return world_.size(); }  ///< Number of fish.
+  /// Every fish's path so far: its centre of mass and heading every 0.1 s at first, at most
+  /// TrailCapacity(size()) samples per fish (thinned by halves when full; see trails.h).
+  const Trails& trails() const { return trails_; }
+  /// Fish 0's trail, length units.
+  const std::vector<fish::sim::Vec3>& trail() const { return trails_.points(0); }
 
  private:
-  explicit LiveSim(fish::world::World world) : world_(std::move(world)) {}
+  explicit LiveSim(fish::world::World world);
+  void RecordTrails();
 
   fish::world::World world_;
-  double next_trail_s_ = 0;
-  std::vector<fish::sim::Vec3> trail_;
-  std::vector<double> trail_t_, trail_yaw_;
+  Trails trails_;
+  std::vector<fish::sim::Vec3> com_scratch_;  // one sample of every fish
+  std::vector<double> yaw_scratch_;
 };
 
 }  // namespace fishsim
