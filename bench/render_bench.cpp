@@ -61,9 +61,7 @@ void BM_Frame(benchmark::State& bench) {
   auto renderer = render::gl::Renderer::Create(render::GenerateFishTexture(s.mesh)).value();
   auto target = render::gl::OffscreenTarget::Create(width, height, samples).value();
   render::gl::Frame f;
-  f.model = &s.model;
-  f.state = &s.state;
-  f.skin = &s.mesh;
+  f.fish.push_back({&s.model, &s.state, &s.mesh, nullptr});
   f.floor_y = -10;
   const render::Camera cam =
       render::ViewCamera(render::ViewMode::kSide, sim::Vec3(-13, 0, 0), 0, s.model.body_length);

@@ -4,6 +4,7 @@ add_library(fish_render_surface
   src/bezier.cpp
   src/skin_layout.cpp
   src/skin_mesh.cpp
+  src/skin_lod.cpp
 )
 add_library(fish::render_surface ALIAS fish_render_surface)
 target_include_directories(fish_render_surface PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,6 +1,7 @@
 // fishsim render and view, run as a user would: headless PNG (size, the fish where expected, a
 // golden image), video (frame count), the trajectory plot, a texture file, the draw switches,
-// bad input (exit 2, nothing written), and the viewer under xvfb-run.
+// bad input (exit 2, nothing written), and the viewer under xvfb-run; a school (every fish drawn,
+// framed whole, every path plotted, the level of detail, the viewer with many fish).
 
 #include <gtest/gtest.h>
 
@@ -18,6 +19,11 @@ namespace fs = std::filesystem;
 const std::string kSrc = FISH_SOURCE_DIR;
 const std::string kCruise = kSrc + "/config/scenarios/tu_cruise.yaml";
 const std::string kGolden = kSrc + "/tests/golden/render/cruise_side_t5.png";
+// school.yaml cut down to stay fast: 20 fish (or `count`) swimming for 2 s.
+std::string School(int count = 20) {
+  return kSrc + "/config/scenarios/school.yaml --set school.count=" + std::to_string(count) +
+         " --set simulation.duration=2";
+}
 
 class RenderCli : public ::testing::Test {
  protected:
@@ -139,8 +145,8 @@ TEST_F(RenderCli, VideoHasOneFramePerStepOfOneOverFps) {
 }
 
 TEST_F(RenderCli, PlotDrawsThePath) {
-  const ExecResult r = Run("render " + kSrc + "/config/scenarios/tu_zigzag.yaml --plot " + P("p.png") +
-                           " --size 640x360");
+  const ExecResult r = Run("render " + kSrc + "/config/scenarios/tu_zigzag.yaml --plot " +
+                           P("p.png") + " --size 640x360");
   ASSERT_EQ(r.status, 0) << r.err;
   const render::Image im = render::LoadImage(P("p.png")).value();
   EXPECT_EQ(im.width, 640);
@@ -153,6 +159,94 @@ TEST_F(RenderCli, PlotDrawsThePath) {
     }
   EXPECT_GT(path, 500);        // the blue path
   EXPECT_GT(turn_start, 100);  // green turn-start dots (zigzag turns four times)
+}
+
+// Pixels that differ from the same row's leftmost pixel by more than 40 (as ForegroundFraction),
+// counted per column band: bands[b] of n equal bands across the picture.
+std::vector<int> ForegroundByBand(const render::Image& im, int n) {
+  std::vector<int> bands(static_cast<size_t>(n), 0);
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x)
+      bands[static_cast<size_t>(x * n / im.width)] += Diff(im, x, y, im.at(0, y)) > 40;
+  return bands;
+}
+
+TEST_F(RenderCli, SchoolPngDrawsEveryFish) {
+  // The same view at the same distance (12 body lengths from the centre looked at): 20 fish
+  // against one. The school covers more pixels, spread across the picture.
+  const std::string view = " --time 1 --size 320x180 --no-floor --distance 12 --png ";
+  const ExecResult many = Run("render " + School() + view + P("many.png"));
+  ASSERT_EQ(many.status, 0) << many.err;
+  EXPECT_NE(many.out.find("png: 20 fish"), std::string::npos) << many.out;
+  const ExecResult one = Run("render " + School(1) + view + P("one.png"));
+  ASSERT_EQ(one.status, 0) << one.err;
+  EXPECT_NE(Slurp(P("many.png")), Slurp(P("one.png")));
+  const std::vector<int> a = ForegroundByBand(render::LoadImage(P("many.png")).value(), 8);
+  const std::vector<int> b = ForegroundByBand(render::LoadImage(P("one.png")).value(), 8);
+  int pixels_a = 0, pixels_b = 0, bands_a = 0, bands_b = 0;
+  for (size_t k = 0; k < a.size(); ++k) {
+    pixels_a += a[k];
+    pixels_b += b[k];
+    bands_a += a[k] > 20;
+    bands_b += b[k] > 20;
+  }
+  EXPECT_GT(pixels_b, 50);            // the lone fish is there
+  EXPECT_GT(pixels_a, 4 * pixels_b);  // and the school is many fish
+  EXPECT_GE(bands_a, 5) << "fish in only " << bands_a << " of 8 column bands";
+  EXPECT_LE(bands_b, 2);
+}
+
+TEST_F(RenderCli, SchoolIsFramedWholeByEveryFixedView) {
+  // Without --distance the side, top and front views fit the sphere around every fish: fish in
+  // the middle of the picture, none cut by its edges.
+  for (const char* view : {"side", "top", "front"}) {
+    const ExecResult r = Run("render " + School() + " --time 1 --size 320x180 --no-floor --view " +
+                             view + " --png " + P("f.png"));
+    ASSERT_EQ(r.status, 0) << view << ": " << r.err;
+    EXPECT_NE(r.out.find("20 fish, 20 in view"), std::string::npos) << view << ": " << r.out;
+    const render::Image im = render::LoadImage(P("f.png")).value();
+    // Foreground pixels in the whole picture and in its middle (a margin of an eighth).
+    const double all = ForegroundFraction(im, 0, 320, 0, 180) * 320 * 180;
+    const double middle = ForegroundFraction(im, 40, 280, 22, 158) * 240 * 136;
+    EXPECT_GT(all, 40) << view;
+    EXPECT_GT(middle, 0.97 * all) << view;
+    EXPECT_EQ(ForegroundFraction(im, 0, 320, 0, 8), 0.0) << view;
+    EXPECT_EQ(ForegroundFraction(im, 0, 320, 172, 180), 0.0) << view;
+    EXPECT_EQ(ForegroundFraction(im, 1, 8, 0, 180), 0.0) << view;
+    EXPECT_EQ(ForegroundFraction(im, 312, 320, 0, 180), 0.0) << view;
+  }
+}
+
+TEST_F(RenderCli, SchoolLevelOfDetailIsAutomaticUnlessGiven) {
+  // 20 fish framed whole are small on screen: 3 steps a patch (216 triangles each) rather
+  // than the lone fish's 20 (9600); --tessellation 5 gives every fish 600.
+  const std::string base = "render " + School() + " --time 1 --size 320x180 --png " + P("f.png");
+  const ExecResult automatic = Run(base);
+  ASSERT_EQ(automatic.status, 0) << automatic.err;
+  EXPECT_NE(automatic.out.find("20 in view, 4320 skin triangles"), std::string::npos)
+      << automatic.out;
+  const ExecResult given = Run(base + " --tessellation 5");
+  ASSERT_EQ(given.status, 0) << given.err;
+  EXPECT_NE(given.out.find("20 in view, 12000 skin triangles"), std::string::npos) << given.out;
+}
+
+TEST_F(RenderCli, SchoolPlotDrawsEveryPath) {
+  const ExecResult r = Run("render " + School() + " --plot " + P("p.png") + " --size 640x360");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const render::Image im = render::LoadImage(P("p.png")).value();
+  // Fish 0's blue path and the others' in a cycle of six pale colours.
+  const std::uint8_t others[6][3] = {{120, 160, 215}, {140, 195, 150}, {205, 160, 205},
+                                     {200, 175, 120}, {125, 195, 200}, {215, 150, 150}};
+  int fish0 = 0, count[6] = {};
+  for (int y = 0; y < im.height; ++y)
+    for (int x = 0; x < im.width; ++x) {
+      const std::uint8_t* p = im.at(x, y);
+      fish0 += p[0] == 30 && p[1] == 90 && p[2] == 170;
+      for (int c = 0; c < 6; ++c)
+        count[c] += p[0] == others[c][0] && p[1] == others[c][1] && p[2] == others[c][2];
+    }
+  EXPECT_GT(fish0, 20);
+  for (int c = 0; c < 6; ++c) EXPECT_GT(count[c], 20) << "colour " << c;
 }
 
 struct BadRender {
@@ -220,6 +314,26 @@ TEST_F(RenderCli, ViewerRunsUnderXvfbAndSavesARunnableScenario) {
   const ExecResult run =
       Run("run " + P("saved.yaml") + " --out " + P("out") + " --quiet --set simulation.duration=1");
   EXPECT_EQ(run.status, 0) << run.err;
+}
+
+TEST_F(RenderCli, ViewerDrawsASchoolUnderXvfb) {
+  ASSERT_TRUE(HaveXvfb()) << "xvfb-run is needed (tools/install_deps.sh installs xvfb)";
+  const std::string exe = FISHSIM_EXE;
+  const std::string cmd = "cd " + dir_.string() + " && xvfb-run -a -s '-screen 0 800x600x24' " +
+                          exe + " view " + School(12) +
+                          " --size 640x360 --frames 15 --keys left,c,c --screenshot " +
+                          P("shot.png") + " > " + P("view.txt") + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << Slurp(P("view.txt"));
+  // 15 frames of 1/30 s each; the left key turned fish 0; every fish drawn.
+  const std::string out = Slurp(P("view.txt"));
+  const size_t at = out.find("view: t = ");
+  ASSERT_NE(at, std::string::npos) << out;
+  EXPECT_NEAR(std::stod(out.substr(at + 10)), 0.5, 0.01) << out;
+  EXPECT_NE(out.find("(turn left 90 deg)"), std::string::npos) << out;
+  EXPECT_NE(out.find("view: 12 fish; per frame: stepping"), std::string::npos) << out;
+  EXPECT_NE(out.find("(12 fish drawn"), std::string::npos) << out;
+  const render::Image shot = render::LoadImage(P("shot.png")).value();
+  EXPECT_EQ(shot.width, 640);
 }
 
 TEST_F(RenderCli, ViewerRefusesUnknownKeysBeforeOpeningAWindow) {

@@ -1,14 +1,18 @@
 // The display skin (render/surface): Bernstein basis, the twelve patches, shared boundaries,
-// outward normals, distance to the nodes, tessellation counts, rigid motion.
+// outward normals, distance to the nodes, tessellation counts, rigid motion; the level of detail
+// of many skins (skin_lod.h) and the camera helpers that feed it (camera.h).
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <map>
+#include <numbers>
 
 #include "fish/render/bezier.h"
+#include "fish/render/camera.h"
 #include "fish/render/skin_layout.h"
+#include "fish/render/skin_lod.h"
 #include "fish/render/skin_mesh.h"
 #include "fish/sim/sine_drive.h"
 #include "fish/sim/state.h"
@@ -271,6 +275,27 @@ TEST(SkinMesh, TessellationCounts) {
   }
 }
 
+TEST(SkinMesh, OneMeshServesSeveralLevelsOfDetail) {
+  // The display re-uses a fish's mesh when its tessellation changes from frame to frame: the
+  // triangles must be those of the tessellator last used, the same as a fresh mesh's.
+  const sim::FishModel m = sim::testing::DefaultModel();
+  const SkinLayout layout = BuildSkinLayout(m).value();
+  const NodeMatrix nodes = SwimmingNodes(m);
+  SkinMesh reused;
+  for (auto [su, sv] : {std::pair{20, 20}, std::pair{4, 4}, std::pair{8, 5}, std::pair{5, 8},
+                        std::pair{20, 20}, std::pair{3, 3}}) {
+    const SkinTessellator tess(layout, RestNodes(m), su, sv);
+    tess.Update(nodes, &reused);
+    SkinMesh fresh;
+    tess.Update(nodes, &fresh);
+    EXPECT_EQ(reused.indices, fresh.indices) << su << "x" << sv;
+    EXPECT_EQ(reused.positions, fresh.positions) << su << "x" << sv;
+    EXPECT_EQ(reused.uvs, fresh.uvs) << su << "x" << sv;
+    ASSERT_EQ(reused.ranges.size(), fresh.ranges.size());
+    EXPECT_EQ(reused.ranges.back().first_index, fresh.ranges.back().first_index);
+  }
+}
+
 TEST(SkinMesh, ClosedBodyHasPositiveVolumeNearTheFaceModels) {
   // Body and caudal patches close the skin: the divergence theorem over their triangles gives
   // the enclosed volume, positive when the winding is outward; rounded sections hold a bit
@@ -320,6 +345,73 @@ TEST(SkinMesh, MovesRigidlyWithARigidMotion) {
   }
   EXPECT_LT(worst, 1e-5);  // float vertex storage
   EXPECT_LT(worst_n, 1e-4);
+}
+
+TEST(SkinLod, OneFishKeepsTheDefaultWhateverItsSize) {
+  std::vector<int> steps;
+  for (double px : {2.0, 50.0, 5000.0}) {
+    ChooseTessellation({px}, 0, &steps);
+    EXPECT_EQ(steps, std::vector<int>{kDefaultTessellation}) << px;
+  }
+  ChooseTessellation({-1.0}, 0, &steps);
+  EXPECT_EQ(steps, std::vector<int>{0});  // out of view
+}
+
+TEST(SkinLod, SeveralFishGoBySizeOnScreen) {
+  std::vector<int> steps;
+  // ceil(px / 20) within [3, 20]; out of view: 0.
+  ChooseTessellation({10.0, 61.0, 100.0, 395.0, 2000.0, -1.0}, 0, &steps);
+  EXPECT_EQ(steps, (std::vector<int>{3, 4, 5, 20, 20, 0}));
+}
+
+TEST(SkinLod, TheBudgetScalesEveryLevelDown) {
+  // 100 fish that would each get 20 steps: 960,000 triangles, so each is scaled by
+  // sqrt(30000 / 960000) to floor(3.54) = 3 steps, and the frame stays within the budget.
+  std::vector<int> steps;
+  ChooseTessellation(std::vector<double>(100, 1000.0), 0, &steps);
+  EXPECT_EQ(steps, std::vector<int>(100, 3));
+  // One near fish and many far ones: the near one keeps the most detail.
+  std::vector<double> px(50, 30.0);
+  px[0] = 1000;
+  ChooseTessellation(px, 0, &steps);
+  int triangles = 0;
+  for (int s : steps) triangles += SkinTriangles(s);
+  EXPECT_LE(triangles, kTriangleBudget);
+  EXPECT_GT(steps[0], 10);
+  EXPECT_EQ(steps[1], kMinTessellation);
+}
+
+TEST(SkinLod, AGivenTessellationOverridesTheRule) {
+  std::vector<int> steps;
+  ChooseTessellation(std::vector<double>(100, 1000.0), 7, &steps);
+  EXPECT_EQ(steps, std::vector<int>(100, 7));
+  ChooseTessellation({5.0, -1.0}, 7, &steps);
+  EXPECT_EQ(steps, (std::vector<int>{7, 0}));
+}
+
+TEST(Camera, FitDistanceShowsTheWholeSphere) {
+  // 16:9: the vertical field of view (35 degrees) is the narrower: r / sin(17.5 deg).
+  EXPECT_NEAR(FitDistance(10, 16.0 / 9, 35), 10 / std::sin(17.5 * std::numbers::pi / 180), 1e-9);
+  // A tall viewport: the horizontal field is the narrower one.
+  const double half_x = std::atan(0.5 * std::tan(17.5 * std::numbers::pi / 180));
+  EXPECT_NEAR(FitDistance(10, 0.5, 35), 10 / std::sin(half_x), 1e-9);
+  // At that distance the sphere's edges are in view and a sphere beside it is not.
+  Camera c = ViewCamera(ViewMode::kSide, Vec3::Zero(), 0, 1, FitDistance(10, 16.0 / 9, 35));
+  EXPECT_TRUE(SphereInView(c, 16.0 / 9, Vec3(0, 9.9, 0), 0.1));
+  EXPECT_TRUE(SphereInView(c, 16.0 / 9, Vec3(17, 0, 0), 0.1));
+  EXPECT_FALSE(SphereInView(c, 16.0 / 9, Vec3(60, 0, 0), 1));
+  EXPECT_FALSE(SphereInView(c, 16.0 / 9, c.eye + (c.eye - c.target), 1));  // behind the eye
+}
+
+TEST(Camera, ProjectedSizeFallsWithDistance) {
+  const Camera c = ViewCamera(ViewMode::kSide, Vec3::Zero(), 0, 1, 10);
+  // A length at the target, 10 * sqrt(1 + 0.15^2) from the eye along the view axis, on 720
+  // pixels with a 35 degree field: 360 / tan(17.5 deg) pixels per unit over that distance.
+  const double z = 10 * std::sqrt(1 + 0.15 * 0.15);
+  EXPECT_NEAR(ProjectedSizePx(c, 720, Vec3::Zero(), 1),
+              360 / std::tan(17.5 * std::numbers::pi / 180) / z, 1e-9);
+  EXPECT_NEAR(ProjectedSizePx(c, 720, c.eye + 2 * (c.target - c.eye), 1),
+              0.5 * ProjectedSizePx(c, 720, Vec3::Zero(), 1), 1e-9);
 }
 
 }  // namespace

@@ -16,6 +16,7 @@ add_executable(fishsim
   fishsim/csv_compare.cpp
   fishsim/live_sim.cpp
   fishsim/trails.cpp
+  fishsim/school_camera.cpp
   fishsim/display_options.cpp
   fishsim/fish_painter.cpp
   fishsim/video_writer.cpp

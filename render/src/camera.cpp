@@ -1,8 +1,10 @@
 #include "fish/render/camera.h"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <numbers>
 
 namespace fish::render {
 
@@ -60,6 +62,47 @@ Camera OrbitCamera(const Vec3& focus, double azimuth_rad, double elevation_rad, 
                                   std::sin(elevation_rad),
                                   std::cos(azimuth_rad) * std::cos(elevation_rad));
   return c;
+}
+
+double FitDistance(double radius, double aspect, double fov_y_deg) {
+  const double half_y = 0.5 * fov_y_deg * std::numbers::pi / 180;
+  const double half_x = std::atan(aspect * std::tan(half_y));
+  return radius / std::sin(std::min(half_y, half_x));
+}
+
+namespace {
+// The camera's unit forward, right and up directions.
+struct ViewFrame {
+  Vec3 forward, right, up;
+};
+ViewFrame Frame(const Camera& c) {
+  ViewFrame f;
+  f.forward = (c.target - c.eye).normalized();
+  f.right = f.forward.cross(c.up).normalized();
+  f.up = f.right.cross(f.forward);
+  return f;
+}
+}  // namespace
+
+bool SphereInView(const Camera& camera, double aspect, const Vec3& center, double radius) {
+  const ViewFrame f = Frame(camera);
+  const Vec3 d = center - camera.eye;
+  const double z = d.dot(f.forward);
+  if (z < -radius) return false;  // behind the eye
+  // Each side plane through the eye: the sphere is outside when its centre lies farther than
+  // radius beyond it (a plane at angle atan(t) from the axis has unit normal (1, -t) / hypot).
+  const double ty = std::tan(0.5 * camera.fov_y_deg * std::numbers::pi / 180), tx = aspect * ty;
+  const double x = std::abs(d.dot(f.right)), y = std::abs(d.dot(f.up));
+  return (x - tx * z) <= radius * std::hypot(1.0, tx) &&
+         (y - ty * z) <= radius * std::hypot(1.0, ty);
+}
+
+double ProjectedSizePx(const Camera& camera, int height_px, const Vec3& point, double length) {
+  const ViewFrame f = Frame(camera);
+  const double z =
+      std::max((point - camera.eye).dot(f.forward), 1e-6 * (camera.target - camera.eye).norm());
+  const double ty = std::tan(0.5 * camera.fov_y_deg * std::numbers::pi / 180);
+  return length / z * (0.5 * height_px) / ty;
 }
 
 std::array<float, 16> ViewProjection(const Camera& camera, double aspect, double near_plane,

@@ -74,10 +74,15 @@ void SkinTessellator::Evaluate(const sim::NodeMatrix& nodes, SkinMesh* mesh) con
   const size_t total = per_patch * layout_.patches.size();
   mesh->positions.resize(3 * total);
   mesh->normals.resize(3 * total);
-  const bool topology = mesh->ranges.size() != layout_.patches.size();
+  // The triangles are made on the first call for a mesh, or when it was last filled at another
+  // tessellation (so one mesh may be re-used across levels of detail).
+  const bool topology = mesh->ranges.size() != layout_.patches.size() ||
+                        mesh->steps_u != steps_u_ || mesh->steps_v != steps_v_;
   if (topology) {
     mesh->ranges.clear();
     mesh->indices.clear();
+    mesh->steps_u = steps_u_;
+    mesh->steps_v = steps_v_;
   }
   std::vector<Vec3> q, qu;  // the net contracted over u: rows x nu
   for (size_t pi = 0; pi < layout_.patches.size(); ++pi) {

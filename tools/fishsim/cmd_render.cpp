@@ -48,6 +48,25 @@ bool ParentExists(const std::string& path, const char* option) {
   return true;
 }
 
+// Wall time of a frame's parts, summed over the frames.
+struct FrameClock {
+  double step_s = 0, draw_s = 0, write_s = 0;
+  std::chrono::steady_clock::time_point t;
+  void Start() { t = std::chrono::steady_clock::now(); }
+  // Adds the time since the last Start or Lap to *part.
+  void Lap(double* part) {
+    const auto now = std::chrono::steady_clock::now();
+    *part += std::chrono::duration<double>(now - t).count();
+    t = now;
+  }
+  std::string Describe(int frames) const {
+    char s[160];
+    std::snprintf(s, sizeof s, "stepping %.1f ms, drawing and reading back %.1f ms, ffmpeg %.1f ms",
+                  1e3 * step_s / frames, 1e3 * draw_s / frames, 1e3 * write_s / frames);
+    return s;
+  }
+};
+
 void Progress(int done, int total, double wall_s) {
   constexpr int kWidth = 30;
   const int filled = total > 0 ? done * kWidth / total : kWidth;
@@ -153,8 +172,11 @@ int Run(RenderArgs& a) {
     }
     std::vector<std::uint8_t> rgb;
     const auto wall0 = std::chrono::steady_clock::now();
+    FrameClock clock;  // stepping, drawing (with the read-back) and the pipe to ffmpeg
     for (int f = 0; f < frames; ++f) {
+      clock.Start();
       const std::string failure = sim.AdvanceTo(f / a.fps);
+      clock.Lap(&clock.step_s);
       if (!failure.empty()) {
         writer.Abort();
         return diverged(failure);
@@ -162,7 +184,10 @@ int Run(RenderArgs& a) {
       target->Bind();
       painter->Paint(sim, painter->ViewCamera(sim), a.display.width, a.display.height);
       target->ReadRgbBottomUp(&rgb);
-      if (!writer.Write(rgb)) {
+      clock.Lap(&clock.draw_s);
+      const bool written = writer.Write(rgb);
+      clock.Lap(&clock.write_s);
+      if (!written) {
         writer.Abort();
         std::cerr << "\nfishsim render: --video " << a.video
                   << ": ffmpeg stopped accepting frames\n";
@@ -183,6 +208,8 @@ int Run(RenderArgs& a) {
     std::cout << "video: " << a.video << " (" << frames << " frames, " << a.display.width << "x"
               << a.display.height << " at " << a.fps << " fps, " << length << " s simulated, "
               << wall << " s wall)\n";
+    std::cout << "video: " << sim.size() << " fish, " << frames / wall << " frames/s; per frame "
+              << clock.Describe(frames) << "\n";
     if (!a.png.empty() || !a.plot.empty()) sim.Reset();
   }
 
@@ -199,6 +226,9 @@ int Run(RenderArgs& a) {
     }
     std::cout << "png: " << a.png << " (t = " << sim.state().time << " s, " << a.display.width
               << "x" << a.display.height << ", view " << a.display.view << ")\n";
+    if (sim.size() > 1)
+      std::cout << "png: " << sim.size() << " fish, " << painter->fish_drawn() << " in view, "
+                << painter->triangles() << " skin triangles\n";
   }
 
   if (!a.plot.empty()) {
@@ -225,7 +255,9 @@ void RegisterRender(CLI::App& app, int* exit_code) {
       "draw a scenario headless (no display or GPU needed: Mesa's EGL surfaceless platform):\n"
       "a PNG of one moment (--png, at --time), an MP4 video (--video, frames at --fps piped to\n"
       "ffmpeg) and/or a top-view plot of the path (--plot). The camera keeps the centre of mass\n"
-      "in the middle. Exit 0 done, 2 bad input (nothing is written), 3 the simulation diverged.");
+      "in the middle; with several fish every fish is drawn, the views frame the whole school\n"
+      "(follow follows fish 0) and the plot shows every path. Exit 0 done, 2 bad input (nothing\n"
+      "is written), 3 the simulation diverged.");
   auto* a = new RenderArgs();
   cmd->add_option("SCENARIO", a->scenario, "scenario file (.yaml)")->required();
   cmd->add_option("--set", a->sets, "override a scenario value, KEY.PATH=VALUE (as in run)")

@@ -1,6 +1,7 @@
 // fishsim view: the interactive viewer (GLFW window, Dear ImGui panel). The only place GLFW is
 // used (DESIGN.md section 1). The simulation runs in real time with the scenario's fixed dt;
-// keys steer the fish as in Tu's system (left/right turn by the panel's angle, up/down speed).
+// keys steer the fish as in Tu's system (left/right turn by the panel's angle, up/down speed);
+// with several fish every fish is drawn, the camera orbits the school and the keys steer fish 0.
 
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
@@ -24,11 +25,20 @@
 #include "fishsim/display_options.h"
 #include "fishsim/fish_painter.h"
 #include "fishsim/live_sim.h"
+#include "fishsim/school_camera.h"
 
 namespace fishsim {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+// Most wall time spent stepping per frame in real time, s (a school of 100 fish under
+// Lighthill's water at dt 0.5 ms would otherwise spend 0.2 s a frame catching up).
+constexpr double kMaxStepWallS = 0.02;
+
+// Wall seconds since t.
+double SecondsSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
 
 struct ViewArgs {
   std::string scenario;
@@ -49,8 +59,16 @@ struct ViewerState {
   bool quit = false;
   double turn_angle_deg = 90;
   double speed_command = 0.6;
-  double azimuth = 0.0, elevation = 0.25, distance = 1.6;  // radians, radians, body lengths
+  double azimuth = 0.0, elevation = 0.25;  // radians
+  // Body lengths: the orbit's (around the school with several fish) and, with several fish,
+  // the follow camera's (around fish 0); one fish uses distance for both.
+  double distance = 1.6, follow_distance = 1.6;
   std::string message;
+};
+
+// Wall time of the frames' parts, summed.
+struct ViewClock {
+  double step_s = 0, draw_s = 0;  // s
 };
 
 struct Viewer {
@@ -106,11 +124,17 @@ struct Viewer {
     }
   }
 
-  fish::render::Camera Camera() const {
+  // Orbits the school (several fish, not following) or fish 0.
+  bool OrbitsSchool() const { return sim->size() > 1 && !v.follow; }
+  // The distance the wheel zooms, body lengths.
+  double& Distance() { return sim->size() > 1 && v.follow ? v.follow_distance : v.distance; }
+
+  fish::render::Camera Camera() {
     const double L = sim->model().body_length;
     // Following: the orbit's azimuth is measured from behind the fish's heading.
     const double az = v.follow ? v.azimuth - sim->yaw() - 0.5 * std::numbers::pi : v.azimuth;
-    return fish::render::OrbitCamera(sim->center_of_mass(), az, v.elevation, v.distance * L);
+    const fish::sim::Vec3 focus = OrbitsSchool() ? BoundSchool(*sim).center : sim->center_of_mass();
+    return fish::render::OrbitCamera(focus, az, v.elevation, Distance() * L);
   }
 
   void SaveYaml() {
@@ -139,6 +163,11 @@ struct Viewer {
     ImGui::Begin("fishsim");
     ImGui::PushItemWidth(170);
     const fish::sim::FishState& s = sim->state();
+    if (sim->size() > 1)
+      ImGui::TextWrapped(
+          "%d fish (%d drawn, %lld triangles); keys, buttons and sliders steer "
+          "fish 0, the figures below are fish 0's",
+          sim->size(), painter->fish_drawn(), painter->triangles());
     ImGui::Text("t = %.2f s   %s", s.time, fish::sim::ActionName(sim->controller().action()));
     ImGui::Text("speed %.3f BL/s   heading %.1f deg", sim->speed_bl_per_s(),
                 sim->yaw() * kRadToDeg);
@@ -203,9 +232,10 @@ struct Viewer {
     }
     if (ImGui::CollapsingHeader("keys")) {
       ImGui::TextWrapped(
-          "left/right: turn by the angle above   up/down: swim speed -/+ 0.1   space: pause   "
-          ".: one step   W wireframe   F fins   T texture   N nodes and units   C camera "
-          "follows   R reset   S save   Esc quit   mouse: drag to orbit, wheel to zoom");
+          "left/right: turn by the angle above   up/down: swim speed -/+ 0.1 (both steer fish "
+          "0)   space: pause   .: one step   W wireframe   F fins   T texture   N nodes and "
+          "units   C camera follows fish 0 (else orbits the school)   R reset   S save   Esc "
+          "quit   mouse: drag to orbit, wheel to zoom");
     }
     ImGui::PopItemWidth();
     ImGui::End();
@@ -270,7 +300,8 @@ void OnKey(GLFWwindow* window, int key, int scancode, int action, int mods) {
 void OnScroll(GLFWwindow* window, double dx, double dy) {
   ImGui_ImplGlfw_ScrollCallback(window, dx, dy);
   if (ImGui::GetIO().WantCaptureMouse) return;
-  g_viewer->v.distance = std::clamp(g_viewer->v.distance * std::pow(0.9, dy), 0.2, 50.0);
+  double& d = g_viewer->Distance();
+  d = std::clamp(d * std::pow(0.9, dy), 0.2, 500.0);
 }
 
 int Run(ViewArgs& a) {
@@ -359,7 +390,13 @@ int Run(ViewArgs& a) {
     viewer.painter = painter.get();
     viewer.save_path = a.save;
     viewer.v.turn_angle_deg = a.turn_angle_deg;
-    viewer.v.distance = a.display.distance_bl;
+    // One fish: 1.6 body lengths (or --distance). Several: the orbit frames the school and
+    // follow starts 1.6 from fish 0 (or both at --distance).
+    const double aspect = static_cast<double>(a.display.width) / a.display.height;
+    viewer.v.distance =
+        CameraDistanceBl(sim, fish::render::ViewMode::kSide, a.display.distance_bl, aspect);
+    viewer.v.follow_distance =
+        CameraDistanceBl(sim, fish::render::ViewMode::kFollow, a.display.distance_bl, aspect);
     // The starting camera of --view: side from +z, top from above, front from +x, follow from
     // behind (then turning with the fish).
     viewer.v.follow = a.display.view_mode == fish::render::ViewMode::kFollow;
@@ -384,6 +421,7 @@ int Run(ViewArgs& a) {
     auto last = std::chrono::steady_clock::now();
     const auto start = last;
     int frames_drawn = 0;
+    ViewClock clock;      // stepping, and drawing (the scene, the panel and the swap)
     double sim_debt = 0;  // simulated seconds owed to real time
     std::string failure;
     for (int frame = 0; !glfwWindowShouldClose(window) && !viewer.v.quit; ++frame) {
@@ -404,16 +442,20 @@ int Run(ViewArgs& a) {
       viewer.last_y = my;
 
       // Real time: step the fixed dt until the simulation catches up with the clock, at most
-      // a tenth of a second per frame (slower machines then run slower than real time).
+      // a tenth of a second per frame and, in real time, at most kMaxStepWallS of stepping
+      // (slower machines, or many fish, then run slower than real time and stay responsive).
+      // With --frames every frame steps 1/30 s, however long it takes.
       const auto now = std::chrono::steady_clock::now();
       const double wall = std::chrono::duration<double>(now - last).count();
       last = now;
+      const auto step0 = std::chrono::steady_clock::now();
       if (failure.empty()) {
         if (!viewer.v.paused) {
           sim_debt = std::min(sim_debt + (a.frames > 0 ? 1.0 / 30 : wall), 0.1);
           while (sim_debt >= sim.params().dt && failure.empty()) {
             failure = sim.StepOnce();
             sim_debt -= sim.params().dt;
+            if (a.frames == 0 && SecondsSince(step0) > kMaxStepWallS) break;
           }
         } else if (viewer.v.step_once) {
           failure = sim.StepOnce();
@@ -427,6 +469,8 @@ int Run(ViewArgs& a) {
           failure.clear();
         }
       }
+      const auto step1 = std::chrono::steady_clock::now();
+      clock.step_s += std::chrono::duration<double>(step1 - step0).count();
       int fw = 0, fh = 0;
       glfwGetFramebufferSize(window, &fw, &fh);
       painter->Paint(sim, viewer.Camera(), std::max(fw, 1), std::max(fh, 1));
@@ -450,6 +494,8 @@ int Run(ViewArgs& a) {
         }
       }
       glfwSwapBuffers(window);
+      clock.draw_s +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - step1).count();
       ++frames_drawn;
       if (last_frame) break;
     }
@@ -461,6 +507,13 @@ int Run(ViewArgs& a) {
               << " frames/s)";
     if (!viewer.v.message.empty()) std::cout << " (" << viewer.v.message << ")";
     std::cout << "\n";
+    const double n = std::max(frames_drawn, 1);
+    std::printf(
+        "view: %d fish; per frame: stepping %.1f ms, drawing %.1f ms (%d fish drawn, %lld "
+        "skin triangles in the last)\n",
+        sim.size(), 1e3 * clock.step_s / n, 1e3 * clock.draw_s / n, painter->fish_drawn(),
+        painter->triangles());
+    std::fflush(stdout);
     if (viewer.save_failed) {
       std::cerr << "fishsim view: --save " << a.save << ": " << viewer.v.message << "\n";
       status = kExitBadInput;
@@ -486,7 +539,9 @@ void RegisterView(CLI::App& app, int* exit_code) {
       "reset, S save, Esc quit; drag to orbit, wheel to zoom. The panel shows speed, heading and "
       "the\n"
       "muscle activations and edits the controller; its save button writes a scenario that\n"
-      "fishsim run accepts. Needs a display (or xvfb-run).");
+      "fishsim run accepts. With several fish every fish is drawn, the camera orbits the whole\n"
+      "school (C follows fish 0) and the keys, buttons and sliders steer fish 0; the panel shows\n"
+      "the fish count. Needs a display (or xvfb-run).");
   auto* a = new ViewArgs();
   cmd->add_option("SCENARIO", a->scenario, "scenario file (.yaml)")->required();
   cmd->add_option("--set", a->sets, "override a scenario value, KEY.PATH=VALUE (as in run)")

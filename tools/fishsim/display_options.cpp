@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "fish/render/skin_lod.h"
 #include "fish/render/texture.h"
 #include "fishsim/cli_options.h"
 
@@ -17,13 +18,15 @@ void AddDisplayOptions(CLI::App* cmd, DisplayOptions& o) {
                   "it heads along +x), top (from above: x to the right, -z up, a left turn turns "
                   "counter-clockwise), front (from +x), all three fixed in the world, or follow "
                   "(behind and above, turning with the fish); all keep the centre of mass in the "
-                  "middle")
+                  "middle. With several fish, side, top and front frame the whole school (the "
+                  "mean centre of mass in the middle) and follow follows fish 0")
       ->check(CLI::IsMember({"side", "top", "front", "follow"}))
       ->capture_default_str();
   cmd->add_option("--distance", o.distance_bl,
-                  "camera distance from the centre of mass, body lengths")
-      ->check(Positive())
-      ->capture_default_str();
+                  "camera distance from the centre of mass, body lengths (default: 1.6 for one "
+                  "fish and for follow; with several fish, the distance at which the sphere "
+                  "holding every fish fits the picture)")
+      ->check(Positive());
   cmd->add_option("--texture", o.texture_file,
                   "skin texture, PNG or JPEG: a side view of a fish, nose to the left, filling "
                   "the picture (default: a texture generated in code)");
@@ -31,10 +34,19 @@ void AddDisplayOptions(CLI::App* cmd, DisplayOptions& o) {
                   "multisampling anti-aliasing samples, 1 = off; default: render 4 for a picture "
                   "and 1 for video, view 1 (4 costs about 2x the frame time on llvmpipe)")
       ->check(CLI::Range(1, 16));
-  cmd->add_option("--tessellation", o.tessellation,
-                  "grid steps per Bezier patch along each parameter (20 = Tu's 0.05 steps)")
-      ->check(CLI::Range(1, 100))
-      ->capture_default_str();
+  const std::string lod =
+      "grid steps per Bezier patch along each parameter for every fish (20 = Tu's 0.05 steps, " +
+      std::to_string(fish::render::SkinTriangles(20)) +
+      " triangles a fish). Default: " + std::to_string(fish::render::kDefaultTessellation) +
+      " for one fish; with several, each fish in view gets ceil(its body length on screen in "
+      "pixels / " +
+      std::to_string(static_cast<int>(fish::render::kPixelsPerStep)) + "), " +
+      std::to_string(fish::render::kMinTessellation) + " to " +
+      std::to_string(fish::render::kDefaultTessellation) +
+      ", chosen every frame, all scaled down together when the frame would pass " +
+      std::to_string(static_cast<int>(fish::render::kTriangleBudget)) +
+      " triangles; fish out of view are not drawn";
+  cmd->add_option("--tessellation", o.tessellation, lod)->check(CLI::Range(1, 100));
   cmd->add_flag("--wireframe", o.wireframe, "draw the skin's triangles as lines");
   cmd->add_flag("--no-fins", o.no_fins, "hide the dorsal, anal and pectoral fins");
   cmd->add_flag("--no-texture", o.no_texture, "a plain grey skin");

@@ -18,9 +18,13 @@ struct DisplayOptions {
   std::string size = "1280x720";  ///< WIDTHxHEIGHT, pixels.
   std::string view = "side";      ///< side, top, front or follow.
   std::string texture_file;       ///< PNG or JPEG; empty = the generated default texture.
-  double distance_bl = 1.6;       ///< Camera distance, body lengths.
-  int tessellation = 20;          ///< Grid steps per patch along u and v.
-  int samples = 0;                ///< Multisampling (1 = off, 0 = 4 for a picture, 1 for video).
+  /// Camera distance, body lengths; 0 = automatic (CameraDistanceBl: 1.6 for one fish and for
+  /// follow, the distance that frames the whole school otherwise).
+  double distance_bl = 0;
+  /// Grid steps per patch along u and v for every fish; 0 = automatic (ChooseTessellation: 20
+  /// for one fish, by each fish's size on screen for several).
+  int tessellation = 0;
+  int samples = 0;  ///< Multisampling (1 = off, 0 = 4 for a picture, 1 for video).
   bool no_texture = false, no_fins = false, no_floor = false;
   bool wireframe = false, nodes = false, trail = false;
 

@@ -159,43 +159,64 @@ struct Renderer::Impl {
   GLuint line_vao = 0, line_vbo = 0;
   GLuint empty_vao = 0;
   GLuint texture = 0;
-  size_t index_count = 0;
-  std::vector<float> fin_attr;
-  std::vector<float> lines;  // x y z r g b a per vertex
-  std::vector<std::uint32_t> fin_free_indices;
+  // Every fish's skin, staged into one set of streams: positions, normals, uvs, fin flag; and
+  // its triangles in two lists: drawn with back faces culled (the closed body and caudal skin,
+  // when culling) and drawn whole (the thin fins, and everything when not culling).
+  std::vector<float> stage[4];
+  std::vector<std::uint32_t> closed, open;
+  size_t closed_count = 0, open_count = 0;  // the uploaded lists' sizes
+  std::vector<float> lines;                 // x y z r g b a per vertex
 
-  void UploadSkin(const SkinMesh& mesh, bool fins) {
+  // Appends one skin to the staged streams: its triangles (those of the fins too when fins),
+  // indices offset by the vertices staged before it; with cull, the fins' into the open list.
+  void StageSkin(const SkinMesh& mesh, bool fins, bool cull) {
+    const auto base = static_cast<std::uint32_t>(stage[0].size() / 3);
+    stage[0].insert(stage[0].end(), mesh.positions.begin(), mesh.positions.end());
+    stage[1].insert(stage[1].end(), mesh.normals.begin(), mesh.normals.end());
+    stage[2].insert(stage[2].end(), mesh.uvs.begin(), mesh.uvs.end());
+    const size_t fin_start = stage[3].size();
+    stage[3].resize(fin_start + static_cast<size_t>(mesh.num_vertices()), 0.0f);
+    for (const SkinMesh::Range& r : mesh.ranges) {
+      const bool fin = r.kind == PatchKind::kFin;
+      if (fin)
+        std::fill_n(stage[3].begin() + static_cast<std::ptrdiff_t>(fin_start) + r.first_vertex,
+                    r.num_vertices, 1.0f);
+      if (fin && !fins) continue;
+      std::vector<std::uint32_t>& to = cull && !fin ? closed : open;
+      const auto first = mesh.indices.begin() + r.first_index;
+      for (auto it = first; it != first + r.num_indices; ++it) to.push_back(base + *it);
+    }
+  }
+
+  // Uploads the staged skins (and empties the stage): the closed list, then the open one.
+  void UploadSkins() {
     glBindVertexArray(skin_vao);
-    auto stream = [](GLuint vbo, const std::vector<float>& data) {
-      glBindBuffer(GL_ARRAY_BUFFER, vbo);
-      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)),
-                   data.data(), GL_STREAM_DRAW);
-    };
-    stream(skin_vbo[0], mesh.positions);
-    stream(skin_vbo[1], mesh.normals);
-    if (fin_attr.size() != static_cast<size_t>(mesh.num_vertices())) {
-      // Static per topology: uvs, the fin flag and the index lists.
-      stream(skin_vbo[2], mesh.uvs);
-      fin_attr.assign(static_cast<size_t>(mesh.num_vertices()), 0.0f);
-      fin_free_indices.clear();
-      for (const SkinMesh::Range& r : mesh.ranges) {
-        if (r.kind == PatchKind::kFin)
-          std::fill_n(fin_attr.begin() + r.first_vertex, r.num_vertices, 1.0f);
-        else
-          fin_free_indices.insert(fin_free_indices.end(), mesh.indices.begin() + r.first_index,
-                                  mesh.indices.begin() + r.first_index + r.num_indices);
-      }
-      stream(skin_vbo[3], fin_attr);
-      index_count = 0;  // force the index upload below
+    for (int a = 0; a < 4; ++a) {
+      glBindBuffer(GL_ARRAY_BUFFER, skin_vbo[a]);
+      glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(stage[a].size() * sizeof(float)),
+                   stage[a].data(), GL_STREAM_DRAW);
+      stage[a].clear();
     }
-    const std::vector<std::uint32_t>& idx = fins ? mesh.indices : fin_free_indices;
+    closed_count = closed.size();
+    open_count = open.size();
+    closed.insert(closed.end(), open.begin(), open.end());
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, skin_ibo);
-    if (idx.size() != index_count) {
-      glBufferData(GL_ELEMENT_ARRAY_BUFFER,
-                   static_cast<GLsizeiptr>(idx.size() * sizeof(std::uint32_t)), idx.data(),
-                   GL_STATIC_DRAW);
-      index_count = idx.size();
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(closed.size() * sizeof(std::uint32_t)), closed.data(),
+                 GL_STREAM_DRAW);
+    closed.clear();
+    open.clear();
+  }
+
+  // Draws the uploaded skins: the closed list with back faces culled, then the open list.
+  void DrawUploadedSkins() {
+    if (closed_count > 0) {
+      glEnable(GL_CULL_FACE);
+      glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(closed_count), GL_UNSIGNED_INT, nullptr);
+      glDisable(GL_CULL_FACE);
     }
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(open_count), GL_UNSIGNED_INT,
+                   reinterpret_cast<void*>(closed_count * sizeof(std::uint32_t)));
   }
 
   void Line(const Vec3& a, const Vec3& b, const std::array<float, 4>& c) {
@@ -222,6 +243,119 @@ struct Renderer::Impl {
                  lines.data(), GL_STREAM_DRAW);
     glDrawArrays(mode, 0, static_cast<GLsizei>(lines.size() / 7));
     lines.clear();
+  }
+
+  // The water's vertical gradient over the whole viewport (no depth test).
+  void DrawBackground() {
+    glDisable(GL_DEPTH_TEST);
+    glUseProgram(background_program);
+    glUniform3fv(glGetUniformLocation(background_program, "u_top"), 1, kWaterTop.data());
+    glUniform3fv(glGetUniformLocation(background_program, "u_bottom"), 1, kWaterBottom.data());
+    glBindVertexArray(empty_vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+  }
+
+  // View-projection, eye and fog of the camera into the skin and line programs; aspect is
+  // width / height, L the body length (length units).
+  void SetCamera(const Camera& camera, double aspect, double L) {
+    const double distance = (camera.eye - camera.target).norm();
+    const std::array<float, 16> vp =
+        ViewProjection(camera, aspect, 0.02 * distance, 50.0 * distance + 10 * L);
+    const std::array<float, 3> eye{static_cast<float>(camera.eye.x()),
+                                   static_cast<float>(camera.eye.y()),
+                                   static_cast<float>(camera.eye.z())};
+    // Fog: half the light is lost over about 4 camera distances.
+    const auto fog_density = static_cast<float>(0.17 / std::max(distance, 1e-9));
+    for (GLuint p : {skin_program, line_program}) {
+      glUseProgram(p);
+      glUniformMatrix4fv(glGetUniformLocation(p, "u_vp"), 1, GL_FALSE, vp.data());
+      glUniform3fv(glGetUniformLocation(p, "u_eye"), 1, eye.data());
+      glUniform3fv(glGetUniformLocation(p, "u_fog"), 1, kFog.data());
+      glUniform1f(glGetUniformLocation(p, "u_fog_density"), fog_density);
+    }
+  }
+
+  // Floor grid at height y: one body length L per square around the point looked at, at least
+  // 12 squares each way and as many as the camera is body lengths away (a school's view).
+  void DrawFloor(const Camera& camera, double y, double L) {
+    const double cx = std::round(camera.target.x() / L) * L,
+                 cz = std::round(camera.target.z() / L) * L;
+    const double distance_bl = (camera.eye - camera.target).norm() / L;
+    const int n = std::max(12, static_cast<int>(std::ceil(std::min(distance_bl, 500.0))));
+    const std::array<float, 4> grid{0.35f, 0.55f, 0.6f, 1.0f};
+    for (int k = -n; k <= n; ++k) {
+      Line(Vec3(cx + k * L, y, cz - n * L), Vec3(cx + k * L, y, cz + n * L), grid);
+      Line(Vec3(cx - n * L, y, cz + k * L), Vec3(cx + n * L, y, cz + k * L), grid);
+    }
+    FlushLines(GL_LINES, 1.0f);
+  }
+
+  // Every fish's trail of the centre of mass, and its shadow line on the floor.
+  void DrawTrails(const Frame& frame) {
+    for (const FishFrame& f : frame.fish) {
+      if (f.trail == nullptr || f.trail->size() < 2) continue;
+      const std::vector<Vec3>& t = *f.trail;
+      for (size_t i = 1; i < t.size(); ++i) {
+        Line(t[i - 1], t[i], {1.0f, 0.85f, 0.3f, 1.0f});
+        Line(Vec3(t[i - 1].x(), frame.floor_y, t[i - 1].z()),
+             Vec3(t[i].x(), frame.floor_y, t[i].z()), {0.9f, 0.7f, 0.25f, 1.0f});
+      }
+    }
+    FlushLines(GL_LINES, 1.0f);
+  }
+
+  // Every fish's skin: one buffer, one draw call (two with culling). One fish is drawn as
+  // before fishsim drew many: every triangle, in patch order, no culling (the golden picture).
+  // Several fish cull the back faces of the closed body and caudal skin, which are hidden by
+  // its front faces: on llvmpipe that halves the triangles binned (README "Many fish").
+  void DrawSkins(const Frame& frame, const DrawOptions& options) {
+    const bool cull = frame.fish.size() > 1 && !options.wireframe;
+    for (const FishFrame& f : frame.fish)
+      if (f.skin != nullptr) StageSkin(*f.skin, options.fins, cull);
+    if (stage[0].empty()) return;
+    UploadSkins();
+    SkinState(options);
+    DrawUploadedSkins();
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  }
+
+  void SkinState(const DrawOptions& options) {
+    glUseProgram(skin_program);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glUniform1i(glGetUniformLocation(skin_program, "u_texture"), 0);
+    glUniform1i(glGetUniformLocation(skin_program, "u_textured"), options.texture ? 1 : 0);
+    glUniform1f(glGetUniformLocation(skin_program, "u_fin_tint"),
+                options.fin_tint || !options.texture ? 0.75f : 0.0f);
+    glBindVertexArray(skin_vao);
+    if (options.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  }
+
+  // Overlay over the skins: every fish's units by class (cross grey, other green, muscles blue
+  // -> red with activation), then every fish's nodes; height sizes the points (pixels).
+  void DrawOverlay(const Frame& frame, int height) {
+    glDisable(GL_DEPTH_TEST);
+    for (const FishFrame& f : frame.fish) StageUnits(*f.model, *f.state);
+    FlushLines(GL_LINES, 1.0f);
+    glEnable(GL_PROGRAM_POINT_SIZE);
+    for (const FishFrame& f : frame.fish)
+      for (Eigen::Index i = 0; i < f.state->positions.rows(); ++i)
+        Point(f.state->positions.row(i).transpose(), {1.0f, 1.0f, 0.9f, 1.0f});
+    FlushLines(GL_POINTS, std::max(3.0f, static_cast<float>(height) / 150.0f));
+    glEnable(GL_DEPTH_TEST);
+  }
+
+  void StageUnits(const sim::FishModel& model, const sim::FishState& state) {
+    std::vector<double> unit_activation(model.units.size(), -1.0);
+    for (const sim::Muscle& mu : model.muscles)
+      unit_activation[static_cast<size_t>(mu.unit)] = state.activation.at(mu.segment, mu.side);
+    for (size_t u = 0; u < model.units.size(); ++u) {
+      const sim::Unit& unit = model.units[u];
+      std::array<float, 4> c{0.6f, 0.6f, 0.6f, 1.0f};
+      if (unit.unit_class == sim::UnitClass::kOther) c = {0.45f, 0.85f, 0.5f, 1.0f};
+      if (unit.unit_class == sim::UnitClass::kMuscle) c = ActivationColor(unit_activation[u]);
+      Line(state.positions.row(unit.i).transpose(), state.positions.row(unit.j).transpose(), c);
+    }
   }
 };
 
@@ -299,102 +433,19 @@ void Renderer::SetTexture(const Image& texture) {
 void Renderer::Draw(const Frame& frame, const Camera& camera, const DrawOptions& options, int width,
                     int height) {
   Impl& m = *impl_;
-  const sim::FishModel& model = *frame.model;
-  const sim::FishState& state = *frame.state;
-  const double L = model.body_length;
+  if (frame.fish.empty()) return;
+  const double L = frame.fish.front().model->body_length;
   glViewport(0, 0, width, height);
   glClearColor(kFog[0], kFog[1], kFog[2], 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-
-  // Background.
-  glDisable(GL_DEPTH_TEST);
-  glUseProgram(m.background_program);
-  glUniform3fv(glGetUniformLocation(m.background_program, "u_top"), 1, kWaterTop.data());
-  glUniform3fv(glGetUniformLocation(m.background_program, "u_bottom"), 1, kWaterBottom.data());
-  glBindVertexArray(m.empty_vao);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
+  m.DrawBackground();
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
-
-  const double distance = (camera.eye - camera.target).norm();
-  const std::array<float, 16> vp = ViewProjection(camera, static_cast<double>(width) / height,
-                                                  0.02 * distance, 50.0 * distance + 10 * L);
-  const std::array<float, 3> eye{static_cast<float>(camera.eye.x()),
-                                 static_cast<float>(camera.eye.y()),
-                                 static_cast<float>(camera.eye.z())};
-  // Fog: half the light is lost over about 4 camera distances.
-  const auto fog_density = static_cast<float>(0.17 / std::max(distance, 1e-9));
-  for (GLuint p : {m.skin_program, m.line_program}) {
-    glUseProgram(p);
-    glUniformMatrix4fv(glGetUniformLocation(p, "u_vp"), 1, GL_FALSE, vp.data());
-    glUniform3fv(glGetUniformLocation(p, "u_eye"), 1, eye.data());
-    glUniform3fv(glGetUniformLocation(p, "u_fog"), 1, kFog.data());
-    glUniform1f(glGetUniformLocation(p, "u_fog_density"), fog_density);
-  }
-
-  // Floor grid: one body length per square around the point looked at.
-  if (options.floor) {
-    const double cx = std::round(camera.target.x() / L) * L,
-                 cz = std::round(camera.target.z() / L) * L;
-    const int n = 12;
-    const std::array<float, 4> grid{0.35f, 0.55f, 0.6f, 1.0f};
-    for (int k = -n; k <= n; ++k) {
-      m.Line(Vec3(cx + k * L, frame.floor_y, cz - n * L),
-             Vec3(cx + k * L, frame.floor_y, cz + n * L), grid);
-      m.Line(Vec3(cx - n * L, frame.floor_y, cz + k * L),
-             Vec3(cx + n * L, frame.floor_y, cz + k * L), grid);
-    }
-    m.FlushLines(GL_LINES, 1.0f);
-  }
-
-  // Trail of the centre of mass, and its shadow line on the floor.
-  if (options.trail && frame.trail != nullptr && frame.trail->size() >= 2) {
-    const std::vector<Vec3>& t = *frame.trail;
-    for (size_t i = 1; i < t.size(); ++i) {
-      m.Line(t[i - 1], t[i], {1.0f, 0.85f, 0.3f, 1.0f});
-      m.Line(Vec3(t[i - 1].x(), frame.floor_y, t[i - 1].z()),
-             Vec3(t[i].x(), frame.floor_y, t[i].z()), {0.9f, 0.7f, 0.25f, 1.0f});
-    }
-    m.FlushLines(GL_LINES, 1.0f);
-  }
-
-  // Skin.
-  if (options.skin && frame.skin != nullptr) {
-    m.UploadSkin(*frame.skin, options.fins);
-    glUseProgram(m.skin_program);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, m.texture);
-    glUniform1i(glGetUniformLocation(m.skin_program, "u_texture"), 0);
-    glUniform1i(glGetUniformLocation(m.skin_program, "u_textured"), options.texture ? 1 : 0);
-    glUniform1f(glGetUniformLocation(m.skin_program, "u_fin_tint"),
-                options.fin_tint || !options.texture ? 0.75f : 0.0f);
-    glBindVertexArray(m.skin_vao);
-    if (options.wireframe) glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
-    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(m.index_count), GL_UNSIGNED_INT, nullptr);
-    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-  }
-
-  // Overlay: units by class (cross grey, other green, muscles blue -> red with activation) and
-  // nodes, drawn over the skin.
-  if (options.nodes) {
-    glDisable(GL_DEPTH_TEST);
-    std::vector<double> unit_activation(model.units.size(), -1.0);
-    for (const sim::Muscle& mu : model.muscles)
-      unit_activation[static_cast<size_t>(mu.unit)] = state.activation.at(mu.segment, mu.side);
-    for (size_t u = 0; u < model.units.size(); ++u) {
-      const sim::Unit& unit = model.units[u];
-      std::array<float, 4> c{0.6f, 0.6f, 0.6f, 1.0f};
-      if (unit.unit_class == sim::UnitClass::kOther) c = {0.45f, 0.85f, 0.5f, 1.0f};
-      if (unit.unit_class == sim::UnitClass::kMuscle) c = ActivationColor(unit_activation[u]);
-      m.Line(state.positions.row(unit.i).transpose(), state.positions.row(unit.j).transpose(), c);
-    }
-    m.FlushLines(GL_LINES, 1.0f);
-    glEnable(GL_PROGRAM_POINT_SIZE);
-    for (Eigen::Index i = 0; i < state.positions.rows(); ++i)
-      m.Point(state.positions.row(i).transpose(), {1.0f, 1.0f, 0.9f, 1.0f});
-    m.FlushLines(GL_POINTS, std::max(3.0f, static_cast<float>(height) / 150.0f));
-    glEnable(GL_DEPTH_TEST);
-  }
+  m.SetCamera(camera, static_cast<double>(width) / height, L);
+  if (options.floor) m.DrawFloor(camera, frame.floor_y, L);
+  if (options.trail) m.DrawTrails(frame);
+  if (options.skin) m.DrawSkins(frame, options);
+  if (options.nodes) m.DrawOverlay(frame, height);
   glBindVertexArray(0);
 }
 

@@ -42,6 +42,21 @@ Camera ViewCamera(ViewMode view, const Vec3& focus, double yaw_rad, double body_
 /// elevation (radians, positive from above), distance (length units).
 Camera OrbitCamera(const Vec3& focus, double azimuth_rad, double elevation_rad, double distance);
 
+/// The distance from a sphere's centre at which a camera with vertical field of view fov_y_deg
+/// (0-180) and viewport aspect (width / height, > 0) just sees the whole sphere of radius
+/// (length units, >= 0) in both directions: radius / sin(half the narrower field of view).
+double FitDistance(double radius, double aspect, double fov_y_deg = 35);
+
+/// False when a sphere (centre, radius in length units) lies wholly outside the camera's view
+/// (left, right, top, bottom or behind the eye) for a viewport aspect (width / height);
+/// conservative: true may still mean outside near a corner.
+bool SphereInView(const Camera& camera, double aspect, const Vec3& center, double radius);
+
+/// How many pixels a length (length units) at point spans on a viewport height_px tall, seen
+/// square-on from the camera (perspective: proportional to 1 / the distance along the view
+/// direction, which is clamped to at least 1e-6 of the camera's distance to its target).
+double ProjectedSizePx(const Camera& camera, int height_px, const Vec3& point, double length);
+
 /// Column-major 4 x 4 view-projection matrix of a camera for a viewport aspect (width / height),
 /// with near and far planes in length units.
 std::array<float, 16> ViewProjection(const Camera& camera, double aspect, double near_plane,

@@ -27,6 +27,8 @@ struct SkinMesh {
   std::vector<float> uvs;              ///< Texture coordinates s, t in [0, 1] per vertex.
   std::vector<std::uint32_t> indices;  ///< Triangles, counter-clockwise seen from the normal side.
   std::vector<Range> ranges;           ///< One per patch, in layout order.
+  int steps_u = 0;                     ///< Grid steps along u the triangles are for (0: none).
+  int steps_v = 0;                     ///< Grid steps along v the triangles are for (0: none).
 
   /// Number of vertices.
   int num_vertices() const { return static_cast<int>(positions.size() / 3); }
@@ -43,7 +45,8 @@ class SkinTessellator {
                   int steps_v = 20);
 
   /// Re-evaluates every patch for these node positions (one row per node) into mesh: positions
-  /// and normals change, uvs and indices are those of the first call.
+  /// and normals change; uvs are this tessellator's; indices and ranges are made when mesh is
+  /// new or was last filled at another tessellation, and kept otherwise.
   void Update(const sim::NodeMatrix& nodes, SkinMesh* mesh) const;
 
   /// The control nets for these node positions, one per patch (for drawing the nets).

@@ -1,9 +1,18 @@
 #pragma once
 /// \file
-/// OpenGL 3.3 core drawing of one fish: the lit, textured skin (or its wireframe), an overlay of
+/// OpenGL 3.3 core drawing of fish: the lit, textured skins (or their wireframes), an overlay of
 /// nodes and units (coloured by class; muscles by activation), a water-tinted background with a
-/// fogged floor grid, and the trail of the path swum. Needs a current 3.3 core context (an
+/// fogged floor grid, and the trails of the paths swum. Needs a current 3.3 core context (an
 /// EglContext headless, or a window's).
+///
+/// Many fish (decision, measured in README "Many fish"): every fish's skin is copied into one
+/// vertex buffer (positions, normals, texture coordinates, fin flags; the triangle indices offset
+/// by each skin's first vertex) and drawn with one glDrawElements (two: the closed skin with
+/// its back faces culled, then the fins). Uploading and drawing each skin on its own (its
+/// buffers and draw calls per fish) gives the same picture and measured 3-4 times slower on
+/// llvmpipe for 100 small fish (61-91 ms against 16-22 ms a frame, 1280x720); instancing does
+/// not fit, since each fish's mesh is its own deformed surface (and fish may have different
+/// bodies and tessellations). One fish is drawn exactly as before (no culling, one call).
 
 #include <cstdint>
 #include <memory>
@@ -32,13 +41,20 @@ struct DrawOptions {
   bool floor = true;   ///< The floor grid, one body length per square.
 };
 
-/// One frame's content.
-struct Frame {
+/// One fish of a frame. The pointers are borrowed for the Draw call only.
+struct FishFrame {
   const sim::FishModel* model = nullptr;     ///< The fish (units, classes, muscles).
   const sim::FishState* state = nullptr;     ///< Node positions and muscle activations.
-  const SkinMesh* skin = nullptr;            ///< The skin tessellated for state.
-  const std::vector<Vec3>* trail = nullptr;  ///< Points of the path (may be null).
-  double floor_y = 0.0;                      ///< Height of the floor grid, length units.
+  const SkinMesh* skin = nullptr;            ///< Its skin tessellated for state (null: none).
+  const std::vector<Vec3>* trail = nullptr;  ///< Points of its path (may be null).
+};
+
+/// One frame's content: every fish over one background and one floor.
+struct Frame {
+  /// The fish (at least one), drawn in this order; the first one's body length sizes the
+  /// floor grid's squares.
+  std::vector<FishFrame> fish;
+  double floor_y = 0.0;  ///< Height of the floor grid, length units.
 };
 
 /// Draws frames. Create after the context is current; destroy before the context goes.
@@ -52,7 +68,8 @@ class Renderer {
 
   /// Replaces the skin texture.
   void SetTexture(const Image& texture);
-  /// Draws into the bound framebuffer, viewport width x height pixels.
+  /// Draws into the bound framebuffer, viewport width x height pixels: clears it, the
+  /// background and the floor once, then every fish's trail, skin and overlay.
   void Draw(const Frame& frame, const Camera& camera, const DrawOptions& options, int width,
             int height);
 
