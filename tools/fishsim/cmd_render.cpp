@@ -218,7 +218,8 @@ int Run(RenderArgs& a) {
     const std::string failure = sim.AdvanceTo(t);
     if (!failure.empty()) return diverged(failure);
     target->Bind();
-    painter->Paint(sim, painter->ViewCamera(sim), a.display.width, a.display.height);
+    const fish::render::Camera camera = painter->ViewCamera(sim);
+    painter->Paint(sim, camera, a.display.width, a.display.height);
     auto w = fish::render::WritePng(a.png, target->ReadImage());
     if (!w.ok()) {
       std::cerr << "fishsim render: --png " << w.error().message << "\n";
@@ -228,7 +229,9 @@ int Run(RenderArgs& a) {
               << "x" << a.display.height << ", view " << a.display.view << ")\n";
     if (sim.size() > 1)
       std::cout << "png: " << sim.size() << " fish, " << painter->fish_drawn() << " in view, "
-                << painter->triangles() << " skin triangles\n";
+                << painter->triangles() << " skin triangles, camera "
+                << (camera.eye - camera.target).norm() / sim.model().body_length
+                << " body lengths from the centre\n";
   }
 
   if (!a.plot.empty()) {
