@@ -54,7 +54,7 @@ void AddDisplayOptions(CLI::App* cmd, DisplayOptions& o) {
   cmd->add_flag("--nodes", o.nodes,
                 "overlay the nodes and units (cross grey, other green, muscles blue to red by "
                 "activation)");
-  cmd->add_flag("--trail", o.trail, "draw the path of the centre of mass");
+  cmd->add_flag("--trail", o.trail, "draw the path of the centre of mass (of every fish)");
 }
 
 bool ResolveDisplayOptions(DisplayOptions& o, const char* command) {

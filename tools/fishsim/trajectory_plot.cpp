@@ -158,16 +158,17 @@ void DrawTitle(Image& im, const PlotFrame& f, const LiveSim& sim, const std::str
   else
     std::snprintf(title, sizeof title,
                   "%s, %.1f s: centre-of-mass paths of %d fish from above (body lengths; x right, "
-                  "-z up); ticks and turns of fish 0",
+                  "-z up)",
                   name.c_str(), sim.state().time, sim.size());
   Text(im, f.margin, 6, title, text_scale, {30, 30, 40});
   int lx = f.margin;
   const int ly = 6 + 12 * text_scale;
-  std::vector<std::pair<const char*, Rgb>> legend = {{sim.size() == 1 ? "path" : "fish 0", kPath},
-                                                     {"start", kStart},
-                                                     {"heading, every 1 s", kTick},
-                                                     {"turn start", kTurnStart},
-                                                     {"turn end", kTurnEnd}};
+  std::vector<std::pair<const char*, Rgb>> legend = {
+      {sim.size() == 1 ? "path" : "fish 0", kPath},
+      {"start", kStart},
+      {sim.size() == 1 ? "heading, every 1 s" : "fish 0's heading, every 1 s", kTick},
+      {"turn start", kTurnStart},
+      {"turn end", kTurnEnd}};
   if (sim.size() > 1) legend.insert(legend.begin() + 1, {"other fish", kOthers[0]});
   for (auto [entry, colour] : legend) {
     Text(im, lx, ly, entry, text_scale, colour);
