@@ -36,6 +36,22 @@ void Feed(BeatMeter& m, double f, double a, Speed speed, double dt, double t_end
   }
 }
 
+// A fish swimming along +x at 1 length unit / s with the given tail offset(t), sampled every
+// 1 ms for t_end seconds, swimming when swimming(t).
+template <typename Offset, typename Swimming>
+void FeedOffset(BeatMeter& m, Offset offset, double t_end, Swimming swimming) {
+  for (int k = 1; k * 1e-3 <= t_end + 1e-12; ++k) {
+    GaitSample s;
+    s.t = k * 1e-3;
+    s.swimming = swimming(s.t);
+    s.tail_offset = offset(s.t);
+    s.com = sim::Vec3(s.t, 0, 0);
+    s.tail_tip = s.com;
+    m.Observe(s);
+  }
+}
+const auto kAlways = [](double) { return true; };
+
 TEST(BeatMeter, MeasuresASteadyBeatExactly) {
   BeatMeter m;
   Feed(
@@ -72,19 +88,13 @@ TEST(BeatMeter, FollowsABeatThatShrinksAfterABiasedStart) {
   // A start transient (offset -1, amplitude 3, decaying) then a beat of amplitude 0.06: every
   // swing is counted (a crossing level fixed by the first beats would never be reached again).
   BeatMeter m(0.01);
-  double x = 0;
-  for (int k = 1; k <= 20000; ++k) {
-    const double t = k * 1e-3;
-    x += 1e-3;
-    const double fade = std::exp(-2 * t);
-    GaitSample s;
-    s.t = t;
-    s.swimming = true;
-    s.tail_offset = -fade + (0.06 + 3 * fade) * std::sin(2 * kPi * 0.93 * t);
-    s.com = sim::Vec3(x, 0, 0);
-    s.tail_tip = s.com;
-    m.Observe(s);
-  }
+  FeedOffset(
+      m,
+      [](double t) {
+        const double fade = std::exp(-2 * t);
+        return -fade + (0.06 + 3 * fade) * std::sin(2 * kPi * 0.93 * t);
+      },
+      20.0, kAlways);
   // The speed is steady from the start, so the window holds every beat: 18.6 cycles in 20 s,
   // less the part before the first crossing.
   const StretchFigures g = m.Longest();
@@ -97,17 +107,8 @@ TEST(BeatMeter, FollowsABeatThatShrinksAfterABiasedStart) {
 TEST(BeatMeter, ATailBeatingAboutABiasIsMeasured) {
   // 0.5 + 0.3 sin(2 pi 2 t): the offset never goes below zero.
   BeatMeter m(0.01);
-  double x = 0;
-  for (int k = 1; k <= 5000; ++k) {
-    const double t = k * 1e-3;
-    x += 1e-3;
-    GaitSample s;
-    s.t = t;
-    s.swimming = true;
-    s.tail_offset = 0.5 + 0.3 * std::sin(2 * kPi * 2 * t);
-    s.com = sim::Vec3(x, 0, 0);
-    m.Observe(s);
-  }
+  FeedOffset(
+      m, [](double t) { return 0.5 + 0.3 * std::sin(2 * kPi * 2 * t); }, 5.0, kAlways);
   EXPECT_NEAR(m.Longest().frequency_hz, 2.0, 1e-6);
   EXPECT_NEAR(m.Longest().peak_to_peak, 0.6, 1e-4);
 }
