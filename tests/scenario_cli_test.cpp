@@ -291,6 +291,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"SwimmerFishFileMissing",
                 ReplaceLine(8, "output: {}\nswimmers: [{fish: nowhere.yaml}]"), 9,
                 "fish file 'nowhere.yaml' not found"},
+        // A quoted number is a string; a key missing its unit suffix gets the suffixed name.
+        BadCase{"QuotedNumber", ReplaceLine(2, "simulation: {dt: 0.002, duration: \"2\"}"), 2,
+                "must be a number, not the quoted string \"2\""},
+        BadCase{"QuotedInteger", ReplaceLine(8, "output: {every: '10'}"), 8,
+                "must be an integer, not the quoted string \"10\""},
+        BadCase{"SetKeyWithoutItsUnit", kGood, 0,
+                "--set controller.phase_lag=90: unknown key 'phase_lag' in controller (did you "
+                "mean 'phase_lag_deg'?)",
+                "--set controller.phase_lag=90"},
         BadCase{"SetIntoFishFile", kGood, 0,
                 "--set fish.classes.cross.stiffness=-5: classes.cross.stiffness must be in [0",
                 "--set fish.classes.cross.stiffness=-5"}),

@@ -66,6 +66,13 @@ MapReader::MapReader(const Doc& doc, const YAML::Node& node, std::string what,
         best = k;
       }
     }
+    // A valid key that begins with the word given (phase_lag -> phase_lag_deg: a unit left off).
+    if (best.empty())
+      for (const std::string& k : keys_)
+        if (k.size() > key.size() && k.compare(0, key.size(), key) == 0) {
+          best = k;
+          break;
+        }
     std::string msg = "unknown key '" + key + "' in " + what_;
     if (!best.empty()) {
       msg += " (did you mean '" + best + "'?)";
@@ -107,6 +114,10 @@ void MapReader::Done() const {
 double ReadNumber(const Doc& doc, const YAML::Node& node, const std::string& what, double lo,
                   double hi, bool open_lo, bool open_hi) {
   if (!node.IsScalar()) doc.Fail(node, what + " must be a number");
+  // A quoted scalar is a string in YAML ("20"), even when its text reads as a number.
+  if (node.Tag() == "!")
+    doc.Fail(node, what + " must be a number, not the quoted string \"" + node.Scalar() +
+                       "\" (write it without quotes)");
   double v = 0;
   try {
     v = node.as<double>();
@@ -127,6 +138,9 @@ double ReadNumber(const Doc& doc, const YAML::Node& node, const std::string& wha
 
 int ReadInt(const Doc& doc, const YAML::Node& node, const std::string& what, int lo, int hi) {
   if (!node.IsScalar()) doc.Fail(node, what + " must be an integer");
+  if (node.Tag() == "!")
+    doc.Fail(node, what + " must be an integer, not the quoted string \"" + node.Scalar() +
+                       "\" (write it without quotes)");
   long long v = 0;
   try {
     v = node.as<long long>();
@@ -142,6 +156,9 @@ int ReadInt(const Doc& doc, const YAML::Node& node, const std::string& what, int
 std::int64_t ReadWholeNumber(const Doc& doc, const YAML::Node& node, const std::string& what,
                              std::int64_t lo, std::int64_t hi) {
   if (!node.IsScalar()) doc.Fail(node, what + " must be an integer");
+  if (node.Tag() == "!")
+    doc.Fail(node, what + " must be an integer, not the quoted string \"" + node.Scalar() +
+                       "\" (write it without quotes)");
   auto out_of_range = [&] {
     doc.Fail(node, what + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) +
                        "] (got " + node.Scalar() + ")");
