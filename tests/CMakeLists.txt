@@ -26,7 +26,8 @@ fish_test(pectoral_fin_test)
 # CLI tests drive the real executable.
 add_executable(cli_test cli_test.cpp)
 target_link_libraries(cli_test PRIVATE GTest::gtest_main fish_warnings)
-target_compile_definitions(cli_test PRIVATE FISHSIM_EXE="$<TARGET_FILE:fishsim>")
+target_compile_definitions(cli_test PRIVATE FISHSIM_EXE="$<TARGET_FILE:fishsim>"
+                                            FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_include_directories(cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(cli_test fishsim)
 gtest_discover_tests(cli_test DISCOVERY_TIMEOUT 60)

@@ -26,7 +26,7 @@ Output Exec(const std::string& args) {
 TEST(Cli, HelpListsTheSubcommands) {
   const Output r = Exec("--help");
   EXPECT_EQ(r.status, 0);
-  for (const char* s : {"info", "swim", "stable-dt", "Exit status"})
+  for (const char* s : {"info", "swim", "stable-dt", "bench", "Exit status"})
     EXPECT_NE(r.out.find(s), std::string::npos) << s;
 }
 
@@ -65,6 +65,28 @@ TEST(Cli, SwimThatDivergesExitsThree) {
   EXPECT_EQ(r.status, 3) << r.out;
   EXPECT_NE(r.out.find("\"complete\": false"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("diverged"), std::string::npos) << r.out;
+}
+
+// fishsim bench: every key of its JSON, and a figure consistent with the others.
+TEST(Cli, BenchJsonHasItsKeys) {
+  for (const std::string& args :
+       {std::string("bench --json --seconds 0.05"),
+        "bench " + std::string(FISH_SOURCE_DIR) +
+            "/config/scenarios/tu_cruise.yaml --fish 3 --threads 2 --seconds 0.05 --json"}) {
+    const Output r = Exec(args);
+    ASSERT_EQ(r.status, 0) << r.out;
+    for (const char* k : {"\"fish\"", "\"threads\"", "\"integrator\"", "\"water_model\"", "\"dt\"",
+                          "\"steps_per_s\"", "\"fish_steps_per_s\"", "\"ns_per_fish_step\"",
+                          "\"realtime_factor\"", "\"peak_rss_kb\"", "\"bytes_per_fish\""})
+      EXPECT_NE(r.out.find(k), std::string::npos) << k << " in " << r.out;
+  }
+  const Output three = Exec("bench " + std::string(FISH_SOURCE_DIR) +
+                            "/config/scenarios/tu_cruise.yaml --fish 3 --threads 2 --seconds 0.05 "
+                            "--json");
+  EXPECT_NE(three.out.find("\"fish\": 3"), std::string::npos) << three.out;
+  EXPECT_NE(three.out.find("\"threads\": 2"), std::string::npos) << three.out;
+  EXPECT_EQ(Exec("bench /nowhere.yaml").status, 2);
+  EXPECT_EQ(Exec("bench --fish 0").status, 2);
 }
 
 TEST(Cli, BadOptionValuesExitTwo) {

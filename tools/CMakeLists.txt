@@ -12,6 +12,7 @@ add_executable(fishsim
   fishsim/demo_swim.cpp
   fishsim/cmd_run.cpp
   fishsim/cmd_gait_table.cpp
+  fishsim/cmd_bench.cpp
   fishsim/cmd_compare.cpp
   fishsim/csv_compare.cpp
   fishsim/live_sim.cpp

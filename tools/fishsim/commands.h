@@ -19,5 +19,6 @@ void RegisterGaitTable(CLI::App& app, int* exit_code);
 void RegisterCompare(CLI::App& app, int* exit_code);
 void RegisterRender(CLI::App& app, int* exit_code);
 void RegisterView(CLI::App& app, int* exit_code);
+void RegisterBench(CLI::App& app, int* exit_code);
 
 }  // namespace fishsim

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   fishsim::RegisterCompare(app, &exit_code);
   fishsim::RegisterRender(app, &exit_code);
   fishsim::RegisterView(app, &exit_code);
+  fishsim::RegisterBench(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
