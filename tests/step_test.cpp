@@ -15,19 +15,10 @@
 #include "fish/sim/metrics.h"
 #include "fish/sim/sine_drive.h"
 #include "fish/sim/unit_force.h"
+#include "malloc_counter.h"  // counts every heap allocation of this binary
 #include "test_fish.h"
 
-// Count every heap allocation made by this test binary.
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+using fish::testing::g_allocations;
 
 namespace fish::sim {
 namespace {
@@ -89,6 +80,12 @@ TEST(Step, SemiImplicitSolvesTusSystemAsWrittenInSectionF) {
 }
 
 TEST(Step, AllocatesNoHeapMemory) {
+  // The counter sees Eigen's allocations (through malloc), not only operator new's.
+  {
+    const long before = g_allocations.load();
+    Eigen::VectorXd v = Eigen::VectorXd::Random(100);
+    EXPECT_GT(g_allocations.load(), before) << v.sum();
+  }
   const FishModel m = testing::DefaultModel();
   for (Integrator integ : {Integrator::kSemiImplicit, Integrator::kSymplectic})
     for (int variant = 0; variant < 3; ++variant) {

@@ -20,6 +20,7 @@
 #include "fish/world/checkpoint.h"
 #include "fish/world/run.h"
 #include "fish/world/summary.h"
+#include "malloc_counter.h"  // counts every heap allocation of this binary
 
 namespace fish::world {
 namespace {
@@ -155,6 +156,18 @@ long PeakRssKb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
   return u.ru_maxrss;
+}
+
+TEST(World, ASwimmingWorldStepAllocatesNothing) {
+  // Three fish (Tu's water; Lighthill's with the fins), swimming: after the first steps a world
+  // step, with its controllers, fins and meters, makes no heap allocation at all.
+  for (const char* scenario : {"tu_cruise.yaml", "cruise.yaml"}) {
+    World w = Make(Swimmers(Load(scenario), 3));
+    for (int k = 0; k < 100; ++k) ASSERT_TRUE(w.Step().ok());
+    const long before = fish::testing::g_allocations.load();
+    for (int k = 0; k < 500; ++k) ASSERT_TRUE(w.Step().ok());
+    EXPECT_EQ(fish::testing::g_allocations.load(), before) << scenario;
+  }
 }
 
 TEST(World, MemoryDoesNotGrowWithSimulatedTime) {
