@@ -16,8 +16,16 @@ void* __libc_realloc(void* p, std::size_t size);
 namespace fish::testing {
 /// Heap allocations so far (malloc, calloc, realloc).
 inline std::atomic<long> g_allocations{0};
+/// Whether allocations are counted: not under AddressSanitizer, which owns malloc itself (tests
+/// of allocation skip there).
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kCountingAllocations = false;
+#else
+inline constexpr bool kCountingAllocations = true;
+#endif
 }  // namespace fish::testing
 
+#if !defined(__SANITIZE_ADDRESS__)
 extern "C" {
 void* malloc(std::size_t size) {
   fish::testing::g_allocations.fetch_add(1, std::memory_order_relaxed);
@@ -32,3 +40,4 @@ void* realloc(void* p, std::size_t size) {
   return __libc_realloc(p, size);
 }
 }
+#endif

@@ -80,6 +80,7 @@ TEST(Step, SemiImplicitSolvesTusSystemAsWrittenInSectionF) {
 }
 
 TEST(Step, AllocatesNoHeapMemory) {
+  if (!fish::testing::kCountingAllocations) GTEST_SKIP() << "allocations are not counted here";
   // The counter sees Eigen's allocations (through malloc), not only operator new's.
   {
     const long before = g_allocations.load();

@@ -159,6 +159,7 @@ long PeakRssKb() {
 }
 
 TEST(World, ASwimmingWorldStepAllocatesNothing) {
+  if (!fish::testing::kCountingAllocations) GTEST_SKIP() << "allocations are not counted here";
   // Three fish (Tu's water; Lighthill's with the fins), swimming: after the first steps a world
   // step, with its controllers, fins and meters, makes no heap allocation at all.
   for (const char* scenario : {"tu_cruise.yaml", "cruise.yaml"}) {
