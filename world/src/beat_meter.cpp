@@ -12,10 +12,10 @@ using internal::Packer;
 using internal::Unpacker;
 
 void PackBeat(Packer& p, const Beat& b) {
-  p << b.t0 << b.t1 << b.x0 << b.z0 << b.x1 << b.z1 << b.peak_to_peak << b.excursion << b.mean_yaw;
+  p << b.t0 << b.t1 << b.x0 << b.z0 << b.x1 << b.z1 << b.peak_to_peak << b.excursion;
 }
 void UnpackBeat(Unpacker& u, Beat& b) {
-  u >> b.t0 >> b.t1 >> b.x0 >> b.z0 >> b.x1 >> b.z1 >> b.peak_to_peak >> b.excursion >> b.mean_yaw;
+  u >> b.t0 >> b.t1 >> b.x0 >> b.z0 >> b.x1 >> b.z1 >> b.peak_to_peak >> b.excursion;
 }
 void PackSample(Packer& p, const GaitSample& s) {
   p << s.t << s.swimming << s.tail_offset << s.com << s.tail_tip << s.yaw;
@@ -93,20 +93,15 @@ void BeatMeter::Observe(const GaitSample& s) {
       const double e = s.tail_tip.x() * open_nx_ + s.tail_tip.z() * open_nz_;
       open_min_ = open_max_ = s.tail_offset;
       open_emin_ = open_emax_ = e;
-      open_yaw_sum_ = s.yaw;
-      open_n_ = 1;
     } else if (in_beat_) {
       const double e = s.tail_tip.x() * open_nx_ + s.tail_tip.z() * open_nz_;
       open_min_ = std::min(open_min_, s.tail_offset);
       open_max_ = std::max(open_max_, s.tail_offset);
       open_emin_ = std::min(open_emin_, e);
       open_emax_ = std::max(open_emax_, e);
-      open_yaw_sum_ += s.yaw;
-      ++open_n_;
     }
   }
   prev_ = s;
-  have_prev_ = true;
 }
 
 void BeatMeter::TrackTurningPoints(double x) {
@@ -145,7 +140,6 @@ void BeatMeter::StartStretch(const GaitSample& s) {
   level_ = 0.0;
   in_beat_ = false;
   recent_count_ = 0;
-  beats_in_stretch_ = 0;
   steady_ = false;
   window_beats_ = 0;
   window_p2p_sum_ = window_exc_sum_ = 0.0;
@@ -158,8 +152,6 @@ void BeatMeter::CloseBeat(double tc, const sim::Vec3& com_c) {
   b.z1 = com_c.z();
   b.peak_to_peak = open_max_ - open_min_;
   b.excursion = open_emax_ - open_emin_;
-  b.mean_yaw = open_yaw_sum_ / static_cast<double>(open_n_);
-  ++beats_in_stretch_;
   // The recent beats, newest last.
   if (recent_count_ == kTransientBeats) {
     std::rotate(recent_.begin(), recent_.begin() + 1, recent_.end());
@@ -227,13 +219,12 @@ std::vector<double> BeatMeter::Pack() const {
   std::vector<double> v;
   Packer p(v);
   PackSample(p, prev_);
-  p << have_prev_ << in_stretch_ << stretch_start_s_ << stretch_last_s_ << stretch_samples_
-    << rising_ << extreme_ << peak_ << trough_ << have_peak_ << level_ << armed_ << in_beat_;
+  p << in_stretch_ << stretch_start_s_ << stretch_last_s_ << stretch_samples_ << rising_ << extreme_
+    << peak_ << trough_ << have_peak_ << level_ << armed_ << in_beat_;
   PackBeat(p, open_);
-  p << open_min_ << open_max_ << open_yaw_sum_ << open_emin_ << open_emax_ << open_nx_ << open_nz_
-    << open_n_ << recent_count_;
+  p << open_min_ << open_max_ << open_emin_ << open_emax_ << open_nx_ << open_nz_ << recent_count_;
   for (const Beat& b : recent_) PackBeat(p, b);
-  p << beats_in_stretch_ << steady_;
+  p << steady_;
   PackBeat(p, window_first_);
   PackBeat(p, window_last_);
   p << window_beats_ << window_p2p_sum_ << window_exc_sum_;
@@ -245,13 +236,12 @@ std::vector<double> BeatMeter::Pack() const {
 bool BeatMeter::Unpack(const std::vector<double>& v, size_t& pos) {
   Unpacker u(v, pos);
   UnpackSample(u, prev_);
-  u >> have_prev_ >> in_stretch_ >> stretch_start_s_ >> stretch_last_s_ >> stretch_samples_ >>
-      rising_ >> extreme_ >> peak_ >> trough_ >> have_peak_ >> level_ >> armed_ >> in_beat_;
+  u >> in_stretch_ >> stretch_start_s_ >> stretch_last_s_ >> stretch_samples_ >> rising_ >>
+      extreme_ >> peak_ >> trough_ >> have_peak_ >> level_ >> armed_ >> in_beat_;
   UnpackBeat(u, open_);
-  u >> open_min_ >> open_max_ >> open_yaw_sum_ >> open_emin_ >> open_emax_ >> open_nx_ >>
-      open_nz_ >> open_n_ >> recent_count_;
+  u >> open_min_ >> open_max_ >> open_emin_ >> open_emax_ >> open_nx_ >> open_nz_ >> recent_count_;
   for (Beat& b : recent_) UnpackBeat(u, b);
-  u >> beats_in_stretch_ >> steady_;
+  u >> steady_;
   UnpackBeat(u, window_first_);
   UnpackBeat(u, window_last_);
   u >> window_beats_ >> window_p2p_sum_ >> window_exc_sum_;

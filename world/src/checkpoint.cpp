@@ -6,26 +6,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "fnv.h"
+
 namespace fish::world {
 namespace {
 
-constexpr std::uint64_t kFnvOffset = 14695981039346656037ull;
-constexpr std::uint64_t kFnvPrime = 1099511628211ull;
-
-std::uint64_t Fnv(const std::string& text) {
-  std::uint64_t h = kFnvOffset;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= kFnvPrime;
-  }
-  return h;
-}
-
-std::string Hex64(std::uint64_t v) {
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
+using internal::Fnv;
+using internal::Hex64;
 
 // Writes "name v1 v2 ...\n" with doubles in exact hexadecimal form.
 class Writer {

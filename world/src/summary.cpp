@@ -4,14 +4,10 @@
 #include <cstdio>
 #include <vector>
 
+#include "fnv.h"
+
 namespace fish::world {
 namespace {
-
-std::string Hex(std::uint64_t h) {
-  char buf[19];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
 
 nlohmann::ordered_json Turns(const Swimmer& s, double frequency_hz) {
   nlohmann::ordered_json turns = nlohmann::ordered_json::array();
@@ -122,19 +118,19 @@ nlohmann::ordered_json Summary(const World& world, const RunInfo& info) {
   }
   s["threads"] = world.threads();
   s["wall_s"] = info.wall_s;
-  s["state_hash"] = Hex(WorldStateHash(world));
+  s["state_hash"] = internal::Hex64(WorldStateHash(world));
   return s;
 }
 
 std::uint64_t WorldStateHash(const World& world) {
   if (world.size() == 1) return sim::StateHash(world.fish(0).state());
-  std::uint64_t h = 14695981039346656037ull;
+  std::uint64_t h = internal::kFnvOffset;
   for (int i = 0; i < world.size(); ++i) {
+    // Byte by byte, least significant first (the little-endian bytes of the hash).
     const std::uint64_t f = sim::StateHash(world.fish(i).state());
-    for (int b = 0; b < 8; ++b) {
-      h ^= (f >> (8 * b)) & 0xff;
-      h *= 1099511628211ull;
-    }
+    unsigned char bytes[8];
+    for (int b = 0; b < 8; ++b) bytes[b] = static_cast<unsigned char>(f >> (8 * b));
+    h = internal::Fnv(h, bytes, sizeof bytes);
   }
   return h;
 }

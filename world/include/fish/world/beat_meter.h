@@ -38,7 +38,6 @@ struct Beat {
   /// previous beat's displacement, or the heading at the beat's start for a stretch's first
   /// beat), length units: the wake width of Taylor, Nudds & Thomas (2003).
   double excursion = 0.0;
-  double mean_yaw = 0.0;  ///< Mean heading over the beat's samples, radians.
   /// Beat-averaged horizontal speed of the centre of mass, length units / s.
   double Speed() const;
 };
@@ -95,7 +94,6 @@ class BeatMeter {
 
   // The sample before, for interpolating crossings.
   GaitSample prev_;
-  bool have_prev_ = false;
   // The stretch in progress.
   bool in_stretch_ = false;
   double stretch_start_s_ = 0.0, stretch_last_s_ = 0.0;
@@ -110,13 +108,11 @@ class BeatMeter {
   // The beat in progress (since the last upward crossing).
   bool in_beat_ = false;
   Beat open_;
-  double open_min_ = 0, open_max_ = 0, open_yaw_sum_ = 0;
+  double open_min_ = 0, open_max_ = 0;
   double open_emin_ = 0, open_emax_ = 0, open_nx_ = 0, open_nz_ = 0;
-  std::int64_t open_n_ = 0;
   // The stretch's recent whole beats (newest last) and its steady window.
   std::array<Beat, kTransientBeats> recent_{};
   int recent_count_ = 0;
-  std::int64_t beats_in_stretch_ = 0;
   bool steady_ = false;
   Beat window_first_;  // first beat of the steady window
   Beat window_last_;   // last beat of the steady window so far
