@@ -11,6 +11,7 @@ add_library(fish_sim
   src/muscle.cpp
   src/pectoral_fin.cpp
   src/reactive_force.cpp
+  src/resistive_force.cpp
   src/sine_drive.cpp
   src/state.cpp
   src/step.cpp

@@ -21,6 +21,7 @@ fish_test(step_test)
 fish_test(physics_test)
 fish_test(controller_test)
 fish_test(reactive_force_test)
+fish_test(resistive_force_test)
 fish_test(pectoral_fin_test)
 
 # CLI tests drive the real executable.
@@ -51,6 +52,10 @@ target_link_libraries(layout_test PRIVATE fish::config GTest::gtest_main fish_wa
 gtest_discover_tests(layout_test DISCOVERY_TIMEOUT 60)
 
 # The shipped fish and controllers, run through the world library as `fishsim run` runs them.
+add_executable(water_targets_test water_targets_test.cpp)
+target_link_libraries(water_targets_test PRIVATE fish::world GTest::gtest_main fish_warnings)
+target_compile_definitions(water_targets_test PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(water_targets_test DISCOVERY_TIMEOUT 60)
 add_executable(swim_behaviour_test swim_behaviour_test.cpp)
 target_link_libraries(swim_behaviour_test PRIVATE fish::world GTest::gtest_main fish_warnings)
 target_compile_definitions(swim_behaviour_test PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

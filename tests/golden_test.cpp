@@ -49,9 +49,10 @@ fs::path RunGoldenScenario(const std::string& name, std::vector<std::string> set
   return opt.out_dir;
 }
 
-const char* kScenarios[] = {"cruise",       "sprint",        "turn_left", "turn_right",
-                            "zigzag",       "glide",         "tu_cruise", "tu_sprint",
-                            "tu_turn_left", "tu_turn_right", "tu_zigzag", "tu_glide", "school"};
+const char* kScenarios[] = {"cruise",       "sprint",        "turn_left",    "turn_right",
+                            "zigzag",       "glide",         "tu_cruise",    "tu_sprint",
+                            "tu_turn_left", "tu_turn_right", "tu_zigzag",    "tu_glide",
+                            "school",       "taylor_cruise", "taylor_glide", "taylor_turn_left"};
 
 TEST(Golden, EveryShippedScenarioHasAGolden) {
   for (const auto& e : fs::directory_iterator(kRoot + "/config/scenarios")) {
@@ -88,6 +89,29 @@ TEST_P(Golden, RunsAreByteIdenticalWithTheSameStateHash) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ShippedScenarios, Golden, ::testing::ValuesIn(kScenarios));
+
+// The tolerance is meant to pass round-off and catch real changes: the nose raised by 1e-12 body
+// lengths (every shipped fish file has a 26-long body at its nose, node 0, at y = 0) must stay
+// inside it. A scenario that amplifies round-off past it is balanced on a knife's edge (the
+// lighthill turns; docs/water.md, Robustness) and is listed in kKnifeEdge until its physics
+// damps what it amplifies.
+const char* kKnifeEdge[] = {"none yet"};
+
+class GoldenRoundOff : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(GoldenRoundOff, ATrillionthOfABodyLengthStaysInsideTheTolerance) {
+  const std::string name = GetParam();
+  const fs::path golden = kRoot + "/tests/golden/" + name + ".csv";
+  const fs::path out = RunGoldenScenario(name, {"fish.nodes.0.1=2.6e-11"}, "roundoff");
+  const fishsim::CompareResult r = fishsim::CompareCsv(
+      golden.string(), (out / "trajectory.csv").string(), GoldenTolerance(), {});
+  const bool knife_edge =
+      std::find_if(std::begin(kKnifeEdge), std::end(kKnifeEdge),
+                   [&](const char* k) { return name == k; }) != std::end(kKnifeEdge);
+  EXPECT_EQ(r.status, knife_edge ? 1 : 0) << r.message;
+}
+
+INSTANTIATE_TEST_SUITE_P(ShippedScenarios, GoldenRoundOff, ::testing::ValuesIn(kScenarios));
 
 // Mutation check: one physical constant changed by 1e-6 relative must fail the comparison.
 TEST(GoldenMutation, AMillionthChangeOfOneConstantIsCaught) {

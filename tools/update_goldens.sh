@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates tests/golden/: every shipped scenario run with output.every=50, plus its provenance.
 # Legitimate only for an intended change of the physics or of the outputs, stated in the commit
-# message (see tests/golden/README.md). Usage: tools/update_goldens.sh
+# message (see tests/golden/README.md). Usage: tools/update_goldens.sh [NAME...] (default: every
+# scenario; NAME is a scenario's file name without .yaml, e.g. taylor_cruise for a new scenario).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/install_deps.sh >&2
@@ -11,7 +12,10 @@ fishsim=build/main/tools/fishsim
 version=$($fishsim --version)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-for sc in config/scenarios/*.yaml; do
+scenarios=(config/scenarios/*.yaml)
+[ $# -gt 0 ] && scenarios=("${@/#/config/scenarios/}") && scenarios=("${scenarios[@]/%/.yaml}")
+for sc in "${scenarios[@]}"; do
+  [ -f "$sc" ] || { echo "update_goldens.sh: no scenario $sc" >&2; exit 2; }
   name=$(basename "$sc" .yaml)
   # The overrides golden_test uses: every 50th step; the 100-fish school every 2000th (1 s),
   # with its trajectory on (auto leaves it off above 8 fish).

@@ -11,6 +11,7 @@ namespace {
 const std::vector<std::string> kClassNames = {"cross", "muscle", "other"};
 const std::vector<std::string> kSegmentNames = {"front", "middle", "back"};
 const std::vector<std::string> kSideNames = {"left", "right"};
+const std::vector<std::string> kWaterModelNames = {"tu", "lighthill", "taylor"};
 
 std::string Item(const std::string& list, size_t k) { return list + "[" + std::to_string(k) + "]"; }
 
@@ -20,7 +21,7 @@ sim::FishDef ParseFish(const Doc& doc, const YAML::Node& node) {
   sim::FishDef fish;
   MapReader m(doc, node, "fish",
               {"name", "description", "time_scale", "body_length", "contracted_ratio", "classes",
-               "nodes", "units", "muscles", "faces", "rings", "nose", "tail"});
+               "nodes", "units", "muscles", "faces", "rings", "nose", "tail", "calibration"});
   if (auto v = m.Get("name"); v.IsDefined()) fish.name = ReadString(doc, v, "name");
   if (auto v = m.Get("description"); v.IsDefined()) ReadString(doc, v, "description");
   if (auto v = m.Get("time_scale"); v.IsDefined())
@@ -29,6 +30,15 @@ sim::FishDef ParseFish(const Doc& doc, const YAML::Node& node) {
     fish.body_length = ReadNumber(doc, v, "body_length", 0, 1e12, true);
   if (auto v = m.Get("contracted_ratio"); v.IsDefined())
     fish.contracted_ratio = ReadNumber(doc, v, "contracted_ratio", 0, 1, true);
+  if (auto v = m.Get("calibration"); v.IsDefined()) {
+    MapReader c(doc, v, "calibration", {"water_model", "dt"});
+    sim::FishCalibration cal;
+    cal.water_model = kWaterModelNames[ReadChoice(doc, c.Require("water_model"),
+                                                  "calibration.water_model", kWaterModelNames)];
+    cal.dt_s = ReadNumber(doc, c.Require("dt"), "calibration.dt (s)", 0, 1e6, true);
+    c.Done();
+    fish.calibration = cal;
+  }
 
   // classes: {cross: {stiffness, damping}, muscle: ..., other: ...}
   {
@@ -147,6 +157,10 @@ void EmitFish(YAML::Emitter& out, const sim::FishDef& fish) {
   out << YAML::Key << "time_scale" << YAML::Value << Num(fish.time_scale);
   if (fish.body_length) out << YAML::Key << "body_length" << YAML::Value << Num(*fish.body_length);
   out << YAML::Key << "contracted_ratio" << YAML::Value << Num(fish.contracted_ratio);
+  if (fish.calibration)
+    out << YAML::Key << "calibration" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+        << "water_model" << YAML::Value << fish.calibration->water_model << YAML::Key << "dt"
+        << YAML::Value << Num(fish.calibration->dt_s) << YAML::EndMap;
   out << YAML::Key << "classes" << YAML::Value << YAML::BeginMap;
   for (size_t c = 0; c < kClassNames.size(); ++c)
     out << YAML::Key << kClassNames[c] << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key

@@ -42,25 +42,77 @@ SimulationDef ParseSimulation(const Doc& doc, const YAML::Node& node) {
   return s;
 }
 
+// A fish that states its calibration: water.model defaults to the fish's; other water or a larger
+// step than it was checked at is a warning.
+void CheckCalibration(const YAML::Node& water_node, ScenarioDef& sc) {
+  if (!sc.fish.calibration) return;
+  const sim::FishCalibration& cal = *sc.fish.calibration;
+  const bool stated = water_node.IsMap() && water_node["model"].IsDefined();
+  if (!stated) {
+    if (auto model = sim::ParseWaterModel(cal.water_model)) sc.water.model = *model;
+  } else if (cal.water_model != sim::WaterModelName(sc.water.model)) {
+    sc.warnings.push_back("fish '" + sc.fish.name + "' was calibrated for water.model " +
+                          cal.water_model + "; this scenario runs it in " +
+                          sim::WaterModelName(sc.water.model) +
+                          " water, where its gait is not the documented one");
+  }
+  if (sc.simulation.dt_s > cal.dt_s)
+    sc.warnings.push_back(
+        "fish '" + sc.fish.name + "' was calibrated at dt <= " + internal::Num(cal.dt_s) +
+        " s; this scenario steps it at " + internal::Num(sc.simulation.dt_s) + " s");
+}
+
+// Taylor's resistive water (water.model: taylor): its keys are refused under the other models,
+// which have no such force.
+void ParseTaylor(const Doc& doc, MapReader& m, bool taylor, sim::TaylorParams& t) {
+  auto get = [&](const char* key) {
+    YAML::Node v = m.Get(key);
+    if (v.IsDefined() && !taylor)
+      doc.Fail(v, std::string("water.") + key + " applies to water.model taylor only");
+    return v;
+  };
+  if (auto v = get("kinematic_viscosity"); v.IsDefined())
+    t.kinematic_viscosity =
+        ReadNumber(doc, v, "water.kinematic_viscosity (length^2/s)", 0, 1e12, true);
+  if (auto v = get("crossflow_drag"); v.IsDefined())
+    t.crossflow_drag = ReadNumber(doc, v, "water.crossflow_drag", 0, 100);
+  if (auto v = get("skin_friction"); v.IsDefined())
+    t.friction_law = static_cast<sim::SkinFrictionLaw>(
+        ReadChoice(doc, v, "water.skin_friction", {"laminar", "turbulent", "ittc1957"}));
+  if (auto v = get("friction_factor"); v.IsDefined())
+    t.friction_factor = ReadNumber(doc, v, "water.friction_factor", 0, 100);
+  if (auto v = get("min_reynolds"); v.IsDefined())
+    t.min_reynolds = ReadNumber(doc, v, "water.min_reynolds", 1, 1e12, true);
+}
+
 sim::WaterParams ParseWater(const Doc& doc, const YAML::Node& node) {
   sim::WaterParams w;
-  MapReader m(doc, node, "water", {"model", "viscosity", "current", "added_mass_beta", "density"});
+  MapReader m(doc, node, "water",
+              {"model", "viscosity", "current", "added_mass_beta", "density", "kinematic_viscosity",
+               "crossflow_drag", "skin_friction", "friction_factor", "min_reynolds"});
   if (auto v = m.Get("model"); v.IsDefined())
-    w.model = ReadChoice(doc, v, "water.model", {"tu", "lighthill"}) == 0
-                  ? sim::WaterModel::kTu
-                  : sim::WaterModel::kLighthill;
+    w.model = static_cast<sim::WaterModel>(
+        ReadChoice(doc, v, "water.model", {"tu", "lighthill", "taylor"}));
+  const bool taylor = w.model == sim::WaterModel::kTaylor;
   if (auto v = m.Get("added_mass_beta"); v.IsDefined())
     w.added_mass_beta = ReadNumber(doc, v, "water.added_mass_beta", 0, 1);
   if (auto v = m.Get("density"); v.IsDefined())
     w.density =
         ReadNumber(doc, v, "water.density (mass / length^3; 0 = neutral buoyancy)", 0, 1e12);
-  if (auto v = m.Get("viscosity"); v.IsDefined())
+  if (auto v = m.Get("viscosity"); v.IsDefined()) {
+    if (taylor)
+      doc.Fail(v,
+               "water.viscosity is Tu's face-law factor; the taylor model has no face law (its "
+               "water is water.kinematic_viscosity, crossflow_drag, skin_friction)");
     w.viscosity = ReadNumber(doc, v, "water.viscosity", 0, 1e12);
+  }
+  if (taylor) w.viscosity = 0;
   if (auto v = m.Get("current"); v.IsDefined()) {
     RequireSequence(doc, v, "water.current ([x, y, z], length units/s)", 3);
     for (int q = 0; q < 3; ++q)
       w.current[q] = ReadNumber(doc, v[q], "water.current component", -1e12, 1e12);
   }
+  ParseTaylor(doc, m, taylor, w.taylor);
   m.Done();
   return w;
 }
@@ -266,7 +318,9 @@ ScenarioDef Parse(const std::string& path, const std::vector<std::string>& overr
     doc.Fail(fish_node, "fish must be a fish file path or a mapping");
   }
   sc.simulation = ParseSimulation(doc, m.Require("simulation"));
-  sc.water = ParseWater(doc, m.Require("water"));
+  const YAML::Node water_node = m.Require("water");
+  sc.water = ParseWater(doc, water_node);
+  CheckCalibration(water_node, sc);
   sc.controller = ParseController(doc, m.Require("controller"));
   if (auto v = m.Get("fins"); v.IsDefined()) ParseFins(doc, v, sc.fins, sc.controller.balance);
   if (auto v = m.Get("swimmers"); v.IsDefined()) sc.swimmers = internal::ParseSwimmers(doc, v);
@@ -340,13 +394,22 @@ std::string ScenarioToYaml(const ScenarioDef& sc) {
       << "added_mass_solver" << YAML::Value
       << sim::AddedMassSolverName(sc.simulation.added_mass_solver) << YAML::EndMap;
   out << YAML::Key << "water" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "model"
-      << YAML::Value << (sc.water.model == sim::WaterModel::kTu ? "tu" : "lighthill") << YAML::Key
-      << "added_mass_beta" << YAML::Value << internal::Num(sc.water.added_mass_beta) << YAML::Key
-      << "density" << YAML::Value << internal::Num(sc.water.density) << YAML::Key << "viscosity"
-      << YAML::Value << internal::Num(sc.water.viscosity) << YAML::Key << "current" << YAML::Value
-      << YAML::Flow << YAML::BeginSeq << internal::Num(sc.water.current.x())
-      << internal::Num(sc.water.current.y()) << internal::Num(sc.water.current.z()) << YAML::EndSeq
-      << YAML::EndMap;
+      << YAML::Value << sim::WaterModelName(sc.water.model) << YAML::Key << "added_mass_beta"
+      << YAML::Value << internal::Num(sc.water.added_mass_beta) << YAML::Key << "density"
+      << YAML::Value << internal::Num(sc.water.density);
+  if (sc.water.model == sim::WaterModel::kTaylor) {
+    const sim::TaylorParams& t = sc.water.taylor;
+    out << YAML::Key << "kinematic_viscosity" << YAML::Value << internal::Num(t.kinematic_viscosity)
+        << YAML::Key << "crossflow_drag" << YAML::Value << internal::Num(t.crossflow_drag)
+        << YAML::Key << "skin_friction" << YAML::Value << sim::SkinFrictionLawName(t.friction_law)
+        << YAML::Key << "friction_factor" << YAML::Value << internal::Num(t.friction_factor)
+        << YAML::Key << "min_reynolds" << YAML::Value << internal::Num(t.min_reynolds);
+  } else {
+    out << YAML::Key << "viscosity" << YAML::Value << internal::Num(sc.water.viscosity);
+  }
+  out << YAML::Key << "current" << YAML::Value << YAML::Flow << YAML::BeginSeq
+      << internal::Num(sc.water.current.x()) << internal::Num(sc.water.current.y())
+      << internal::Num(sc.water.current.z()) << YAML::EndSeq << YAML::EndMap;
   const sim::BalanceParams& b = sc.controller.balance;
   out << YAML::Key << "fins" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
       << "enabled" << YAML::Value << sc.fins.enabled << YAML::Key << "area" << YAML::Value

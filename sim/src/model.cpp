@@ -233,6 +233,7 @@ Result<FishModel> BuildModel(const FishDef& def) {
     model.faces.push_back(face);
   }
   if (auto err = CheckClosedOutwardSkin(model.faces, rest, model.skin_volume)) return *err;
+  for (const Face& face : model.faces) model.skin_area += FaceAreaVector(rest, face).norm();
 
   // Backbone stations for the reactive water model (reference section o), tail to nose: the
   // tail edge, the rings from the last to the first, the nose; each with its rest span d.
@@ -241,6 +242,8 @@ Result<FishModel> BuildModel(const FishDef& def) {
     BackboneStation tail;
     tail.nodes = {def.tail[0], def.tail[1]};
     tail.span = (model.rest_positions[def.tail[0]] - model.rest_positions[def.tail[1]]).norm();
+    tail.depth = tail.span;
+    tail.perimeter = 2.0 * tail.span;  // a thin plate, wetted on both sides
     model.stations.push_back(tail);
     for (size_t r = def.rings.size(); r-- > 0;) {
       const RingDef& ring = def.rings[r];
@@ -249,6 +252,10 @@ Result<FishModel> BuildModel(const FishDef& def) {
       // Top pair to bottom pair.
       st.span = 0.5 * (p[ring[0]] + p[ring[1]] - p[ring[2]] - p[ring[3]]).norm();
       st.ring = static_cast<int>(r);
+      // Right pair to left pair; the perimeter round the ring's four edges.
+      st.depth = st.span;
+      st.width = 0.5 * (p[ring[0]] + p[ring[3]] - p[ring[1]] - p[ring[2]]).norm();
+      for (int a = 0; a < 4; ++a) st.perimeter += (p[ring[(a + 1) % 4]] - p[ring[a]]).norm();
       model.stations.push_back(st);
     }
     BackboneStation tip;

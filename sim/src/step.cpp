@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "fish/sim/added_mass.h"
+#include "fish/sim/resistive_force.h"
 #include "fish/sim/unit_force.h"
 
 namespace fish::sim {
@@ -138,6 +139,15 @@ std::optional<Integrator> ParseIntegrator(std::string_view name) {
 
 std::optional<Error> ValidateStepParams(const StepParams& p) {
   if (!(std::isfinite(p.dt) && p.dt > 0)) return Error{"dt must be > 0 s"};
+  const TaylorParams& t = p.water.taylor;
+  if (!(std::isfinite(t.kinematic_viscosity) && t.kinematic_viscosity > 0))
+    return Error{"water kinematic_viscosity must be > 0"};
+  if (!(std::isfinite(t.crossflow_drag) && t.crossflow_drag >= 0))
+    return Error{"water crossflow_drag must be finite and >= 0"};
+  if (!(std::isfinite(t.friction_factor) && t.friction_factor >= 0))
+    return Error{"water friction_factor must be finite and >= 0"};
+  if (!(std::isfinite(t.min_reynolds) && t.min_reynolds > 1))
+    return Error{"water min_reynolds must be > 1"};
   if (!(std::isfinite(p.water.viscosity) && p.water.viscosity >= 0))
     return Error{"water viscosity must be finite and >= 0"};
   if (!p.water.current.allFinite()) return Error{"water current must be finite"};
@@ -193,8 +203,19 @@ StepStatus Step(const FishModel& model, const StepParams& params, const MuscleCo
   ComputeUnitForces(model, state.positions, state.velocities, ws.rest_lengths, ws.stiffness,
                     ws.unit_force);
 
-  // Water forces at t.
-  ComputeWaterForces(model, state.positions, state.velocities, params.water, ws.water_force);
+  // Water forces at t: Tu's face law, or (taylor) the reactive kernel's station frames and
+  // Taylor's resistive force on the sections.
+  const bool reactive = HasReactiveForce(params.water.model);
+  if (params.water.model == WaterModel::kTaylor) {
+    ComputeReactiveForces(model, state.positions, state.velocities, params.water, ws.reactive,
+                          ws.reactive_force);
+    ComputeResistiveForces(model, state.velocities, params.water, ws.reactive, ws.water_force);
+  } else {
+    ComputeWaterForces(model, state.positions, state.velocities, params.water, ws.water_force);
+    if (reactive)
+      ComputeReactiveForces(model, state.positions, state.velocities, params.water, ws.reactive,
+                            ws.reactive_force);
+  }
 
   // Pectoral-fin forces at t (reference section g), counted with the water forces.
   if (params.fins.enabled) {
@@ -210,11 +231,9 @@ StepStatus Step(const FishModel& model, const StepParams& params, const MuscleCo
     return status;
   };
 
-  // Reactive forces at t and the velocities at t + dt with the added mass (Lighthill only).
+  // The velocities at t + dt, with the added mass when the water has the reactive force.
   const double dt = params.dt;
-  if (params.water.model == WaterModel::kLighthill) {
-    ComputeReactiveForces(model, state.positions, state.velocities, params.water, ws.reactive,
-                          ws.reactive_force);
+  if (reactive) {
     if (const int bad_row = SolveLighthill(model, params, state, ws); bad_row != -1)
       return not_positive_definite(bad_row < 0 ? -1 : bad_row);
   } else if (params.integrator == Integrator::kSemiImplicit) {

@@ -61,6 +61,7 @@ int Run(const BenchArgs& a) {
       return kExitBadInput;
     }
     sc = loaded.value();
+    PrintScenarioWarnings(sc);
   }
   if (!a.integrator.empty()) sc.simulation.integrator = *fish::sim::ParseIntegrator(a.integrator);
   // --fish N: N fish of the scenario's body on its schedule, in a row two body lengths apart.
@@ -103,7 +104,7 @@ int Run(const BenchArgs& a) {
   j["fish"] = world.size();
   j["threads"] = world.threads();
   j["integrator"] = fish::sim::IntegratorName(world.params().integrator);
-  j["water_model"] = world.params().water.model == fish::sim::WaterModel::kTu ? "tu" : "lighthill";
+  j["water_model"] = fish::sim::WaterModelName(world.params().water.model);
   j["dt"] = world.params().dt;
   j["steps"] = steps;
   j["wall_s"] = wall;

@@ -36,6 +36,7 @@ void RegisterGaitTable(CLI::App& app, int* exit_code) {
         *exit_code = kExitBadInput;
         return;
       }
+      PrintScenarioWarnings(sc.value());
       if (sc.value().schedule.empty() ||
           sc.value().schedule[0].action != fish::sim::Action::kSwim) {
         std::cerr << *scenario

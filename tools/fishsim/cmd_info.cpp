@@ -1,6 +1,7 @@
 // fishsim info: the model's counts and figures.
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -16,6 +17,24 @@ namespace {
 using fish::sim::FishModel;
 using fish::sim::Side;
 using fish::sim::UnitClass;
+
+// The water's model and its constants (the ones that model reads).
+nlohmann::ordered_json WaterJson(const fish::sim::WaterParams& w) {
+  nlohmann::ordered_json j;
+  j["model"] = fish::sim::WaterModelName(w.model);
+  if (w.model != fish::sim::WaterModel::kTaylor) j["viscosity"] = w.viscosity;
+  if (fish::sim::HasReactiveForce(w.model)) {
+    j["added_mass_beta"] = w.added_mass_beta;
+    j["density"] = w.density;
+  }
+  if (w.model == fish::sim::WaterModel::kTaylor) {
+    j["kinematic_viscosity"] = w.taylor.kinematic_viscosity;
+    j["crossflow_drag"] = w.taylor.crossflow_drag;
+    j["skin_friction"] = fish::sim::SkinFrictionLawName(w.taylor.friction_law);
+    j["friction_factor"] = w.taylor.friction_factor;
+  }
+  return j;
+}
 
 nlohmann::ordered_json InfoJson(const FishModel& m, const fish::sim::StepParams& p,
                                 const std::string& fish_name) {
@@ -39,10 +58,16 @@ nlohmann::ordered_json InfoJson(const FishModel& m, const fish::sim::StepParams&
                 {"quads", static_cast<int>(m.faces.size()) - triangles}};
   j["total_mass"] = m.total_mass;
   j["body_length"] = m.body_length;
+  j["skin_volume"] = m.skin_volume;
+  j["wetted_area"] = m.skin_area;
   j["half_bandwidth"] = m.half_bandwidth;
   j["integrator"] = fish::sim::IntegratorName(p.integrator);
   j["dt_s"] = p.dt;
   j["water_viscosity"] = p.water.viscosity;
+  j["water"] = WaterJson(p.water);
+  j["fins"] = p.fins.enabled ? nlohmann::ordered_json{{"area_bl2", p.fins.area_bl2},
+                                                      {"coefficient", p.fins.coefficient}}
+                             : nlohmann::ordered_json("off");
   return j;
 }
 
@@ -63,14 +88,25 @@ void PrintText(const nlohmann::ordered_json& j) {
             << "time scale:     " << j["time_scale"] << " (stiffness x s^2, damping x s)\n"
             << "total mass:     " << j["total_mass"].get<double>() << " mass units\n"
             << "body length:    " << j["body_length"] << " length units\n"
+            << "skin volume:    " << j["skin_volume"].get<double>() << " length units^3 ("
+            << j["skin_volume"].get<double>() / std::pow(j["body_length"].get<double>(), 3)
+            << " L^3)\n"
+            << "wetted area:    " << j["wetted_area"].get<double>() << " length units^2 ("
+            << j["wetted_area"].get<double>() / std::pow(j["body_length"].get<double>(), 2)
+            << " L^2, the skin's faces)\n"
             << "half-bandwidth: " << j["half_bandwidth"] << "\n"
             << "integrator:     " << j["integrator"].get<std::string>() << "\n"
             << "dt:             "
             << (j["dt_s"].is_null() ? std::string("(set by a scenario)") : j["dt_s"].dump() + " s")
             << "\n"
-            << "water mu:       "
-            << (j["water_viscosity"].is_null() ? std::string("(set by a scenario)")
-                                               : j["water_viscosity"].dump())
+            << "water:          "
+            << (j["water"].is_null() ? std::string("(set by a scenario)") : j["water"].dump())
+            << "\n"
+            << "fins:           "
+            << (j["fins"].is_null() ? std::string("(set by a scenario)") : j["fins"].dump()) << "\n"
+            << "calibrated for: "
+            << (j["calibration"].is_null() ? std::string("(not stated by the fish file)")
+                                           : j["calibration"].dump())
             << "\n"
             << "fish in world:  "
             << (j["world_fish"].is_null() ? std::string("(set by a scenario)")
@@ -110,6 +146,7 @@ void RegisterInfo(CLI::App& app, int* exit_code) {
           return;
         }
         def = sc.value().fish;
+        PrintScenarioWarnings(sc.value());
         fish_count = static_cast<int>(sc.value().swimmers.size()) +
                      (sc.value().school ? sc.value().school->count : 0);
         fish_count = std::max(fish_count, 1);
@@ -117,6 +154,7 @@ void RegisterInfo(CLI::App& app, int* exit_code) {
         params.integrator = sc.value().simulation.integrator;
         params.added_mass_solver = sc.value().simulation.added_mass_solver;
         params.water = sc.value().water;
+        params.fins = sc.value().fins;
       } else {
         auto f = fish::config::LoadFishFile(*file);
         if (!f.ok()) {
@@ -141,9 +179,15 @@ void RegisterInfo(CLI::App& app, int* exit_code) {
       j["integrator"] =
           std::string(j["integrator"]) + " (fishsim swim's default; a scenario sets it)";
       j["water_viscosity"] = nullptr;
+      j["water"] = nullptr;
+      j["fins"] = nullptr;
       j["dt_s"] = nullptr;
     }
     j["time_scale"] = def.time_scale;
+    j["calibration"] = def.calibration
+                           ? nlohmann::ordered_json{{"water_model", def.calibration->water_model},
+                                                    {"dt_s", def.calibration->dt_s}}
+                           : nlohmann::ordered_json(nullptr);
     j["world_fish"] =
         fish_only ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(fish_count);
     if (*json)

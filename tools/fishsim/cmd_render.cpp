@@ -100,6 +100,7 @@ int Run(RenderArgs& a) {
     std::cerr << sc.error().message << "\n";
     return kExitBadInput;
   }
+  PrintScenarioWarnings(sc.value());
   const double duration = sc.value().simulation.duration_s;
   if (a.time_s > duration) {
     std::cerr << "fishsim render: --time " << a.time_s << " is after the scenario's end ("

@@ -62,6 +62,7 @@ int Run(RunArgs& a) {
     std::cerr << sc.error().message << "\n";
     return kExitBadInput;
   }
+  PrintScenarioWarnings(sc.value());
   auto world = fish::world::World::Create(sc.value());
   if (!world.ok()) {
     std::cerr << a.scenario << ": " << world.error().message << "\n";

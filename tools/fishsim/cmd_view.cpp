@@ -310,6 +310,7 @@ int Run(ViewArgs& a) {
     std::cerr << sc.error().message << "\n";
     return kExitBadInput;
   }
+  PrintScenarioWarnings(sc.value());
   if (!ResolveDisplayOptions(a.display, "view")) return kExitBadInput;
   if (!a.screenshot.empty() && a.frames == 0) {
     std::cerr << "fishsim view: --screenshot needs --frames N (the frame to save is the last)\n";

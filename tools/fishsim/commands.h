@@ -3,6 +3,9 @@
 // and stores the process exit status in *exit_code.
 
 #include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "fish/config/scenario.h"
 
 namespace fishsim {
 
@@ -10,6 +13,11 @@ namespace fishsim {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitDiverged = 3;
+
+/// Prints a loaded scenario's warnings to stderr, one "fishsim: warning: ..." line each.
+inline void PrintScenarioWarnings(const fish::config::ScenarioDef& scenario) {
+  for (const std::string& w : scenario.warnings) std::cerr << "fishsim: warning: " << w << "\n";
+}
 
 void RegisterInfo(CLI::App& app, int* exit_code);
 void RegisterSwim(CLI::App& app, int* exit_code);

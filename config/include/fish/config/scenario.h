@@ -106,6 +106,9 @@ struct ScenarioDef {
   /// holds one fish of `fish`, in the fish file's pose, on `schedule`).
   std::vector<SwimmerDef> swimmers;
   std::optional<SchoolDef> school;  ///< school: many fish of `fish` laid out at random.
+  /// What the loader found suspicious but valid, one sentence each (the front ends print them
+  /// to stderr): a fish run in water or at a step it was not calibrated for.
+  std::vector<std::string> warnings;
 };
 
 /// Every fish of a scenario, in world order: the swimmers as listed, then the school's fish; or

@@ -68,6 +68,13 @@ struct FaceDef {
 /// bottom-left (-y,-z), bottom-right (-y,+z). Used by the measurements (body frame).
 using RingDef = std::array<int, 4>;
 
+/// What a fish's constants were tuned for (fish key `calibration`): running it in other water
+/// or at a larger step gives a warning (the scenario loader's), not silently wrong physics.
+struct FishCalibration {
+  std::string water_model;  ///< "tu", "lighthill" or "taylor" (a WaterModelName).
+  double dt_s = 0.0;        ///< Largest time step it was checked at, s; > 0.
+};
+
 /// The whole body definition. The default is the reference's section m fish (DefaultFishDef()).
 struct FishDef {
   std::string name = "fish";       ///< Free-form label.
@@ -87,9 +94,10 @@ struct FishDef {
   /// When set (> 0), node positions are scaled uniformly about the nose so that the nose-to-tail
   /// extent along x equals this, in length units. Masses and constants are not changed.
   std::optional<double> body_length;
-  int nose = 0;                   ///< Nose node index.
-  std::vector<RingDef> rings;     ///< Cross-section rings, head to tail (>= 2).
-  std::array<int, 2> tail{0, 0};  ///< Tail-fin tips (top, bottom).
+  int nose = 0;                                ///< Nose node index.
+  std::vector<RingDef> rings;                  ///< Cross-section rings, head to tail (>= 2).
+  std::array<int, 2> tail{0, 0};               ///< Tail-fin tips (top, bottom).
+  std::optional<FishCalibration> calibration;  ///< What it was tuned for, when stated.
 };
 
 }  // namespace fish::sim

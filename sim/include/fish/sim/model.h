@@ -43,6 +43,13 @@ struct BackboneStation {
   std::vector<int> nodes;  ///< Nodes whose mean position is the station (1, 2 or 4).
   double span = 0.0;       ///< Dorsal-ventral span d at rest, length units (0 at the nose).
   int ring = -1;           ///< Ring index, or -1 for the tail edge and the nose.
+  /// Taylor's resistive force (resistive_force.h), at rest: the section's height seen by a
+  /// sideways flow (= span), length units.
+  double depth = 0.0;
+  /// Its width seen by an up-down flow (0 at the tail fin's edge, a plate), length units.
+  double width = 0.0;
+  /// Its wetted perimeter (a ring's four edges; both sides of the tail fin, 2 span), length units.
+  double perimeter = 0.0;
 };
 
 /// One rank-1 term of Lighthill's added mass (reference section o; added_mass.h): the water's
@@ -76,6 +83,7 @@ struct FishModel {
   double total_mass = 0.0;             ///< Sum of node masses, mass units.
   double body_length = 0.0;            ///< Nose-to-tail extent along x at rest, length units.
   double skin_volume = 0.0;            ///< Volume enclosed by the faces at rest, length units^3.
+  double skin_area = 0.0;  ///< Wetted area: the faces' total area at rest, length units^2.
   /// Backbone stations: the tail edge first, then the rings from the last to the first, the nose.
   std::vector<BackboneStation> stations;
   /// Lighthill's added mass as rank-1 terms (added_mass.h): each station's sideways motion, then

@@ -1,0 +1,24 @@
+# Glide in Taylor's water (issue 11's glide target, docs/water.md): cruise at speed 0.45
+# (1.48 Hz; about 0.94 BL/s) for 12 s, then relax every muscle and coast for 10 s, the pectoral
+# fins balancing. The speed halves in 2-7 s for a real fish of this shape (drag coefficient on
+# wetted area 0.0075-0.03); same fish, water and controller as taylor_cruise.yaml.
+fish: ../fish/tu_25cm.yaml
+simulation: {dt: 0.00025, duration: 22, integrator: semi-implicit}
+water:
+  model: taylor
+  density: 1000              # kg/m^3, fresh water (the fish is neutrally buoyant)
+  kinematic_viscosity: 1.0e-6  # m^2/s, 20 C
+  added_mass_beta: 1
+  crossflow_drag: 1.2
+  skin_friction: laminar
+  friction_factor: 3
+  current: [0, 0, 0]
+controller:
+  phase_lag_deg: 60
+  swim_map: [[0, 0.8, 0], [0.3, 1.0, 1], [1, 3.0, 0.9]]
+schedule:
+  - {at: 0, action: swim, speed: 0.45}
+  - {at: 12, action: glide}
+# Fin law coefficient k = pi rho U at about the cruise speed, 0.3 m/s (pectoral_fin.h).
+fins: {enabled: true, coefficient: 940}
+output: {every: 40}

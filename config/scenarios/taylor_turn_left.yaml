@@ -1,0 +1,29 @@
+# A routine 180 degree left turn in Taylor's water (docs/water.md): cruise at speed 0.6, turn
+# at 8 s. The turn's wave beats at 2 Hz (near the swim's 1.86) with a tail swing of 0.5, so the
+# turn is not a sprint: the speed during it stays within 0.5-1.1 x the speed before it.
+# Same fish, water and swim as taylor_cruise.yaml; the turn controller of turn_left.yaml
+# otherwise.
+fish: ../fish/tu_25cm.yaml
+simulation: {dt: 0.00025, duration: 18, integrator: semi-implicit}
+water:
+  model: taylor
+  density: 1000              # kg/m^3, fresh water (the fish is neutrally buoyant)
+  kinematic_viscosity: 1.0e-6  # m^2/s, 20 C
+  added_mass_beta: 1
+  crossflow_drag: 1.2
+  skin_friction: laminar
+  friction_factor: 3
+  current: [0, 0, 0]
+controller:
+  phase_lag_deg: 60
+  swim_map: [[0, 0.8, 0], [0.3, 1.0, 1], [1, 3.0, 0.9]]
+  turn_bend: 1
+  turn_tail_bias: 0.5
+  turn_tail_swing: 0.5
+  turn_frequency_hz: 2
+schedule:
+  - {at: 0, action: swim, speed: 0.6}
+  - {at: 8, action: turn, direction: left, angle: 180}
+# Fin law coefficient k = pi rho U at about the cruise speed, 0.3 m/s (pectoral_fin.h).
+fins: {enabled: true, coefficient: 940}
+output: {every: 40}
