@@ -125,6 +125,43 @@ TEST(Step, IdenticalInputsGiveBitIdenticalStates) {
   EXPECT_NE(StateHash(a), StateHash(c));
 }
 
+// Issue 11: the clock is step x dt, not a running sum of dt (which read 0.010000000000000007
+// after 40 steps of 0.25 ms and 2000.00000029 after 8e6).
+TEST(Step, TimeIsTheStepCountTimesDtWithoutDrift) {
+  const FishModel m = testing::DefaultModel();
+  StepParams p;
+  p.dt = 0.00025;
+  Workspace ws(m);
+  FishState s = RestState(m);
+  double summed = 0;  // the old clock, for contrast
+  int off = 0, summed_off = 0;
+  for (int k = 0; k < 40000; ++k) {
+    ASSERT_TRUE(Step(m, p, MuscleCommand{}, s, ws).ok());
+    summed += p.dt;
+    off += s.time != static_cast<double>(s.step) * p.dt;
+    summed_off += summed != static_cast<double>(s.step) * p.dt;
+  }
+  EXPECT_EQ(off, 0);
+  EXPECT_GT(summed_off, 0);  // a running sum does drift: the check above can fail
+  EXPECT_EQ(s.time, 10.0);
+}
+
+// A state that starts at a nonzero time (t0) keeps t0 + step x dt, and a change of dt (the
+// viewer edits it live) continues the clock from where it was.
+TEST(Step, TimeContinuesFromANonzeroStartAndAcrossADtChange) {
+  const FishModel m = testing::DefaultModel();
+  StepParams p;
+  p.dt = 0.001;
+  Workspace ws(m);
+  FishState s = RestState(m);
+  s.time = 5.0;
+  for (int k = 0; k < 1000; ++k) ASSERT_TRUE(Step(m, p, MuscleCommand{}, s, ws).ok());
+  EXPECT_EQ(s.time, 6.0);
+  p.dt = 0.0005;
+  for (int k = 0; k < 1000; ++k) ASSERT_TRUE(Step(m, p, MuscleCommand{}, s, ws).ok());
+  EXPECT_NEAR(s.time, 6.5, 1e-12);
+}
+
 TEST(StepFailure, NonFiniteValueNamesTheNodeAndLeavesTheStateUnchanged) {
   const FishModel m = testing::DefaultModel();
   StepParams p;

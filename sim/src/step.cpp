@@ -238,7 +238,8 @@ StepStatus Step(const FishModel& model, const StepParams& params, const MuscleCo
   state.positions = ws.next_positions;
   state.velocities = ws.next_velocities;
   state.activation = command;
-  state.time += dt;
+  state.time = (state.time - static_cast<double>(state.step) * dt) +
+               static_cast<double>(state.step + 1) * dt;  // t0 + steps x dt: no drift
   state.step += 1;
   return status;
 }

@@ -13,7 +13,7 @@ namespace fish::sim {
 
 /// The state of one fish at one instant.
 struct FishState {
-  double time = 0.0;         ///< Simulated time, s.
+  double time = 0.0;         ///< Simulated time, s: t0 + step x dt (Step recomputes, not sums).
   std::int64_t step = 0;     ///< Steps taken since the start.
   NodeMatrix positions;      ///< Node positions, length units, one row per node.
   NodeMatrix velocities;     ///< Node velocities, length units / s.
