@@ -49,9 +49,9 @@ fs::path RunGoldenScenario(const std::string& name, std::vector<std::string> set
   return opt.out_dir;
 }
 
-const char* kScenarios[] = {"cruise",       "sprint",        "turn_left", "turn_right",
-                            "zigzag",       "glide",         "tu_cruise", "tu_sprint",
-                            "tu_turn_left", "tu_turn_right", "tu_zigzag", "tu_glide", "school"};
+const char* kScenarios[] = {"cruise",    "sprint",    "turn_left", "turn_right",   "zigzag",
+                            "glide",     "tu_cruise", "tu_sprint", "tu_turn_left", "tu_turn_right",
+                            "tu_zigzag", "tu_glide",  "school"};
 
 TEST(Golden, EveryShippedScenarioHasAGolden) {
   for (const auto& e : fs::directory_iterator(kRoot + "/config/scenarios")) {
@@ -72,8 +72,10 @@ TEST_P(Golden, ScenarioMatchesItsGolden) {
   const fs::path golden = kRoot + "/tests/golden/" + name + ".csv";
   ASSERT_TRUE(fs::exists(golden)) << "regenerate with tools/update_goldens.sh";
   const fs::path out = RunGoldenScenario(name, {}, "golden");
-  const fishsim::CompareResult r = fishsim::CompareCsv(
-      golden.string(), (out / "trajectory.csv").string(), GoldenTolerance(), {});
+  // Columns matched by name: a column added since the golden was made is not compared.
+  const fishsim::CompareResult r =
+      fishsim::CompareCsv(golden.string(), (out / "trajectory.csv").string(), GoldenTolerance(), {},
+                          fishsim::ExtraColumns::kIgnore);
   EXPECT_EQ(r.status, 0) << r.message;
   EXPECT_GT(r.rows, 100);
 }
@@ -95,8 +97,9 @@ TEST(GoldenMutation, AMillionthChangeOfOneConstantIsCaught) {
   for (const char* mutation : {"fish.classes.cross.stiffness=38.000038", "fish.nodes.0.3=1.1000011",
                                "water.viscosity=0.1000001"}) {
     const fs::path out = RunGoldenScenario("tu_cruise", {mutation}, "mutant");
-    const fishsim::CompareResult r = fishsim::CompareCsv(
-        golden.string(), (out / "trajectory.csv").string(), GoldenTolerance(), {});
+    const fishsim::CompareResult r =
+        fishsim::CompareCsv(golden.string(), (out / "trajectory.csv").string(), GoldenTolerance(),
+                            {}, fishsim::ExtraColumns::kIgnore);
     EXPECT_EQ(r.status, 1) << mutation << " went unnoticed";
   }
 }

@@ -346,6 +346,16 @@ TEST_F(ScenarioCli, CompareExitStatuses) {
   EXPECT_NE(
       Exec("compare " + e + " " + nan, dir_).err.find("nan.csv:3: column 'x' is not a number"),
       std::string::npos);
+  // --ignore-extra-columns: matched by name, the actual file's extra column skipped; a missing
+  // expected column still cannot be compared.
+  const std::string extra =
+      write("extra.csv", "t,h,x,action\n0,9,1.0,swim\n0.5,9,2.0000000001,turn\n");
+  const std::string extra_off =
+      write("extra_off.csv", "t,h,x,action\n0,9,1.0,swim\n0.5,9,2.001,turn\n");
+  EXPECT_EQ(Exec("compare " + e + " " + extra, dir_).status, 2);
+  EXPECT_EQ(Exec("compare " + e + " " + extra + " --ignore-extra-columns", dir_).status, 0);
+  EXPECT_EQ(Exec("compare " + e + " " + extra_off + " --ignore-extra-columns", dir_).status, 1);
+  EXPECT_EQ(Exec("compare " + e + " " + header + " --ignore-extra-columns", dir_).status, 2);
 }
 
 // Everything after a trajectory's header whose t is at least t0.

@@ -16,11 +16,14 @@ void RegisterCompare(CLI::App& app, int* exit_code) {
       "|actual - expected| <= atol + rtol |expected|; text columns (action) must match exactly.\n"
       "Exit 0 all agree, 1 some differ (the first divergence and the largest error per column\n"
       "are printed), 2 the files cannot be compared (unreadable, malformed, different headers or\n"
-      "row counts, non-numeric cells).");
+      "row counts, non-numeric cells). With --ignore-extra-columns, columns are matched by name\n"
+      "and ACTUAL's columns that EXPECTED lacks are not compared (a newer trajectory against an\n"
+      "older golden).");
   auto* expected = new std::string();
   auto* actual = new std::string();
   auto* tol = new CompareTolerance();
   auto* columns = new std::vector<std::string>();
+  auto* ignore_extra = new bool(false);
   cmd->add_option("EXPECTED", *expected, "the reference trajectory.csv")->required();
   cmd->add_option("ACTUAL", *actual, "the trajectory.csv to check")->required();
   cmd->add_option("--rtol", tol->rtol, "relative tolerance")
@@ -31,8 +34,12 @@ void RegisterCompare(CLI::App& app, int* exit_code) {
       ->capture_default_str();
   cmd->add_option("--columns", *columns, "compare only these columns (comma-separated)")
       ->delimiter(',');
+  cmd->add_flag("--ignore-extra-columns", *ignore_extra,
+                "match columns by name and skip ACTUAL's columns that EXPECTED does not have");
   cmd->callback([=] {
-    const CompareResult r = CompareCsv(*expected, *actual, *tol, *columns);
+    const CompareResult r =
+        CompareCsv(*expected, *actual, *tol, *columns,
+                   *ignore_extra ? ExtraColumns::kIgnore : ExtraColumns::kError);
     if (r.status == 2) {
       std::cerr << "fishsim compare: " << r.message << "\n";
       *exit_code = kExitBadInput;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 namespace fishsim {
 namespace {
@@ -41,6 +42,13 @@ std::string Read(const std::string& path, Table& t) {
   return "";
 }
 
+// The index of column name in header, or header.size().
+size_t Find(const std::vector<std::string>& header, const std::string& name) {
+  size_t c = 0;
+  while (c < header.size() && header[c] != name) ++c;
+  return c;
+}
+
 bool ParseNumber(const std::string& s, double& v) {
   if (s.empty()) return false;
   const char* end = s.data() + s.size();
@@ -51,7 +59,8 @@ bool ParseNumber(const std::string& s, double& v) {
 }  // namespace
 
 CompareResult CompareCsv(const std::string& expected_path, const std::string& actual_path,
-                         const CompareTolerance& tol, const std::vector<std::string>& columns) {
+                         const CompareTolerance& tol, const std::vector<std::string>& columns,
+                         ExtraColumns extra) {
   CompareResult out;
   Table e, a;
   for (auto [path, table] : {std::pair{&expected_path, &e}, std::pair{&actual_path, &a}}) {
@@ -62,7 +71,7 @@ CompareResult CompareCsv(const std::string& expected_path, const std::string& ac
       return out;
     }
   }
-  if (e.header != a.header) {
+  if (extra == ExtraColumns::kError && e.header != a.header) {
     out.status = 2;
     out.message = "the headers differ: " + expected_path + " and " + actual_path +
                   " do not have the same columns in the same order";
@@ -74,39 +83,41 @@ CompareResult CompareCsv(const std::string& expected_path, const std::string& ac
                   expected_path + ", " + std::to_string(a.rows.size()) + " in " + actual_path;
     return out;
   }
-  // Columns to compare.
-  std::vector<size_t> idx;
-  if (columns.empty()) {
-    for (size_t c = 0; c < e.header.size(); ++c) idx.push_back(c);
+  // Columns to compare: (expected index, actual index).
+  std::vector<std::pair<size_t, size_t>> idx;
+  if (columns.empty() && extra == ExtraColumns::kError) {
+    // Equal headers: every column, by position.
+    for (size_t c = 0; c < e.header.size(); ++c) idx.emplace_back(c, c);
   } else {
-    for (const std::string& name : columns) {
-      size_t c = 0;
-      while (c < e.header.size() && e.header[c] != name) ++c;
-      if (c == e.header.size()) {
+    // By name: the expected file's columns (or those asked for) must be in both files.
+    for (const std::string& name : columns.empty() ? e.header : columns) {
+      const size_t c = Find(e.header, name), ac = Find(a.header, name);
+      if (c == e.header.size() || ac == a.header.size()) {
         out.status = 2;
-        out.message = "no column '" + name + "' in " + expected_path;
+        out.message =
+            "no column '" + name + "' in " + (c == e.header.size() ? expected_path : actual_path);
         return out;
       }
-      idx.push_back(c);
+      idx.emplace_back(c, ac);
     }
   }
   out.rows = static_cast<long>(e.rows.size());
   // The first divergence is the earliest row with a mismatch (leftmost column within it).
   size_t first_row = e.rows.size();
-  for (size_t c : idx) {
+  for (const auto& [c, ac] : idx) {
     ColumnError ce;
     ce.column = e.header[c];
     // A text column is text in every row of both files.
     bool text = true;
     for (size_t r = 0; r < e.rows.size() && text; ++r) {
       double v;
-      text = !ParseNumber(e.rows[r][c], v) && !ParseNumber(a.rows[r][c], v);
+      text = !ParseNumber(e.rows[r][c], v) && !ParseNumber(a.rows[r][ac], v);
     }
     for (size_t r = 0; r < e.rows.size(); ++r) {
       double t = 0;
       ParseNumber(e.rows[r][0], t);
       const std::string& es = e.rows[r][c];
-      const std::string& as = a.rows[r][c];
+      const std::string& as = a.rows[r][ac];
       bool bad = false;
       double err = 0, ev = 0, av = 0;
       if (text) {

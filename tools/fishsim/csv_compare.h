@@ -29,12 +29,20 @@ struct CompareResult {
   long rows = 0;                     ///< Data rows compared.
 };
 
-/// Compares two CSV files with a header row. columns: the columns to compare (empty = all).
-/// Cells that parse as numbers are compared with the tolerance; a column that is text in every
-/// row of both files (e.g. `action`) must match exactly. Files that cannot be read, differ in
-/// header or row count, have ragged rows, or mix text into a numeric column give status 2.
+/// What to do with columns of the actual file that the expected one does not have.
+enum class ExtraColumns {
+  kError,   ///< The headers must be equal (same columns, same order).
+  kIgnore,  ///< Columns are matched by name; the actual file's extra columns are not compared.
+};
+
+/// Compares two CSV files with a header row, column by column (matched by name). columns: the
+/// columns to compare (empty = all of the expected file's). Cells that parse as numbers are
+/// compared with the tolerance; a column that is text in every row of both files (e.g.
+/// `action`) must match exactly. Files that cannot be read, differ in row count, have ragged
+/// rows or mix text into a numeric column give status 2, as do headers that differ (kError) or
+/// an expected column missing from the actual file (kIgnore).
 CompareResult CompareCsv(const std::string& expected_path, const std::string& actual_path,
-                         const CompareTolerance& tolerance,
-                         const std::vector<std::string>& columns);
+                         const CompareTolerance& tolerance, const std::vector<std::string>& columns,
+                         ExtraColumns extra = ExtraColumns::kError);
 
 }  // namespace fishsim
