@@ -107,6 +107,61 @@ TEST(MotorController, TurnEndsAtItsTargetAndHandsBackToSwimming) {
               0.05);
 }
 
+// Issue 11: achieved_deg is the heading change when the turn ends, frozen then; settled_deg
+// follows the filtered heading until the next command starts (here a swim at 6 s), then freezes.
+TEST(MotorController, AchievedFreezesAtTheTurnsEndAndSettledAtTheNextCommand) {
+  ControllerParams p;
+  MotorController c(p, {{0.0, Action::kSwim, 0.6, Side::kLeft, 0},
+                        {1.0, Action::kTurn, 0.6, Side::kLeft, 30},
+                        {6.0, Action::kSwim, 0.6, Side::kLeft, 0}});
+  const double dt = 0.002;
+  double yaw = 0, yaw_at_6 = 0;
+  for (int k = 0; k * dt < 10; ++k) {
+    const double t = k * dt;
+    if (k == 3000) yaw_at_6 = yaw;
+    c.Update(t, dt, yaw);
+    // Turning left at 0.2 rad/s (until about 3.36 s), then drifting on at 0.3 rad/s until 4 s,
+    // then 0.1 rad/s after the command at 6 s.
+    if (c.action() == Action::kTurn) {
+      yaw += 0.2 * dt;
+    } else if (t > 1.5 && t < 4) {
+      yaw += 0.3 * dt;
+    } else if (t > 6) {
+      yaw += 0.1 * dt;
+    }
+  }
+  ASSERT_EQ(c.turns().size(), 1u);
+  const TurnRecord& r = c.turns()[0];
+  ASSERT_TRUE(r.ended);
+  EXPECT_FALSE(r.interrupted);
+  EXPECT_FALSE(r.settling);
+  EXPECT_NEAR(r.achieved_deg, 30.0 - p.turn_tolerance_deg, 0.1);
+  // The drift after the release (about 11 degrees) is in the settled heading, not in achieved
+  // (the filtered heading still lags it by 0.4 degrees at 6 s).
+  EXPECT_GT(yaw_at_6 * 180 / std::numbers::pi, r.achieved_deg + 5);
+  EXPECT_NEAR(r.settled_deg, yaw_at_6 * 180 / std::numbers::pi, 0.5);
+}
+
+TEST(MotorController, ATurnCutShortByTheNextCommandIsInterrupted) {
+  ControllerParams p;
+  MotorController c(p, {{0.0, Action::kSwim, 0.6, Side::kLeft, 0},
+                        {1.0, Action::kTurn, 0.6, Side::kLeft, 90},
+                        {3.0, Action::kGlide, 0.6, Side::kLeft, 0}});
+  const double dt = 0.002;
+  double yaw = 0;
+  for (int k = 0; k * dt < 5; ++k) {
+    c.Update(k * dt, dt, yaw);
+    if (c.action() == Action::kTurn) yaw += 0.2 * dt;
+  }
+  ASSERT_EQ(c.turns().size(), 1u);
+  const TurnRecord& r = c.turns()[0];
+  EXPECT_TRUE(r.ended);
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_FALSE(r.timed_out);
+  EXPECT_NEAR(r.end_s, 3.0, 1e-9);
+  EXPECT_NEAR(r.achieved_deg, 0.2 * 2.0 * 180 / std::numbers::pi, 0.1);  // 22.9 of 90
+}
+
 // The held-bend turn (turn_bend, turn_tail_bias): front and middle hold their turn side at
 // turn_bend x the depth, the back beats between bias x depth and min(1, (bias + 1) x depth) on the
 // turn side, and every far side relaxes.

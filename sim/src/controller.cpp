@@ -89,13 +89,36 @@ void MotorController::Begin(const ScheduleEntry& e, double t) {
       s_.turn_phase = 0.0;
       if (s_.action != Action::kTurn) s_.resume = s_.action;
       s_.action = Action::kTurn;
-      s_.turns.push_back({t, 0.0, false, s_.turn_sign * e.angle_deg, 0.0, false});
+      TurnRecord record;
+      record.start_s = t;
+      record.commanded_deg = s_.turn_sign * e.angle_deg;
+      s_.turns.push_back(record);
       break;
     }
     case Action::kGlide:
       s_.action = Action::kGlide;
       break;
   }
+}
+
+void MotorController::RecordTurnHeading(double yaw_rad) {
+  if (s_.turns.empty()) return;
+  TurnRecord& r = s_.turns.back();
+  // The heading now until the release; the filtered heading until the next command.
+  if (!r.ended) r.achieved_deg = (yaw_rad - s_.turn_start_yaw) / kDegToRad;
+  if (r.settling) r.settled_deg = (s_.filtered_yaw - s_.turn_start_yaw) / kDegToRad;
+}
+
+void MotorController::Preempt(double t) {
+  if (s_.turns.empty()) return;
+  TurnRecord& r = s_.turns.back();
+  // A turn in progress ends when the next command arrives: cut short.
+  if (s_.action == Action::kTurn && !r.ended) {
+    r.end_s = t;
+    r.ended = true;
+    r.interrupted = true;
+  }
+  r.settling = false;
 }
 
 MuscleCommand MotorController::Update(double t, double dt, double yaw_rad) {
@@ -106,18 +129,13 @@ MuscleCommand MotorController::Update(double t, double dt, double yaw_rad) {
   const double yaw_rate = dt > 0 ? (yaw_rad - s_.prev_yaw) / dt : 0.0;
   s_.prev_yaw = yaw_rad;
   s_.filtered_yaw += (yaw_rad - s_.filtered_yaw) * std::min(1.0, dt / params_.heading_filter_s);
+  RecordTurnHeading(yaw_rad);
   // Start the schedule entries that are due.
   // An entry starts at the step whose start is nearest its time.
   while (s_.next < schedule_.size() && schedule_[s_.next].at_s < t + 0.5 * dt) {
-    // A turn in progress ends when the next command arrives.
-    if (s_.action == Action::kTurn && !s_.turns.empty() && !s_.turns.back().ended) {
-      s_.turns.back().end_s = t;
-      s_.turns.back().ended = true;
-    }
+    Preempt(t);
     Begin(schedule_[s_.next++], t);
   }
-  if (!s_.turns.empty())
-    s_.turns.back().achieved_deg = (s_.filtered_yaw - s_.turn_start_yaw) / kDegToRad;
 
   MuscleCommand target;
   const double lag = params_.phase_lag_deg * kDegToRad;

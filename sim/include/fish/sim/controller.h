@@ -122,16 +122,25 @@ struct ControllerParams {
   BalanceParams balance;
 };
 
-/// The outcome of one turn command.
+/// The outcome of one turn command. Headings are changes from the filtered heading at the turn's
+/// start (ControllerState::turn_start_yaw), left positive.
 struct TurnRecord {
   double start_s = 0.0;      ///< When it began, s.
   double end_s = 0.0;        ///< When the controller released it, s (valid once ended).
   bool ended = false;        ///< Released (or cut short by the next command).
   double commanded_deg = 0;  ///< Signed command, left positive, degrees.
-  /// Signed change of the (beat-filtered) heading from the start of the turn to the start of
-  /// the next turn or the end of the run: the heading the fish settled on, left positive.
+  /// Signed heading change when the turn ended (frozen then), degrees: the heading (yaw) the
+  /// release criterion saw at end_s; while the turn runs, the heading now.
   double achieved_deg = 0;
   bool timed_out = false;  ///< Ended by turn_timeout_s.
+  /// Cut short: the next schedule entry (or Command) started before the turn was released.
+  bool interrupted = false;
+  /// Signed change of the filtered heading (heading_filter_s) from the turn's start to the start
+  /// of the next schedule entry after it (or now, while there is none), degrees: the heading the
+  /// fish settled on under the heading hold.
+  double settled_deg = 0;
+  /// settled_deg is still being measured (no command has started since the turn).
+  bool settling = true;
 };
 
 /// Everything a MotorController changes as it runs: with the parameters and the schedule, this
@@ -181,7 +190,10 @@ class MotorController {
   SwimMapPoint SwimDrive(double speed) const;
   /// Starts a command now, at time t (s), as a schedule entry would (interactive control; the
   /// schedule's later entries still start at their times). e.at_s is ignored.
-  void Command(const ScheduleEntry& e, double t) { Begin(e, t); }
+  void Command(const ScheduleEntry& e, double t) {
+    Preempt(t);
+    Begin(e, t);
+  }
   /// The parameters in use.
   const ControllerParams& params() const { return params_; }
   /// Replaces the parameters (live tuning); p must be valid (as the scenario loader checks).
@@ -189,6 +201,12 @@ class MotorController {
 
  private:
   void Begin(const ScheduleEntry& e, double t);
+  // The last turn's headings at this update (achieved until released, settled until the next
+  // command), from the heading yaw_rad observed now.
+  void RecordTurnHeading(double yaw_rad);
+  // A new command at t: cuts short a turn in progress (interrupted) and ends the last turn's
+  // settling.
+  void Preempt(double t);
 
   ControllerParams params_;
   std::vector<ScheduleEntry> schedule_;
