@@ -159,6 +159,44 @@ TEST(BeatMeter, PackAndUnpackContinueExactly) {
   EXPECT_EQ(b.Pack(), packed);
 }
 
+// The counter follows the beat through a change of rhythm (a turn's faster beat about a bias),
+// and the phase difference over a window counts the beats in it, parts at either end included.
+TEST(BeatCounter, CountsTheBeatsBetweenTwoMomentsThroughAChangeOfRhythm) {
+  // 2 Hz about 0 until 4 s, then 5 Hz about 0.3 (the phase continuous at the switch).
+  const auto phase = [](double t) { return t < 4 ? 2 * t : 8 + 5 * (t - 4); };  // beats
+  BeatCounter c(0.01);
+  double at_3_1 = 0, at_4_5 = 0, at_6_25 = 0;
+  for (int k = 0; k <= 7950; ++k) {
+    const double t = k * 1e-3;
+    c.Observe(t, (t < 4 ? 0 : 0.3) + 0.2 * std::sin(2 * kPi * phase(t)));
+    if (k == 3100) at_3_1 = c.Phase(t);
+    if (k == 4500) at_4_5 = c.Phase(t);
+    if (k == 6250) at_6_25 = c.Phase(t);
+  }
+  // The level is set by the first peak and trough, so the first crossing is at 0.5 s (phase
+  // 1), and each whole beat after it is one more: phase 27 at 7.8 s.
+  EXPECT_EQ(c.crossings(), 27);
+  EXPECT_NEAR(c.last_period_s(), 0.2, 1e-6);
+  // 3.1-4.5 s: 1.8 beats at 2 Hz and 2.5 at 5 Hz; the part cut at the start is read at the
+  // rhythm of the beat before it, so it is exact here.
+  EXPECT_NEAR(at_4_5 - at_3_1, 0.9 * 2 + 0.5 * 5, 0.02);
+  EXPECT_NEAR(at_6_25 - at_4_5, 1.75 * 5, 0.02);
+}
+
+TEST(BeatCounter, PackAndUnpackContinueExactly) {
+  BeatCounter a(0.01), b(0.01);
+  for (int k = 0; k < 2500; ++k) a.Observe(k * 1e-3, 0.2 * std::sin(2 * kPi * 3 * k * 1e-3));
+  std::vector<double> packed;
+  a.Pack(packed);
+  size_t pos = 0;
+  ASSERT_TRUE(b.Unpack(packed, pos));
+  EXPECT_EQ(pos, packed.size());
+  for (int k = 2500; k < 5000; ++k)
+    for (BeatCounter* m : {&a, &b}) m->Observe(k * 1e-3, 0.2 * std::sin(2 * kPi * 3 * k * 1e-3));
+  EXPECT_EQ(a.crossings(), b.crossings());
+  EXPECT_EQ(a.Phase(5.0), b.Phase(5.0));
+}
+
 TEST(TurnRadiusMeter, AgreesWithMinTurnRadiusOnACircle) {
   std::vector<sim::Vec3> path;
   for (int k = 0; k <= 2000; ++k) {

@@ -61,8 +61,9 @@ TEST_F(ScenarioCli, GoodScenarioWritesTrajectoryAndSummary) {
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string csv = Slurp(dir_ / "out" / "trajectory.csv");
   EXPECT_EQ(
-      csv.rfind(
-          "t,com_x,com_y,com_z,yaw_deg,pitch_deg,roll_deg,speed_bl_per_s,tail_x,tail_y,tail_z", 0),
+      csv.rfind("t,com_x,com_y,com_z,yaw_deg,heading_deg,pitch_deg,roll_deg,speed_bl_per_s,tail_x,"
+                "tail_y,tail_z",
+                0),
       0u);
   // 1000 steps, every 10th plus the initial row, plus the header.
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 102);
@@ -73,6 +74,9 @@ TEST_F(ScenarioCli, GoodScenarioWritesTrajectoryAndSummary) {
         "\"tail_beat_frequency_hz\"", "\"tail_beat_amplitude_bl\"", "\"stride_length_bl\"",
         "\"strouhal\"", "\"heading_change_deg\"", "\"turns\"", "\"commanded_deg\": 45.0",
         "\"achieved_deg\"", "\"min_turn_radius_bl\"", "\"state_hash\""})
+    EXPECT_NE(summary.find(key), std::string::npos) << key;
+  // Issue 11's turn keys.
+  for (const char* key : {"\"settled_deg\"", "\"tail_beats\"", "\"interrupted\""})
     EXPECT_NE(summary.find(key), std::string::npos) << key;
   EXPECT_EQ(r.out, summary);  // the summary is printed too
   EXPECT_FALSE(fs::exists(dir_ / "out" / "trajectory.csv.tmp"));

@@ -259,6 +259,75 @@ TEST(World, TrajectoriesOfManyFishGoToOneFileWithAFishColumn) {
   EXPECT_TRUE(fs::exists(dir / "summary.json"));
 }
 
+// The numbers of trajectory.csv's columns `names`, row by row.
+std::vector<std::vector<double>> CsvColumns(const fs::path& csv,
+                                            const std::vector<std::string>& names) {
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  std::vector<int> idx(names.size(), -1);
+  std::stringstream header(line);
+  int col = 0;
+  for (std::string name; std::getline(header, name, ','); ++col)
+    for (size_t k = 0; k < names.size(); ++k)
+      if (name == names[k]) idx[k] = col;
+  for (size_t k = 0; k < names.size(); ++k) EXPECT_GE(idx[k], 0) << names[k];
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    std::vector<double> r;
+    for (int c : idx) r.push_back(std::stod(cells[static_cast<size_t>(c)]));
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+// Issue 11: every written time is step x dt exactly (the sum of 40 steps of 0.25 ms read
+// 0.010000000000000007), and so are the summary's.
+TEST(World, WrittenTimesAreStepTimesDt) {
+  const fs::path dir = TempDir("times");
+  RunOptions opt;
+  opt.out_dir = dir.string();
+  const RunOutcome r = RunScenario(Load("cruise.yaml", {"simulation.duration=1"}), opt).value();
+  ASSERT_EQ(r.exit_code, 0);
+  const auto rows = CsvColumns(dir / "trajectory.csv", {"t"});
+  ASSERT_EQ(rows.size(), 101u);  // every 40th step of 4000, and the start
+  for (size_t k = 0; k < rows.size(); ++k)
+    EXPECT_EQ(rows[k][0], static_cast<double>(40 * k) * 0.00025) << k;
+  EXPECT_EQ(r.summary["sim_time_s"].get<double>(), 1.0);
+  EXPECT_NE(testing::Slurp(dir / "trajectory.csv").find("\n0.01,"), std::string::npos);
+}
+
+// Issue 11: heading_deg, the heading averaged over the last tail beat, follows yaw_deg without
+// its sway with the beat: at steady cruise it moves far less than yaw_deg and has its mean.
+TEST(World, TheHeadingColumnIsTheYawWithoutTheBeatsSway) {
+  const fs::path dir = TempDir("heading");
+  RunOptions opt;
+  opt.out_dir = dir.string();
+  ASSERT_EQ(RunScenario(Load("cruise.yaml", {"simulation.duration=8", "output.every=4"}), opt)
+                .value()
+                .exit_code,
+            0);
+  double yaw_lo = 1e9, yaw_hi = -1e9, head_lo = 1e9, head_hi = -1e9, yaw_sum = 0, head_sum = 0;
+  int n = 0;
+  for (const auto& r : CsvColumns(dir / "trajectory.csv", {"t", "yaw_deg", "heading_deg"})) {
+    if (r[0] < 4.0) continue;  // the last 4 s: some 7 beats
+    yaw_lo = std::min(yaw_lo, r[1]);
+    yaw_hi = std::max(yaw_hi, r[1]);
+    head_lo = std::min(head_lo, r[2]);
+    head_hi = std::max(head_hi, r[2]);
+    yaw_sum += r[1];
+    head_sum += r[2];
+    ++n;
+  }
+  ASSERT_GT(n, 3000);
+  EXPECT_GT(yaw_hi - yaw_lo, 2.0);  // the head sways with every beat
+  EXPECT_LT(head_hi - head_lo, 0.2 * (yaw_hi - yaw_lo));
+  EXPECT_NEAR(head_sum / n, yaw_sum / n, 0.1 * (yaw_hi - yaw_lo));
+}
+
 }  // namespace
 }  // namespace fish::world
 

@@ -57,54 +57,14 @@ bool Settled(const Beat& earlier, const Beat& later) {
 
 double Beat::Speed() const { return std::hypot(x1 - x0, z1 - z0) / (t1 - t0); }
 
-void BeatMeter::Observe(const GaitSample& s) {
-  if (!s.swimming) {
-    if (in_stretch_) EndStretch();
-  } else {
-    if (!in_stretch_) StartStretch(s);
-    ++stretch_samples_;
-    stretch_last_s_ = s.t;
-    // An upward crossing of the level (midway between the last peak and trough) between the
-    // last sample and this one, counted once per swing: the trough before it arms it.
-    TrackTurningPoints(s.tail_offset);
-    const double a = prev_.tail_offset - level_, b = s.tail_offset - level_;
-    if (stretch_samples_ > 1 && armed_ && a < 0 && b >= 0) {
-      armed_ = false;
-      const double u = -a / (b - a);
-      const double tc = prev_.t + (s.t - prev_.t) * u;
-      const sim::Vec3 com_c = prev_.com + (s.com - prev_.com) * u;
-      if (in_beat_) CloseBeat(tc, com_c);
-      // A new beat starts with this sample; its excursion is measured across the direction
-      // swum in the last beat (or the heading, for the stretch's first).
-      in_beat_ = true;
-      open_ = Beat{};
-      open_.t0 = tc;
-      open_.x0 = com_c.x();
-      open_.z0 = com_c.z();
-      if (recent_count_ > 0) {
-        const Beat& last = recent_[static_cast<size_t>(recent_count_ - 1)];
-        const double dx = last.x1 - last.x0, dz = last.z1 - last.z0, n = std::hypot(dx, dz);
-        open_nx_ = n > 0 ? -dz / n : 0.0;
-        open_nz_ = n > 0 ? dx / n : 0.0;
-      } else {
-        open_nx_ = std::sin(s.yaw);
-        open_nz_ = std::cos(s.yaw);
-      }
-      const double e = s.tail_tip.x() * open_nx_ + s.tail_tip.z() * open_nz_;
-      open_min_ = open_max_ = s.tail_offset;
-      open_emin_ = open_emax_ = e;
-    } else if (in_beat_) {
-      const double e = s.tail_tip.x() * open_nx_ + s.tail_tip.z() * open_nz_;
-      open_min_ = std::min(open_min_, s.tail_offset);
-      open_max_ = std::max(open_max_, s.tail_offset);
-      open_emin_ = std::min(open_emin_, e);
-      open_emax_ = std::max(open_emax_, e);
-    }
-  }
-  prev_ = s;
+void TurningPoints::Reset(double x) {
+  rising_ = false;
+  extreme_ = peak_ = trough_ = x;
+  have_peak_ = armed_ = false;
+  level_ = 0.0;
 }
 
-void BeatMeter::TrackTurningPoints(double x) {
+void TurningPoints::Track(double x) {
   // A peak (trough) is confirmed once the offset has come back from it by the hysteresis: a
   // quarter of the swing so far (from the last trough up, or the last peak down), at least
   // min_hysteresis. Measured on the swing in progress, it follows a beat that shrinks fast.
@@ -130,14 +90,116 @@ void BeatMeter::TrackTurningPoints(double x) {
   }
 }
 
+bool TurningPoints::CrossedUp(double prev, double x, double& u) {
+  const double a = prev - level_, b = x - level_;
+  if (!armed_ || !(a < 0 && b >= 0)) return false;
+  armed_ = false;
+  u = -a / (b - a);
+  return true;
+}
+
+void TurningPoints::Pack(std::vector<double>& v) const {
+  Packer p(v);
+  p << rising_ << extreme_ << peak_ << trough_ << have_peak_ << level_ << armed_;
+}
+
+bool TurningPoints::Unpack(const std::vector<double>& v, size_t& pos) {
+  Unpacker u(v, pos);
+  u >> rising_ >> extreme_ >> peak_ >> trough_ >> have_peak_ >> level_ >> armed_;
+  return u.ok();
+}
+
+void BeatCounter::Observe(double t, double tail_offset) {
+  double u = 0;
+  if (!started_) {
+    points_.Reset(tail_offset);
+    started_ = true;
+  } else {
+    points_.Track(tail_offset);
+    if (points_.CrossedUp(prev_x_, tail_offset, u)) {
+      // A beat boundary between the last sample and this one.
+      const double tc = prev_t_ + (t - prev_t_) * u;
+      if (crossings_ > 0) period_s_ = tc - last_cross_s_;
+      last_cross_s_ = tc;
+      ++crossings_;
+    }
+  }
+  prev_t_ = t;
+  prev_x_ = tail_offset;
+}
+
+double BeatCounter::Phase(double t) const {
+  if (!(period_s_ > 0)) return static_cast<double>(crossings_);
+  return static_cast<double>(crossings_) + std::min(1.0, (t - last_cross_s_) / period_s_);
+}
+
+void BeatCounter::Pack(std::vector<double>& v) const {
+  points_.Pack(v);
+  Packer p(v);
+  p << started_ << prev_t_ << prev_x_ << crossings_ << last_cross_s_ << period_s_;
+}
+
+bool BeatCounter::Unpack(const std::vector<double>& v, size_t& pos) {
+  if (!points_.Unpack(v, pos)) return false;
+  Unpacker u(v, pos);
+  u >> started_ >> prev_t_ >> prev_x_ >> crossings_ >> last_cross_s_ >> period_s_;
+  return u.ok();
+}
+
+void BeatMeter::Observe(const GaitSample& s) {
+  if (!s.swimming) {
+    if (in_stretch_) EndStretch();
+  } else {
+    if (!in_stretch_) StartStretch(s);
+    ++stretch_samples_;
+    stretch_last_s_ = s.t;
+    // An upward crossing of the level (midway between the last peak and trough) between the
+    // last sample and this one, counted once per swing: the trough before it arms it.
+    points_.Track(s.tail_offset);
+    double u = 0;
+    if (stretch_samples_ > 1 && points_.CrossedUp(prev_.tail_offset, s.tail_offset, u)) {
+      const double tc = prev_.t + (s.t - prev_.t) * u;
+      const sim::Vec3 com_c = prev_.com + (s.com - prev_.com) * u;
+      if (in_beat_) CloseBeat(tc, com_c);
+      OpenBeat(s, tc, com_c);
+    } else if (in_beat_) {
+      const double e = s.tail_tip.x() * open_nx_ + s.tail_tip.z() * open_nz_;
+      open_min_ = std::min(open_min_, s.tail_offset);
+      open_max_ = std::max(open_max_, s.tail_offset);
+      open_emin_ = std::min(open_emin_, e);
+      open_emax_ = std::max(open_emax_, e);
+    }
+  }
+  prev_ = s;
+}
+
+void BeatMeter::OpenBeat(const GaitSample& s, double tc, const sim::Vec3& com_c) {
+  // A new beat starts with this sample; its excursion is measured across the direction swum in
+  // the last beat (or the heading, for the stretch's first).
+  in_beat_ = true;
+  open_ = Beat{};
+  open_.t0 = tc;
+  open_.x0 = com_c.x();
+  open_.z0 = com_c.z();
+  if (recent_count_ > 0) {
+    const Beat& last = recent_[static_cast<size_t>(recent_count_ - 1)];
+    const double dx = last.x1 - last.x0, dz = last.z1 - last.z0, n = std::hypot(dx, dz);
+    open_nx_ = n > 0 ? -dz / n : 0.0;
+    open_nz_ = n > 0 ? dx / n : 0.0;
+  } else {
+    open_nx_ = std::sin(s.yaw);
+    open_nz_ = std::cos(s.yaw);
+  }
+  const double e = s.tail_tip.x() * open_nx_ + s.tail_tip.z() * open_nz_;
+  open_min_ = open_max_ = s.tail_offset;
+  open_emin_ = open_emax_ = e;
+}
+
 void BeatMeter::StartStretch(const GaitSample& s) {
   in_stretch_ = true;
   stretch_start_s_ = s.t;
   stretch_samples_ = 0;
-  rising_ = false;
-  extreme_ = peak_ = trough_ = s.tail_offset;
-  have_peak_ = armed_ = false;
-  level_ = 0.0;
+  points_.Reset(s.tail_offset);
   in_beat_ = false;
   recent_count_ = 0;
   steady_ = false;
@@ -219,8 +281,9 @@ std::vector<double> BeatMeter::Pack() const {
   std::vector<double> v;
   Packer p(v);
   PackSample(p, prev_);
-  p << in_stretch_ << stretch_start_s_ << stretch_last_s_ << stretch_samples_ << rising_ << extreme_
-    << peak_ << trough_ << have_peak_ << level_ << armed_ << in_beat_;
+  p << in_stretch_ << stretch_start_s_ << stretch_last_s_ << stretch_samples_;
+  points_.Pack(v);
+  p << in_beat_;
   PackBeat(p, open_);
   p << open_min_ << open_max_ << open_emin_ << open_emax_ << open_nx_ << open_nz_ << recent_count_;
   for (const Beat& b : recent_) PackBeat(p, b);
@@ -236,8 +299,9 @@ std::vector<double> BeatMeter::Pack() const {
 bool BeatMeter::Unpack(const std::vector<double>& v, size_t& pos) {
   Unpacker u(v, pos);
   UnpackSample(u, prev_);
-  u >> in_stretch_ >> stretch_start_s_ >> stretch_last_s_ >> stretch_samples_ >> rising_ >>
-      extreme_ >> peak_ >> trough_ >> have_peak_ >> level_ >> armed_ >> in_beat_;
+  u >> in_stretch_ >> stretch_start_s_ >> stretch_last_s_ >> stretch_samples_;
+  if (!points_.Unpack(v, pos)) return false;
+  u >> in_beat_;
   UnpackBeat(u, open_);
   u >> open_min_ >> open_max_ >> open_emin_ >> open_emax_ >> open_nx_ >> open_nz_ >> recent_count_;
   for (Beat& b : recent_) UnpackBeat(u, b);

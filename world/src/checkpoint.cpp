@@ -128,6 +128,9 @@ void WriteFish(Writer& w, const Swimmer::Snapshot& f) {
         .D(t.commanded_deg)
         .D(t.achieved_deg)
         .I(t.timed_out)
+        .I(t.interrupted)
+        .D(t.settled_deg)
+        .I(t.settling)
         .End();
   w.Key("heading").D(f.yaw_prev).D(f.yaw).I(static_cast<int>(f.last_action)).End();
   Writer& cmd = w.Key("command");
@@ -189,6 +192,9 @@ Swimmer::Snapshot ReadFish(Reader& r, int num_nodes, std::int64_t step, double t
     t.commanded_deg = r.D();
     t.achieved_deg = r.D();
     t.timed_out = r.I() != 0;
+    t.interrupted = r.I() != 0;
+    t.settled_deg = r.D();
+    t.settling = r.I() != 0;
     r.Done();
     s.turns.push_back(t);
   }

@@ -69,15 +69,16 @@ RecentPath::RecentPath(double dt, const GaitSample& start)
   yaw_now_ = start.yaw;
 }
 
-void RecentPath::Observe(const GaitSample& s) {
+bool RecentPath::Observe(const GaitSample& s) {
   yaw_sum_ += s.yaw;
   yaw_now_ = s.yaw;
-  if (++in_bin_ < steps_per_bin_) return;
+  if (++in_bin_ < steps_per_bin_) return false;
   bins_[static_cast<size_t>(closed_ % kBins)] = {s.t, s.com.x(), s.com.z(),
                                                  yaw_sum_ / static_cast<double>(in_bin_)};
   ++closed_;
   yaw_sum_ = 0.0;
   in_bin_ = 0;
+  return true;
 }
 
 const RecentPath::Bin& RecentPath::Back(int k) const {

@@ -9,17 +9,22 @@
 namespace fish::world {
 namespace {
 
-nlohmann::ordered_json Turns(const Swimmer& s, double frequency_hz) {
+// Each turn: the controller's record and the tail beats counted during it.
+nlohmann::ordered_json Turns(const Swimmer& s, const std::vector<double>& tail_beats) {
   nlohmann::ordered_json turns = nlohmann::ordered_json::array();
   const double now = s.state().time;
-  for (const sim::TurnRecord& r : s.controller().turns()) {
+  const std::vector<sim::TurnRecord>& records = s.controller().turns();
+  for (size_t k = 0; k < records.size(); ++k) {
+    const sim::TurnRecord& r = records[k];
     const double end = r.ended ? r.end_s : now;
     turns.push_back({{"commanded_deg", r.commanded_deg},
                      {"achieved_deg", r.achieved_deg},
+                     {"settled_deg", r.settled_deg},
                      {"start_s", r.start_s},
                      {"duration_s", end - r.start_s},
-                     {"tail_beats", frequency_hz > 0 ? (end - r.start_s) * frequency_hz : 0.0},
-                     {"timed_out", r.timed_out}});
+                     {"tail_beats", k < tail_beats.size() ? tail_beats[k] : 0.0},
+                     {"timed_out", r.timed_out},
+                     {"interrupted", r.interrupted}});
   }
   return turns;
 }
@@ -77,7 +82,7 @@ nlohmann::ordered_json FishSummary(const World& world, int i) {
   j["tail_excursion_bl"] = f.tail_excursion_bl;
   j["strouhal_world"] = f.strouhal_world;
   j["heading_change_deg"] = f.heading_change_deg;
-  j["turns"] = Turns(s, f.tail_beat_frequency_hz);
+  j["turns"] = Turns(s, f.turn_tail_beats);
   j["min_turn_radius_bl"] = f.min_turn_radius_bl ? nlohmann::ordered_json(*f.min_turn_radius_bl)
                                                  : nlohmann::ordered_json(nullptr);
   j["final_speed_bl_per_s"] = f.final_speed_bl_per_s;

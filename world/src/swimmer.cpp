@@ -1,7 +1,9 @@
 #include "fish/world/swimmer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "fish/sim/metrics.h"
 
@@ -47,10 +49,17 @@ Swimmer::Swimmer(std::shared_ptr<const sim::FishModel> model,
       start_com_(sim::CenterOfMass(*model_, state_)),
       beats_(kMinHysteresisBl * model_->body_length),
       radius_(0.5 * model_->body_length, start_com_),
-      recent_(dt, Sample(*model_, state_, false, yaw_, sim::ComputeBodyFrame(*model_, state_))) {}
+      recent_(dt, Sample(*model_, state_, false, yaw_, sim::ComputeBodyFrame(*model_, state_))),
+      tail_beats_(kMinHysteresisBl * model_->body_length),
+      heading_lo_(yaw0_),
+      heading_hi_(yaw0_) {
+  tail_beats_.Observe(
+      state_.time, sim::TailLateralOffset(*model_, state_, sim::ComputeBodyFrame(*model_, state_)));
+}
 
 sim::StepStatus Swimmer::Advance(const sim::StepParams& params) {
   const sim::MuscleCommand cmd = controller_.Update(state_.time, params.dt, yaw_);
+  TallyTurnBeats();
   const sim::Action action = controller_.action();
   last_action_ = action;
   last_command_ = cmd;
@@ -67,8 +76,31 @@ sim::StepStatus Swimmer::Advance(const sim::StepParams& params) {
   const GaitSample s = Sample(*model_, state_, action == sim::Action::kSwim, yaw_, frame);
   beats_.Observe(s);
   radius_.Observe(s.com);
-  recent_.Observe(s);
+  tail_beats_.Observe(s.t, s.tail_offset);
+  if (recent_.Observe(s)) {
+    // The range of the beat-filtered heading, each time a 10 ms bin closes.
+    const double h = beat_heading();
+    heading_lo_ = std::min(heading_lo_, h);
+    heading_hi_ = std::max(heading_hi_, h);
+  }
   return st;
+}
+
+void Swimmer::TallyTurnBeats() {
+  const std::vector<sim::TurnRecord>& turns = controller_.turns();
+  // A new turn starts at the beats counted when it began; an ended one stops at its end.
+  for (size_t k = turn_beats_.size(); k < turns.size(); ++k)
+    turn_beats_.push_back({tail_beats_.Phase(turns[k].start_s), 0.0, false});
+  for (; first_open_turn_ < turns.size() && turns[first_open_turn_].ended; ++first_open_turn_) {
+    TurnBeats& b = turn_beats_[first_open_turn_];
+    b.end = tail_beats_.Phase(turns[first_open_turn_].end_s);
+    b.ended = true;
+  }
+}
+
+double Swimmer::beat_heading() const {
+  const double period = tail_beats_.last_period_s();
+  return recent_.MeanYaw(period > 0 ? period : 1.0);
 }
 
 void Swimmer::Reset(sim::FishState initial) {
@@ -97,8 +129,14 @@ FishFigures Swimmer::Figures() const {
   const double window = f.tail_beat_frequency_hz > 0 ? 1.0 / f.tail_beat_frequency_hz : 1.0;
   f.heading_change_deg = (recent_.MeanYaw(window) - yaw0_) * kRadToDeg;
   f.final_speed_bl_per_s = recent_.Speed(window) / L;
+  f.heading_range_deg = (heading_hi_ - heading_lo_) * kRadToDeg;
   const double radius = radius_.MinRadius();
-  if (std::isfinite(radius)) f.min_turn_radius_bl = radius / L;
+  if (std::isfinite(radius) && f.heading_range_deg >= kStraightRangeDeg)
+    f.min_turn_radius_bl = radius / L;
+  // Each turn's beats: to its end, or to now while it runs.
+  f.turn_tail_beats.reserve(turn_beats_.size());
+  for (const TurnBeats& b : turn_beats_)
+    f.turn_tail_beats.push_back((b.ended ? b.end : tail_beats_.Phase(state_.time)) - b.start);
   return f;
 }
 
@@ -107,54 +145,76 @@ Swimmer::Snapshot Swimmer::Save() const {
   s.meters = beats_.Pack();
   radius_.Pack(s.meters);
   recent_.Pack(s.meters);
+  tail_beats_.Pack(s.meters);
+  s.meters.insert(s.meters.end(),
+                  {heading_lo_, heading_hi_, static_cast<double>(turn_beats_.size())});
+  for (const TurnBeats& b : turn_beats_)
+    s.meters.insert(s.meters.end(), {b.start, b.end, b.ended ? 1.0 : 0.0});
   s.meters.insert(s.meters.end(), {yaw0_, start_com_.x(), start_com_.y(), start_com_.z()});
   return s;
 }
 
-namespace {
-
 // The meters and the start of a snapshot, unpacked; ok is false when they do not fit.
-struct Unpacked {
+struct Swimmer::Meters {
   BeatMeter beats;
   TurnRadiusMeter radius;
   RecentPath recent;
+  BeatCounter tail_beats;
+  double heading_lo = 0, heading_hi = 0;
+  std::vector<TurnBeats> turn_beats{};
   double yaw0 = 0;
   sim::Vec3 start_com = sim::Vec3::Zero();
   bool ok = false;
 };
 
-Unpacked UnpackMeters(const std::vector<double>& v, BeatMeter beats, TurnRadiusMeter radius,
-                      RecentPath recent) {
-  Unpacked u{std::move(beats), std::move(radius), std::move(recent)};
+Swimmer::Meters Swimmer::UnpackMeters(const std::vector<double>& v) const {
+  Meters m{beats_, radius_, recent_, tail_beats_};
   size_t pos = 0;
-  if (!u.beats.Unpack(v, pos) || !u.radius.Unpack(v, pos) || !u.recent.Unpack(v, pos) ||
-      pos + 4 != v.size())
-    return u;
-  u.yaw0 = v[pos];
-  u.start_com = sim::Vec3(v[pos + 1], v[pos + 2], v[pos + 3]);
-  u.ok = true;
-  return u;
+  if (!m.beats.Unpack(v, pos) || !m.radius.Unpack(v, pos) || !m.recent.Unpack(v, pos) ||
+      !m.tail_beats.Unpack(v, pos) || pos + 3 > v.size())
+    return m;
+  m.heading_lo = v[pos];
+  m.heading_hi = v[pos + 1];
+  // The turns' beat phases (start, end, ended), then the start.
+  const double turns = v[pos + 2];
+  pos += 3;
+  if (!(turns >= 0) || turns * 3 + 4 != static_cast<double>(v.size() - pos)) return m;
+  m.turn_beats.resize(static_cast<size_t>(turns));
+  for (TurnBeats& b : m.turn_beats) {
+    b = {v[pos], v[pos + 1], v[pos + 2] != 0};
+    pos += 3;
+  }
+  m.yaw0 = v[pos];
+  m.start_com = sim::Vec3(v[pos + 1], v[pos + 2], v[pos + 3]);
+  m.ok = true;
+  return m;
 }
-
-}  // namespace
 
 bool Swimmer::Fits(const Snapshot& s) const {
-  return s.state.positions.rows() == model_->num_nodes() &&
-         s.state.velocities.rows() == model_->num_nodes() &&
-         UnpackMeters(s.meters, beats_, radius_, recent_).ok;
-}
-
-bool Swimmer::Restore(const Snapshot& s) {
   if (s.state.positions.rows() != model_->num_nodes() ||
       s.state.velocities.rows() != model_->num_nodes())
     return false;
-  Unpacked u = UnpackMeters(s.meters, beats_, radius_, recent_);
-  if (!u.ok) return false;
-  beats_ = std::move(u.beats);
-  radius_ = std::move(u.radius);
-  recent_ = std::move(u.recent);
-  yaw0_ = u.yaw0;
-  start_com_ = u.start_com;
+  // Every tallied turn is one of the controller's (a turn commanded since the last step is
+  // tallied at the next).
+  const Meters m = UnpackMeters(s.meters);
+  return m.ok && m.turn_beats.size() <= s.controller.turns.size();
+}
+
+bool Swimmer::Restore(const Snapshot& s) {
+  if (!Fits(s)) return false;
+  Meters m = UnpackMeters(s.meters);
+  beats_ = std::move(m.beats);
+  radius_ = std::move(m.radius);
+  recent_ = std::move(m.recent);
+  tail_beats_ = std::move(m.tail_beats);
+  heading_lo_ = m.heading_lo;
+  heading_hi_ = m.heading_hi;
+  turn_beats_ = std::move(m.turn_beats);
+  first_open_turn_ = 0;
+  while (first_open_turn_ < turn_beats_.size() && turn_beats_[first_open_turn_].ended)
+    ++first_open_turn_;
+  yaw0_ = m.yaw0;
+  start_com_ = m.start_com;
   state_ = s.state;
   controller_.Restore(s.controller);
   yaw_prev_ = s.yaw_prev;

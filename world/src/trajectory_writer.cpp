@@ -33,7 +33,8 @@ TrajectoryWriter::TrajectoryWriter(std::ostream& out, const World& world, bool f
 void TrajectoryWriter::Header() {
   line_ = fish_column_ ? "fish," : "";
   line_ +=
-      "t,com_x,com_y,com_z,yaw_deg,pitch_deg,roll_deg,speed_bl_per_s,tail_x,tail_y,tail_z,"
+      "t,com_x,com_y,com_z,yaw_deg,heading_deg,pitch_deg,roll_deg,speed_bl_per_s,tail_x,tail_y,"
+      "tail_z,"
       "tail_offset_bl,action";
   for (const char* g : kGroupNames) line_ += std::string(",a_") + g;
   if (nodes_)
@@ -58,9 +59,10 @@ void TrajectoryWriter::Row(const World& world, int i) {
   const double L = model.body_length;
   line_.clear();
   if (fish_column_) line_ += std::to_string(i) + ",";
-  for (double x : {state.time, c.x(), c.y(), c.z(), s.yaw() * kRadToDeg, a.pitch * kRadToDeg,
-                   a.roll * kRadToDeg, std::hypot(v.x(), v.z()) / L, tip.x(), tip.y(), tip.z(),
-                   (tip - f.origin).dot(f.right) / L}) {
+  for (double x :
+       {state.time, c.x(), c.y(), c.z(), s.yaw() * kRadToDeg, s.beat_heading() * kRadToDeg,
+        a.pitch * kRadToDeg, a.roll * kRadToDeg, std::hypot(v.x(), v.z()) / L, tip.x(), tip.y(),
+        tip.z(), (tip - f.origin).dot(f.right) / L}) {
     Put(line_, x);
     line_ += ',';
   }

@@ -42,6 +42,74 @@ struct Beat {
   double Speed() const;
 };
 
+/// The turning points of the tail's lateral offset and the upward crossings they arm (the beat
+/// boundaries of Beat): a peak (trough) is confirmed once the offset has come back from it by
+/// the hysteresis, kHysteresis of the swing in progress and at least min_hysteresis; each
+/// confirmed trough after a peak sets the level midway between them and arms one crossing.
+class TurningPoints {
+ public:
+  /// Hysteresis of the turning points, as a fraction of the swing in progress.
+  static constexpr double kHysteresis = 0.25;
+
+  /// min_hysteresis: the smallest move of the offset that confirms a turning point, length
+  /// units (>= 0; wiggles smaller than this are not beats).
+  explicit TurningPoints(double min_hysteresis) : min_hysteresis_(min_hysteresis) {}
+  /// Starts afresh at offset x (length units): no turning point seen, nothing armed.
+  void Reset(double x);
+  /// Feeds the next offset x, length units.
+  void Track(double x);
+  /// Whether the offset crossed the armed level upward from prev to x (length units, the offset
+  /// before and the one just tracked); if so, disarms it and sets u to the fraction of the way
+  /// from prev to x where it crossed, in (0, 1].
+  bool CrossedUp(double prev, double x, double& u);
+
+  /// State for checkpoints (see BeatMeter::Pack).
+  void Pack(std::vector<double>& v) const;
+  /// Restores a Pack()ed state; false when the numbers do not fit.
+  bool Unpack(const std::vector<double>& v, size_t& pos);
+
+ private:
+  double min_hysteresis_;
+  // Seeking a peak (rising) or a trough, the extreme so far, the last turns.
+  bool rising_ = false;
+  double extreme_ = 0.0, peak_ = 0.0, trough_ = 0.0;
+  bool have_peak_ = false;
+  double level_ = 0.0;  // crossing level: midway between the last peak and trough
+  bool armed_ = false;  // a trough since the last crossing
+};
+
+/// Counts the tail's beats over a whole run, whatever the action (swim, turn or glide), with
+/// TurningPoints: a beat ends at each armed upward crossing (times interpolated linearly
+/// between samples). Phase(t) reads the count as a continuous number, so the beats between two
+/// moments (a turn's start and end) include the parts of the beats cut at either end.
+class BeatCounter {
+ public:
+  /// min_hysteresis: as TurningPoints, length units (>= 0).
+  explicit BeatCounter(double min_hysteresis) : points_(min_hysteresis) {}
+  /// Feeds the tail's lateral offset (length units) after a step at time t (s, increasing).
+  void Observe(double t, double tail_offset);
+  /// Upward crossings so far.
+  std::int64_t crossings() const { return crossings_; }
+  /// Length of the last whole beat (between the last two crossings), s; 0 before two.
+  double last_period_s() const { return period_s_; }
+  /// Beats at time t (s, not before the last crossing): the crossings so far plus the fraction
+  /// of the beat in progress, (t - last crossing) / last_period_s() capped at 1 (0 without a
+  /// whole beat yet).
+  double Phase(double t) const;
+
+  /// State for checkpoints (see BeatMeter::Pack).
+  void Pack(std::vector<double>& v) const;
+  /// Restores a Pack()ed state; false when the numbers do not fit.
+  bool Unpack(const std::vector<double>& v, size_t& pos);
+
+ private:
+  TurningPoints points_;
+  bool started_ = false;
+  double prev_t_ = 0.0, prev_x_ = 0.0;  // the sample before
+  std::int64_t crossings_ = 0;
+  double last_cross_s_ = 0.0, period_s_ = 0.0;
+};
+
 /// Gait figures of one stretch of swimming.
 struct StretchFigures {
   double start_s = 0.0, end_s = 0.0;  ///< The stretch, s (first and last swimming sample).
@@ -67,11 +135,11 @@ class BeatMeter {
   /// Beats a stretch that never settles reports.
   static constexpr int kTransientBeats = 5;
   /// Hysteresis of the turning points, as a fraction of the swing in progress.
-  static constexpr double kHysteresis = 0.25;
+  static constexpr double kHysteresis = TurningPoints::kHysteresis;
 
   /// min_hysteresis: the smallest move of the offset that confirms a turning point, length
   /// units (>= 0; wiggles smaller than this are not beats).
-  explicit BeatMeter(double min_hysteresis = 0.0) : min_hysteresis_(min_hysteresis) {}
+  explicit BeatMeter(double min_hysteresis = 0.0) : points_(min_hysteresis) {}
 
   /// Feeds the sample after a step (times strictly increasing).
   void Observe(const GaitSample& s);
@@ -87,7 +155,7 @@ class BeatMeter {
 
  private:
   void CloseBeat(double tc, const sim::Vec3& com_c);
-  void TrackTurningPoints(double x);
+  void OpenBeat(const GaitSample& s, double tc, const sim::Vec3& com_c);
   void StartStretch(const GaitSample& s);
   void EndStretch();
   StretchFigures CurrentFigures() const;
@@ -98,13 +166,8 @@ class BeatMeter {
   bool in_stretch_ = false;
   double stretch_start_s_ = 0.0, stretch_last_s_ = 0.0;
   std::int64_t stretch_samples_ = 0;
-  double min_hysteresis_;
-  // Turning points of the offset: seeking a peak (rising) or a trough, the extreme so far.
-  bool rising_ = false;
-  double extreme_ = 0.0, peak_ = 0.0, trough_ = 0.0;  // the extreme so far, the last turns
-  bool have_peak_ = false;
-  double level_ = 0.0;  // crossing level: midway between the last peak and trough
-  bool armed_ = false;  // a trough since the last crossing
+  // Turning points of the offset and the crossings they arm.
+  TurningPoints points_;
   // The beat in progress (since the last upward crossing).
   bool in_beat_ = false;
   Beat open_;

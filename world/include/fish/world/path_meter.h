@@ -49,8 +49,8 @@ class RecentPath {
   static constexpr int kBins = 128;
   /// dt: the step, s; start: the first sample (t = its time).
   RecentPath(double dt, const GaitSample& start);
-  /// Feeds the sample after each step.
-  void Observe(const GaitSample& s);
+  /// Feeds the sample after each step; true when it closed a bin.
+  bool Observe(const GaitSample& s);
   /// Mean heading over (about) the last window_s seconds, radians; the window is cut to the
   /// time kept. The heading now when no bin has closed.
   double MeanYaw(double window_s) const;

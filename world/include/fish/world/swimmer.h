@@ -33,13 +33,28 @@ struct FishFigures {
   double strouhal_world = 0.0;          ///< frequency x world-frame excursion / speed.
   /// Mean heading over the last beat period (1 / frequency, or 1 s) minus the initial heading.
   double heading_change_deg = 0.0;
-  std::optional<double> min_turn_radius_bl;  ///< Smallest turn radius; none when straight.
-  double final_speed_bl_per_s = 0.0;         ///< Chord speed over the last beat period (or 1 s).
+  /// Smallest turn radius; none when the run was straight: the beat-filtered heading
+  /// (Swimmer::beat_heading) stayed within Swimmer::kStraightRangeDeg from lowest to highest.
+  std::optional<double> min_turn_radius_bl;
+  double final_speed_bl_per_s = 0.0;  ///< Chord speed over the last beat period (or 1 s).
+  /// Tail beats during each turn of controller().turns() (same order), counted by a BeatCounter
+  /// from the turn's start to its end (or now): whole beats plus the parts cut at either end.
+  std::vector<double> turn_tail_beats;
+  /// Range (highest - lowest) of the beat-filtered heading over the run so far, degrees.
+  double heading_range_deg = 0.0;
 };
 
 /// One fish in a world.
 class Swimmer {
  public:
+  /// A run whose beat-filtered heading spans less than this from lowest to highest is straight
+  /// and has no turn radius, degrees. The body's sway curves even a straight path (cruise.yaml's
+  /// smallest circumradius reads 25 body lengths), so the radius alone cannot tell a turn. The
+  /// shipped runs without a turn command span 1.4-4.3 degrees (glide.yaml the most) except
+  /// tu_glide.yaml, whose coasting fish drifts 11 degrees off course and so has a radius; the
+  /// shipped turns span at least 45.
+  static constexpr double kStraightRangeDeg = 10.0;
+
   /// A fish of `model` starting in `initial`, driven by `controller` on `schedule`; dt is the
   /// world's step (s), for the meters' bins.
   Swimmer(std::shared_ptr<const sim::FishModel> model, const sim::ControllerParams& controller,
@@ -62,6 +77,10 @@ class Swimmer {
   const sim::MuscleCommand& last_command() const { return last_command_; }
   double yaw() const { return yaw_; }    ///< Unwrapped heading now, radians, left positive.
   double yaw0() const { return yaw0_; }  ///< Initial heading, radians.
+  /// Beat-filtered heading now, radians (unwrapped, left positive): the mean heading over the
+  /// last whole tail beat's length (1 s before the second beat boundary), from 10 ms bins, so it
+  /// lags the body by about half a beat and does not sway with it.
+  double beat_heading() const;
   /// Centre of mass where it started, length units.
   const sim::Vec3& start_com() const { return start_com_; }
 
@@ -101,9 +120,23 @@ class Swimmer {
   sim::Action last_action_ = sim::Action::kGlide;
   sim::MuscleCommand last_command_;
   sim::Vec3 start_com_;
+  // Phases of the beat counter (BeatCounter::Phase) at a turn's start and end.
+  struct TurnBeats {
+    double start = 0.0, end = 0.0;
+    bool ended = false;
+  };
+  // Starts and ends the turns' beat tallies the controller's last update began and ended.
+  void TallyTurnBeats();
+  struct Meters;
+  Meters UnpackMeters(const std::vector<double>& v) const;
+
   BeatMeter beats_;
   TurnRadiusMeter radius_;
   RecentPath recent_;
+  BeatCounter tail_beats_;                  // every beat of the run, whatever the action
+  std::vector<TurnBeats> turn_beats_;       // one per controller turn, same order
+  size_t first_open_turn_ = 0;              // turns before this one have ended
+  double heading_lo_ = 0, heading_hi_ = 0;  // range of beat_heading(), radians
 };
 
 /// The initial state of a swimmer of `model`: the rest pose turned by heading_deg about the

@@ -2,9 +2,11 @@
 /// \file
 /// trajectory.csv, streamed: a header, then one row per fish per written step, numbers in
 /// shortest round-trip form (std::to_chars: exact and byte-identical from run to run). With one
-/// fish the columns are those of fishsim run since issue 2; with several, a first column `fish`
-/// (the fish's index in world order) and one row per fish per written step, fish in index order:
-/// one file that pandas reads as it is (`read_csv(...).groupby("fish")`).
+/// fish the columns are those of fishsim run since issue 2, plus heading_deg after yaw_deg since
+/// issue 11 (Swimmer::beat_heading: the heading averaged over the last tail beat); with several,
+/// a first column `fish` (the fish's index in world order) and one row per fish per written
+/// step, fish in index order: one file that pandas reads as it is
+/// (`read_csv(...).groupby("fish")`).
 
 #include <fstream>
 #include <string>
