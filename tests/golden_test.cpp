@@ -73,8 +73,10 @@ TEST_P(Golden, ScenarioMatchesItsGolden) {
   const fs::path golden = kRoot + "/tests/golden/" + name + ".csv";
   ASSERT_TRUE(fs::exists(golden)) << "regenerate with tools/update_goldens.sh";
   const fs::path out = RunGoldenScenario(name, {}, "golden");
-  const fishsim::CompareResult r = fishsim::CompareCsv(
-      golden.string(), (out / "trajectory.csv").string(), GoldenTolerance(), {});
+  // Columns matched by name: a column added since the golden was made is not compared.
+  const fishsim::CompareResult r =
+      fishsim::CompareCsv(golden.string(), (out / "trajectory.csv").string(), GoldenTolerance(), {},
+                          fishsim::ExtraColumns::kIgnore);
   EXPECT_EQ(r.status, 0) << r.message;
   EXPECT_GT(r.rows, 100);
 }
@@ -103,8 +105,9 @@ TEST_P(GoldenRoundOff, ATrillionthOfABodyLengthStaysInsideTheTolerance) {
   const std::string name = GetParam();
   const fs::path golden = kRoot + "/tests/golden/" + name + ".csv";
   const fs::path out = RunGoldenScenario(name, {"fish.nodes.0.1=2.6e-11"}, "roundoff");
-  const fishsim::CompareResult r = fishsim::CompareCsv(
-      golden.string(), (out / "trajectory.csv").string(), GoldenTolerance(), {});
+  const fishsim::CompareResult r =
+      fishsim::CompareCsv(golden.string(), (out / "trajectory.csv").string(), GoldenTolerance(), {},
+                          fishsim::ExtraColumns::kIgnore);
   const bool knife_edge =
       std::find_if(std::begin(kKnifeEdge), std::end(kKnifeEdge),
                    [&](const char* k) { return name == k; }) != std::end(kKnifeEdge);
@@ -119,8 +122,9 @@ TEST(GoldenMutation, AMillionthChangeOfOneConstantIsCaught) {
   for (const char* mutation : {"fish.classes.cross.stiffness=38.000038", "fish.nodes.0.3=1.1000011",
                                "water.viscosity=0.1000001"}) {
     const fs::path out = RunGoldenScenario("tu_cruise", {mutation}, "mutant");
-    const fishsim::CompareResult r = fishsim::CompareCsv(
-        golden.string(), (out / "trajectory.csv").string(), GoldenTolerance(), {});
+    const fishsim::CompareResult r =
+        fishsim::CompareCsv(golden.string(), (out / "trajectory.csv").string(), GoldenTolerance(),
+                            {}, fishsim::ExtraColumns::kIgnore);
     EXPECT_EQ(r.status, 1) << mutation << " went unnoticed";
   }
 }

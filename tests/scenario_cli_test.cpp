@@ -61,8 +61,9 @@ TEST_F(ScenarioCli, GoodScenarioWritesTrajectoryAndSummary) {
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string csv = Slurp(dir_ / "out" / "trajectory.csv");
   EXPECT_EQ(
-      csv.rfind(
-          "t,com_x,com_y,com_z,yaw_deg,pitch_deg,roll_deg,speed_bl_per_s,tail_x,tail_y,tail_z", 0),
+      csv.rfind("t,com_x,com_y,com_z,yaw_deg,heading_deg,pitch_deg,roll_deg,speed_bl_per_s,tail_x,"
+                "tail_y,tail_z",
+                0),
       0u);
   // 1000 steps, every 10th plus the initial row, plus the header.
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 102);
@@ -73,6 +74,9 @@ TEST_F(ScenarioCli, GoodScenarioWritesTrajectoryAndSummary) {
         "\"tail_beat_frequency_hz\"", "\"tail_beat_amplitude_bl\"", "\"stride_length_bl\"",
         "\"strouhal\"", "\"heading_change_deg\"", "\"turns\"", "\"commanded_deg\": 45.0",
         "\"achieved_deg\"", "\"min_turn_radius_bl\"", "\"state_hash\""})
+    EXPECT_NE(summary.find(key), std::string::npos) << key;
+  // Issue 11's turn keys.
+  for (const char* key : {"\"settled_deg\"", "\"tail_beats\"", "\"interrupted\""})
     EXPECT_NE(summary.find(key), std::string::npos) << key;
   EXPECT_EQ(r.out, summary);  // the summary is printed too
   EXPECT_FALSE(fs::exists(dir_ / "out" / "trajectory.csv.tmp"));
@@ -346,6 +350,16 @@ TEST_F(ScenarioCli, CompareExitStatuses) {
   EXPECT_NE(
       Exec("compare " + e + " " + nan, dir_).err.find("nan.csv:3: column 'x' is not a number"),
       std::string::npos);
+  // --ignore-extra-columns: matched by name, the actual file's extra column skipped; a missing
+  // expected column still cannot be compared.
+  const std::string extra =
+      write("extra.csv", "t,h,x,action\n0,9,1.0,swim\n0.5,9,2.0000000001,turn\n");
+  const std::string extra_off =
+      write("extra_off.csv", "t,h,x,action\n0,9,1.0,swim\n0.5,9,2.001,turn\n");
+  EXPECT_EQ(Exec("compare " + e + " " + extra, dir_).status, 2);
+  EXPECT_EQ(Exec("compare " + e + " " + extra + " --ignore-extra-columns", dir_).status, 0);
+  EXPECT_EQ(Exec("compare " + e + " " + extra_off + " --ignore-extra-columns", dir_).status, 1);
+  EXPECT_EQ(Exec("compare " + e + " " + header + " --ignore-extra-columns", dir_).status, 2);
 }
 
 // Everything after a trajectory's header whose t is at least t0.
