@@ -5,6 +5,7 @@ add_library(fish_sim
   src/block_band_ldlt.cpp
   src/controller.cpp
   src/default_fish.cpp
+  src/energy.cpp
   src/gait.cpp
   src/metrics.cpp
   src/model.cpp

@@ -96,3 +96,11 @@ target_compile_definitions(world_test PRIVATE FISHSIM_EXE="$<TARGET_FILE:fishsim
                                               FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(world_test fishsim)
 gtest_discover_tests(world_test DISCOVERY_TIMEOUT 60)
+
+# The energy account of a step and the passive fish's energy (sim/src/energy.cpp), on the
+# shipped fish files.
+add_executable(energy_test energy_test.cpp)
+target_link_libraries(energy_test PRIVATE fish::sim fish::config GTest::gtest_main fish_warnings)
+target_include_directories(energy_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(energy_test PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(energy_test DISCOVERY_TIMEOUT 60)

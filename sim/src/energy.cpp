@@ -1,0 +1,121 @@
+#include "fish/sim/energy.h"
+
+#include <cmath>
+
+#include "fish/sim/added_mass.h"
+#include "fish/sim/muscle.h"
+#include "fish/sim/unit_force.h"
+
+namespace fish::sim {
+namespace {
+
+// Work of per-node forces over the step: W = dt sum_i F_i . vbar_i.
+double NodeWork(const NodeMatrix& force, const NodeMatrix& mean_velocity, double dt) {
+  return dt * force.cwiseProduct(mean_velocity).sum();
+}
+
+// Kinetic energy and its change: T = 1/2 sum m v^2, T' - T = sum m (v' - v) . vbar (the exact
+// difference, without the cancellation of T' - T).
+void KineticTerms(const FishModel& model, const FishState& before, const EnergyScratch& s,
+                  StepEnergy& e) {
+  const int n = model.num_nodes();
+  for (int i = 0; i < n; ++i) {
+    const double m = model.masses[i];
+    e.kinetic += 0.5 * m * before.velocities.row(i).squaredNorm();
+    e.kinetic_change += m * s.velocity_change.row(i).dot(s.mean_velocity.row(i));
+  }
+}
+
+// The units (reference section c), each as Step applied it: the force on node i is k r_eff and
+// on node j -k r_eff, k = (c e + gamma edot) / |r| at t and r_eff = r + dt (v_j' - v_i') for
+// Tu's semi-implicit scheme (its implicit dt K~ v'), r_eff = r for symplectic Euler; its work is
+// W = -dt k r_eff . (vbar_j - vbar_i), split into the spring's (c e / |r|) and the dashpot's
+// (gamma edot / |r|). Against the spring energy 1/2 c (|r| - l0)^2, per unit:
+//   muscle        1/2 c (e_mid^2 - e_old^2),  e_old = |r| - l0_old, e_mid = |r| - l0_new,
+//   elastic       1/2 c (e_new^2 - e_old^2),  e_new = |r'| - l0_new,
+//   integrator    W_spring + 1/2 c (e_new^2 - e_mid^2),
+// each difference of squares written as (a - b)(a + b).
+void UnitTerms(const FishModel& model, const StepParams& params, const FishState& before,
+               const FishState& after, const Workspace& ws, const EnergyScratch& s, StepEnergy& e) {
+  const double dt = params.dt;
+  const double implicit = params.integrator == Integrator::kSemiImplicit ? dt : 0.0;
+  const int num_units = model.num_units();
+  for (int u = 0; u < num_units; ++u) {
+    const Unit& unit = model.units[u];
+    const Vec3 r = before.positions.row(unit.j) - before.positions.row(unit.i);
+    const Vec3 rdot = before.velocities.row(unit.j) - before.velocities.row(unit.i);
+    const UnitStiffness k =
+        UnitEffectiveStiffness(r, rdot, ws.rest_lengths[u], unit.stiffness, unit.damping);
+    const Vec3 rdot_new = after.velocities.row(unit.j) - after.velocities.row(unit.i);
+    const Vec3 r_eff = r + implicit * rdot_new;
+    const Vec3 rdot_mean = s.mean_velocity.row(unit.j) - s.mean_velocity.row(unit.i);
+    const double stroke = -dt * r_eff.dot(rdot_mean);  // W per unit of k
+    const double w_spring = k.spring * stroke;
+    e.spring += w_spring;
+    e.damping += k.damper * stroke;
+
+    const double c = unit.stiffness;
+    const double length = std::sqrt(r.squaredNorm());
+    const Vec3 r_new = after.positions.row(unit.j) - after.positions.row(unit.i);
+    const double e_old = length - s.old_rest_lengths[u];
+    const double e_mid = length - ws.rest_lengths[u];
+    const double e_new = std::sqrt(r_new.squaredNorm()) - ws.rest_lengths[u];
+    e.elastic += 0.5 * c * e_old * e_old;
+    e.muscle += 0.5 * c * (e_mid - e_old) * (e_mid + e_old);
+    e.elastic_change += 0.5 * c * (e_new - e_old) * (e_new + e_old);
+    e.integrator += w_spring + 0.5 * c * (e_new - e_mid) * (e_new + e_mid);
+  }
+}
+
+// Lighthill's added mass A at t (the step's, in ws.reactive): its inertia's work
+// W = -vbar^T A (v' - v), and the water's kinetic energy 1/2 (v - U)^T A (v - U).
+void AddedMassTerms(const FishModel& model, const StepParams& params, const FishState& before,
+                    const Workspace& ws, EnergyScratch& s, StepEnergy& e) {
+  s.product.setZero();
+  AddAddedMassProduct(model, ws.reactive, s.velocity_change, 1.0, s.product);
+  e.added_mass = -s.product.cwiseProduct(s.mean_velocity).sum();
+  // Reuse velocity_change for v - U (its last use is above).
+  s.velocity_change = before.velocities.rowwise() - params.water.current.transpose();
+  s.product.setZero();
+  AddAddedMassProduct(model, ws.reactive, s.velocity_change, 1.0, s.product);
+  e.water_kinetic = 0.5 * s.product.cwiseProduct(s.velocity_change).sum();
+}
+
+}  // namespace
+
+EnergyScratch::EnergyScratch(const FishModel& model)
+    : old_rest_lengths(model.units.size()),
+      mean_velocity(NodeMatrix::Zero(model.num_nodes(), 3)),
+      velocity_change(NodeMatrix::Zero(model.num_nodes(), 3)),
+      product(NodeMatrix::Zero(model.num_nodes(), 3)) {
+  for (size_t u = 0; u < model.units.size(); ++u) old_rest_lengths[u] = model.units[u].rest_length;
+}
+
+StepEnergy AccountStepEnergy(const FishModel& model, const StepParams& params,
+                             const FishState& before, const FishState& after, const Workspace& ws,
+                             EnergyScratch& s) {
+  FISH_ASSERT(before.velocities.rows() == model.num_nodes());
+  FISH_ASSERT(after.velocities.rows() == model.num_nodes());
+  const double dt = params.dt;
+  StepEnergy e;
+  s.mean_velocity = 0.5 * (before.velocities + after.velocities);
+  s.velocity_change = after.velocities - before.velocities;
+  // The rest lengths before the step: those of the last step's activation.
+  MuscleRestLengths(model, before.activation, s.old_rest_lengths);
+
+  KineticTerms(model, before, s, e);
+  UnitTerms(model, params, before, after, ws, s, e);
+  // Step adds the fins' force into water_force: the faces' work is the difference.
+  const double water = NodeWork(ws.water_force, s.mean_velocity, dt);
+  e.fins = params.fins.enabled ? NodeWork(ws.fin_force, s.mean_velocity, dt) : 0.0;
+  e.resistive = water - e.fins;
+  if (params.water.model == WaterModel::kLighthill) {
+    e.reactive = NodeWork(ws.reactive_force, s.mean_velocity, dt);
+    AddedMassTerms(model, params, before, ws, s, e);
+  }
+  e.residual =
+      e.kinetic_change - (e.spring + e.damping + e.resistive + e.fins + e.reactive + e.added_mass);
+  return e;
+}
+
+}  // namespace fish::sim
