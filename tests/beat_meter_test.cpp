@@ -67,6 +67,35 @@ TEST(BeatMeter, MeasuresASteadyBeatExactly) {
   EXPECT_GE(g.beats, 17);
 }
 
+TEST(BeatMeter, RunningTotalsAreDifferencedPerBeat) {
+  // Ledger entry 0 grows at 3 per second, entry 1 as t^2: per beat of 0.5 s the window's mean
+  // is 1.5 and (t1^2 - t0^2) / beats, with the totals interpolated at the crossings.
+  BeatMeter m;
+  for (int k = 1; k <= 10000; ++k) {
+    GaitSample s;
+    s.t = k * 1e-3;
+    s.swimming = true;
+    s.tail_offset = 0.5 * std::sin(2 * kPi * 2.0 * s.t - 0.3);
+    s.com = sim::Vec3(s.t, 0, 0);
+    s.tail_tip = s.com;
+    s.ledger[0] = 3.0 * s.t;
+    s.ledger[1] = s.t * s.t;
+    m.Observe(s);
+  }
+  const StretchFigures g = m.Longest();
+  ASSERT_TRUE(g.steady);
+  EXPECT_NEAR(g.ledger_per_beat[0], 1.5, 1e-9);
+  const double t0 = g.window_start_s, t1 = g.window_end_s;
+  EXPECT_NEAR(g.ledger_per_beat[1], (t1 * t1 - t0 * t0) / g.beats, 1e-6);
+  EXPECT_EQ(g.ledger_per_beat[2], 0.0);
+  // Through a checkpoint.
+  BeatMeter copy;
+  size_t pos = 0;
+  const std::vector<double> packed = m.Pack();
+  ASSERT_TRUE(copy.Unpack(packed, pos));
+  EXPECT_EQ(copy.Longest().ledger_per_beat, g.ledger_per_beat);
+}
+
 TEST(BeatMeter, AnAcceleratingFishIsNotSteadyUntilItSettles) {
   // Speed 1 - exp(-t / 4): at 2 Hz the relative change per beat is about
   // e^(-t/4) / (8 (1 - e^(-t/4))), below 1% after 4 ln(13.5) = 10.4 s.

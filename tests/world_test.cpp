@@ -171,6 +171,37 @@ TEST(World, ASwimmingWorldStepAllocatesNothing) {
   }
 }
 
+// summary.json's energy budget (docs/energy.md) closes: over the run and per beat, delta_kinetic
+// + delta_elastic = the works (muscle, resistive, reactive, fins, damping, integrator) + residual,
+// the residual round-off against the muscles' work; and the signs say who gives and who takes.
+TEST(World, TheSummarysEnergyBudgetCloses) {
+  for (const char* scenario : {"tu_cruise.yaml", "cruise.yaml"}) {
+    RunOptions opt;
+    opt.out_dir.clear();
+    const auto r = RunScenario(Load(scenario, {"simulation.duration=6"}), opt);
+    ASSERT_EQ(r.value().exit_code, 0);
+    const nlohmann::ordered_json& e = r.value().summary["energy"];
+    for (const char* part : {"total", "per_beat"}) {
+      const nlohmann::ordered_json& b = e[part];
+      const double muscle = b["muscle_work"].get<double>();
+      double works = 0;
+      for (const char* k : {"muscle_work", "resistive_work", "reactive_work", "fin_work",
+                            "damping_work", "integrator_work"})
+        works += b[k].get<double>();
+      const double stored = b["delta_kinetic"].get<double>() + b["delta_elastic"].get<double>();
+      EXPECT_GT(muscle, 0) << scenario << " " << part;
+      EXPECT_LT(b["resistive_work"].get<double>(), 0) << scenario << " " << part;
+      EXPECT_LT(b["damping_work"].get<double>(), 0) << scenario << " " << part;
+      EXPECT_LT(std::abs(b["residual"].get<double>()), 1e-9 * muscle) << scenario << " " << part;
+      EXPECT_NEAR(stored, works + b["residual"].get<double>(), 1e-9 * muscle)
+          << scenario << " " << part;
+    }
+    const bool lighthill = std::string(scenario) == "cruise.yaml";
+    EXPECT_EQ(e["total"]["reactive_work"].get<double>() != 0, lighthill) << scenario;
+    EXPECT_EQ(e["total"]["fin_work"].get<double>() != 0, lighthill) << scenario;
+  }
+}
+
 TEST(World, MemoryDoesNotGrowWithSimulatedTime) {
   // 10 s, then 100 times as long (1e6 steps): the peak resident memory must stay within 4 MB
   // (the run loop before the world library kept every step's samples: 14 bytes a step).

@@ -6,6 +6,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_library(fish_world
   src/beat_meter.cpp
+  src/energy_budget.cpp
   src/path_meter.cpp
   src/swimmer.cpp
   src/world.cpp

@@ -11,25 +11,39 @@ namespace {
 using internal::Packer;
 using internal::Unpacker;
 
+void PackLedger(Packer& p, const Ledger& l) {
+  for (double v : l) p << v;
+}
+void UnpackLedger(Unpacker& u, Ledger& l) {
+  for (double& v : l) u >> v;
+}
 void PackBeat(Packer& p, const Beat& b) {
   p << b.t0 << b.t1 << b.x0 << b.z0 << b.x1 << b.z1 << b.peak_to_peak << b.excursion;
+  PackLedger(p, b.ledger0);
+  PackLedger(p, b.ledger1);
 }
 void UnpackBeat(Unpacker& u, Beat& b) {
   u >> b.t0 >> b.t1 >> b.x0 >> b.z0 >> b.x1 >> b.z1 >> b.peak_to_peak >> b.excursion;
+  UnpackLedger(u, b.ledger0);
+  UnpackLedger(u, b.ledger1);
 }
 void PackSample(Packer& p, const GaitSample& s) {
   p << s.t << s.swimming << s.tail_offset << s.com << s.tail_tip << s.yaw;
+  PackLedger(p, s.ledger);
 }
 void UnpackSample(Unpacker& u, GaitSample& s) {
   u >> s.t >> s.swimming >> s.tail_offset >> s.com >> s.tail_tip >> s.yaw;
+  UnpackLedger(u, s.ledger);
 }
 void PackFigures(Packer& p, const StretchFigures& f) {
   p << f.start_s << f.end_s << f.samples << f.steady << f.beats << f.window_start_s
     << f.window_end_s << f.speed << f.frequency_hz << f.peak_to_peak << f.excursion;
+  PackLedger(p, f.ledger_per_beat);
 }
 void UnpackFigures(Unpacker& u, StretchFigures& f) {
   u >> f.start_s >> f.end_s >> f.samples >> f.steady >> f.beats >> f.window_start_s >>
       f.window_end_s >> f.speed >> f.frequency_hz >> f.peak_to_peak >> f.excursion;
+  UnpackLedger(u, f.ledger_per_beat);
 }
 
 // Figures over the beats first..last (in time order, count of them), with the given sums.
@@ -44,6 +58,8 @@ StretchFigures Average(const Beat& first, const Beat& last, int count, double p2
   f.frequency_hz = count / span;
   f.peak_to_peak = p2p_sum / count;
   f.excursion = exc_sum / count;
+  for (size_t k = 0; k < f.ledger_per_beat.size(); ++k)
+    f.ledger_per_beat[k] = (last.ledger1[k] - first.ledger0[k]) / count;
   return f;
 }
 
@@ -73,7 +89,10 @@ void BeatMeter::Observe(const GaitSample& s) {
       const double u = -a / (b - a);
       const double tc = prev_.t + (s.t - prev_.t) * u;
       const sim::Vec3 com_c = prev_.com + (s.com - prev_.com) * u;
-      if (in_beat_) CloseBeat(tc, com_c);
+      Ledger ledger_c;
+      for (size_t k = 0; k < ledger_c.size(); ++k)
+        ledger_c[k] = prev_.ledger[k] + (s.ledger[k] - prev_.ledger[k]) * u;
+      if (in_beat_) CloseBeat(tc, com_c, ledger_c);
       // A new beat starts with this sample; its excursion is measured across the direction
       // swum in the last beat (or the heading, for the stretch's first).
       in_beat_ = true;
@@ -81,6 +100,7 @@ void BeatMeter::Observe(const GaitSample& s) {
       open_.t0 = tc;
       open_.x0 = com_c.x();
       open_.z0 = com_c.z();
+      open_.ledger0 = ledger_c;
       if (recent_count_ > 0) {
         const Beat& last = recent_[static_cast<size_t>(recent_count_ - 1)];
         const double dx = last.x1 - last.x0, dz = last.z1 - last.z0, n = std::hypot(dx, dz);
@@ -145,9 +165,10 @@ void BeatMeter::StartStretch(const GaitSample& s) {
   window_p2p_sum_ = window_exc_sum_ = 0.0;
 }
 
-void BeatMeter::CloseBeat(double tc, const sim::Vec3& com_c) {
+void BeatMeter::CloseBeat(double tc, const sim::Vec3& com_c, const Ledger& ledger_c) {
   Beat b = open_;
   b.t1 = tc;
+  b.ledger1 = ledger_c;
   b.x1 = com_c.x();
   b.z1 = com_c.z();
   b.peak_to_peak = open_max_ - open_min_;

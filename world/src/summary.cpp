@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "fish/world/energy_budget.h"
 #include "fnv.h"
 
 namespace fish::world {
@@ -22,6 +23,25 @@ nlohmann::ordered_json Turns(const Swimmer& s, double frequency_hz) {
                      {"timed_out", r.timed_out}});
   }
   return turns;
+}
+
+// A Ledger as {key: value} in EnergyTerm order.
+nlohmann::ordered_json LedgerJson(const Ledger& ledger) {
+  nlohmann::ordered_json j;
+  for (int k = 0; k < kLedgerSize; ++k)
+    j[EnergyTermKey(static_cast<EnergyTerm>(k))] = ledger[static_cast<size_t>(k)];
+  return j;
+}
+
+// The energy budget (docs/energy.md): the run's totals and, over the gait's window, the mean per
+// tail beat.
+nlohmann::ordered_json Energy(const FishFigures& f) {
+  nlohmann::ordered_json j;
+  j["units"] = "mass x length^2 / s^2";
+  j["total"] = LedgerJson(f.energy);
+  j["per_beat"] =
+      f.gait.beats > 0 ? LedgerJson(f.gait.ledger_per_beat) : nlohmann::ordered_json(nullptr);
+  return j;
 }
 
 // The run's own keys, first in every summary.
@@ -81,6 +101,7 @@ nlohmann::ordered_json FishSummary(const World& world, int i) {
   j["min_turn_radius_bl"] = f.min_turn_radius_bl ? nlohmann::ordered_json(*f.min_turn_radius_bl)
                                                  : nlohmann::ordered_json(nullptr);
   j["final_speed_bl_per_s"] = f.final_speed_bl_per_s;
+  j["energy"] = Energy(f);
   return j;
 }
 

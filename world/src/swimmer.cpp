@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "fish/sim/metrics.h"
+#include "fish/world/energy_budget.h"
 
 namespace fish::world {
 namespace {
@@ -14,13 +15,14 @@ constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 constexpr double kMinHysteresisBl = 0.002;
 
 GaitSample Sample(const sim::FishModel& model, const sim::FishState& state, bool swimming,
-                  double yaw, const sim::BodyFrame& frame) {
+                  double yaw, const sim::BodyFrame& frame, const Ledger& energy) {
   return {state.time,
           swimming,
           sim::TailLateralOffset(model, state, frame),
           sim::CenterOfMass(model, state),
           sim::TailTip(model, state),
-          yaw};
+          yaw,
+          energy};
 }
 
 // The heading of a state, radians in (-pi, pi].
@@ -40,6 +42,8 @@ Swimmer::Swimmer(std::shared_ptr<const sim::FishModel> model,
       controller_(params_, schedule_),
       state_(std::move(initial)),
       ws_(*model_),
+      before_(state_),
+      energy_scratch_(*model_),
       yaw_prev_(Yaw(*model_, state_)),
       yaw_(yaw_prev_),
       yaw0_(yaw_prev_),
@@ -47,7 +51,8 @@ Swimmer::Swimmer(std::shared_ptr<const sim::FishModel> model,
       start_com_(sim::CenterOfMass(*model_, state_)),
       beats_(kMinHysteresisBl * model_->body_length),
       radius_(0.5 * model_->body_length, start_com_),
-      recent_(dt, Sample(*model_, state_, false, yaw_, sim::ComputeBodyFrame(*model_, state_))) {}
+      recent_(dt, Sample(*model_, state_, false, yaw_, sim::ComputeBodyFrame(*model_, state_),
+                         energy_)) {}
 
 sim::StepStatus Swimmer::Advance(const sim::StepParams& params) {
   const sim::MuscleCommand cmd = controller_.Update(state_.time, params.dt, yaw_);
@@ -57,14 +62,18 @@ sim::StepStatus Swimmer::Advance(const sim::StepParams& params) {
   // The balance controller sets the pectoral fins from the attitude at the start of the step.
   const sim::FinCommand fins =
       params.fins.enabled ? controller_.Fins(*model_, state_) : sim::FinCommand{};
+  before_ = state_;
   const sim::StepStatus st = sim::Step(*model_, params, cmd, fins, state_, ws_);
   if (!st.ok()) return st;
+  // Where the step's energy went (sim/include/fish/sim/energy.h), into the running budget.
+  AddStepEnergy(sim::AccountStepEnergy(*model_, params, before_, state_, ws_, energy_scratch_),
+                energy_);
   // Heading, unwrapped across the +-pi cut.
   const sim::BodyFrame frame = sim::ComputeBodyFrame(*model_, state_);
   const double y = sim::ComputeAttitude(frame).yaw;
   yaw_ += sim::AngleStep(yaw_prev_, y);
   yaw_prev_ = y;
-  const GaitSample s = Sample(*model_, state_, action == sim::Action::kSwim, yaw_, frame);
+  const GaitSample s = Sample(*model_, state_, action == sim::Action::kSwim, yaw_, frame, energy_);
   beats_.Observe(s);
   radius_.Observe(s.com);
   recent_.Observe(s);
@@ -99,6 +108,7 @@ FishFigures Swimmer::Figures() const {
   f.final_speed_bl_per_s = recent_.Speed(window) / L;
   const double radius = radius_.MinRadius();
   if (std::isfinite(radius)) f.min_turn_radius_bl = radius / L;
+  f.energy = energy_;
   return f;
 }
 
@@ -108,6 +118,7 @@ Swimmer::Snapshot Swimmer::Save() const {
   radius_.Pack(s.meters);
   recent_.Pack(s.meters);
   s.meters.insert(s.meters.end(), {yaw0_, start_com_.x(), start_com_.y(), start_com_.z()});
+  s.meters.insert(s.meters.end(), energy_.begin(), energy_.end());
   return s;
 }
 
@@ -120,6 +131,7 @@ struct Unpacked {
   RecentPath recent;
   double yaw0 = 0;
   sim::Vec3 start_com = sim::Vec3::Zero();
+  Ledger energy{};
   bool ok = false;
 };
 
@@ -128,10 +140,11 @@ Unpacked UnpackMeters(const std::vector<double>& v, BeatMeter beats, TurnRadiusM
   Unpacked u{std::move(beats), std::move(radius), std::move(recent)};
   size_t pos = 0;
   if (!u.beats.Unpack(v, pos) || !u.radius.Unpack(v, pos) || !u.recent.Unpack(v, pos) ||
-      pos + 4 != v.size())
+      pos + 4 + u.energy.size() != v.size())
     return u;
   u.yaw0 = v[pos];
   u.start_com = sim::Vec3(v[pos + 1], v[pos + 2], v[pos + 3]);
+  for (size_t k = 0; k < u.energy.size(); ++k) u.energy[k] = v[pos + 4 + k];
   u.ok = true;
   return u;
 }
@@ -155,6 +168,7 @@ bool Swimmer::Restore(const Snapshot& s) {
   recent_ = std::move(u.recent);
   yaw0_ = u.yaw0;
   start_com_ = u.start_com;
+  energy_ = u.energy;
   state_ = s.state;
   controller_.Restore(s.controller);
   yaw_prev_ = s.yaw_prev;

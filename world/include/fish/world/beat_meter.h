@@ -12,6 +12,13 @@
 
 namespace fish::world {
 
+/// Number of running totals a sample carries through the beats (the energy budget's terms:
+/// EnergyTerm in energy_meter.h).
+inline constexpr int kLedgerSize = 10;
+/// Running totals since the start (cumulative, e.g. the work of each energy term so far), which
+/// the meter differences per beat: the beats' share of each, like the centre of mass's chord.
+using Ledger = std::array<double, kLedgerSize>;
+
 /// What the meter sees of a fish after each step.
 struct GaitSample {
   double t = 0.0;                     ///< Time, s.
@@ -20,6 +27,7 @@ struct GaitSample {
   sim::Vec3 com = sim::Vec3::Zero();  ///< Centre of mass, length units.
   sim::Vec3 tail_tip = sim::Vec3::Zero();  ///< Tail tip in the world, length units.
   double yaw = 0.0;                        ///< Unwrapped heading, radians, left positive.
+  Ledger ledger{};                         ///< Running totals after the step (any units).
 };
 
 /// One tail beat: from an upward crossing of the tail's lateral offset through the level midway
@@ -38,6 +46,7 @@ struct Beat {
   /// previous beat's displacement, or the heading at the beat's start for a stretch's first
   /// beat), length units: the wake width of Taylor, Nudds & Thomas (2003).
   double excursion = 0.0;
+  Ledger ledger0{}, ledger1{};  ///< Running totals at the start and the end (interpolated).
   /// Beat-averaged horizontal speed of the centre of mass, length units / s.
   double Speed() const;
 };
@@ -53,6 +62,8 @@ struct StretchFigures {
   double frequency_hz = 0.0;  ///< beats / window length, Hz.
   double peak_to_peak = 0.0;  ///< Mean body-frame tail offset peak to peak, length units.
   double excursion = 0.0;     ///< Mean world-frame tail excursion, length units.
+  /// Each running total's change over the window / beats: its mean per beat (the ledger's units).
+  Ledger ledger_per_beat{};
 };
 
 /// Finds beats and stretches in a stream of samples and keeps the figures of the longest
@@ -86,7 +97,7 @@ class BeatMeter {
   bool Unpack(const std::vector<double>& v, size_t& pos);
 
  private:
-  void CloseBeat(double tc, const sim::Vec3& com_c);
+  void CloseBeat(double tc, const sim::Vec3& com_c, const Ledger& ledger_c);
   void TrackTurningPoints(double x);
   void StartStretch(const GaitSample& s);
   void EndStretch();

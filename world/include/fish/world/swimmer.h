@@ -11,6 +11,7 @@
 
 #include "fish/config/scenario.h"
 #include "fish/sim/controller.h"
+#include "fish/sim/energy.h"
 #include "fish/sim/model.h"
 #include "fish/sim/state.h"
 #include "fish/sim/step.h"
@@ -35,6 +36,9 @@ struct FishFigures {
   double heading_change_deg = 0.0;
   std::optional<double> min_turn_radius_bl;  ///< Smallest turn radius; none when straight.
   double final_speed_bl_per_s = 0.0;         ///< Chord speed over the last beat period (or 1 s).
+  /// The energy budget since the start (EnergyTerm order; mass x length^2 / s^2). Per beat over
+  /// the gait's window: gait.ledger_per_beat.
+  Ledger energy{};
 };
 
 /// One fish in a world.
@@ -64,6 +68,9 @@ class Swimmer {
   double yaw0() const { return yaw0_; }  ///< Initial heading, radians.
   /// Centre of mass where it started, length units.
   const sim::Vec3& start_com() const { return start_com_; }
+  /// The energy budget since the start: every step's sim::AccountStepEnergy added up
+  /// (EnergyTerm order), mass x length^2 / s^2.
+  const Ledger& energy() const { return energy_; }
 
   /// Starts again from `initial` (any pose, e.g. a tilted one): a fresh controller on the same
   /// parameters and schedule, the heading and the meters measured from `initial`.
@@ -97,6 +104,9 @@ class Swimmer {
   sim::MotorController controller_;
   sim::FishState state_;
   sim::Workspace ws_;
+  sim::FishState before_;  // the state before the step, for its energy account
+  sim::EnergyScratch energy_scratch_;
+  Ledger energy_{};
   double yaw_prev_ = 0, yaw_ = 0, yaw0_ = 0;
   sim::Action last_action_ = sim::Action::kGlide;
   sim::MuscleCommand last_command_;
