@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ostream>
 #include <random>
 #include <string>
 #include <vector>
@@ -85,6 +86,11 @@ std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
     s += c.solver == AddedMassSolver::kWoodbury ? "_woodbury" : "_blockband";
   if (c.fins) s += "_fins";
   return s;
+}
+
+// Named in test output by its fish, water and scheme (not its bytes).
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.fish << " dt " << c.dt << (c.fins ? " fins" : "");
 }
 
 class EnergyClosure : public ::testing::TestWithParam<Case> {};
