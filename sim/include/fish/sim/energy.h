@@ -80,7 +80,7 @@ struct EnergyScratch {
 /// The energy account of the step that took `before` to `after` (Step succeeded on them with
 /// these params and this workspace, which still holds that step's buffers). Call it right after
 /// Step; it reads the workspace and both states and changes nothing but scratch. Allocates
-/// nothing. Costs about a quarter of a step (it re-evaluates every unit's spring and dashpot).
+/// nothing. It re-evaluates every unit's spring and dashpot, about the work of ComputeUnitForces.
 StepEnergy AccountStepEnergy(const FishModel& model, const StepParams& params,
                              const FishState& before, const FishState& after, const Workspace& ws,
                              EnergyScratch& scratch);
