@@ -19,7 +19,10 @@ namespace fs = std::filesystem;
 const std::string kRoot = FISH_SOURCE_DIR;
 
 // The tolerance of the golden comparison (tests/golden/README.md says why).
-fishsim::CompareTolerance GoldenTolerance() { return {}; }  // fishsim compare's defaults
+// rtol as fishsim compare's default; atol 1e-7 (not its 1e-9): raising the nose by 1e-12 body
+// lengths tilts the fish by about 1e-10 degrees, which grows to 1e-8 in the pitch, roll and
+// com_y columns of Tu's runs over 20-30 s (GoldenRoundOff; tests/golden/README.md).
+fishsim::CompareTolerance GoldenTolerance() { return {1e-7, 1e-7}; }
 
 std::string Slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -97,7 +100,7 @@ INSTANTIATE_TEST_SUITE_P(ShippedScenarios, Golden, ::testing::ValuesIn(kScenario
 // inside it. A scenario that amplifies round-off past it is balanced on a knife's edge (the
 // lighthill turns; docs/water.md, Robustness) and is listed in kKnifeEdge until its physics
 // damps what it amplifies.
-const char* kKnifeEdge[] = {"none yet"};
+const char* kKnifeEdge[] = {"turn_left", "turn_right", "zigzag"};
 
 class GoldenRoundOff : public ::testing::TestWithParam<const char*> {};
 

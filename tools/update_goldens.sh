@@ -5,10 +5,15 @@
 # scenario; NAME is a scenario's file name without .yaml, e.g. taylor_cruise for a new scenario).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-tools/install_deps.sh >&2
-cmake -S . -B build/main -DCMAKE_BUILD_TYPE=Release -DFISH_BUILD_TESTS=OFF >&2
-cmake --build build/main -j"$(nproc)" --target fishsim >&2
-fishsim=build/main/tools/fishsim
+# FISHSIM=path uses that binary instead of building build/main (e.g. the test build's).
+if [ -n "${FISHSIM:-}" ]; then
+  fishsim=$FISHSIM
+else
+  tools/install_deps.sh >&2
+  cmake -S . -B build/main -DCMAKE_BUILD_TYPE=Release -DFISH_BUILD_TESTS=OFF >&2
+  cmake --build build/main -j"$(nproc)" --target fishsim >&2
+  fishsim=build/main/tools/fishsim
+fi
 version=$($fishsim --version)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -42,6 +47,7 @@ for sc in "${scenarios[@]}"; do
 JSON
   echo "golden: $name ($(($(wc -l < "tests/golden/$name.csv") - 1)) rows, state $hash)" >&2
 done
+[ $# -gt 0 ] && exit 0  # named scenarios only: the picture is left as it is
 # The golden picture of the headless renderer (render_cli_test compares against it).
 mkdir -p tests/golden/render
 $fishsim render config/scenarios/tu_cruise.yaml --png tests/golden/render/cruise_side_t5.png \

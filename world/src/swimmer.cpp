@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fish/sim/metrics.h"
+#include "fish/world/energy_budget.h"
 
 namespace fish::world {
 namespace {
@@ -16,13 +17,14 @@ constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 constexpr double kMinHysteresisBl = 0.002;
 
 GaitSample Sample(const sim::FishModel& model, const sim::FishState& state, bool swimming,
-                  double yaw, const sim::BodyFrame& frame) {
+                  double yaw, const sim::BodyFrame& frame, const Ledger& energy) {
   return {state.time,
           swimming,
           sim::TailLateralOffset(model, state, frame),
           sim::CenterOfMass(model, state),
           sim::TailTip(model, state),
-          yaw};
+          yaw,
+          energy};
 }
 
 // The heading of a state, radians in (-pi, pi].
@@ -42,6 +44,8 @@ Swimmer::Swimmer(std::shared_ptr<const sim::FishModel> model,
       controller_(params_, schedule_),
       state_(std::move(initial)),
       ws_(*model_),
+      before_(state_),
+      energy_scratch_(*model_),
       yaw_prev_(Yaw(*model_, state_)),
       yaw_(yaw_prev_),
       yaw0_(yaw_prev_),
@@ -49,7 +53,8 @@ Swimmer::Swimmer(std::shared_ptr<const sim::FishModel> model,
       start_com_(sim::CenterOfMass(*model_, state_)),
       beats_(kMinHysteresisBl * model_->body_length),
       radius_(0.5 * model_->body_length, start_com_),
-      recent_(dt, Sample(*model_, state_, false, yaw_, sim::ComputeBodyFrame(*model_, state_))),
+      recent_(dt, Sample(*model_, state_, false, yaw_, sim::ComputeBodyFrame(*model_, state_),
+                         energy_)),
       tail_beats_(kMinHysteresisBl * model_->body_length),
       heading_lo_(yaw0_),
       heading_hi_(yaw0_) {
@@ -66,14 +71,18 @@ sim::StepStatus Swimmer::Advance(const sim::StepParams& params) {
   // The balance controller sets the pectoral fins from the attitude at the start of the step.
   const sim::FinCommand fins =
       params.fins.enabled ? controller_.Fins(*model_, state_) : sim::FinCommand{};
+  before_ = state_;
   const sim::StepStatus st = sim::Step(*model_, params, cmd, fins, state_, ws_);
   if (!st.ok()) return st;
+  // Where the step's energy went (sim/include/fish/sim/energy.h), into the running budget.
+  AddStepEnergy(sim::AccountStepEnergy(*model_, params, before_, state_, ws_, energy_scratch_),
+                energy_);
   // Heading, unwrapped across the +-pi cut.
   const sim::BodyFrame frame = sim::ComputeBodyFrame(*model_, state_);
   const double y = sim::ComputeAttitude(frame).yaw;
   yaw_ += sim::AngleStep(yaw_prev_, y);
   yaw_prev_ = y;
-  const GaitSample s = Sample(*model_, state_, action == sim::Action::kSwim, yaw_, frame);
+  const GaitSample s = Sample(*model_, state_, action == sim::Action::kSwim, yaw_, frame, energy_);
   beats_.Observe(s);
   radius_.Observe(s.com);
   tail_beats_.Observe(s.t, s.tail_offset);
@@ -137,6 +146,7 @@ FishFigures Swimmer::Figures() const {
   f.turn_tail_beats.reserve(turn_beats_.size());
   for (const TurnBeats& b : turn_beats_)
     f.turn_tail_beats.push_back((b.ended ? b.end : tail_beats_.Phase(state_.time)) - b.start);
+  f.energy = energy_;
   return f;
 }
 
@@ -151,6 +161,7 @@ Swimmer::Snapshot Swimmer::Save() const {
   for (const TurnBeats& b : turn_beats_)
     s.meters.insert(s.meters.end(), {b.start, b.end, b.ended ? 1.0 : 0.0});
   s.meters.insert(s.meters.end(), {yaw0_, start_com_.x(), start_com_.y(), start_com_.z()});
+  s.meters.insert(s.meters.end(), energy_.begin(), energy_.end());
   return s;
 }
 
@@ -164,6 +175,7 @@ struct Swimmer::Meters {
   std::vector<TurnBeats> turn_beats{};
   double yaw0 = 0;
   sim::Vec3 start_com = sim::Vec3::Zero();
+  Ledger energy{};
   bool ok = false;
 };
 
@@ -175,10 +187,12 @@ Swimmer::Meters Swimmer::UnpackMeters(const std::vector<double>& v) const {
     return m;
   m.heading_lo = v[pos];
   m.heading_hi = v[pos + 1];
-  // The turns' beat phases (start, end, ended), then the start.
+  // The turns' beat phases (start, end, ended), then the start and the energy budget.
   const double turns = v[pos + 2];
   pos += 3;
-  if (!(turns >= 0) || turns * 3 + 4 != static_cast<double>(v.size() - pos)) return m;
+  if (!(turns >= 0) ||
+      turns * 3 + 4 + static_cast<double>(m.energy.size()) != static_cast<double>(v.size() - pos))
+    return m;
   m.turn_beats.resize(static_cast<size_t>(turns));
   for (TurnBeats& b : m.turn_beats) {
     b = {v[pos], v[pos + 1], v[pos + 2] != 0};
@@ -186,6 +200,7 @@ Swimmer::Meters Swimmer::UnpackMeters(const std::vector<double>& v) const {
   }
   m.yaw0 = v[pos];
   m.start_com = sim::Vec3(v[pos + 1], v[pos + 2], v[pos + 3]);
+  for (size_t k = 0; k < m.energy.size(); ++k) m.energy[k] = v[pos + 4 + k];
   m.ok = true;
   return m;
 }
@@ -215,6 +230,7 @@ bool Swimmer::Restore(const Snapshot& s) {
     ++first_open_turn_;
   yaw0_ = m.yaw0;
   start_com_ = m.start_com;
+  energy_ = m.energy;
   state_ = s.state;
   controller_.Restore(s.controller);
   yaw_prev_ = s.yaw_prev;

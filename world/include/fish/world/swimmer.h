@@ -11,6 +11,7 @@
 
 #include "fish/config/scenario.h"
 #include "fish/sim/controller.h"
+#include "fish/sim/energy.h"
 #include "fish/sim/model.h"
 #include "fish/sim/state.h"
 #include "fish/sim/step.h"
@@ -42,6 +43,9 @@ struct FishFigures {
   std::vector<double> turn_tail_beats;
   /// Range (highest - lowest) of the beat-filtered heading over the run so far, degrees.
   double heading_range_deg = 0.0;
+  /// The energy budget since the start (EnergyTerm order; mass x length^2 / s^2). Per beat over
+  /// the gait's window: gait.ledger_per_beat.
+  Ledger energy{};
 };
 
 /// One fish in a world.
@@ -83,6 +87,9 @@ class Swimmer {
   double beat_heading() const;
   /// Centre of mass where it started, length units.
   const sim::Vec3& start_com() const { return start_com_; }
+  /// The energy budget since the start: every step's sim::AccountStepEnergy added up
+  /// (EnergyTerm order), mass x length^2 / s^2.
+  const Ledger& energy() const { return energy_; }
 
   /// Starts again from `initial` (any pose, e.g. a tilted one): a fresh controller on the same
   /// parameters and schedule, the heading and the meters measured from `initial`.
@@ -116,6 +123,9 @@ class Swimmer {
   sim::MotorController controller_;
   sim::FishState state_;
   sim::Workspace ws_;
+  sim::FishState before_;  // the state before the step, for its energy account
+  sim::EnergyScratch energy_scratch_;
+  Ledger energy_{};
   double yaw_prev_ = 0, yaw_ = 0, yaw0_ = 0;
   sim::Action last_action_ = sim::Action::kGlide;
   sim::MuscleCommand last_command_;
