@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(fishsim VERSION 0.1.0 LANGUAGES CXX)
 
-# Options. Benchmarks are off in the test build (DESIGN.md section 1).
+# Options. Benchmarks are off in the test build (docs/architecture.md section 1).
 option(FISH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FISH_BUILD_BENCH "Build the Google Benchmark target" OFF)
 

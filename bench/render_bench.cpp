@@ -1,7 +1,7 @@
 // Display benchmarks: skin tessellation (CPU) and headless frames at 1280 x 720 on Mesa's
 // llvmpipe (EGL surfaceless): draw only, and draw + read back as the video path does; and a
-// school of 100 fish framed whole (README "Many fish"), at the automatic level of detail or a
-// fixed one, each frame tessellating every fish and drawing it.
+// school of 100 fish framed whole (docs/display.md "Many fish"), at the automatic level of detail
+// or a fixed one, each frame tessellating every fish and drawing it.
 
 #include <GL/glcorearb.h>
 #include <benchmark/benchmark.h>

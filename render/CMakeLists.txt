@@ -1,5 +1,5 @@
 # fish::render: the display skin (pure CPU, surface) and the OpenGL renderer (gl). Depends on
-# fish::sim (+ GLM, OpenGL, EGL, stb); never on config or GLFW (DESIGN.md section 1).
+# fish::sim (+ GLM, OpenGL, EGL, stb); never on config or GLFW (docs/architecture.md section 1).
 add_library(fish_render_surface
   src/bezier.cpp
   src/skin_layout.cpp

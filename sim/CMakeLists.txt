@@ -1,4 +1,4 @@
-# fish::sim: the biomechanical fish. Depends on Eigen only (DESIGN.md section 1).
+# fish::sim: the biomechanical fish. Depends on Eigen only (docs/architecture.md section 1).
 add_library(fish_sim
   src/added_mass.cpp
   src/band_ldlt.cpp
@@ -21,7 +21,8 @@ add_library(fish_sim
 add_library(fish::sim ALIAS fish_sim)
 target_include_directories(fish_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(fish_sim PUBLIC Eigen3::Eigen PRIVATE fish_warnings)
-# Determinism contract (DESIGN.md section 4): no contraction of a*b+c into FMA, no fast-math.
+# Determinism contract (docs/architecture.md section 4): no contraction of a*b+c into FMA, no
+# fast-math.
 target_compile_options(fish_sim PRIVATE -ffp-contract=off -fno-fast-math -fno-math-errno)
 # (-fno-math-errno only lets sqrt compile to one instruction; IEEE results are unchanged.)
 # Invariant checks are on in Debug and RelWithDebInfo.

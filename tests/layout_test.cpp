@@ -377,7 +377,8 @@ TEST(LayOut, HandMadeSchoolOutOfRangeIsRefused) {
   EXPECT_EQ(r.error().message, "school: a box's size must be finite and > 0 along x, y and z");
 }
 
-// Not a timing assertion (DESIGN.md section 7): the figure is printed for the README.
+// Not a timing assertion (docs/architecture.md section 7): the figure is printed for
+// docs/decisions.md.
 TEST(LayOut, TenThousandFish) {
   ScenarioDef sc = DefaultScenario();
   sc.school = Box(10000, {1200, 240, 1200});  // 46 x 9 x 46 body lengths, 30 body volumes each

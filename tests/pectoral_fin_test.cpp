@@ -1,4 +1,4 @@
-// The pectoral-fin kernel (reference section g) against hand-computed cases.
+// The pectoral-fin kernel (docs/model.md section g) against hand-computed cases.
 
 #include "fish/sim/pectoral_fin.h"
 

@@ -1,4 +1,4 @@
-// Physical properties of the stepped fish, for both integrators (DESIGN.md section 7).
+// Physical properties of the stepped fish, for both integrators (docs/architecture.md section 7).
 
 #include <gtest/gtest.h>
 

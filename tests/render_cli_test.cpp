@@ -82,7 +82,8 @@ TEST_F(RenderCli, PngHeadlessShowsTheFishInTheMiddle) {
 }
 
 TEST_F(RenderCli, PngMatchesTheGoldenImage) {
-  // tests/golden/render/cruise_side_t5.png: regenerate with tools/update_goldens.sh (README).
+  // tests/golden/render/cruise_side_t5.png: regenerate with tools/update_goldens.sh
+  // (docs/testing.md).
   const ExecResult r =
       Run("render " + kCruise + " --png " + P("f.png") + " --time 5 --size 320x180");
   ASSERT_EQ(r.status, 0) << r.err;

@@ -224,7 +224,7 @@ TEST(SkinMesh, NormalsPointOutwardWhileSwimming) {
 }
 
 // Distance from every node to the nearest skin vertex (body and caudal patches), over the
-// body length: the README documents the bound.
+// body length: docs/display.md documents the bound.
 double WorstNodeDistance(const sim::FishModel& m, const NodeMatrix& nodes) {
   const SkinTessellator tess(BuildSkinLayout(m).value(), RestNodes(m), 40, 40);
   SkinMesh mesh;
@@ -249,7 +249,7 @@ TEST(SkinMesh, SkinStaysNearEveryNode) {
   const sim::FishModel m = sim::testing::DefaultModel();
   // The skin passes through the nose, the tail tips and near the face midlines; the corners of
   // the square rings lie outside the rounded sections: worst at ring 2, 0.059 L at rest (36 %
-  // of its half-diagonal; README, "Display").
+  // of its half-diagonal; docs/display.md, "The skin").
   const double rest = WorstNodeDistance(m, RestNodes(m));
   const double swimming = WorstNodeDistance(m, SwimmingNodes(m));
   RecordProperty("rest_distance_bl", std::to_string(rest));

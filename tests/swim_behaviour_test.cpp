@@ -164,7 +164,7 @@ TEST(SwimBehaviour, LighthillTurnsAreAccurateAndQuick) {
 }
 
 // The same target at the top cruise command (1.0, 3 Hz): the turn's two-sided tail beat
-// (turn_tail_swing) keeps 180 degrees within 8 beats there too (README, Lighthill turns).
+// (turn_tail_swing) keeps 180 degrees within 8 beats there too (docs/gait.md, Lighthill turns).
 TEST(SwimBehaviour, LighthillTurnsAreQuickAtTheTopCommand) {
   for (const char* side : {"left", "right"}) {
     const auto s = RunScenarioFile(
@@ -219,9 +219,9 @@ std::pair<double, double> MaxPitchRoll(const std::string& dir, double t0 = 0) {
   return {pitch, roll};
 }
 
-// Without fins the lighthill fish pitches over from round-off (README, Decisions: e-folding
+// Without fins the lighthill fish pitches over from round-off (docs/decisions.md: e-folding
 // 0.8 s at command 1, 68 degrees at 32 s); with the pectoral fins and the balance controller
-// of reference section g it stays level and upright for 60 s.
+// of docs/model.md section g it stays level and upright for 60 s.
 TEST(SwimBehaviour, LighthillSprintWithFinsStaysLevelAndUprightFor60s) {
   const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
   auto sc = fish::config::LoadScenarioFile(kScenarios + "sprint.yaml", {"simulation.duration=60"});

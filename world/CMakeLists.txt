@@ -1,6 +1,6 @@
-# fish::world: the run loop as a library (DESIGN.md section 11): every fish of a scenario, the
-# stepping loop (oneTBB threads), streaming meters, trajectory and summary writers, checkpoints.
-# Above sim and config, below the front ends (fishsim, tests, later tune and Python).
+# fish::world: the run loop as a library (docs/architecture.md section 11): every fish of a
+# scenario, the stepping loop (oneTBB threads), streaming meters, trajectory and summary writers,
+# checkpoints. Above sim and config, below the front ends (fishsim, tests, later tune and Python).
 find_package(TBB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
@@ -18,5 +18,5 @@ add_library(fish::world ALIAS fish_world)
 target_include_directories(fish_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(fish_world PUBLIC fish::sim fish::config nlohmann_json::nlohmann_json
                                  PRIVATE TBB::tbb fish_warnings)
-# The meters' figures follow the determinism contract too (DESIGN.md section 4).
+# The meters' figures follow the determinism contract too (docs/architecture.md section 4).
 target_compile_options(fish_world PRIVATE -ffp-contract=off -fno-fast-math)

@@ -1,4 +1,4 @@
-# The default fish: reference section m's body with its constants scaled in time by s = 8
+# The default fish: docs/model.md section m's body with its constants scaled in time by s = 8
 # (time_scale: every stiffness x s^2 = 64, every damping x s; section n), so that it cruises with
 # a tail beat of 1-3 Hz instead of Tu's 0.2-0.4 Hz body modes. The motion is section m's, 8 times
 # faster: stride length, tail amplitude and Strouhal number are those of tu_original.yaml.

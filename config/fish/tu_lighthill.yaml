@@ -1,10 +1,10 @@
-# The fish for the reactive water model (water.model: lighthill): reference section m's body with
-# its constants scaled in time by s = 80 (time_scale: every stiffness x s^2 = 6400, every damping
-# x s; section n). Lighthill's added mass (about 45 % of the body's mass, a sixth of that on the
-# tail fin) slows the body, and the stride peaks, as at a body resonance, near s / 20 Hz: at
+# The fish for the reactive water model (water.model: lighthill): docs/model.md section m's body
+# with its constants scaled in time by s = 80 (time_scale: every stiffness x s^2 = 6400, every
+# damping x s; section n). Lighthill's added mass (about 45 % of the body's mass, a sixth of that on
+# the tail fin) slows the body, and the stride peaks, as at a body resonance, near s / 20 Hz: at
 # s = 40 (section o's prototype) that is 2 Hz, inside the 1-3 Hz cruise range, where strides
 # passed 0.8 body lengths and strong drives from 2.5 Hz made the tail beat leave the drive
-# frequency. At s = 80 the gait is regular over 1-3 Hz (README, Decisions). Same geometry,
+# frequency. At s = 80 the gait is regular over 1-3 Hz (docs/decisions.md). Same geometry,
 # masses and constants as tu.yaml.
 # Units: length in Tu's length units (the body is 26 long, nose at x = 0, tail edge at x = -26),
 # mass in Tu's mass units (107.03 in all), time in seconds; stiffness in force / length unit and

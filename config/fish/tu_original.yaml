@@ -1,4 +1,4 @@
-# The Tu & Terzopoulos fish of reference section m, with Tu's constants unscaled.
+# The Tu & Terzopoulos fish of docs/model.md section m, with Tu's constants unscaled.
 # Units: length in Tu's length units (the body is 26 long, nose at x = 0, tail edge at x = -26),
 # mass in Tu's mass units (107.03 in all), time in seconds; stiffness in force / length unit and
 # damping in force / (length unit / s), force = mass x length / s^2.

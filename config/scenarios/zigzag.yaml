@@ -1,7 +1,7 @@
 # Under Lighthill's reactive water (issue 6): cruise at speed 0.6 (1.86 Hz) with alternating
 # 45 degree turns (left, right, left, right) every 3 s from 6 s; 18 s. Each turn aims from the
 # heading held before it, so the fish ends near its start heading. The lighthill turn controller
-# of turn_left.yaml (README, Lighthill turns).
+# of turn_left.yaml (docs/gait.md, Lighthill turns).
 fish: ../fish/tu_lighthill.yaml
 simulation: {dt: 0.00025, duration: 18, integrator: semi-implicit}
 water: {model: lighthill, viscosity: 0.02, added_mass_beta: 0.5, density: 0, current: [0, 0, 0]}

@@ -46,7 +46,8 @@ Eigen::MatrixXd BandLdlt::ToDense() const {
 // Right-looking (outer-product) LDL^T: once column k's pivot is known, every entry it updates,
 // A(i,j) -= L(i,k) D(k) L(j,k) for k < j <= i <= k + w, is independent of the others. (The
 // left-looking form's inner dot products are one long chain of dependent subtractions, which
-// without reassociation (DESIGN.md section 4) runs at floating-point latency, not throughput.)
+// without reassociation (docs/architecture.md section 4) runs at floating-point latency, not
+// throughput.)
 int BandLdlt::Factor() {
   double* __restrict a = band_.data();
   double* __restrict w_col = column_.data();  // W(i) = A(i,k) = L(i,k) D(k), for i = k+1 .. k+w

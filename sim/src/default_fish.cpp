@@ -36,7 +36,7 @@ FishDef DefaultFishDef() {
   def.nose = 0;
   def.tail = {21, 22};
 
-  // Units, in the order of reference section b's enumeration. Head spokes: other.
+  // Units, in the order of docs/model.md section b's enumeration. Head spokes: other.
   for (int a = 0; a < 4; ++a) AddUnit(def, 0, 1 + a, UnitClass::kOther);
   // Rings: four edges (other) and two diagonals (cross).
   for (const RingDef& r : def.rings) {

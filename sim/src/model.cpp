@@ -234,7 +234,7 @@ Result<FishModel> BuildModel(const FishDef& def) {
   }
   if (auto err = CheckClosedOutwardSkin(model.faces, rest, model.skin_volume)) return *err;
 
-  // Backbone stations for the reactive water model (reference section o), tail to nose: the
+  // Backbone stations for the reactive water model (docs/model.md section o), tail to nose: the
   // tail edge, the rings from the last to the first, the nose; each with its rest span d.
   {
     const std::vector<Vec3>& p = model.rest_positions;

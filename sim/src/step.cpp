@@ -8,7 +8,7 @@
 namespace fish::sim {
 namespace {
 
-// Assembles the matrix of Tu's system (reference sections f and m), divided through by dt,
+// Assembles the matrix of Tu's system (docs/model.md sections f and m), divided through by dt,
 // into workspace.system: A = M/dt + dt K~,  K~_ii = sum_j k_ij, K~_ij = -k_ij; only M/dt when
 // with_stiffness is false (symplectic Euler with the added mass).
 void AssembleScalarMatrix(const FishModel& model, double dt, bool with_stiffness, Workspace& ws) {
@@ -54,7 +54,7 @@ void SymplecticVelocities(const FishModel& model, double dt, const FishState& st
   }
 }
 
-// Tu's scheme with Lighthill's added mass A (reference section o; added_mass.h): the system of
+// Tu's scheme with Lighthill's added mass A (docs/model.md section o; added_mass.h): the system of
 // AssembleSemiImplicit with the mass M (x) I_3 replaced by M (x) I_3 + A,
 //   (P (x) I_3 + A / dt) v' = F + (M (x) I_3 + A) v / dt,
 // P Tu's scalar matrix (M/dt + dt K~). Symplectic Euler is the same system without the
@@ -196,7 +196,7 @@ StepStatus Step(const FishModel& model, const StepParams& params, const MuscleCo
   // Water forces at t.
   ComputeWaterForces(model, state.positions, state.velocities, params.water, ws.water_force);
 
-  // Pectoral-fin forces at t (reference section g), counted with the water forces.
+  // Pectoral-fin forces at t (docs/model.md section g), counted with the water forces.
   if (params.fins.enabled) {
     ComputeFinForces(model, state.positions, state.velocities, params.water.current, params.fins,
                      fins, ws.fin_force);

@@ -29,8 +29,8 @@ struct BenchArgs {
   bool json = false;
 };
 
-// The built-in fish (reference section m) swimming in Tu's water at dt 0.01 s with the built-in
-// swim's drive (0.25 Hz, full depth): the setting of the straightforward peer implementation.
+// The built-in fish (docs/model.md section m) swimming in Tu's water at dt 0.01 s with the built-in
+// swim's drive (0.25 Hz, full depth): the setting of bench/step_bench.cpp.
 fish::config::ScenarioDef BuiltInScenario() {
   fish::config::ScenarioDef sc;
   sc.fish = fish::sim::DefaultFishDef();
@@ -99,7 +99,7 @@ int Run(const BenchArgs& a) {
   const double fish_steps = static_cast<double>(steps) * world.size();
   nlohmann::ordered_json j;
   j["scenario"] =
-      a.scenario.empty() ? "built-in (reference section m, Tu's water, dt 0.01 s)" : a.scenario;
+      a.scenario.empty() ? "built-in (docs/model.md section m, Tu's water, dt 0.01 s)" : a.scenario;
   j["fish"] = world.size();
   j["threads"] = world.threads();
   j["integrator"] = fish::sim::IntegratorName(world.params().integrator);
@@ -134,7 +134,7 @@ void RegisterBench(CLI::App& app, int* exit_code) {
   auto* cmd = app.add_subcommand(
       "bench",
       "time the world's step: without SCENARIO the built-in section m fish in Tu's water at dt\n"
-      "0.01 s (the peer implementation's setting), with one that scenario's fish, water, dt and\n"
+      "0.01 s (bench/step_bench.cpp's setting), with one that scenario's fish, water, dt and\n"
       "controller. Prints world steps and fish-steps per second, ns per fish-step, the real-time\n"
       "factor (simulated seconds per wall second), peak RSS and heap bytes per fish. Machines are\n"
       "shared and noisy: compare figures from one run (bench/ has the Google Benchmark targets).");

@@ -92,7 +92,7 @@ void RegisterInfo(CLI::App& app, int* exit_code) {
   cmd->callback([json, file, exit_code] {
     fish::sim::FishDef def = fish::sim::DefaultFishDef();
     fish::sim::StepParams params;
-    std::string name = "built-in (reference section m)";
+    std::string name = "built-in (docs/model.md section m)";
     bool fish_only = false;
     int fish_count = 1;  // fish in the scenario's world
     if (!file->empty()) {

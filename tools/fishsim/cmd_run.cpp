@@ -135,7 +135,7 @@ int Run(RunArgs& a) {
 void RegisterRun(CLI::App& app, int* exit_code) {
   auto* cmd = app.add_subcommand(
       "run",
-      "run a scenario (YAML; see README 'Scenario files'; one fish, swimmers or a school)\n"
+      "run a scenario (YAML; see docs/scenarios.md; one fish, swimmers or a school)\n"
       "through the world library and write DIR/trajectory.csv (auto: up to 8 fish) and\n"
       "DIR/summary.json; the summary is also printed (without per_fish above 8 fish). Exit 0\n"
       "done, 2 bad input (nothing is written), 3 the simulation diverged (the rows so far are\n"

@@ -1,6 +1,6 @@
 // fishsim view: the interactive viewer (GLFW window, Dear ImGui panel). The only place GLFW is
-// used (DESIGN.md section 1). The simulation runs in real time with the scenario's fixed dt;
-// keys steer the fish as in Tu's system (left/right turn by the panel's angle, up/down speed);
+// used (docs/architecture.md section 1). The simulation runs in real time with the scenario's fixed
+// dt; keys steer the fish as in Tu's system (left/right turn by the panel's angle, up/down speed);
 // with several fish every fish is drawn, the camera orbits the school and the keys steer fish 0.
 
 #include <GLFW/glfw3.h>

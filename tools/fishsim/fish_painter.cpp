@@ -33,7 +33,7 @@ bool FishPainter::AddBodies(const LiveSim& sim) {
       const fish::sim::FishState rest = fish::sim::RestState(*model);
       b.rest = rest.positions;
       // The skin lies within 0.065 body lengths of the nodes and the fins reach a little
-      // beyond them (README, "The skin"): 0.15 bounds it.
+      // beyond them (docs/display.md, "The skin"): 0.15 bounds it.
       const fish::sim::Vec3 com = fish::sim::CenterOfMass(*model, rest);
       for (Eigen::Index n = 0; n < b.rest.rows(); ++n)
         b.reach = std::max(b.reach, (b.rest.row(n).transpose() - com).norm());

@@ -11,7 +11,7 @@ int main(int argc, char** argv) {
       "fishsim " FISHSIM_VERSION
       ": the Tu & Terzopoulos biomechanical fish (23 nodes, 91 spring-damper units, 12 muscles)\n"
       "integrated with Tu's semi-implicit Euler scheme in water with Tu's face-force law.\n\n"
-      "Units: the default fish is reference section m's, in Tu's length and mass units (body\n"
+      "Units: the default fish is docs/model.md section m's, in Tu's length and mass units (body\n"
       "length 26, mass 107.03) with time in seconds. Frame: x forward, y up, z to the fish's\n"
       "right; a turn to the fish's left is positive yaw.\n\n"
       "Exit status: 0 done, 2 bad input, 3 the simulation diverged."};

@@ -1,6 +1,6 @@
 #pragma once
-// MP4 output through ffmpeg (DESIGN.md section 9): raw RGB frames, bottom row first as GL reads
-// them, piped to `ffmpeg -f rawvideo ... -vf vflip -c:v libx264`. The video is written to
+// MP4 output through ffmpeg (docs/architecture.md section 9): raw RGB frames, bottom row first as
+// GL reads them, piped to `ffmpeg -f rawvideo ... -vf vflip -c:v libx264`. The video is written to
 // FILE.tmp and renamed into place only when ffmpeg finished cleanly, so no torn file is left.
 
 #include <cstdint>

@@ -307,7 +307,7 @@ struct Renderer::Impl {
   // Every fish's skin: one buffer, one draw call (two with culling). One fish is drawn as
   // before fishsim drew many: every triangle, in patch order, no culling (the golden picture).
   // Several fish cull the back faces of the closed body and caudal skin, which are hidden by
-  // its front faces: on llvmpipe that halves the triangles binned (README "Many fish").
+  // its front faces: on llvmpipe that halves the triangles binned (docs/display.md "Many fish").
   void DrawSkins(const Frame& frame, const DrawOptions& options) {
     const bool cull = frame.fish.size() > 1 && !options.wireframe;
     for (const FishFrame& f : frame.fish)

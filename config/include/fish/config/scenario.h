@@ -124,7 +124,7 @@ struct ScenarioDef {
 /// clearance from every fish placed before it, swimmers included; then speed_delta is drawn.
 /// Only the centre of mass is inside the region, not the whole body. Capsules come from the
 /// model's rest positions (body_length applied), rotated about the vertical through the rest
-/// centre of mass. 10,000 fish take 50-80 ms (README, Decisions).
+/// centre of mass. 10,000 fish take 50-80 ms (docs/decisions.md).
 sim::Result<std::vector<SwimmerDef>> LayOutSwimmers(const ScenarioDef& scenario);
 
 /// Loads and validates a fish file. The body is also built (BuildModel) so that a bad body is

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Bernstein polynomials and tensor-product Bezier patches (reference section h):
+/// Bernstein polynomials and tensor-product Bezier patches (docs/model.md section h):
 /// P(u,v) = sum_j sum_k p_jk B_j,m(v) B_k,n(u), with m = rows - 1 and n = cols - 1. Pure CPU code.
 
 #include <vector>

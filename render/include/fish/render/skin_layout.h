@@ -1,7 +1,7 @@
 #pragma once
 /// \file
-/// The fish's display skin (reference section h): twelve Bezier patches whose control points are
-/// fixed affine combinations of the simulated nodes, so the skin bends with the body.
+/// The fish's display skin (docs/model.md section h): twelve Bezier patches whose control points
+/// are fixed affine combinations of the simulated nodes, so the skin bends with the body.
 ///
 /// Tu's method (section h) attaches the control points to "patch-nodes", points at fixed
 /// bilinear coordinates on the faces of the dynamic model, recomputed from the nodes every

@@ -1,10 +1,10 @@
 #pragma once
 /// \file
-/// Level of detail of the skins (README "Many fish"): how finely each fish's skin is tessellated
-/// in a frame. One fish keeps the default 20 steps per patch (Tu's 0.05), so single-fish pictures
-/// are unchanged. With several fish each gets its own level from its size on screen, so a school
-/// seen whole costs little and a fish near the camera keeps its detail, under a triangle budget
-/// for the frame. --tessellation N overrides it (every fish at N).
+/// Level of detail of the skins (docs/display.md "Many fish"): how finely each fish's skin is
+/// tessellated in a frame. One fish keeps the default 20 steps per patch (Tu's 0.05), so
+/// single-fish pictures are unchanged. With several fish each gets its own level from its size on
+/// screen, so a school seen whole costs little and a fish near the camera keeps its detail, under a
+/// triangle budget for the frame. --tessellation N overrides it (every fish at N).
 
 #include <vector>
 
@@ -18,8 +18,8 @@ inline constexpr int kMinTessellation = 3;
 /// has grid cells of about 8 pixels).
 inline constexpr double kPixelsPerStep = 20;
 /// The most skin triangles of a frame with automatic levels (12 patches x 2 steps^2 per fish).
-/// Measured on llvmpipe (README "Many fish"): 100 fish at 3 steps (21,600 triangles) draw at
-/// 45-60 frames/s at 1280x720, while past about 30,000 a frame's cost jumps 2-4 fold, nearly
+/// Measured on llvmpipe (docs/display.md "Many fish"): 100 fish at 3 steps (21,600 triangles) draw
+/// at 45-60 frames/s at 1280x720, while past about 30,000 a frame's cost jumps 2-4 fold, nearly
 /// all of it in the driver's own thread (probably its binned scene outgrowing llvmpipe's fixed
 /// scene memory; not verified in Mesa's source).
 inline constexpr double kTriangleBudget = 30000;

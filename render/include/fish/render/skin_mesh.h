@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Tessellation of the skin (reference section h): every patch evaluated in Bernstein form on a
+/// Tessellation of the skin (docs/model.md section h): every patch evaluated in Bernstein form on a
 /// grid of (steps_u + 1) x (steps_v + 1) vertices (default 20 x 20 steps, Tu's 0.05), with
 /// normals from dP/du x dP/dv and texture coordinates. The Bernstein values are tabulated once;
 /// Update recomputes the control points from the nodes and re-evaluates the surfaces.

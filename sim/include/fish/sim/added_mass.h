@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Lighthill's added mass in the step's implicit solve (reference section o; Lighthill 1971,
+/// Lighthill's added mass in the step's implicit solve (docs/model.md section o; Lighthill 1971,
 /// Proc. R. Soc. B 179:125; Candelier, Boyer & Leroyer 2011, J. Fluid Mech. 674:196, for the
 /// three-dimensional elongated body; the sections' roll inertia: Newman 1977, Marine
 /// Hydrodynamics, section 4.13). The water's kinetic energy, (1/2) sum_K M_K (n_K . v_K)^2 over the
@@ -30,7 +30,7 @@ namespace fish::sim {
 enum class AddedMassSolver {
   /// Woodbury's identity on Tu's scalar LDL^T of P: the 3 x, y, z right-hand sides and the r = 13
   /// term columns through the 23 x 23 factor in one solve, then an r x r Cholesky (the default;
-  /// README, Decisions, Lighthill cost).
+  /// docs/decisions.md, Cost).
   kWoodbury,
   /// The whole 3n x 3n system assembled and factored in 3 x 3 blocks (BlockBandLdlt).
   kBlockBand,

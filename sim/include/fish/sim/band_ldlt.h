@@ -21,7 +21,7 @@ class BandLdlt {
   BandLdlt(int n, int half_bandwidth);
   /// Same, with a skyline profile inside the band: first_column[i] (in [max(0, i - w), i]) is the
   /// first column of row i that may be nonzero. LDL^T fills in only inside this envelope (Tu's
-  /// skyline scheme, reference section f), so Factor and Solve skip everything left of it.
+  /// skyline scheme, docs/model.md section f), so Factor and Solve skip everything left of it.
   BandLdlt(int n, int half_bandwidth, std::vector<int> first_column);
 
   /// Matrix size.

@@ -2,7 +2,7 @@
 /// \file
 /// Block LDL^T of a symmetric matrix banded in 3 x 3 blocks (n x n blocks, block half-bandwidth
 /// w, optionally a skyline profile of blocks inside the band), in place, for the reactive water
-/// model's 69 x 69 system (reference section o: the added mass M n n^T per station couples x, y
+/// model's 69 x 69 system (docs/model.md section o: the added mass M n n^T per station couples x, y
 /// and z, so the scalar 23 x 23 solve with three right-hand sides becomes one solve banded in
 /// 3 x 3 blocks; AddedMassSolver::kBlockBand). Storage is allocated once by the constructor;
 /// Factor and Solve never allocate.

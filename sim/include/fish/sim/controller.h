@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Motor controllers (reference section d): swim, turn left/right and glide, driven by a timed
+/// Motor controllers (docs/model.md section d): swim, turn left/right and glide, driven by a timed
 /// schedule. The controller turns time, its parameters and the observed heading into a
 /// MuscleCommand for Step; it holds only the little state a rhythm and a feedback loop need
 /// (the swim phase, the current activations, the action in progress).
@@ -40,7 +40,7 @@ struct SwimMapPoint {
   double depth = 0.0;         ///< Peak activation of the swim segments, [0, 1].
 };
 
-/// Gains of the pectoral-fin balance controller (reference section g), set from the scenario's
+/// Gains of the pectoral-fin balance controller (docs/model.md section g), set from the scenario's
 /// `fins` block. Angles in radians; a gain of 1 turns one radian of error into one radian of fin
 /// angle.
 struct BalanceParams {
@@ -50,7 +50,7 @@ struct BalanceParams {
   double roll_rate_gain_s = 0.2;
   /// Common (pitch-hold) angle per radian of pitch error, rad/rad (>= 0; section g gives no
   /// figure: 4, measured, rights a fish pitched 5 degrees to under 0.6 degrees within 5 s at
-  /// command 0.3, where 1 still leaves 7 degrees; README, fins).
+  /// command 0.3, where 1 still leaves 7 degrees; docs/model.md section g).
   double pitch_gain = 4.0;
   /// Common angle per rad/s of pitch rate, s (>= 0).
   double pitch_rate_gain_s = 0.2;
@@ -58,7 +58,7 @@ struct BalanceParams {
   double max_angle_deg = 45.0;
 };
 
-/// The balance controller (reference section g), used in every action. With roll positive
+/// The balance controller (docs/model.md section g), used in every action. With roll positive
 /// when the right side is down and pitch positive nose-up (metrics.h), the fins get
 ///   d = roll_gain roll + roll_rate_gain_s roll_rate            (differential, phi_R - phi_L),
 ///   c = -(pitch_gain pitch + pitch_rate_gain_s pitch_rate)     (common, holding pitch 0),
@@ -90,15 +90,15 @@ struct ControllerParams {
   /// and middle in phase, the back lagging by phase_lag_deg) while the other side relaxes: a
   /// one-sided swimming wave. Under Tu's face law a held bend turns the fish only about 30
   /// degrees and a bend-and-release stroke a few, while this wave keeps turning it (about 8
-  /// degrees/s for the tu fish; README). Its depth is turn_gain_per_deg x the degrees still to
-  /// turn (1/deg, > 0), capped at turn_depth in [0, 1].
+  /// degrees/s for the tu fish; docs/gait.md). Its depth is turn_gain_per_deg x the degrees still
+  /// to turn (1/deg, > 0), capped at turn_depth in [0, 1].
   double turn_gain_per_deg = 0.3;
   double turn_depth = 1.0;
   double turn_frequency_hz = 2.0;  ///< Rhythm of the turn wave, Hz; > 0.
   /// Held bend of the turn: when > 0 the front and middle segments stop beating and hold their
   /// turn side contracted at turn_bend x the turn depth ([0, 1]; 0 = the one-sided wave above
   /// in all three segments). Under Lighthill's reactive water the bent body, pushed on by the
-  /// beating tail, turns on a radius of about 1.5 body lengths (README, Lighthill turns).
+  /// beating tail, turns on a radius of about 1.5 body lengths (docs/gait.md, Lighthill turns).
   double turn_bend = 0.0;
   /// Bias of the back segment's turn wave: its turn side's activation is the turn depth x
   /// (turn_tail_bias + the one-sided wave), at most 1 ([0, 1]; 0 = the plain wave): the tail
@@ -112,7 +112,7 @@ struct ControllerParams {
   /// most 1 (slew_per_s turns a large swing into ramps from one side to the other). The tail
   /// then sweeps across the body's axis while held bent toward the turn, and under Lighthill's
   /// reactive water its thrust grows with the square of its lateral speed, so the fish keeps
-  /// its speed through the held bend instead of slowing in it (README, Lighthill turns).
+  /// its speed through the held bend instead of slowing in it (docs/gait.md, Lighthill turns).
   double turn_tail_swing = 0.0;
   double turn_tolerance_deg = 3.0;  ///< A turn ends when this close to its target, degrees.
   /// A turn also ends early when the heading rate would reach the target within this time, s.

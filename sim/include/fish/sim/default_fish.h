@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// The default fish: reference section m (Tu's figures as carried by a public reimplementation).
+/// The default fish: docs/model.md section m (Tu's figures as carried by a public
+/// reimplementation).
 
 #include "fish/sim/fish_def.h"
 

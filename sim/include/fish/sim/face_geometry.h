@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Geometry of the outer faces (reference section e). Inline: they run in every step.
+/// Geometry of the outer faces (docs/model.md section e). Inline: they run in every step.
 
 #include "fish/sim/model.h"
 #include "fish/sim/types.h"
@@ -9,7 +9,7 @@ namespace fish::sim {
 
 /// Area vector of a face: n = 1/2 (P2 - P0) x (P3 - P1), so |n| is the area (length units^2) and
 /// n / |n| the unit normal, outward for counter-clockwise corners. Exact for triangles stored
-/// with a repeated first corner (reference section e).
+/// with a repeated first corner (docs/model.md section e).
 inline Vec3 FaceAreaVector(const NodeMatrix& positions, const Face& face) {
   const auto& c = face.corners;
   const Vec3 d02 = positions.row(c[2]) - positions.row(c[0]);

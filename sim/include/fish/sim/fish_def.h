@@ -1,7 +1,7 @@
 #pragma once
 /// \file
-/// FishDef: the editable definition of a fish body (DESIGN.md section 2, level 1). It mirrors the
-/// fish YAML one to one; every default is written here once, as a member initialiser.
+/// FishDef: the editable definition of a fish body (docs/architecture.md section 2, level 1). It
+/// mirrors the fish YAML one to one; every default is written here once, as a member initialiser.
 ///
 /// Frame and handedness (used everywhere in fishsim): x points forward (nose at the front), y up,
 /// z to the fish's right; the frame is right-handed (forward x up = right). The fish's left is -z.
@@ -13,7 +13,7 @@
 
 namespace fish::sim {
 
-/// The three unit classes of Tu's model (reference section b).
+/// The three unit classes of Tu's model (docs/model.md section b).
 enum class UnitClass { kCross = 0, kMuscle = 1, kOther = 2 };
 /// Number of unit classes.
 inline constexpr int kNumUnitClasses = 3;
@@ -25,7 +25,7 @@ enum class Side { kLeft = 0, kRight = 1 };
 /// Lower-case name of a side ("left", "right").
 const char* SideName(Side s);
 
-/// Number of muscle segments (front, middle, back; reference section b, "M1..M3").
+/// Number of muscle segments (front, middle, back; docs/model.md section b, "M1..M3").
 inline constexpr int kNumMuscleSegments = 3;
 /// Lower-case name of a muscle segment (0 "front", 1 "middle", 2 "back").
 const char* SegmentName(int segment);
@@ -36,7 +36,7 @@ struct NodeDef {
   double mass = 1.0;                        ///< Mass, mass units; must be > 0.
 };
 
-/// Elasticity and viscosity shared by all units of one class (reference section c).
+/// Elasticity and viscosity shared by all units of one class (docs/model.md section c).
 struct ClassConstants {
   double stiffness = 0.0;  ///< Elasticity c, force per length unit; >= 0.
   double damping = 0.0;    ///< Viscosity gamma, force per (length unit / s); >= 0.
@@ -68,7 +68,7 @@ struct FaceDef {
 /// bottom-left (-y,-z), bottom-right (-y,+z). Used by the measurements (body frame).
 using RingDef = std::array<int, 4>;
 
-/// The whole body definition. The default is the reference's section m fish (DefaultFishDef()).
+/// The whole body definition. The default is the docs/model.md section m fish (DefaultFishDef()).
 struct FishDef {
   std::string name = "fish";       ///< Free-form label.
   std::vector<NodeDef> nodes;      ///< Point masses.
@@ -77,11 +77,11 @@ struct FishDef {
   std::vector<FaceDef> faces;      ///< Outer faces (hydrodynamics, display).
   std::array<ClassConstants, kNumUnitClasses> class_constants{};  ///< Indexed by UnitClass.
   /// Fully contracted muscle rest length as a fraction of its natural length, in (0, 1]
-  /// (reference section d proposes 0.75; an activation a moves the rest length linearly from the
-  /// natural length at a = 0 to this at a = 1).
+  /// (docs/model.md section d proposes 0.75; an activation a moves the rest length linearly from
+  /// the natural length at a = 0 to this at a = 1).
   double contracted_ratio = 0.75;
   /// Time scale s (> 0): every stiffness is multiplied by s^2 and every damping by s, so the
-  /// body moves the same way s times faster (reference section n); stride length, amplitude
+  /// body moves the same way s times faster (docs/model.md section n); stride length, amplitude
   /// and Strouhal number are unchanged. 1 keeps the constants as given.
   double time_scale = 1.0;
   /// When set (> 0), node positions are scaled uniformly about the nose so that the nose-to-tail

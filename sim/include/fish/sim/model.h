@@ -1,7 +1,7 @@
 #pragma once
 /// \file
-/// FishModel: the immutable, validated, derived form of a FishDef (DESIGN.md section 2, level 2).
-/// Built once by BuildModel, passed as const FishModel&, shareable by many fish.
+/// FishModel: the immutable, validated, derived form of a FishDef (docs/architecture.md section 2,
+/// level 2). Built once by BuildModel, passed as const FishModel&, shareable by many fish.
 
 #include <array>
 #include <vector>
@@ -32,20 +32,20 @@ struct Muscle {
 };
 
 /// One outer face, resolved. Triangles store their first corner again as the fourth, so the
-/// area vector 1/2 (P2 - P0) x (P3 - P1) is exact for both shapes (reference section e).
+/// area vector 1/2 (P2 - P0) x (P3 - P1) is exact for both shapes (docs/model.md section e).
 struct Face {
   std::array<int, 4> corners{};  ///< Corner nodes; corners[3] == corners[0] for a triangle.
   int num_corners = 4;           ///< Distinct corners: 3 or 4.
 };
 
-/// A station of the backbone used by the reactive water model (reference section o).
+/// A station of the backbone used by the reactive water model (docs/model.md section o).
 struct BackboneStation {
   std::vector<int> nodes;  ///< Nodes whose mean position is the station (1, 2 or 4).
   double span = 0.0;       ///< Dorsal-ventral span d at rest, length units (0 at the nose).
   int ring = -1;           ///< Ring index, or -1 for the tail edge and the nose.
 };
 
-/// One rank-1 term of Lighthill's added mass (reference section o; added_mass.h): the water's
+/// One rank-1 term of Lighthill's added mass (docs/model.md section o; added_mass.h): the water's
 /// kinetic energy (1/2) factor M_K (n_K . sum_k c_k v_k)^2, with M_K and n_K the lumped added mass
 /// and lateral normal of station K at the step's time, and c_k the weights of the term's nodes.
 struct AddedMassTerm {

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Muscle activation and the rest-length kernel (reference sections d and m).
+/// Muscle activation and the rest-length kernel (docs/model.md sections d and m).
 
 #include <array>
 #include <vector>
@@ -29,7 +29,7 @@ struct MuscleCommand {
 };
 
 /// Rest-length kernel: for each muscle, l = l_r - a (l_r - l_c), with l_r its relaxed (natural)
-/// length, l_c = contracted_ratio * l_r and a its group's activation (reference section m: the
+/// length, l_c = contracted_ratio * l_r and a its group's activation (docs/model.md section m: the
 /// rest length moves between the relaxed and fully contracted lengths). Writes only the muscle
 /// units' entries of rest_lengths (size num_units); the others keep their natural lengths.
 void MuscleRestLengths(const FishModel& model, const MuscleCommand& command,

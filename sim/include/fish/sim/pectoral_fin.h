@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The pectoral fins as a functional hydrofoil model (reference section g, "Functional model"
+/// The pectoral fins as a functional hydrofoil model (docs/model.md section g, "Functional model"
 /// and "Proposed implementation"): two flat plates rooted at the first ring's left and right
 /// sides, set at angles the balance controller commands every step.
 
@@ -22,13 +22,14 @@ struct FinCommand {
 /// Step never reads the fins and every result is bit-identical to a fish without them.
 struct PectoralFinParams {
   bool enabled = false;  ///< Fins on.
-  /// Area of each fin, in units of body_length^2 (reference section g: 0.01 L^2); >= 0.
+  /// Area of each fin, in units of body_length^2 (docs/model.md section g: 0.01 L^2); >= 0.
   double area_bl2 = 0.01;
   /// Coefficient k of the linear plate law f = -k A (n . v) n, mass / (length^2 s); >= 0.
   /// Section g writes the water's mu here; the law is linear in v, so k is not Tu's mu. By thin
   /// aerofoil theory (lift 2 pi alpha x 1/2 rho U^2 A on a plate at incidence alpha) a plate
   /// moving at speed U has k = pi rho U; the default, 30, is that for the lighthill fish
-  /// (rho = 0.312) at about its cruise speed, 1.2 BL/s = 31 length units/s (README, fins).
+  /// (rho = 0.312) at about its cruise speed, 1.2 BL/s = 31 length units/s (docs/model.md section
+  /// g).
   double coefficient = 30.0;
 };
 
@@ -50,7 +51,7 @@ FinGeometry ComputeFinGeometry(const FishModel& model, const NodeMatrix& positio
 /// n = cos(phi) y_b - sin(phi) x_b (x_b = y_b x z_b, forward), so phi > 0 raises the leading edge.
 Vec3 FinNormal(const FinGeometry& g, double phi);
 
-/// Force on one fin (reference section g), wetted on both sides:
+/// Force on one fin (docs/model.md section g), wetted on both sides:
 /// f = -k A (n . v) n, with n the fin's unit normal, v the root's velocity relative to the water,
 /// A the fin area (length^2) and k the coefficient (PectoralFinParams). No force edge-on
 /// (n . v = 0); linear in v, so the fin also damps heave, pitch and roll at small amplitude.

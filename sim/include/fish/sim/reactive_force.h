@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Lighthill's reactive (elongated-body) force on the fish's backbone (reference section o;
+/// Lighthill's reactive (elongated-body) force on the fish's backbone (docs/model.md section o;
 /// Lighthill 1971, Proc. R. Soc. B 179:125; Candelier, Boyer & Leroyer 2011, J. Fluid Mech.).
 
 #include <vector>
@@ -28,7 +28,7 @@ struct ReactiveScratch {
 /// (total mass / skin volume) when that is 0.
 double ReactiveDensity(const FishModel& model, const WaterParams& water);
 
-/// Reactive-force kernel (reference section o). At each backbone station, with v the station
+/// Reactive-force kernel (docs/model.md section o). At each backbone station, with v the station
 /// velocity minus the current, u = v . t, w = v . n and added mass per length
 /// m = beta (pi/4) rho d^2, the force per length is f = -d/dt(m w n) + d/ds(m u w n - m w^2 t / 2).
 /// The part -m (a . n) n is an added mass, left to the implicit solve: station K, with M_K the

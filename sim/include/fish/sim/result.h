@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// Error values returned across the sim boundary (DESIGN.md section 3). No exception leaves sim.
+/// Error values returned across the sim boundary (docs/architecture.md section 3). No exception
+/// leaves sim.
 
 #include <cstdio>
 #include <cstdlib>

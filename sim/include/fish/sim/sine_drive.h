@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// A fixed sinusoidal muscle drive: the open-loop swimming pattern of reference section d (left
+/// A fixed sinusoidal muscle drive: the open-loop swimming pattern of docs/model.md section d (left
 /// and right sides of a segment in antiphase, the back segment lagging the middle one), used by
 /// the built-in swim and by the physics tests. The speed-mapped swim controller builds on it.
 

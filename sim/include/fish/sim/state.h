@@ -1,7 +1,7 @@
 #pragma once
 /// \file
-/// FishState: the minimal integration state (DESIGN.md section 2, level 3): exactly what is
-/// checkpointed, restored, hashed and written to goldens.
+/// FishState: the minimal integration state (docs/architecture.md section 2, level 3): exactly what
+/// is checkpointed, restored, hashed and written to goldens.
 
 #include <cstdint>
 
@@ -24,7 +24,7 @@ struct FishState {
 FishState RestState(const FishModel& model);
 
 /// FNV-1a (64-bit) over the bytes of time, step, positions, velocities and activations: equal
-/// states give equal hashes on the same platform (DESIGN.md section 4).
+/// states give equal hashes on the same platform (docs/architecture.md section 4).
 std::uint64_t StateHash(const FishState& state);
 
 }  // namespace fish::sim

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
-/// One time step of the fish (DESIGN.md section 2): muscle rest lengths -> unit forces and
-/// effective stiffness -> water forces -> assemble -> solve -> update -> check.
+/// One time step of the fish (docs/architecture.md section 2): muscle rest lengths -> unit forces
+/// and effective stiffness -> water forces -> assemble -> solve -> update -> check.
 
 #include <cstdint>
 #include <optional>
@@ -24,8 +24,8 @@ namespace fish::sim {
 
 /// Time integrators.
 enum class Integrator {
-  /// Tu's semi-implicit Euler (reference section f): the effective stiffness of every unit taken
-  /// at t, the velocities at t + dt from (M/dt + dt K~) v' = F_ext + F_units + (M/dt) v, one
+  /// Tu's semi-implicit Euler (docs/model.md section f): the effective stiffness of every unit
+  /// taken at t, the velocities at t + dt from (M/dt + dt K~) v' = F_ext + F_units + (M/dt) v, one
   /// symmetric banded solve with three right-hand sides, then x' = x + dt v'.
   kSemiImplicit,
   /// Symplectic (explicit) Euler: v' = v + dt F(x, v) / m, then x' = x + dt v'.

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The viscoelastic (Voigt) unit kernel (reference section c).
+/// The viscoelastic (Voigt) unit kernel (docs/model.md section c).
 
 #include <cmath>
 #include <vector>
@@ -16,7 +16,7 @@ struct UnitStiffness {
   double damper = 0.0;  ///< gamma edot / |r|: viscous part.
 };
 
-/// Voigt unit between nodes i and j (reference section c): r = x_j - x_i, e = |r| - l,
+/// Voigt unit between nodes i and j (docs/model.md section c): r = x_j - x_i, e = |r| - l,
 /// edot = (v_j - v_i) . r / |r|, k = (c e + gamma edot) / |r|. The force on node i is k r and on
 /// node j is -k r (equal and opposite, along the unit). r: length units; rdot: length units / s;
 /// rest_length l: length units (> 0); stiffness c; damping gamma.

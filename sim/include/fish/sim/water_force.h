@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Tu's hydrodynamic face force (reference sections e and m).
+/// Tu's hydrodynamic face force (docs/model.md sections e and m).
 
 #include <cmath>
 
@@ -11,7 +11,7 @@ namespace fish::sim {
 
 /// Which hydrodynamic force acts on the fish.
 enum class WaterModel {
-  kTu,         ///< Tu's resistive face law only (reference section m).
+  kTu,         ///< Tu's resistive face law only (docs/model.md section m).
   kLighthill,  ///< Tu's face law plus Lighthill's reactive force on the backbone (section o).
 };
 
@@ -32,7 +32,7 @@ struct WaterParams {
   Vec3 current = Vec3::Zero();  ///< Uniform water velocity, length units / s.
 };
 
-/// Face force (reference section m): with v the face velocity relative to the water, A its area
+/// Face force (docs/model.md section m): with v the face velocity relative to the water, A its area
 /// and n its outward unit normal, f = -mu A |v| (n . v) n when the face moves into the water
 /// (n . v > 0), else 0 (no suction). area_vector = A n (FaceAreaVector), so
 /// f = -mu |v| (area_vector . v) area_vector / |area_vector|. Returns the whole face's force.

@@ -1,8 +1,8 @@
 #pragma once
 /// \file
-/// One fish of a world (DESIGN.md section 11): its body (a model shared with every fish of the
-/// same body), its state and workspace, its motor controller and schedule, the unwrapping of its
-/// heading, and the streaming meters of its gait and path. Advance() is one step of the
+/// One fish of a world (docs/architecture.md section 11): its body (a model shared with every fish
+/// of the same body), its state and workspace, its motor controller and schedule, the unwrapping of
+/// its heading, and the streaming meters of its gait and path. Advance() is one step of the
 /// scenario loop: controller -> fins -> sim::Step -> heading -> meters.
 
 #include <memory>

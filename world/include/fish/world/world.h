@@ -1,9 +1,10 @@
 #pragma once
 /// \file
-/// The world (DESIGN.md section 11): every fish of a scenario, one clock, one water, stepped
-/// together. Fish do not interact (not through the water, not by sight): each is an independent
-/// body, so a world step advances each fish exactly as it would advance alone, and the results
-/// are bit-identical whatever the number of threads and whatever order the fish are stepped in.
+/// The world (docs/architecture.md section 11): every fish of a scenario, one clock, one water,
+/// stepped together. Fish do not interact (not through the water, not by sight): each is an
+/// independent body, so a world step advances each fish exactly as it would advance alone, and the
+/// results are bit-identical whatever the number of threads and whatever order the fish are stepped
+/// in.
 
 #include <cstdint>
 #include <memory>

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
-/// A headless OpenGL 3.3 core context: Mesa's EGL surfaceless platform (DESIGN.md section 9), no
-/// display, no GPU needed (llvmpipe). Draw into an OffscreenTarget.
+/// A headless OpenGL 3.3 core context: Mesa's EGL surfaceless platform (docs/architecture.md
+/// section 9), no display, no GPU needed (llvmpipe). Draw into an OffscreenTarget.
 
 #include <memory>
 #include <string>

@@ -5,9 +5,9 @@
 /// fogged floor grid, and the trails of the paths swum. Needs a current 3.3 core context (an
 /// EglContext headless, or a window's).
 ///
-/// Many fish (decision, measured in README "Many fish"): every fish's skin is copied into one
-/// vertex buffer (positions, normals, texture coordinates, fin flags; the triangle indices offset
-/// by each skin's first vertex) and drawn with one glDrawElements (two: the closed skin with
+/// Many fish (decision, measured in docs/display.md "Many fish"): every fish's skin is copied into
+/// one vertex buffer (positions, normals, texture coordinates, fin flags; the triangle indices
+/// offset by each skin's first vertex) and drawn with one glDrawElements (two: the closed skin with
 /// its back faces culled, then the fins). Uploading and drawing each skin on its own (its
 /// buffers and draw calls per fish) gives the same picture and measured 3-4 times slower on
 /// llvmpipe for 100 small fish (61-91 ms against 16-22 ms a frame, 1280x720); instancing does
