@@ -96,3 +96,12 @@ target_compile_definitions(world_test PRIVATE FISHSIM_EXE="$<TARGET_FILE:fishsim
                                               FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(world_test fishsim)
 gtest_discover_tests(world_test DISCOVERY_TIMEOUT 60)
+
+# The documentation (tests/docs_check.sh, docs/testing.md): README.md at most 250 lines, every
+# relative link and anchor of the Markdown files resolves, nothing refers to a folder outside the
+# repository; and every fishsim command of a fenced sh block in README.md and docs/ still parses.
+find_program(FISH_BASH bash REQUIRED)
+add_test(NAME docs_links COMMAND ${FISH_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/docs_check.sh
+                                 ${CMAKE_SOURCE_DIR})
+add_test(NAME docs_commands COMMAND ${FISH_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/docs_check.sh
+                                    ${CMAKE_SOURCE_DIR} $<TARGET_FILE:fishsim>)
