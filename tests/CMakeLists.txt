@@ -109,3 +109,12 @@ target_link_libraries(energy_test PRIVATE fish::sim fish::config GTest::gtest_ma
 target_include_directories(energy_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(energy_test PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(energy_test DISCOVERY_TIMEOUT 60)
+
+# The documentation (tests/docs_check.sh, docs/testing.md): README.md at most 250 lines, every
+# relative link and anchor of the Markdown files resolves, nothing refers to a folder outside the
+# repository; and every fishsim command of a fenced sh block in README.md and docs/ still parses.
+find_program(FISH_BASH bash REQUIRED)
+add_test(NAME docs_links COMMAND ${FISH_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/docs_check.sh
+                                 ${CMAKE_SOURCE_DIR})
+add_test(NAME docs_commands COMMAND ${FISH_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/docs_check.sh
+                                    ${CMAKE_SOURCE_DIR} $<TARGET_FILE:fishsim>)

@@ -1,5 +1,6 @@
 # A 25 cm fish in SI units for Taylor's water (water.model: taylor): the body of tu_lighthill.yaml
-# (reference section m's geometry, masses and constants, time scale s = 80) at a stated real size.
+# (docs/model.md section m's geometry, masses and constants, time scale s = 80) at a stated real
+# size.
 # Lengths: the nodes are in Tu's units (the body is 26 long, nose at x = 0) and body_length
 # scales them about the nose to 0.25 m. Masses: Tu's 107.03 units scaled by
 # mu = 0.00284886 kg per unit, so that the body (skin volume 342.99 units^3 = 3.0493e-4 m^3 at

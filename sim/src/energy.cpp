@@ -26,7 +26,7 @@ void KineticTerms(const FishModel& model, const FishState& before, const EnergyS
   }
 }
 
-// The units (reference section c), each as Step applied it: the force on node i is k r_eff and
+// The units (docs/model.md section c), each as Step applied it: the force on node i is k r_eff and
 // on node j -k r_eff, k = (c e + gamma edot) / |r| at t and r_eff = r + dt (v_j' - v_i') for
 // Tu's semi-implicit scheme (its implicit dt K~ v'), r_eff = r for symplectic Euler; its work is
 // W = -dt k r_eff . (vbar_j - vbar_i), split into the spring's (c e / |r|) and the dashpot's

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Tu's hydrodynamic face force (reference sections e and m).
+/// Tu's hydrodynamic face force (docs/model.md sections e and m).
 
 #include <cmath>
 #include <optional>
@@ -13,7 +13,7 @@ namespace fish::sim {
 
 /// Which hydrodynamic force acts on the fish.
 enum class WaterModel {
-  kTu,         ///< Tu's resistive face law only (reference section m).
+  kTu,         ///< Tu's resistive face law only (docs/model.md section m).
   kLighthill,  ///< Tu's face law plus Lighthill's reactive force on the backbone (section o).
   /// Lighthill's reactive force plus Taylor's resistive force per backbone section (crossflow
   /// drag and skin friction, resistive_force.h), in physical units; no face law.
@@ -78,7 +78,7 @@ struct WaterParams {
   TaylorParams taylor;          ///< Taylor's resistive force (WaterModel::kTaylor only).
 };
 
-/// Face force (reference section m): with v the face velocity relative to the water, A its area
+/// Face force (docs/model.md section m): with v the face velocity relative to the water, A its area
 /// and n its outward unit normal, f = -mu A |v| (n . v) n when the face moves into the water
 /// (n . v > 0), else 0 (no suction). area_vector = A n (FaceAreaVector), so
 /// f = -mu |v| (area_vector . v) area_vector / |area_vector|. Returns the whole face's force.
