@@ -4,8 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "fish/sim/gait.h"
 #include "fish/sim/pectoral_fin.h"
@@ -333,6 +335,48 @@ TEST(BalanceFins, TheFinsTurnARolledOrPitchedFishBack) {
     // Nose-up pitch is right-handed about right.
     EXPECT_LT(mo.dot(f.right) * pitch, 0) << pitch;
   }
+}
+
+}  // namespace
+}  // namespace fish::sim
+
+namespace fish::sim {
+namespace {
+
+TEST(MotorController, CStartContractsOneSideThenTheOtherThenResumes) {
+  ControllerParams p;
+  p.cstart_stage1_s = 0.1;
+  p.cstart_stage2_s = 0.05;
+  p.cstart_depth = 0.8;
+  MotorController c(
+      p, {{0.0, Action::kSwim, 0.5, Side::kLeft, 0}, {1.0, Action::kCStart, 0.6, Side::kRight, 0}});
+  const double dt = 0.001;
+  for (int k = 0; k < 1000; ++k) c.Update(k * dt, dt, 0.0);
+  auto side = [](const MuscleCommand& m, Side s) {
+    double lo = 1, hi = 0;
+    for (int seg = 0; seg < kNumMuscleSegments; ++seg) {
+      lo = std::min(lo, m.at(seg, s));
+      hi = std::max(hi, m.at(seg, s));
+    }
+    return std::pair{lo, hi};
+  };
+  // Stage 1: every right segment at the depth at once (no slew), the left relaxed.
+  for (int k = 1000; k < 1100; ++k) {
+    const MuscleCommand m = c.Update(k * dt, dt, 0.0);
+    EXPECT_EQ(side(m, Side::kRight), std::pair(0.8, 0.8)) << k;
+    EXPECT_EQ(side(m, Side::kLeft), std::pair(0.0, 0.0)) << k;
+    EXPECT_EQ(c.state().action, Action::kCStart);
+  }
+  // Stage 2: the left side, the return stroke.
+  for (int k = 1100; k < 1150; ++k) {
+    const MuscleCommand m = c.Update(k * dt, dt, 0.2);
+    EXPECT_EQ(side(m, Side::kLeft), std::pair(0.8, 0.8)) << k;
+    EXPECT_EQ(side(m, Side::kRight), std::pair(0.0, 0.0)) << k;
+  }
+  // Then the swim resumes, holding the heading the fish has at the end (0.3 rad here).
+  c.Update(1.15, dt, 0.3);
+  EXPECT_EQ(c.state().action, Action::kSwim);
+  EXPECT_DOUBLE_EQ(c.state().heading_ref, 0.3);
 }
 
 }  // namespace

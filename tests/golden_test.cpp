@@ -52,10 +52,10 @@ fs::path RunGoldenScenario(const std::string& name, std::vector<std::string> set
   return opt.out_dir;
 }
 
-const char* kScenarios[] = {"cruise",       "sprint",        "turn_left",    "turn_right",
-                            "zigzag",       "glide",         "tu_cruise",    "tu_sprint",
-                            "tu_turn_left", "tu_turn_right", "tu_zigzag",    "tu_glide",
-                            "school",       "taylor_cruise", "taylor_glide", "taylor_turn_left"};
+const char* kScenarios[] = {
+    "cruise",    "sprint",        "turn_left",    "turn_right",       "zigzag",       "glide",
+    "tu_cruise", "tu_sprint",     "tu_turn_left", "tu_turn_right",    "tu_zigzag",    "tu_glide",
+    "school",    "taylor_cruise", "taylor_glide", "taylor_turn_left", "taylor_cstart"};
 
 TEST(Golden, EveryShippedScenarioHasAGolden) {
   for (const auto& e : fs::directory_iterator(kRoot + "/config/scenarios")) {

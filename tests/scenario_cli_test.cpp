@@ -95,8 +95,9 @@ TEST_F(ScenarioCli, EveryShippedScenarioRuns) {
   }
   // cruise, sprint, turn_left, turn_right, zigzag, glide (Lighthill's water), tu_cruise,
   // tu_sprint, tu_turn_left, tu_turn_right, tu_zigzag, tu_glide (Tu's model), school (100
-  // fish, Lighthill's water) and taylor_cruise, taylor_glide, taylor_turn_left (Taylor's water)
-  EXPECT_EQ(count, 16);
+  // fish, Lighthill's water) and taylor_cruise, taylor_glide, taylor_turn_left, taylor_cstart
+  // (Taylor's water)
+  EXPECT_EQ(count, 17);
 }
 
 // Ctrl-C stops a long run at a step boundary: exit 130 (143 for SIGTERM), the rows so far whole

@@ -123,7 +123,7 @@ sim::ControllerParams ParseController(const Doc& doc, const YAML::Node& node) {
               {"swim_map", "phase_lag_deg", "slew_per_s", "heading_gain_per_deg", "heading_max",
                "heading_filter_s", "turn_gain_per_deg", "turn_depth", "turn_frequency_hz",
                "turn_tolerance_deg", "turn_lead_s", "turn_timeout_s", "turn_bend", "turn_tail_bias",
-               "turn_tail_swing"});
+               "turn_tail_swing", "cstart_stage1_s", "cstart_stage2_s", "cstart_depth"});
   if (auto v = m.Get("swim_map"); v.IsDefined()) {
     RequireSequence(doc, v, "controller.swim_map");
     if (v.size() < 2)
@@ -161,6 +161,9 @@ sim::ControllerParams ParseController(const Doc& doc, const YAML::Node& node) {
   number("turn_bend", c.turn_bend, 0, 1);
   number("turn_tail_bias", c.turn_tail_bias, 0, 1);
   number("turn_tail_swing", c.turn_tail_swing, 0, 4);
+  number("cstart_stage1_s", c.cstart_stage1_s, 0, 10, true);
+  number("cstart_stage2_s", c.cstart_stage2_s, 0, 10);
+  number("cstart_depth", c.cstart_depth, 0, 1, true);
   m.Done();
   return c;
 }
@@ -442,6 +445,9 @@ std::string ScenarioToYaml(const ScenarioDef& sc) {
   out << YAML::Key << "turn_bend" << YAML::Value << internal::Num(c.turn_bend);
   out << YAML::Key << "turn_tail_bias" << YAML::Value << internal::Num(c.turn_tail_bias);
   out << YAML::Key << "turn_tail_swing" << YAML::Value << internal::Num(c.turn_tail_swing);
+  out << YAML::Key << "cstart_stage1_s" << YAML::Value << internal::Num(c.cstart_stage1_s);
+  out << YAML::Key << "cstart_stage2_s" << YAML::Value << internal::Num(c.cstart_stage2_s);
+  out << YAML::Key << "cstart_depth" << YAML::Value << internal::Num(c.cstart_depth);
   out << YAML::EndMap;
   out << YAML::Key << "schedule" << YAML::Value;
   internal::EmitSchedule(out, sc.schedule);

@@ -3,7 +3,7 @@
 namespace fish::config::internal {
 namespace {
 
-const std::vector<std::string> kActions = {"swim", "turn", "glide"};
+const std::vector<std::string> kActions = {"swim", "turn", "glide", "c_start"};
 const std::vector<std::string> kSides = {"left", "right"};
 
 }  // namespace
@@ -34,6 +34,10 @@ std::vector<sim::ScheduleEntry> ParseSchedule(const Doc& doc, const YAML::Node& 
         break;
       case sim::Action::kGlide:
         break;
+      case sim::Action::kCStart:
+        e.direction = static_cast<sim::Side>(
+            ReadChoice(doc, m.Require("direction"), what + ".direction", kSides));
+        break;
     }
     m.Done();
     out.push_back(e);
@@ -47,6 +51,8 @@ void EmitSchedule(YAML::Emitter& out, const std::vector<sim::ScheduleEntry>& sch
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "at" << YAML::Value << Num(e.at_s)
         << YAML::Key << "action" << YAML::Value << sim::ActionName(e.action);
     if (e.action == sim::Action::kSwim) out << YAML::Key << "speed" << YAML::Value << Num(e.speed);
+    if (e.action == sim::Action::kCStart)
+      out << YAML::Key << "direction" << YAML::Value << sim::SideName(e.direction);
     if (e.action == sim::Action::kTurn)
       out << YAML::Key << "direction" << YAML::Value << sim::SideName(e.direction) << YAML::Key
           << "angle" << YAML::Value << Num(e.angle_deg);

@@ -52,6 +52,8 @@ const char* ActionName(Action a) {
       return "turn";
     case Action::kGlide:
       return "glide";
+    case Action::kCStart:
+      return "c_start";
   }
   return "?";
 }
@@ -97,6 +99,12 @@ void MotorController::Begin(const ScheduleEntry& e, double t) {
     }
     case Action::kGlide:
       s_.action = Action::kGlide;
+      break;
+    case Action::kCStart:
+      s_.turn_sign = e.direction == Side::kLeft ? 1.0 : -1.0;
+      s_.cstart_start_s = t;
+      if (s_.action != Action::kTurn && s_.action != Action::kCStart) s_.resume = s_.action;
+      s_.action = Action::kCStart;
       break;
   }
 }
@@ -158,6 +166,13 @@ MuscleCommand MotorController::Update(double t, double dt, double yaw_rad) {
     }
   }
 
+  // A C-start ends after its two stages; the fish holds the heading it has then.
+  if (s_.action == Action::kCStart &&
+      t - s_.cstart_start_s >= params_.cstart_stage1_s + params_.cstart_stage2_s - 0.5 * dt) {
+    s_.action = s_.resume;
+    s_.heading_ref = s_.filtered_yaw = yaw_rad;
+  }
+
   switch (s_.action) {
     case Action::kSwim: {
       const SwimMapPoint drive = SwimDrive(s_.speed);
@@ -200,6 +215,17 @@ MuscleCommand MotorController::Update(double t, double dt, double yaw_rad) {
     }
     case Action::kGlide:
       break;  // everything relaxes
+    case Action::kCStart: {
+      // Stage 1 contracts the turn side (left for +1), stage 2 the other; no slew limit, so
+      // each stage starts at once (the muscles of a fast-start fire together).
+      const bool stage1 = t - s_.cstart_start_s < params_.cstart_stage1_s - 0.5 * dt;
+      const Side near = s_.turn_sign > 0 ? Side::kLeft : Side::kRight;
+      const Side side = stage1 ? near : (near == Side::kLeft ? Side::kRight : Side::kLeft);
+      for (int seg = 0; seg < kNumMuscleSegments; ++seg)
+        target.at(seg, side) = params_.cstart_depth;
+      s_.current = target;
+      return s_.current;
+    }
   }
 
   // Slew-limit every activation toward its target: rest lengths stay continuous.

@@ -115,6 +115,7 @@ void WriteFish(Writer& w, const Swimmer::Snapshot& f) {
       .D(s.filtered_yaw)
       .I(s.started)
       .D(s.turn_phase)
+      .D(s.cstart_start_s)
       .End();
   Writer& cur = w.Key("controller_output");
   for (double a : s.current.values) cur.D(a);
@@ -175,6 +176,7 @@ Swimmer::Snapshot ReadFish(Reader& r, int num_nodes, std::int64_t step, double t
   s.filtered_yaw = r.D();
   s.started = r.I() != 0;
   s.turn_phase = r.D();
+  s.cstart_start_s = r.D();
   r.Done();
   r.Line("controller_output");
   for (double& a : s.current.values) a = r.D();

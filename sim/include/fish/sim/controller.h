@@ -20,8 +20,16 @@
 namespace fish::sim {
 
 /// What the fish is told to do.
-enum class Action { kSwim, kTurn, kGlide };
-/// "swim", "turn" or "glide".
+enum class Action {
+  kSwim,   ///< Swim at a speed command, holding the heading.
+  kTurn,   ///< Turn by an angle, then resume.
+  kGlide,  ///< Relax every muscle.
+  /// A fast-start (C-start; Domenici & Blake 1997, J. Exp. Biol. 200:1165): stage 1 contracts
+  /// every segment on one side at once (the body bends into a C), stage 2 every segment on the
+  /// other (the return stroke), then the fish resumes what it was doing on its new heading.
+  kCStart,
+};
+/// "swim", "turn", "glide" or "c_start".
 const char* ActionName(Action a);
 
 /// One timed command of a schedule.
@@ -29,7 +37,7 @@ struct ScheduleEntry {
   double at_s = 0.0;              ///< Start time, s; schedules are in non-decreasing time order.
   Action action = Action::kSwim;  ///< What to do.
   double speed = 0.6;             ///< Swim speed command in [0, 1] (swim only).
-  Side direction = Side::kLeft;   ///< Turn side (turn only).
+  Side direction = Side::kLeft;   ///< Turn side (turn and c_start).
   double angle_deg = 90.0;        ///< Heading change to make, degrees in (0, 360] (turn only).
 };
 
@@ -118,6 +126,12 @@ struct ControllerParams {
   /// A turn also ends early when the heading rate would reach the target within this time, s.
   double turn_lead_s = 0.0;
   double turn_timeout_s = 30.0;  ///< A turn that has not finished by then ends anyway, s.
+  /// C-start: duration of stage 1, every segment of the turn side contracted, s; > 0.
+  double cstart_stage1_s = 0.1;
+  /// C-start: duration of stage 2, every segment of the other side contracted, s; >= 0.
+  double cstart_stage2_s = 0.1;
+  /// C-start: activation of the contracted side, (0, 1].
+  double cstart_depth = 1.0;
   /// Pectoral-fin balance gains (used only when the scenario's fins are on).
   BalanceParams balance;
 };
@@ -148,7 +162,7 @@ struct TurnRecord {
 struct ControllerState {
   std::uint64_t next = 0;          ///< Index of the next schedule entry to start.
   Action action = Action::kGlide;  ///< Action in progress.
-  Action resume = Action::kGlide;  ///< What to return to after a turn.
+  Action resume = Action::kGlide;  ///< What to return to after a turn or a C-start.
   double speed = 0.0;              ///< Current swim speed command.
   double phase = 0.0;              ///< Swim phase, radians.
   double heading_ref = 0.0;        ///< Heading to hold while swimming, radians.
@@ -159,6 +173,7 @@ struct ControllerState {
   double filtered_yaw = 0.0;       ///< Low-passed heading for the hold, radians.
   bool started = false;            ///< Update has run at least once.
   double turn_phase = 0.0;         ///< Phase of the turn wave, radians.
+  double cstart_start_s = 0.0;     ///< When the C-start in progress began, s.
   MuscleCommand current;           ///< Slew-limited output.
   std::vector<TurnRecord> turns;   ///< Every turn so far.
 };

@@ -1,0 +1,26 @@
+# A fast-start (C-start) from rest in Taylor's water (issue 11; docs/water.md, C-start): at
+# 0.5 s every segment of the left side contracts at once for 0.1 s (stage 1: the body bends into
+# a C), then every segment of the right side for 0.1 s (stage 2: the return stroke), then the fish
+# coasts. Domenici & Blake (1997): peak speed within about 0.2 s, a turn of 30-180 degrees on a
+# radius under 0.3 body lengths. Same fish and water as taylor_cruise.yaml; dt 0.125 ms for the
+# fast stroke.
+fish: ../fish/tu_25cm.yaml
+simulation: {dt: 0.000125, duration: 2, integrator: semi-implicit}
+water:
+  model: taylor
+  density: 1000              # kg/m^3, fresh water (the fish is neutrally buoyant)
+  kinematic_viscosity: 1.0e-6  # m^2/s, 20 C
+  added_mass_beta: 1
+  crossflow_drag: 1.2
+  skin_friction: laminar
+  friction_factor: 3
+  current: [0, 0, 0]
+controller:
+  cstart_stage1_s: 0.1
+  cstart_stage2_s: 0.1
+  cstart_depth: 1
+schedule:
+  - {at: 0, action: glide}
+  - {at: 0.5, action: c_start, direction: left}
+fins: {enabled: true, coefficient: 940}
+output: {every: 8}
