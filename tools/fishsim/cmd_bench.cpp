@@ -81,6 +81,7 @@ int Run(const BenchArgs& a) {
   fish::world::World& world = made.value();
   const double bytes_per_fish = (HeapBytes() - heap0) / world.size();
   world.SetThreads(a.threads);
+  world.SetEnergyAudit(false);  // time the step itself, not the summary's energy account
   // Warm up (the fish start to swim, the threads start), then step for about --seconds.
   for (int k = 0; k < 20; ++k)
     if (!world.Step().ok()) return kExitDiverged;

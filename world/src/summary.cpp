@@ -106,7 +106,7 @@ nlohmann::ordered_json FishSummary(const World& world, int i) {
   j["min_turn_radius_bl"] = f.min_turn_radius_bl ? nlohmann::ordered_json(*f.min_turn_radius_bl)
                                                  : nlohmann::ordered_json(nullptr);
   j["final_speed_bl_per_s"] = f.final_speed_bl_per_s;
-  j["energy"] = Energy(f);
+  j["energy"] = f.energy_audited ? Energy(f) : nlohmann::ordered_json(nullptr);
   return j;
 }
 

@@ -71,12 +71,13 @@ sim::StepStatus Swimmer::Advance(const sim::StepParams& params) {
   // The balance controller sets the pectoral fins from the attitude at the start of the step.
   const sim::FinCommand fins =
       params.fins.enabled ? controller_.Fins(*model_, state_) : sim::FinCommand{};
-  before_ = state_;
+  if (energy_audit_) before_ = state_;
   const sim::StepStatus st = sim::Step(*model_, params, cmd, fins, state_, ws_);
   if (!st.ok()) return st;
   // Where the step's energy went (sim/include/fish/sim/energy.h), into the running budget.
-  AddStepEnergy(sim::AccountStepEnergy(*model_, params, before_, state_, ws_, energy_scratch_),
-                energy_);
+  if (energy_audit_)
+    AddStepEnergy(sim::AccountStepEnergy(*model_, params, before_, state_, ws_, energy_scratch_),
+                  energy_);
   // Heading, unwrapped across the +-pi cut.
   const sim::BodyFrame frame = sim::ComputeBodyFrame(*model_, state_);
   const double y = sim::ComputeAttitude(frame).yaw;
@@ -147,6 +148,7 @@ FishFigures Swimmer::Figures() const {
   for (const TurnBeats& b : turn_beats_)
     f.turn_tail_beats.push_back((b.ended ? b.end : tail_beats_.Phase(state_.time)) - b.start);
   f.energy = energy_;
+  f.energy_audited = energy_audit_;
   return f;
 }
 

@@ -46,6 +46,7 @@ struct FishFigures {
   /// The energy budget since the start (EnergyTerm order; mass x length^2 / s^2). Per beat over
   /// the gait's window: gait.ledger_per_beat.
   Ledger energy{};
+  bool energy_audited = true;  ///< False when the swimmer ran with its energy audit off.
 };
 
 /// One fish in a world.
@@ -97,6 +98,12 @@ class Swimmer {
 
   /// The summary figures so far (O(1): from the meters).
   FishFigures Figures() const;
+  /// Whether Advance keeps the energy budget (on by default; the account repeats part of the
+  /// step's work, 1.3-1.5x per fish-step in a loaded measurement, so `fishsim bench` turns it
+  /// off to time the step alone).
+  bool energy_audit() const { return energy_audit_; }
+  /// Turns the energy budget on or off; off, Figures().energy stays as it was.
+  void SetEnergyAudit(bool on) { energy_audit_ = on; }
 
   /// Everything that changes as it runs (state, controller, heading, meters), for checkpoints.
   struct Snapshot {
@@ -126,6 +133,7 @@ class Swimmer {
   sim::FishState before_;  // the state before the step, for its energy account
   sim::EnergyScratch energy_scratch_;
   Ledger energy_{};
+  bool energy_audit_ = true;
   double yaw_prev_ = 0, yaw_ = 0, yaw0_ = 0;
   sim::Action last_action_ = sim::Action::kGlide;
   sim::MuscleCommand last_command_;

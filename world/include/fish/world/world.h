@@ -51,6 +51,10 @@ class World {
   int threads() const { return threads_; }
   /// Sets the thread count: n >= 1, or 0 for every core.
   void SetThreads(int n);
+  /// Turns every fish's energy budget on or off (Swimmer::SetEnergyAudit; on by default).
+  void SetEnergyAudit(bool on) {
+    for (Swimmer& f : fish_) f.SetEnergyAudit(on);
+  }
 
   int size() const { return static_cast<int>(fish_.size()); }     ///< Number of fish.
   Swimmer& fish(int i) { return fish_[static_cast<size_t>(i)]; }  ///< Fish i, in world order.
