@@ -11,7 +11,6 @@ namespace {
 const std::vector<std::string> kClassNames = {"cross", "muscle", "other"};
 const std::vector<std::string> kSegmentNames = {"front", "middle", "back"};
 const std::vector<std::string> kSideNames = {"left", "right"};
-const std::vector<std::string> kWaterModelNames = {"tu", "lighthill", "taylor"};
 
 std::string Item(const std::string& list, size_t k) { return list + "[" + std::to_string(k) + "]"; }
 
@@ -33,8 +32,8 @@ sim::FishDef ParseFish(const Doc& doc, const YAML::Node& node) {
   if (auto v = m.Get("calibration"); v.IsDefined()) {
     MapReader c(doc, v, "calibration", {"water_model", "dt"});
     sim::FishCalibration cal;
-    cal.water_model = kWaterModelNames[ReadChoice(doc, c.Require("water_model"),
-                                                  "calibration.water_model", kWaterModelNames)];
+    cal.water_model = WaterModelNames()[ReadChoice(doc, c.Require("water_model"),
+                                                   "calibration.water_model", WaterModelNames())];
     cal.dt_s = ReadNumber(doc, c.Require("dt"), "calibration.dt (s)", 0, 1e6, true);
     c.Done();
     fish.calibration = cal;
@@ -149,6 +148,13 @@ sim::FishDef ParseFish(const Doc& doc, const YAML::Node& node) {
   auto model = sim::BuildModel(fish);
   if (!model.ok()) doc.Fail(node, "fish: " + model.error().message);
   return fish;
+}
+
+const std::vector<std::string>& WaterModelNames() {
+  static const std::vector<std::string> names = {sim::WaterModelName(sim::WaterModel::kTu),
+                                                 sim::WaterModelName(sim::WaterModel::kLighthill),
+                                                 sim::WaterModelName(sim::WaterModel::kTaylor)};
+  return names;
 }
 
 void EmitFish(YAML::Emitter& out, const sim::FishDef& fish) {

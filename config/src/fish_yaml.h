@@ -3,6 +3,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <string>
+#include <vector>
+
 #include "fish/sim/fish_def.h"
 #include "yaml_doc.h"
 
@@ -13,5 +16,8 @@ namespace fish::config::internal {
 sim::FishDef ParseFish(const Doc& doc, const YAML::Node& node);
 /// Writes the fish mapping into an emitter.
 void EmitFish(YAML::Emitter& out, const sim::FishDef& fish);
+
+/// The water models' names in enum order (sim::WaterModelName), for ReadChoice.
+const std::vector<std::string>& WaterModelNames();
 
 }  // namespace fish::config::internal

@@ -78,7 +78,10 @@ void ParseTaylor(const Doc& doc, MapReader& m, bool taylor, sim::TaylorParams& t
     t.crossflow_drag = ReadNumber(doc, v, "water.crossflow_drag", 0, 100);
   if (auto v = get("skin_friction"); v.IsDefined())
     t.friction_law = static_cast<sim::SkinFrictionLaw>(
-        ReadChoice(doc, v, "water.skin_friction", {"laminar", "turbulent", "ittc1957"}));
+        ReadChoice(doc, v, "water.skin_friction",
+                   {sim::SkinFrictionLawName(sim::SkinFrictionLaw::kLaminar),
+                    sim::SkinFrictionLawName(sim::SkinFrictionLaw::kTurbulent),
+                    sim::SkinFrictionLawName(sim::SkinFrictionLaw::kIttc1957)}));
   if (auto v = get("friction_factor"); v.IsDefined())
     t.friction_factor = ReadNumber(doc, v, "water.friction_factor", 0, 100);
   if (auto v = get("min_reynolds"); v.IsDefined())
@@ -92,7 +95,7 @@ sim::WaterParams ParseWater(const Doc& doc, const YAML::Node& node) {
                "crossflow_drag", "skin_friction", "friction_factor", "min_reynolds"});
   if (auto v = m.Get("model"); v.IsDefined())
     w.model = static_cast<sim::WaterModel>(
-        ReadChoice(doc, v, "water.model", {"tu", "lighthill", "taylor"}));
+        ReadChoice(doc, v, "water.model", internal::WaterModelNames()));
   const bool taylor = w.model == sim::WaterModel::kTaylor;
   if (auto v = m.Get("added_mass_beta"); v.IsDefined())
     w.added_mass_beta = ReadNumber(doc, v, "water.added_mass_beta", 0, 1);
