@@ -29,10 +29,10 @@ TEST(MotorController, ActivationsAreContinuousThroughEveryActionChange) {
   ControllerParams p;
   MotorController c(p, Plan());
   const double dt = 0.002;
-  MuscleCommand prev = c.Update(0, dt, 0.0);
+  MuscleCommand prev = c.Update(0, dt, 0.0, 0.0);
   for (double t = dt; t < 8; t += dt) {
     // A heading that moves, so the feedback paths are exercised too.
-    const MuscleCommand cmd = c.Update(t, dt, 0.3 * std::sin(t));
+    const MuscleCommand cmd = c.Update(t, dt, 0.3 * std::sin(t), 0.0);
     for (size_t g = 0; g < cmd.values.size(); ++g) {
       EXPECT_LE(std::abs(cmd.values[g] - prev.values[g]), p.slew_per_s * dt + 1e-12) << t;
       EXPECT_GE(cmd.values[g], 0.0);
@@ -50,7 +50,7 @@ TEST(MotorController, SwimSidesAreInAntiphaseAndTheBackLags) {
   const double dt = 0.001;
   std::vector<double> t, mid_left, back_left;
   for (double time = 0; time < 6; time += dt) {
-    const MuscleCommand cmd = c.Update(time, dt, 0.0);
+    const MuscleCommand cmd = c.Update(time, dt, 0.0, 0.0);
     if (time > 2) {  // past the slew-limited start
       EXPECT_NEAR(cmd.at(1, Side::kLeft) + cmd.at(1, Side::kRight), 1.0, 1e-9);
       EXPECT_NEAR(cmd.at(2, Side::kLeft) + cmd.at(2, Side::kRight), 1.0, 1e-9);
@@ -78,8 +78,8 @@ TEST(MotorController, MirroredTurnsGiveMirroredCommands) {
   const double dt = 0.002;
   for (double t = 0; t < 8; t += dt) {
     const double yaw = 0.2 * std::sin(1.3 * t) + 0.01 * t;
-    const MuscleCommand ca = a.Update(t, dt, yaw);
-    const MuscleCommand cb = b.Update(t, dt, -yaw);
+    const MuscleCommand ca = a.Update(t, dt, yaw, 0.0);
+    const MuscleCommand cb = b.Update(t, dt, -yaw, 0.0);
     const bool turning = a.action() == Action::kTurn && b.action() == Action::kTurn && t > 2.1;
     for (int s = 0; s < (turning ? kNumMuscleSegments : 1); ++s) {
       EXPECT_NEAR(ca.at(s, Side::kLeft), cb.at(s, Side::kRight), 1e-12) << t;
@@ -98,7 +98,7 @@ TEST(MotorController, TurnEndsAtItsTargetAndHandsBackToSwimming) {
   const double dt = 0.002;
   double yaw = 0;
   for (double t = 0; t < 10; t += dt) {
-    c.Update(t, dt, yaw);
+    c.Update(t, dt, yaw, 0.0);
     if (c.action() == Action::kTurn) yaw += 0.2 * dt;  // a fish turning left at 0.2 rad/s
   }
   EXPECT_EQ(c.action(), Action::kSwim);
@@ -121,7 +121,7 @@ TEST(MotorController, AchievedFreezesAtTheTurnsEndAndSettledAtTheNextCommand) {
   for (int k = 0; k * dt < 10; ++k) {
     const double t = k * dt;
     if (k == 3000) yaw_at_6 = yaw;
-    c.Update(t, dt, yaw);
+    c.Update(t, dt, yaw, 0.0);
     // Turning left at 0.2 rad/s (until about 3.36 s), then drifting on at 0.3 rad/s until 4 s,
     // then 0.1 rad/s after the command at 6 s.
     if (c.action() == Action::kTurn) {
@@ -152,7 +152,7 @@ TEST(MotorController, ATurnCutShortByTheNextCommandIsInterrupted) {
   const double dt = 0.002;
   double yaw = 0;
   for (int k = 0; k * dt < 5; ++k) {
-    c.Update(k * dt, dt, yaw);
+    c.Update(k * dt, dt, yaw, 0.0);
     if (c.action() == Action::kTurn) yaw += 0.2 * dt;
   }
   ASSERT_EQ(c.turns().size(), 1u);
@@ -180,8 +180,8 @@ TEST(MotorController, HeldBendTurnHoldsTheFrontAndBeatsTheTailAroundABias) {
     const double dt = 0.001;
     double lo = 1, hi = 0;
     for (double t = 0; t < 3; t += dt) {
-      const MuscleCommand cmd = c.Update(t, dt, 0.0);  // never gets there: the turn goes on
-      if (t < 1.3) continue;                           // past the slew-limited change
+      const MuscleCommand cmd = c.Update(t, dt, 0.0, 0.0);  // never gets there: the turn goes on
+      if (t < 1.3) continue;                                // past the slew-limited change
       ASSERT_EQ(c.action(), Action::kTurn);
       for (int seg : {0, 1}) {
         EXPECT_NEAR(cmd.at(seg, side), 0.8 * 0.6, 1e-12) << t;
@@ -214,8 +214,8 @@ TEST(MotorController, TailSwingBeatsTheBackToBothSidesAroundTheBias) {
     const double dt = 0.0005;
     double near_hi = 0, far_hi = 0;
     for (double t = 0; t < 3; t += dt) {
-      const MuscleCommand cmd = c.Update(t, dt, 0.0);  // never gets there: the turn goes on
-      if (t < 1.1) continue;                           // past the slew-limited change
+      const MuscleCommand cmd = c.Update(t, dt, 0.0, 0.0);  // never gets there: the turn goes on
+      if (t < 1.1) continue;                                // past the slew-limited change
       ASSERT_EQ(c.action(), Action::kTurn);
       for (int seg : {0, 1}) {
         EXPECT_NEAR(cmd.at(seg, side), 0.8 * 0.6, 1e-12) << t;
@@ -351,7 +351,7 @@ TEST(MotorController, CStartContractsOneSideThenTheOtherThenResumes) {
   MotorController c(
       p, {{0.0, Action::kSwim, 0.5, Side::kLeft, 0}, {1.0, Action::kCStart, 0.6, Side::kRight, 0}});
   const double dt = 0.001;
-  for (int k = 0; k < 1000; ++k) c.Update(k * dt, dt, 0.0);
+  for (int k = 0; k < 1000; ++k) c.Update(k * dt, dt, 0.0, 0.0);
   auto side = [](const MuscleCommand& m, Side s) {
     double lo = 1, hi = 0;
     for (int seg = 0; seg < kNumMuscleSegments; ++seg) {
@@ -362,21 +362,84 @@ TEST(MotorController, CStartContractsOneSideThenTheOtherThenResumes) {
   };
   // Stage 1: every right segment at the depth at once (no slew), the left relaxed.
   for (int k = 1000; k < 1100; ++k) {
-    const MuscleCommand m = c.Update(k * dt, dt, 0.0);
+    const MuscleCommand m = c.Update(k * dt, dt, 0.0, 0.0);
     EXPECT_EQ(side(m, Side::kRight), std::pair(0.8, 0.8)) << k;
     EXPECT_EQ(side(m, Side::kLeft), std::pair(0.0, 0.0)) << k;
     EXPECT_EQ(c.state().action, Action::kCStart);
   }
   // Stage 2: the left side, the return stroke.
   for (int k = 1100; k < 1150; ++k) {
-    const MuscleCommand m = c.Update(k * dt, dt, 0.2);
+    const MuscleCommand m = c.Update(k * dt, dt, 0.2, 0.0);
     EXPECT_EQ(side(m, Side::kLeft), std::pair(0.8, 0.8)) << k;
     EXPECT_EQ(side(m, Side::kRight), std::pair(0.0, 0.0)) << k;
   }
   // Then the swim resumes, holding the heading the fish has at the end (0.3 rad here).
-  c.Update(1.15, dt, 0.3);
+  c.Update(1.15, dt, 0.3, 0.0);
   EXPECT_EQ(c.state().action, Action::kSwim);
   EXPECT_DOUBLE_EQ(c.state().heading_ref, 0.3);
+}
+
+// A swim at command 0.6 whose steady speed is 1.5 BL/s, with the speed hold at gain 0.5.
+ControllerParams SpeedHeld() {
+  ControllerParams p;
+  p.speed_hold_gain = 0.5;
+  p.speed_hold_filter_s = 0.25;
+  p.speed_targets = {{0.0, 0.0}, {0.6, 1.5}, {1.0, 3.0}};
+  return p;
+}
+
+TEST(MotorController, SpeedHoldRaisesTheDriveWhenSlowAndLowersItWhenFast) {
+  const double dt = 0.001;
+  // The drive command after a second at a constant observed speed (BL/s).
+  auto drive_at = [&](double speed) {
+    MotorController c(SpeedHeld(), {{0.0, Action::kSwim, 0.6, Side::kLeft, 0}});
+    for (int k = 0; k < 1000; ++k) c.Update(k * dt, dt, 0.0, speed);
+    return c.DriveCommand();
+  };
+  EXPECT_DOUBLE_EQ(drive_at(1.5), 0.6);                // at the target: the swim map's own drive
+  EXPECT_NEAR(drive_at(1.1), 0.6 + 0.5 * 0.4, 1e-12);  // slower: more
+  EXPECT_NEAR(drive_at(1.8), 0.6 - 0.5 * 0.3, 1e-12);  // faster: less
+  EXPECT_DOUBLE_EQ(drive_at(0.0), 1.0);                // from rest: all it has (clamped)
+  EXPECT_DOUBLE_EQ(drive_at(9.0), 0.0);                // far too fast: nothing (clamped)
+}
+
+TEST(MotorController, SpeedHoldFiltersTheSpeedItActsOn) {
+  // A step in the observed speed reaches the hold through the first-order filter: after one
+  // time constant the drive has moved 1 - 1/e of the way.
+  const double dt = 1e-4;
+  MotorController c(SpeedHeld(), {{0.0, Action::kSwim, 0.6, Side::kLeft, 0}});
+  c.Update(0, dt, 0.0, 1.5);
+  for (int k = 1; k <= 2500; ++k) c.Update(k * dt, dt, 0.0, 0.5);
+  EXPECT_NEAR(c.state().filtered_speed, 1.5 - (1.0 - std::exp(-1.0)), 1e-3);
+}
+
+TEST(MotorController, SpeedHoldOffLeavesTheSwimMapAlone) {
+  // With gain 0 the observed speed changes nothing, targets or not.
+  ControllerParams off = SpeedHeld();
+  off.speed_hold_gain = 0;
+  MotorController a(off, Plan()), b(ControllerParams{}, Plan());
+  const double dt = 0.002;
+  for (double t = 0; t < 8; t += dt) {
+    const MuscleCommand ca = a.Update(t, dt, 0.0, 0.37 * t);
+    const MuscleCommand cb = b.Update(t, dt, 0.0, 0.0);
+    ASSERT_EQ(ca.values, cb.values) << t;
+  }
+}
+
+TEST(MotorController, SpeedHoldSpeedsTheSwimAndTheTurnRhythm) {
+  // Slow (0.5 of 1.5 BL/s), the swim beats at the held command's frequency; so does the
+  // turn's wave, scaled by the same ratio.
+  const double dt = 1e-3;
+  ControllerParams p = SpeedHeld();
+  p.swim_map = {{0.0, 1.0, 0.0}, {1.0, 3.0, 1.0}};
+  MotorController c(
+      p, {{0.0, Action::kSwim, 0.6, Side::kLeft, 0}, {1.0, Action::kTurn, 0.6, Side::kLeft, 170}});
+  for (int k = 0; k < 1000; ++k) c.Update(k * dt, dt, 0.0, 0.5);
+  // Held command 0.6 + 0.5 (1.5 - 0.5) = 1.0 -> 3 Hz instead of 2.2 Hz.
+  EXPECT_NEAR(c.state().phase, 2 * std::numbers::pi * 3.0 * 1.0, 0.05);
+  for (int k = 1000; k < 2000; ++k) c.Update(k * dt, dt, 0.0, 0.5);
+  EXPECT_EQ(c.action(), Action::kTurn);
+  EXPECT_NEAR(c.state().turn_phase, 2 * std::numbers::pi * p.turn_frequency_hz * 3.0 / 2.2, 0.05);
 }
 
 }  // namespace

@@ -68,6 +68,8 @@ struct Totals {
     sum.fins += e.fins;
     sum.reactive += e.reactive;
     sum.added_mass += e.added_mass;
+    sum.thrust += e.thrust;
+    sum.undulation += e.undulation;
     sum.muscle += e.muscle;
     sum.integrator += e.integrator;
     sum.kinetic_change += e.kinetic_change;
@@ -161,6 +163,15 @@ TEST_P(EnergyClosure, ResidualIsRoundOffWhileSwimming) {
   if (HasReactiveForce(c.water)) {
     EXPECT_NE(sum.reactive, 0);
     EXPECT_NE(sum.added_mass, 0);
+    // The reactive water's work splits into the thrust's (positive: the fish is pushed ahead)
+    // and the undulation's (negative: the body works on the water), exactly (no current).
+    EXPECT_GT(sum.thrust, 0);
+    EXPECT_LT(sum.undulation, 0);
+    EXPECT_LT(std::abs(sum.reactive + sum.added_mass - sum.thrust - sum.undulation),
+              1e-10 * largest_total);
+  } else {
+    EXPECT_EQ(sum.thrust, 0);
+    EXPECT_EQ(sum.undulation, 0);
   }
   EXPECT_LT(t.worst_ratio, 1e-9);
   EXPECT_LT(std::abs(sum.residual), 1e-10 * largest_total);

@@ -252,6 +252,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"SwimMapNotIncreasing",
                 ReplaceLine(4, "controller: {swim_map: [[0, 1, 0], [0, 2, 1]]}"), 4,
                 "larger than the previous"},
+        BadCase{"SpeedHoldWithoutTargets", ReplaceLine(4, "controller: {speed_hold_gain: 0.5}"), 4,
+                "controller.speed_hold_gain > 0 needs controller.speed_targets"},
+        BadCase{"SpeedTargetsNotFromZero",
+                ReplaceLine(4, "controller: {speed_targets: [[0.2, 0.3], [1, 3]]}"), 4,
+                "controller.speed_targets must run from speed 0 to speed 1"},
         BadCase{"TurnBendTooLarge", ReplaceLine(4, "controller: {turn_bend: 1.5}"), 4,
                 "controller.turn_bend must be in [0, 1]"},
         BadCase{"TurnTailBiasNegative", ReplaceLine(4, "controller: {turn_tail_bias: -0.1}"), 4,
@@ -404,6 +409,24 @@ TEST_F(ScenarioCli, ResumeFromACheckpointIsBitIdentical) {
   const std::string sa = Slurp(full / "summary.json"), sb = Slurp(resumed / "summary.json");
   EXPECT_EQ(Field(sa, "state_hash"), Field(sb, "state_hash"));
   EXPECT_FALSE(Field(sa, "state_hash").empty());
+}
+
+TEST_F(ScenarioCli, ResumeWithTheSpeedHoldIsBitIdentical) {
+  // The speed hold's filtered speed is part of the controller's state: resumed at 2 s, while
+  // the fish is still accelerating, the run goes on exactly as it would have.
+  const std::string sc = std::string(FISH_SOURCE_DIR) + "/config/scenarios/taylor_cruise.yaml";
+  const std::string set = " --quiet --set simulation.duration=3 --set output.every=4";
+  const fs::path full = dir_ / "full", resumed = dir_ / "resumed";
+  ASSERT_EQ(Exec("run " + sc + set + " --checkpoint-every 2 --out " + full.string(), dir_).status,
+            0);
+  const fs::path ckpt = full / "checkpoints" / "ckpt_000000008000.txt";
+  ASSERT_TRUE(fs::exists(ckpt));
+  const ExecResult r =
+      Exec("run " + sc + set + " --resume " + ckpt.string() + " --out " + resumed.string(), dir_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(RowsFrom(Slurp(full / "trajectory.csv"), 2.0), Slurp(resumed / "trajectory.csv"));
+  const std::string sa = Slurp(full / "summary.json"), sb = Slurp(resumed / "summary.json");
+  EXPECT_EQ(Field(sa, "state_hash"), Field(sb, "state_hash"));
 }
 
 TEST_F(ScenarioCli, BadCheckpointsAreRefused) {

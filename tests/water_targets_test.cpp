@@ -36,8 +36,23 @@ struct Trace {
   double body_length = 0;
   std::vector<double> t;
   std::vector<fish::sim::Vec3> com;
+  std::vector<double> tail_offset_bl;  // the tail's offset from the body's axis
   double max_pitch_deg = 0, max_roll_deg = 0;
   std::vector<fish::sim::TurnRecord> turns;
+
+  // Tail beats up to time b: the tail's swings from below -0.01 to above +0.01 BL.
+  int BeatsUntil(double b) const {
+    int beats = 0;
+    bool armed = false;
+    for (size_t k = 0; k < t.size() && t[k] <= b; ++k) {
+      if (tail_offset_bl[k] < -0.01) armed = true;
+      if (armed && tail_offset_bl[k] > 0.01) {
+        ++beats;
+        armed = false;
+      }
+    }
+    return beats;
+  }
 
   // Mean horizontal speed over [a, b], body lengths / s.
   double Speed(double a, double b) const {
@@ -66,6 +81,7 @@ Trace RunTrace(const fish::config::ScenarioDef& sc) {
     const fish::sim::Attitude a = fish::sim::ComputeAttitude(fish::sim::ComputeBodyFrame(m, s));
     tr.t.push_back(static_cast<double>(k) * dt);
     tr.com.push_back(fish::sim::CenterOfMass(m, s));
+    tr.tail_offset_bl.push_back(fish::sim::TailLateralOffset(m, s) / tr.body_length);
     tr.max_pitch_deg = std::max(tr.max_pitch_deg, std::abs(a.pitch) * 180 / std::numbers::pi);
     tr.max_roll_deg = std::max(tr.max_roll_deg, std::abs(a.roll) * 180 / std::numbers::pi);
   }
@@ -91,10 +107,34 @@ TEST(TaylorWater, GlideFromCruiseNearOneBodyLengthPerSecondHalvesInTwoToSevenSec
   EXPECT_LE(half, 7.0) << "from " << u0 << " BL/s";
 }
 
+TEST(TaylorWater, AStartFromRestReachesNinetyPercentOfCruiseWithinThreeSecondsAndSixBeats) {
+  // Issue 11's start target; real fish reach cruise within a few beats (routine accelerations
+  // about 1-1.5 BL/s^2 in eels). The speed hold makes it (docs/water.md, Start); open loop the
+  // same fish takes 6.8 s.
+  fish::config::ScenarioDef sc = Load("taylor_cruise.yaml");
+  sc.simulation.duration_s = 8;
+  const Trace tr = RunTrace(sc);
+  ASSERT_TRUE(tr.complete);
+  const double cruise = tr.Speed(6, 8);
+  EXPECT_GT(cruise, 1.3);
+  double t90 = -1;
+  for (double s = 0.25; s + 0.25 <= 8; s += 0.05)
+    if (tr.Speed(s - 0.25, s + 0.25) >= 0.9 * cruise) {
+      t90 = s;
+      break;
+    }
+  ASSERT_GT(t90, 0);
+  EXPECT_LE(t90, 3.0) << "cruise " << cruise << " BL/s";
+  EXPECT_LE(tr.BeatsUntil(t90), 6) << "at " << t90 << " s";
+  // And it settles there rather than overshooting: never more than 5 % above the cruise.
+  for (double s = 0.25; s + 0.25 <= 8; s += 0.05)
+    EXPECT_LE(tr.Speed(s - 0.25, s + 0.25), 1.05 * cruise) << "at " << s << " s";
+}
+
 TEST(TaylorWater, RoutineTurnIsNotASprint) {
   // Issue 11 asks 0.5-1.1 x the speed before the turn (lighthill's turn_left reaches 3.6 x).
-  // Measured here: 0.52-1.27 x over tail-beat windows; the surge above 1.1 is the turn's first
-  // half second (docs/water.md, Targets), so the test holds the measured 0.5-1.3.
+  // With the speed hold, which also sets the turn wave's rhythm, it stays in 0.53-0.93 x over
+  // half-second windows (docs/water.md, Targets).
   const Trace tr = RunTrace(Load("taylor_turn_left.yaml"));
   ASSERT_TRUE(tr.complete);
   ASSERT_EQ(tr.turns.size(), 1u);
@@ -105,7 +145,7 @@ TEST(TaylorWater, RoutineTurnIsNotASprint) {
   for (double s = turn.start_s + 0.25; s + 0.25 <= turn.end_s; s += 0.1) {
     const double u = tr.Speed(s - 0.25, s + 0.25);
     EXPECT_GE(u, 0.5 * before) << "at " << s << " s";
-    EXPECT_LE(u, 1.3 * before) << "at " << s << " s";
+    EXPECT_LE(u, 1.1 * before) << "at " << s << " s";
   }
 }
 
@@ -128,9 +168,10 @@ TEST(TaylorWater, EveryScenarioShrugsOffAMillionthOfABodyLengthInAnyDirection) {
   }
 }
 
-TEST(TaylorWater, SteadyCruiseHasTheStrideStrouhalAndAmplitudeOfARealFish) {
+TEST(TaylorWater, SteadyCruiseHasTheStrideStrouhalAmplitudeAndFroudeEfficiencyOfARealFish) {
   // Real fish (docs/water.md, Targets): stride 0.5-0.8 BL per beat, Strouhal 0.2-0.4 from the
-  // tail tip's world-frame excursion, excursion 0.1-0.3 BL; at a detected steady state.
+  // tail tip's world-frame excursion, excursion 0.1-0.3 BL, Froude efficiency 0.6-0.9; at a
+  // detected steady state.
   fish::world::RunOptions opt;
   opt.out_dir = (std::filesystem::path(::testing::TempDir()) /
                  ("water_targets_" + std::to_string(getpid()) + "_cruise"))
@@ -146,6 +187,10 @@ TEST(TaylorWater, SteadyCruiseHasTheStrideStrouhalAndAmplitudeOfARealFish) {
   EXPECT_LE(st, 0.4);
   EXPECT_GE(excursion, 0.1);
   EXPECT_LE(excursion, 0.3);
+  ASSERT_TRUE(s["energy"]["froude_efficiency"].is_number());
+  const double froude = s["energy"]["froude_efficiency"];
+  EXPECT_GE(froude, 0.6);
+  EXPECT_LE(froude, 0.9);
 }
 
 TEST(TaylorWater, AFishRunInWaterItWasNotCalibratedForIsWarnedAbout) {

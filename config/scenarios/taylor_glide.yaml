@@ -16,6 +16,13 @@ water:
 controller:
   phase_lag_deg: 60
   swim_map: [[0, 0.8, 0], [0.3, 1.0, 1], [1, 3.0, 0.9]]
+  # Speed hold (docs/water.md, Start): the fish beats harder while it is slower than its
+  # command's steady speed, as an accelerating fish does, and reaches 90 % of its cruise in
+  # 1.4 s (6.8 s open loop). The targets are the open-loop steady speeds of this swim map
+  # (fishsim gait-table config/scenarios/taylor_cruise.yaml --set controller.speed_hold_gain=0).
+  speed_hold_gain: 0.5      # command per BL/s of speed error
+  speed_hold_filter_s: 0.25
+  speed_targets: [[0, 0], [0.1, 0.113], [0.2, 0.299], [0.3, 0.578], [0.45, 0.970], [0.6, 1.466], [0.8, 2.403], [1, 3.606]]
 schedule:
   - {at: 0, action: swim, speed: 0.45}
   - {at: 12, action: glide}

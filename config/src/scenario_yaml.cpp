@@ -120,13 +120,37 @@ sim::WaterParams ParseWater(const Doc& doc, const YAML::Node& node) {
   return w;
 }
 
+// controller.speed_targets: [[command, body lengths/s], ...], commands increasing from 0 to 1.
+void ParseSpeedTargets(const Doc& doc, const YAML::Node& v, std::vector<sim::SpeedTarget>& out) {
+  if (!v.IsDefined()) return;
+  RequireSequence(doc, v, "controller.speed_targets");
+  if (v.size() < 2)
+    doc.Fail(v, "controller.speed_targets needs at least 2 points [speed, body lengths/s]");
+  out.clear();
+  for (size_t k = 0; k < v.size(); ++k) {
+    const std::string what = "controller.speed_targets[" + std::to_string(k) + "]";
+    RequireSequence(doc, v[k], what + " ([speed, body lengths/s])", 2);
+    sim::SpeedTarget p;
+    p.speed = ReadNumber(doc, v[k][0], what + " speed", 0, 1);
+    p.bl_per_s = ReadNumber(doc, v[k][1], what + " body lengths/s", 0, 1e3);
+    if (k > 0 && !(p.speed > out.back().speed))
+      doc.Fail(v[k][0], what + " speed must be larger than the previous point's");
+    out.push_back(p);
+  }
+  if (out.front().speed != 0 || out.back().speed != 1)
+    doc.Fail(v, "controller.speed_targets must run from speed 0 to speed 1");
+}
+
 sim::ControllerParams ParseController(const Doc& doc, const YAML::Node& node) {
   sim::ControllerParams c;
-  MapReader m(doc, node, "controller",
-              {"swim_map", "phase_lag_deg", "slew_per_s", "heading_gain_per_deg", "heading_max",
-               "heading_filter_s", "turn_gain_per_deg", "turn_depth", "turn_frequency_hz",
-               "turn_tolerance_deg", "turn_lead_s", "turn_timeout_s", "turn_bend", "turn_tail_bias",
-               "turn_tail_swing", "cstart_stage1_s", "cstart_stage2_s", "cstart_depth"});
+  MapReader m(
+      doc, node, "controller",
+      {"swim_map",          "phase_lag_deg",      "slew_per_s",        "heading_gain_per_deg",
+       "heading_max",       "heading_filter_s",   "turn_gain_per_deg", "turn_depth",
+       "turn_frequency_hz", "turn_tolerance_deg", "turn_lead_s",       "turn_timeout_s",
+       "turn_bend",         "turn_tail_bias",     "turn_tail_swing",   "cstart_stage1_s",
+       "cstart_stage2_s",   "cstart_depth",       "speed_hold_gain",   "speed_hold_filter_s",
+       "speed_targets",     "cstart_return_fraction"});
   if (auto v = m.Get("swim_map"); v.IsDefined()) {
     RequireSequence(doc, v, "controller.swim_map");
     if (v.size() < 2)
@@ -167,6 +191,14 @@ sim::ControllerParams ParseController(const Doc& doc, const YAML::Node& node) {
   number("cstart_stage1_s", c.cstart_stage1_s, 0, 10, true);
   number("cstart_stage2_s", c.cstart_stage2_s, 0, 10);
   number("cstart_depth", c.cstart_depth, 0, 1, true);
+  number("cstart_return_fraction", c.cstart_return_fraction, 0, 1);
+  number("speed_hold_gain", c.speed_hold_gain, 0, 1e3);
+  number("speed_hold_filter_s", c.speed_hold_filter_s, 0, 1e3, true);
+  ParseSpeedTargets(doc, m.Get("speed_targets"), c.speed_targets);
+  if (c.speed_hold_gain > 0 && c.speed_targets.empty())
+    doc.Fail(m.Get("speed_hold_gain"),
+             "controller.speed_hold_gain > 0 needs controller.speed_targets ([[speed, "
+             "body lengths/s], ...] from speed 0 to 1; measure them with fishsim gait-table)");
   m.Done();
   return c;
 }
@@ -451,6 +483,16 @@ std::string ScenarioToYaml(const ScenarioDef& sc) {
   out << YAML::Key << "cstart_stage1_s" << YAML::Value << internal::Num(c.cstart_stage1_s);
   out << YAML::Key << "cstart_stage2_s" << YAML::Value << internal::Num(c.cstart_stage2_s);
   out << YAML::Key << "cstart_depth" << YAML::Value << internal::Num(c.cstart_depth);
+  out << YAML::Key << "cstart_return_fraction" << YAML::Value << internal::Num(c.cstart_return_fraction);
+  out << YAML::Key << "speed_hold_gain" << YAML::Value << internal::Num(c.speed_hold_gain);
+  out << YAML::Key << "speed_hold_filter_s" << YAML::Value << internal::Num(c.speed_hold_filter_s);
+  if (!c.speed_targets.empty()) {
+    out << YAML::Key << "speed_targets" << YAML::Value << YAML::BeginSeq;
+    for (const sim::SpeedTarget& p : c.speed_targets)
+      out << YAML::Flow << YAML::BeginSeq << internal::Num(p.speed) << internal::Num(p.bl_per_s)
+          << YAML::EndSeq;
+    out << YAML::EndSeq;
+  }
   out << YAML::EndMap;
   out << YAML::Key << "schedule" << YAML::Value;
   internal::EmitSchedule(out, sc.schedule);

@@ -74,6 +74,26 @@ SwimMapPoint MotorController::SwimDrive(double speed) const {
   return map.back();
 }
 
+double MotorController::SpeedTargetAt(double speed) const {
+  const auto& map = params_.speed_targets;
+  if (map.empty()) return 0.0;
+  if (speed <= map.front().speed) return map.front().bl_per_s;
+  for (size_t k = 1; k < map.size(); ++k) {
+    if (speed <= map[k].speed) {
+      const double u = (speed - map[k - 1].speed) / (map[k].speed - map[k - 1].speed);
+      return map[k - 1].bl_per_s + u * (map[k].bl_per_s - map[k - 1].bl_per_s);
+    }
+  }
+  return map.back().bl_per_s;
+}
+
+double MotorController::DriveCommand() const {
+  if (params_.speed_hold_gain <= 0 || params_.speed_targets.empty()) return s_.speed;
+  // Proportional feedback on the speed error, around the command's own drive.
+  const double error = SpeedTargetAt(s_.speed) - s_.filtered_speed;
+  return std::clamp(s_.speed + params_.speed_hold_gain * error, 0.0, 1.0);
+}
+
 void MotorController::Begin(const ScheduleEntry& e, double t) {
   switch (e.action) {
     case Action::kSwim:
@@ -129,14 +149,17 @@ void MotorController::Preempt(double t) {
   r.settling = false;
 }
 
-MuscleCommand MotorController::Update(double t, double dt, double yaw_rad) {
+MuscleCommand MotorController::Update(double t, double dt, double yaw_rad, double speed_bl_per_s) {
   if (!s_.started) {
     s_.filtered_yaw = s_.prev_yaw = yaw_rad;
+    s_.filtered_speed = speed_bl_per_s;
     s_.started = true;
   }
   const double yaw_rate = dt > 0 ? (yaw_rad - s_.prev_yaw) / dt : 0.0;
   s_.prev_yaw = yaw_rad;
   s_.filtered_yaw += (yaw_rad - s_.filtered_yaw) * std::min(1.0, dt / params_.heading_filter_s);
+  s_.filtered_speed +=
+      (speed_bl_per_s - s_.filtered_speed) * std::min(1.0, dt / params_.speed_hold_filter_s);
   RecordTurnHeading(yaw_rad);
   // Start the schedule entries that are due.
   // An entry starts at the step whose start is nearest its time.
@@ -175,7 +198,7 @@ MuscleCommand MotorController::Update(double t, double dt, double yaw_rad) {
 
   switch (s_.action) {
     case Action::kSwim: {
-      const SwimMapPoint drive = SwimDrive(s_.speed);
+      const SwimMapPoint drive = SwimDrive(DriveCommand());
       Oscillate(target, 1, drive.depth, s_.phase);
       Oscillate(target, 2, drive.depth, s_.phase - lag);
       // Heading hold: bend the front segment toward the heading it should have.
@@ -210,7 +233,11 @@ MuscleCommand MotorController::Update(double t, double dt, double yaw_rad) {
       } else if (params_.turn_tail_bias > 0) {
         target.at(2, near) = std::min(1.0, depth * params_.turn_tail_bias + target.at(2, near));
       }
-      s_.turn_phase += 2.0 * std::numbers::pi * params_.turn_frequency_hz * dt;
+      // The speed hold speeds the turn's rhythm as it speeds the swim's: by the ratio of the
+      // swim map's frequencies at the held and the plain command.
+      const double plain = SwimDrive(s_.speed).frequency_hz;
+      const double hold = plain > 0 ? SwimDrive(DriveCommand()).frequency_hz / plain : 1.0;
+      s_.turn_phase += 2.0 * std::numbers::pi * params_.turn_frequency_hz * hold * dt;
       break;
     }
     case Action::kGlide:
@@ -221,8 +248,8 @@ MuscleCommand MotorController::Update(double t, double dt, double yaw_rad) {
       const bool stage1 = t - s_.cstart_start_s < params_.cstart_stage1_s - 0.5 * dt;
       const Side near = s_.turn_sign > 0 ? Side::kLeft : Side::kRight;
       const Side side = stage1 ? near : (near == Side::kLeft ? Side::kRight : Side::kLeft);
-      for (int seg = 0; seg < kNumMuscleSegments; ++seg)
-        target.at(seg, side) = params_.cstart_depth;
+      const double depth = params_.cstart_depth * (stage1 ? 1.0 : params_.cstart_return_fraction);
+      for (int seg = 0; seg < kNumMuscleSegments; ++seg) target.at(seg, side) = depth;
       s_.current = target;
       return s_.current;
     }

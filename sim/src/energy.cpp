@@ -67,13 +67,36 @@ void UnitTerms(const FishModel& model, const StepParams& params, const FishState
   }
 }
 
+// The reactive water's whole force F_i = F_reactive,i - (A (v' - v))_i / dt split into its
+// work on the centre of mass's motion relative to the water (the thrust, T U dt) and on the
+// motion about the centre of mass (Lighthill 1971's P = T U + E with E the wake's energy:
+// P dt = -W_undulation). product holds A (v' - v).
+void ThrustTerms(const FishModel& model, const StepParams& params, const Workspace& ws,
+                 const EnergyScratch& s, StepEnergy& e) {
+  const double dt = params.dt;
+  Vec3 force = Vec3::Zero(), momentum = Vec3::Zero();
+  for (int i = 0; i < model.num_nodes(); ++i) {
+    force += ws.reactive_force.row(i).transpose() - s.product.row(i).transpose() / dt;
+    momentum += model.masses[i] * s.mean_velocity.row(i).transpose();
+  }
+  const Vec3 com_velocity = momentum / model.total_mass;
+  e.thrust = dt * force.dot(com_velocity - params.water.current);
+  double about = 0.0;
+  for (int i = 0; i < model.num_nodes(); ++i)
+    about += (ws.reactive_force.row(i) - s.product.row(i) / dt)
+                 .dot(s.mean_velocity.row(i) - com_velocity.transpose());
+  e.undulation = dt * about;
+}
+
 // Lighthill's added mass A at t (the step's, in ws.reactive): its inertia's work
-// W = -vbar^T A (v' - v), and the water's kinetic energy 1/2 (v - U)^T A (v - U).
+// W = -vbar^T A (v' - v), the thrust's split (ThrustTerms), and the water's kinetic energy
+// 1/2 (v - U)^T A (v - U).
 void AddedMassTerms(const FishModel& model, const StepParams& params, const FishState& before,
                     const Workspace& ws, EnergyScratch& s, StepEnergy& e) {
   s.product.setZero();
   AddAddedMassProduct(model, ws.reactive, s.velocity_change, 1.0, s.product);
   e.added_mass = -s.product.cwiseProduct(s.mean_velocity).sum();
+  ThrustTerms(model, params, ws, s, e);
   // Reuse velocity_change for v - U (its last use is above).
   s.velocity_change = before.velocities.rowwise() - params.water.current.transpose();
   s.product.setZero();

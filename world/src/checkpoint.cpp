@@ -116,6 +116,7 @@ void WriteFish(Writer& w, const Swimmer::Snapshot& f) {
       .I(s.started)
       .D(s.turn_phase)
       .D(s.cstart_start_s)
+      .D(s.filtered_speed)
       .End();
   Writer& cur = w.Key("controller_output");
   for (double a : s.current.values) cur.D(a);
@@ -177,6 +178,7 @@ Swimmer::Snapshot ReadFish(Reader& r, int num_nodes, std::int64_t step, double t
   s.started = r.I() != 0;
   s.turn_phase = r.D();
   s.cstart_start_s = r.D();
+  s.filtered_speed = r.D();
   r.Done();
   r.Line("controller_output");
   for (double& a : s.current.values) a = r.D();

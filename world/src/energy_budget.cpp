@@ -12,6 +12,10 @@ const char* EnergyTermKey(EnergyTerm term) {
       return "reactive_work";
     case EnergyTerm::kAddedMass:
       return "reactive_added_mass_work";
+    case EnergyTerm::kThrust:
+      return "thrust_work";
+    case EnergyTerm::kUndulation:
+      return "undulation_work";
     case EnergyTerm::kFins:
       return "fin_work";
     case EnergyTerm::kDamping:
@@ -34,6 +38,8 @@ void AddStepEnergy(const sim::StepEnergy& e, Ledger& totals) {
   // The reactive water: its explicit force and the added mass's inertia, both.
   At(totals, EnergyTerm::kReactive) += e.reactive + e.added_mass;
   At(totals, EnergyTerm::kAddedMass) += e.added_mass;
+  At(totals, EnergyTerm::kThrust) += e.thrust;
+  At(totals, EnergyTerm::kUndulation) += e.undulation;
   At(totals, EnergyTerm::kFins) += e.fins;
   At(totals, EnergyTerm::kDamping) += e.damping;
   At(totals, EnergyTerm::kIntegrator) += e.integrator;

@@ -46,6 +46,14 @@ nlohmann::ordered_json Energy(const FishFigures& f) {
   j["total"] = LedgerJson(f.energy);
   j["per_beat"] =
       f.gait.beats > 0 ? LedgerJson(f.gait.ledger_per_beat) : nlohmann::ordered_json(nullptr);
+  // Lighthill's Froude efficiency T U / P over the gait's beats: the thrust's work over the work
+  // the undulation does on the water (reactive water only; null without it or without beats).
+  const Ledger& b = f.gait.ledger_per_beat;
+  const double p = -b[static_cast<size_t>(EnergyTerm::kUndulation)];
+  j["froude_efficiency"] =
+      f.gait.beats > 0 && p > 0
+          ? nlohmann::ordered_json(b[static_cast<size_t>(EnergyTerm::kThrust)] / p)
+          : nlohmann::ordered_json(nullptr);
   return j;
 }
 

@@ -32,6 +32,14 @@ double Yaw(const sim::FishModel& model, const sim::FishState& state) {
   return sim::ComputeAttitude(sim::ComputeBodyFrame(model, state)).yaw;
 }
 
+// The forward speed of a state through the water, body lengths / s: the centre of mass's
+// velocity relative to the current, along the body frame's forward axis.
+double ForwardSpeed(const sim::FishModel& model, const sim::FishState& state,
+                    const sim::Vec3& current) {
+  const sim::BodyFrame frame = sim::ComputeBodyFrame(model, state);
+  return (sim::CenterOfMassVelocity(model, state) - current).dot(frame.forward) / model.body_length;
+}
+
 }  // namespace
 
 Swimmer::Swimmer(std::shared_ptr<const sim::FishModel> model,
@@ -63,7 +71,11 @@ Swimmer::Swimmer(std::shared_ptr<const sim::FishModel> model,
 }
 
 sim::StepStatus Swimmer::Advance(const sim::StepParams& params) {
-  const sim::MuscleCommand cmd = controller_.Update(state_.time, params.dt, yaw_);
+  // Only the speed hold reads the speed; without it the frame is not worth computing.
+  const double speed = controller_.params().speed_hold_gain > 0
+                           ? ForwardSpeed(*model_, state_, params.water.current)
+                           : 0.0;
+  const sim::MuscleCommand cmd = controller_.Update(state_.time, params.dt, yaw_, speed);
   TallyTurnBeats();
   const sim::Action action = controller_.action();
   last_action_ = action;

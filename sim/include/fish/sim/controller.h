@@ -48,6 +48,12 @@ struct SwimMapPoint {
   double depth = 0.0;         ///< Peak activation of the swim segments, [0, 1].
 };
 
+/// One point of the speed hold's map: a speed command and the steady speed it should give.
+struct SpeedTarget {
+  double speed = 0.0;     ///< Speed command in [0, 1].
+  double bl_per_s = 0.0;  ///< Steady swimming speed the command stands for, body lengths / s.
+};
+
 /// Gains of the pectoral-fin balance controller (docs/model.md section g), set from the scenario's
 /// `fins` block. Angles in radians; a gain of 1 turns one radian of error into one radian of fin
 /// angle.
@@ -130,8 +136,31 @@ struct ControllerParams {
   double cstart_stage1_s = 0.1;
   /// C-start: duration of stage 2, every segment of the other side contracted, s; >= 0.
   double cstart_stage2_s = 0.1;
-  /// C-start: activation of the contracted side, (0, 1].
+  /// C-start: activation of the contracted side in stage 1, (0, 1].
   double cstart_depth = 1.0;
+  /// C-start: activation of the other side in stage 2 (the return stroke) as a fraction of
+  /// cstart_depth, [0, 1]. A weaker return stroke than the bend keeps more of stage 1's turn
+  /// (docs/water.md, C-start).
+  double cstart_return_fraction = 1.0;
+  /// Speed hold (off when speed_hold_gain is 0, the default: the swim map then drives the fish
+  /// open loop). A swimming fish feels its speed through the water and beats harder while it is
+  /// slower than it means to be, as an accelerating fish does (bluegill sustain an acceleration
+  /// over several beats by raising tail-beat amplitude and frequency; Wise, Schwalbe & Tytell
+  /// 2018, J. Exp. Biol. 221:jeb190892; docs/water.md, Start). The swim map is then read at the
+  /// command
+  ///   c' = clamp(c + speed_hold_gain (U*(c) - U), 0, 1),
+  /// with U*(c) the speed that command stands for (speed_targets, linear between points) and U
+  /// the fish's forward speed low-pass filtered over speed_hold_filter_s. At the steady speed
+  /// U*(c) the drive is the swim map's own; a slower fish gets more, a faster one less.
+  /// Command per (body length / s) of speed error, >= 0.
+  double speed_hold_gain = 0.0;
+  /// Time constant of the speed the hold acts on, s (> 0; about half a cruising beat: it
+  /// smooths the speed's ripple at twice the beat frequency, and a longer lag overshoots: 0.5 s
+  /// at gain 0.5 overshoots the cruise by 5 %; docs/water.md, Start).
+  double speed_hold_filter_s = 0.25;
+  /// Command -> steady speed U*, linearly interpolated; commands strictly increasing from 0 to
+  /// 1 (needed when speed_hold_gain > 0; measure it with fishsim gait-table).
+  std::vector<SpeedTarget> speed_targets;
   /// Pectoral-fin balance gains (used only when the scenario's fins are on).
   BalanceParams balance;
 };
@@ -174,19 +203,23 @@ struct ControllerState {
   bool started = false;            ///< Update has run at least once.
   double turn_phase = 0.0;         ///< Phase of the turn wave, radians.
   double cstart_start_s = 0.0;     ///< When the C-start in progress began, s.
-  MuscleCommand current;           ///< Slew-limited output.
-  std::vector<TurnRecord> turns;   ///< Every turn so far.
+  /// Forward speed low-pass filtered over speed_hold_filter_s, body lengths / s.
+  double filtered_speed = 0.0;
+  MuscleCommand current;          ///< Slew-limited output.
+  std::vector<TurnRecord> turns;  ///< Every turn so far.
 };
 
 /// Runs a schedule. Update() is called once per step, before Step, with the time at the start
-/// of the step and the heading (yaw, radians, unwrapped, left positive) observed then.
+/// of the step and the heading (yaw, radians, unwrapped, left positive) and forward speed
+/// observed then.
 class MotorController {
  public:
   /// params and schedule must already be valid (the scenario loader checks them).
   MotorController(ControllerParams params, std::vector<ScheduleEntry> schedule);
 
-  /// The command for the step starting at t (s), of length dt (s).
-  MuscleCommand Update(double t, double dt, double yaw_rad);
+  /// The command for the step starting at t (s), of length dt (s), for a fish heading yaw_rad
+  /// and swimming forward at speed_bl_per_s (body lengths / s; read only by the speed hold).
+  MuscleCommand Update(double t, double dt, double yaw_rad, double speed_bl_per_s);
 
   /// The fin angles for the step starting in this state: BalanceFins on the state's body-frame
   /// pitch, roll and their rates (BodyFrameAngularVelocity). Holds no state of its own, so it
@@ -203,6 +236,12 @@ class MotorController {
   void Restore(ControllerState state) { s_ = std::move(state); }
   /// The drive the swim map gives a speed command: (frequency Hz, depth).
   SwimMapPoint SwimDrive(double speed) const;
+  /// The steady speed a command stands for (speed_targets, linear), body lengths / s; 0 when
+  /// there are no targets.
+  double SpeedTargetAt(double speed) const;
+  /// The command the swim map is read at now: the swim command, raised or lowered by the speed
+  /// hold from the filtered speed (docs/water.md, Start).
+  double DriveCommand() const;
   /// Starts a command now, at time t (s), as a schedule entry would (interactive control; the
   /// schedule's later entries still start at their times). e.at_s is ignored.
   void Command(const ScheduleEntry& e, double t) {

@@ -50,6 +50,15 @@ struct StepEnergy {
   double reactive = 0.0;   ///< W_reactive: Lighthill's explicit reactive force (0 in Tu's water).
   /// W_added_mass: the added mass's inertia, -vbar^T A (v' - v) (0 in Tu's water).
   double added_mass = 0.0;
+  /// W_thrust = dt F . (vbar_c - U): the reactive water's whole force F = sum_i (F_reactive,i +
+  /// F_added_mass,i) on the centre of mass's mean velocity vbar_c relative to the current U,
+  /// the thrust power T U of Lighthill (1971) over the step (0 in Tu's water). Not a separate
+  /// force: a part of W_reactive + W_added_mass (below).
+  double thrust = 0.0;
+  /// W_undulation = dt sum_i F_i . (vbar_i - vbar_c): the same force on the body's motion
+  /// about its centre of mass; -W_undulation is the work the undulation does on the water,
+  /// Lighthill's P. W_reactive + W_added_mass = W_thrust + W_undulation + dt F . U.
+  double undulation = 0.0;
   double muscle = 0.0;  ///< W_muscle = U(x, l0_new) - U(x, l0_old): the muscles' active work.
   /// W_integrator = W_spring + U(x', l0_new) - U(x, l0_new): energy the discrete step makes
   /// (positive) or destroys (negative) beyond the forces' work; O(dt^2) per step.

@@ -14,7 +14,7 @@ namespace fish::world {
 
 /// Number of running totals a sample carries through the beats (the energy budget's terms:
 /// EnergyTerm in energy_meter.h).
-inline constexpr int kLedgerSize = 10;
+inline constexpr int kLedgerSize = 12;
 /// Running totals since the start (cumulative, e.g. the work of each energy term so far), which
 /// the meter differences per beat: the beats' share of each, like the centre of mass's chord.
 using Ledger = std::array<double, kLedgerSize>;

@@ -13,12 +13,13 @@
 
 namespace fish::world {
 
-/// Format version written into every checkpoint; a reader refuses any other. Version 4 (issue
-/// 11) adds the controller's C-start start time. Version 3 (issue
-/// 11) adds each turn's interrupted, settled_deg and settling, and the swimmer's per-turn tail
-/// beats and straightness meter; version 2 (issue 10) held any number of fish and their meters;
-/// version 1 held one fish and no meters.
-inline constexpr int kCheckpointVersion = 4;
+/// Format version written into every checkpoint; a reader refuses any other. Version 6 (issue
+/// 11) adds the energy ledgers' thrust and undulation works. Version 5 (issue 11) adds the
+/// controller's filtered speed (the speed hold). Version 4 (issue 11) adds the controller's C-start
+/// start time. Version 3 (issue 11) adds each turn's interrupted, settled_deg and settling, and the
+/// swimmer's per-turn tail beats and straightness meter; version 2 (issue 10) held any number of
+/// fish and their meters; version 1 held one fish and no meters.
+inline constexpr int kCheckpointVersion = 6;
 
 /// Everything a world needs to continue exactly as if it had never stopped.
 struct WorldCheckpoint {

@@ -13,12 +13,19 @@ namespace fish::world {
 /// done on the body (negative: it loses energy to the term). Over any stretch of steps
 ///   delta_kinetic + delta_elastic = muscle + resistive + reactive + fins + damping + integrator
 ///                                   + residual,
-/// with residual round-off (sim/include/fish/sim/energy.h).
+/// with residual round-off (sim/include/fish/sim/energy.h), and reactive = thrust + undulation
+/// (+ the reactive force's work on the current, when there is one).
 enum class EnergyTerm {
-  kMuscle,        ///< muscle_work: the muscles' rest-length changes (sim::StepEnergy::muscle).
-  kResistive,     ///< resistive_work: the resistive water (face law; not the fins).
-  kReactive,      ///< reactive_work: Lighthill's explicit reactive force plus the added mass.
-  kAddedMass,     ///< reactive_added_mass_work: the added mass's inertia, a part of kReactive.
+  kMuscle,     ///< muscle_work: the muscles' rest-length changes (sim::StepEnergy::muscle).
+  kResistive,  ///< resistive_work: the resistive water (face law; not the fins).
+  kReactive,   ///< reactive_work: Lighthill's explicit reactive force plus the added mass.
+  kAddedMass,  ///< reactive_added_mass_work: the added mass's inertia, a part of kReactive.
+  /// thrust_work: the reactive water's force on the centre of mass's motion relative to the
+  /// water (T U dt; a part of kReactive, sim::StepEnergy::thrust).
+  kThrust,
+  /// undulation_work: the reactive water's force on the motion about the centre of mass (minus
+  /// the undulation's work on the water, Lighthill's P; a part of kReactive).
+  kUndulation,
   kFins,          ///< fin_work: the pectoral fins.
   kDamping,       ///< damping_work: the units' dashpots (minus the dissipation).
   kIntegrator,    ///< integrator_work: the time discretisation's own energy.
