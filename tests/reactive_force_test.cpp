@@ -96,6 +96,24 @@ TEST(ReactiveForce, ATailSweepingSidewaysPushesTheFishForward) {
   EXPECT_GT(total.x(), 0.1 * 0.5 * r.scratch.m[0] * 0.8 * 0.8);
 }
 
+TEST(ReactiveForce, AStationFoldedOntoItsNeighbourGetsNoForceInsteadOfNaN) {
+  // Ring 5's nodes moved onto the tail edge's centre: the tail station's tangent has zero
+  // length (qn = 0), which divided before the guard.
+  Reactive r;
+  FishState s = RestState(r.model);
+  s.velocities.col(2).setConstant(0.3);
+  Vec3 edge = Vec3::Zero();
+  for (int k : r.model.stations[0].nodes) edge += s.positions.row(k).transpose();
+  edge /= static_cast<double>(r.model.stations[0].nodes.size());
+  for (int k : r.model.stations[1].nodes) s.positions.row(k) = edge.transpose();
+  r.Run(s, Lighthill());
+  EXPECT_TRUE(r.force.allFinite());
+  EXPECT_EQ(r.scratch.n[0], Vec3::Zero());
+  EXPECT_EQ(r.scratch.w[0], 0.0);
+  // The unfolded stations still feel the heave.
+  EXPECT_GT(r.force.cwiseAbs().maxCoeff(), 0.0);
+}
+
 TEST(ReactiveForce, MovingWithTheCurrentIsLikeRestingInStillWater) {
   // Moving with the current is the same as resting in still water.
   Reactive a, b;

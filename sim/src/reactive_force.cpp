@@ -18,6 +18,12 @@ Vec3 RingLateral(const NodeMatrix& a, const RingDef& r) {
   return 0.5 * (a.row(r[0]) + a.row(r[3]) - a.row(r[1]) - a.row(r[2])).transpose();
 }
 
+// A station without a normal: no lateral velocity, no flux, no added mass's direction.
+void NoNormal(int j, ReactiveScratch& s) {
+  s.t[j] = s.n[j] = s.n_dot[j] = s.q[j] = Vec3::Zero();
+  s.w[j] = 0;
+}
+
 }  // namespace
 
 ReactiveScratch::ReactiveScratch(const FishModel& model)
@@ -66,10 +72,18 @@ void ComputeReactiveForces(const FishModel& model, const NodeMatrix& x, const No
     s.lumped[j + 1] += coeff * 0.5 * l * (db * db - 0.5 * db * dd + dd * dd / 12.0);
   }
   // Tangent toward the nose (central differences, one-sided at the ends), normal and rates.
+  // A station whose neighbours coincide (qn = 0) or whose lateral vector lies along the backbone
+  // (pn = 0) has no normal: a body folded that far is no longer slender, so the station gets no
+  // reactive force rather than a division by zero (the step's checks report the collapse).
+  const double degenerate = 1e-12 * model.body_length;
   for (int j = 0; j < count; ++j) {
     const int a = j == 0 ? 0 : j - 1, b = j + 1 == count ? j : j + 1;
     const Vec3 q = s.c[b] - s.c[a], q_dot = s.c_dot[b] - s.c_dot[a];
     const double qn = q.norm();
+    if (!(qn > degenerate)) {
+      NoNormal(j, s);
+      continue;
+    }
     const Vec3 t = q / qn;
     const Vec3 t_dot = (q_dot - t * t.dot(q_dot)) / qn;
     // Raw lateral direction: the ring's right-minus-left; at the tail edge t x (top - bottom); at
@@ -91,6 +105,10 @@ void ComputeReactiveForces(const FishModel& model, const NodeMatrix& x, const No
     const Vec3 p = r - t * r.dot(t);
     const Vec3 p_dot = r_dot - t * (r_dot.dot(t) + r.dot(t_dot)) - t_dot * r.dot(t);
     const double pn = p.norm();
+    if (!(pn > degenerate)) {
+      NoNormal(j, s);
+      continue;
+    }
     s.t[j] = t;
     s.n[j] = p / pn;
     s.n_dot[j] = (p_dot - s.n[j] * s.n[j].dot(p_dot)) / pn;
