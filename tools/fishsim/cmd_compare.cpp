@@ -2,12 +2,27 @@
 
 #include <cstdio>
 #include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include "fishsim/cli_options.h"
 #include "fishsim/commands.h"
 #include "fishsim/csv_compare.h"
 
 namespace fishsim {
+namespace {
+
+// The options' storage, owned by the callback (which the app keeps until it is destroyed).
+struct CompareArgs {
+  std::string expected;
+  std::string actual;
+  CompareTolerance tol;
+  std::vector<std::string> columns;
+  bool ignore_extra = false;
+};
+
+}  // namespace
 
 void RegisterCompare(CLI::App& app, int* exit_code) {
   auto* cmd = app.add_subcommand(
@@ -19,34 +34,30 @@ void RegisterCompare(CLI::App& app, int* exit_code) {
       "row counts, non-numeric cells). With --ignore-extra-columns, columns are matched by name\n"
       "and ACTUAL's columns that EXPECTED lacks are not compared (a newer trajectory against an\n"
       "older golden).");
-  auto* expected = new std::string();
-  auto* actual = new std::string();
-  auto* tol = new CompareTolerance();
-  auto* columns = new std::vector<std::string>();
-  auto* ignore_extra = new bool(false);
-  cmd->add_option("EXPECTED", *expected, "the reference trajectory.csv")->required();
-  cmd->add_option("ACTUAL", *actual, "the trajectory.csv to check")->required();
-  cmd->add_option("--rtol", tol->rtol, "relative tolerance")
+  auto a = std::make_shared<CompareArgs>();
+  cmd->add_option("EXPECTED", a->expected, "the reference trajectory.csv")->required();
+  cmd->add_option("ACTUAL", a->actual, "the trajectory.csv to check")->required();
+  cmd->add_option("--rtol", a->tol.rtol, "relative tolerance")
       ->check(NonNegative())
       ->capture_default_str();
-  cmd->add_option("--atol", tol->atol, "absolute tolerance, in each column's units")
+  cmd->add_option("--atol", a->tol.atol, "absolute tolerance, in each column's units")
       ->check(NonNegative())
       ->capture_default_str();
-  cmd->add_option("--columns", *columns, "compare only these columns (comma-separated)")
+  cmd->add_option("--columns", a->columns, "compare only these columns (comma-separated)")
       ->delimiter(',');
-  cmd->add_flag("--ignore-extra-columns", *ignore_extra,
+  cmd->add_flag("--ignore-extra-columns", a->ignore_extra,
                 "match columns by name and skip ACTUAL's columns that EXPECTED does not have");
-  cmd->callback([=] {
+  cmd->callback([a, exit_code] {
     const CompareResult r =
-        CompareCsv(*expected, *actual, *tol, *columns,
-                   *ignore_extra ? ExtraColumns::kIgnore : ExtraColumns::kError);
+        CompareCsv(a->expected, a->actual, a->tol, a->columns,
+                   a->ignore_extra ? ExtraColumns::kIgnore : ExtraColumns::kError);
     if (r.status == 2) {
       std::cerr << "fishsim compare: " << r.message << "\n";
       *exit_code = kExitBadInput;
       return;
     }
     std::printf("%ld rows, %zu columns compared (rtol %g, atol %g): %s\n", r.rows, r.columns.size(),
-                tol->rtol, tol->atol, r.status == 0 ? "all agree" : "they differ");
+                a->tol.rtol, a->tol.atol, r.status == 0 ? "all agree" : "they differ");
     if (r.status == 1) std::printf("%s\n", r.message.c_str());
     std::printf("%-16s %14s %12s %10s\n", "column", "max error", "at t", "mismatches");
     for (const ColumnError& c : r.columns)

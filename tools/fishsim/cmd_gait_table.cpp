@@ -2,13 +2,26 @@
 
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "fish/config/scenario.h"
 #include "fish/world/run.h"
 #include "fishsim/commands.h"
 
 namespace fishsim {
+namespace {
+
+// The options' storage, owned by the callback (which the app keeps until it is destroyed).
+struct GaitTableArgs {
+  std::string scenario;
+  std::vector<double> speeds{0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0};
+  std::vector<std::string> sets;
+};
+
+}  // namespace
 
 void RegisterGaitTable(CLI::App& app, int* exit_code) {
   auto* cmd = app.add_subcommand(
@@ -17,20 +30,20 @@ void RegisterGaitTable(CLI::App& app, int* exit_code) {
       "Markdown table of steady-swimming speed, tail-beat frequency and amplitude (body frame),\n"
       "stride, Strouhal number, the tail's world-frame excursion and the Strouhal number from\n"
       "it, the net heading change and when the gait settled (no files are written)");
-  auto* scenario = new std::string();
-  auto* speeds = new std::vector<double>{0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0};
-  auto* sets = new std::vector<std::string>();
-  cmd->add_option("SCENARIO", *scenario, "swim scenario whose schedule entry 0 is a swim")
+  auto a = std::make_shared<GaitTableArgs>();
+  cmd->add_option("SCENARIO", a->scenario, "swim scenario whose schedule entry 0 is a swim")
       ->required();
-  cmd->add_option("--speeds", *speeds, "speed commands, each in [0, 1] (comma-separated)")
+  cmd->add_option("--speeds", a->speeds, "speed commands, each in [0, 1] (comma-separated)")
       ->delimiter(',')
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
-  cmd->add_option("--set", *sets, "override a value, KEY.PATH=VALUE, as for run")->take_all();
-  cmd->callback([=] {
+  cmd->add_option("--set", a->sets, "override a value, KEY.PATH=VALUE, as for run")->take_all();
+  cmd->callback([a, exit_code] {
+    const std::string& scenario = a->scenario;
+    const std::vector<std::string>& sets = a->sets;
     // Check the scenario once before printing anything.
     {
-      auto sc = fish::config::LoadScenarioFile(*scenario, *sets);
+      auto sc = fish::config::LoadScenarioFile(scenario, sets);
       if (!sc.ok()) {
         std::cerr << sc.error().message << "\n";
         *exit_code = kExitBadInput;
@@ -39,8 +52,7 @@ void RegisterGaitTable(CLI::App& app, int* exit_code) {
       PrintScenarioWarnings(sc.value());
       if (sc.value().schedule.empty() ||
           sc.value().schedule[0].action != fish::sim::Action::kSwim) {
-        std::cerr << *scenario
-                  << ": gait-table needs a scenario whose schedule entry 0 is a swim\n";
+        std::cerr << scenario << ": gait-table needs a scenario whose schedule entry 0 is a swim\n";
         *exit_code = kExitBadInput;
         return;
       }
@@ -50,13 +62,13 @@ void RegisterGaitTable(CLI::App& app, int* exit_code) {
         "Strouhal | excursion, world (BL p-p) | Strouhal, world | heading change (deg) | steady "
         "from (s) |\n");
     std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
-    for (double v : *speeds) {
-      std::vector<std::string> all = *sets;
+    for (double v : a->speeds) {
+      std::vector<std::string> all = sets;
       std::ostringstream os;
       os.precision(17);
       os << "schedule.0.speed=" << v;
       all.push_back(os.str());
-      auto sc = fish::config::LoadScenarioFile(*scenario, all);
+      auto sc = fish::config::LoadScenarioFile(scenario, all);
       if (!sc.ok()) {
         std::cerr << sc.error().message << "\n";
         *exit_code = kExitBadInput;
@@ -66,7 +78,7 @@ void RegisterGaitTable(CLI::App& app, int* exit_code) {
       opt.out_dir.clear();
       auto run = fish::world::RunScenario(sc.value(), opt);
       if (!run.ok()) {
-        std::cerr << *scenario << ": " << run.error().message << "\n";
+        std::cerr << scenario << ": " << run.error().message << "\n";
         *exit_code = kExitBadInput;
         return;
       }

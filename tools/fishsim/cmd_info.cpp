@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "fish/config/scenario.h"
 #include "fish/sim/default_fish.h"
@@ -121,25 +123,31 @@ void RegisterInfo(CLI::App& app, int* exit_code) {
       "info",
       "print the model's counts and figures: of the built-in section m fish, or of a fish or\n"
       "scenario file (a scenario also gives its integrator, dt and water)");
-  auto* json = new bool(false);  // lives as long as the app (the process)
-  auto* file = new std::string();
-  cmd->add_option("FILE", *file, "fish file or scenario file (.yaml); default: the built-in fish");
-  cmd->add_flag("--json", *json, "print JSON (keys nodes, units, muscles, faces, ...)");
-  cmd->callback([json, file, exit_code] {
+  // The options' storage, owned by the callback (which the app keeps until it is destroyed).
+  struct InfoArgs {
+    bool json = false;
+    std::string file;
+  };
+  auto a = std::make_shared<InfoArgs>();
+  cmd->add_option("FILE", a->file,
+                  "fish file or scenario file (.yaml); default: the built-in fish");
+  cmd->add_flag("--json", a->json, "print JSON (keys nodes, units, muscles, faces, ...)");
+  cmd->callback([a, exit_code] {
+    const std::string& file = a->file;
     fish::sim::FishDef def = fish::sim::DefaultFishDef();
     fish::sim::StepParams params;
     std::string name = "built-in (docs/model.md section m)";
     bool fish_only = false;
     int fish_count = 1;  // fish in the scenario's world
-    if (!file->empty()) {
-      auto kind = fish::config::DetectFileKind(*file);
+    if (!file.empty()) {
+      auto kind = fish::config::DetectFileKind(file);
       if (!kind.ok()) {
         std::cerr << kind.error().message << "\n";
         *exit_code = kExitBadInput;
         return;
       }
       if (kind.value() == fish::config::FileKind::kScenario) {
-        auto sc = fish::config::LoadScenarioFile(*file);
+        auto sc = fish::config::LoadScenarioFile(file);
         if (!sc.ok()) {
           std::cerr << sc.error().message << "\n";
           *exit_code = kExitBadInput;
@@ -156,7 +164,7 @@ void RegisterInfo(CLI::App& app, int* exit_code) {
         params.water = sc.value().water;
         params.fins = sc.value().fins;
       } else {
-        auto f = fish::config::LoadFishFile(*file);
+        auto f = fish::config::LoadFishFile(file);
         if (!f.ok()) {
           std::cerr << f.error().message << "\n";
           *exit_code = kExitBadInput;
@@ -165,7 +173,7 @@ void RegisterInfo(CLI::App& app, int* exit_code) {
         def = f.value();
         fish_only = true;
       }
-      name = def.name + " (" + *file + ")";
+      name = def.name + " (" + file + ")";
     }
     auto model = fish::sim::BuildModel(def);
     if (!model) {
@@ -190,7 +198,7 @@ void RegisterInfo(CLI::App& app, int* exit_code) {
                            : nlohmann::ordered_json(nullptr);
     j["world_fish"] =
         fish_only ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(fish_count);
-    if (*json)
+    if (a->json)
       std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     else
       PrintText(j);

@@ -262,7 +262,7 @@ void RegisterRender(CLI::App& app, int* exit_code) {
       "in the middle; with several fish every fish is drawn, the views frame the whole school\n"
       "(follow follows fish 0) and the plot shows every path. Exit 0 done, 2 bad input (nothing\n"
       "is written), 3 the simulation diverged.");
-  auto* a = new RenderArgs();
+  auto a = std::make_shared<RenderArgs>();
   cmd->add_option("SCENARIO", a->scenario, "scenario file (.yaml)")->required();
   cmd->add_option("--set", a->sets, "override a scenario value, KEY.PATH=VALUE (as in run)")
       ->take_all();
@@ -282,7 +282,7 @@ void RegisterRender(CLI::App& app, int* exit_code) {
                   "turns marked) to this PNG file, at --size");
   cmd->add_flag("--quiet", a->quiet, "no progress bar");
   AddDisplayOptions(cmd, a->display);
-  cmd->callback([=] {
+  cmd->callback([a, cmd, exit_code] {
     a->fps_given = cmd->count("--fps") > 0;
     *exit_code = Run(*a);
   });

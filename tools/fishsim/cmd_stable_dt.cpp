@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -67,6 +68,17 @@ Search FindStableDt(const fish::sim::FishModel& model, fish::sim::StepParams par
   return s;
 }
 
+// The options' storage, owned by the callback (which the app keeps until it is destroyed).
+struct StableDtArgs {
+  RunOptions run;
+  double duration = 30.0;
+  double dt_min = 0.001;
+  double dt_max = 2.0;
+  double growth = 1.25;
+  double rel_tol = 0.01;
+  std::vector<std::string> integrators{"semi-implicit", "symplectic"};
+};
+
 }  // namespace
 
 void RegisterStableDt(CLI::App& app, int* exit_code) {
@@ -75,52 +87,47 @@ void RegisterStableDt(CLI::App& app, int* exit_code) {
       "measure the largest stable time step of each integrator: the built-in swim (see 'swim')\n"
       "is run for --duration at time steps growing from --dt-min by --growth until one fails,\n"
       "then bisected to --rel-tol. Prints JSON, one entry per integrator.");
-  auto* o = new RunOptions();
-  auto* duration = new double(30.0);
-  auto* dt_min = new double(0.001);
-  auto* dt_max = new double(2.0);
-  auto* growth = new double(1.25);
-  auto* rel_tol = new double(0.01);
-  auto* integrators = new std::vector<std::string>{"semi-implicit", "symplectic"};
-  AddRunOptions(cmd, *o, /*with_integrator=*/false, /*with_dt=*/false);
-  cmd->add_option("--integrators", *integrators, "integrators to measure (comma-separated)")
+  auto a = std::make_shared<StableDtArgs>();
+  AddRunOptions(cmd, a->run, /*with_integrator=*/false, /*with_dt=*/false);
+  cmd->add_option("--integrators", a->integrators, "integrators to measure (comma-separated)")
       ->delimiter(',')
       ->check(CLI::IsMember({"semi-implicit", "symplectic"}))
       ->capture_default_str();
-  cmd->add_option("--duration", *duration, "simulated time of each trial, s")
+  cmd->add_option("--duration", a->duration, "simulated time of each trial, s")
       ->check(Positive())
       ->capture_default_str();
-  cmd->add_option("--dt-min", *dt_min, "first dt tried, s")
+  cmd->add_option("--dt-min", a->dt_min, "first dt tried, s")
       ->check(Positive())
       ->capture_default_str();
-  cmd->add_option("--dt-max", *dt_max, "largest dt tried, s")
+  cmd->add_option("--dt-max", a->dt_max, "largest dt tried, s")
       ->check(Positive())
       ->capture_default_str();
-  cmd->add_option("--growth", *growth, "factor between scanned dts")
+  cmd->add_option("--growth", a->growth, "factor between scanned dts")
       ->check(CLI::Range(1.01, 10.0))
       ->capture_default_str();
-  cmd->add_option("--rel-tol", *rel_tol, "relative width of the final bracket")
+  cmd->add_option("--rel-tol", a->rel_tol, "relative width of the final bracket")
       ->check(CLI::Range(1e-6, 1.0))
       ->capture_default_str();
-  cmd->callback([=] {
-    auto model = LoadRunFish(*o);
+  cmd->callback([a, exit_code] {
+    RunOptions& o = a->run;
+    auto model = LoadRunFish(o);
     if (!model) {
       *exit_code = kExitBadInput;
       return;
     }
-    o->Resolve();
+    o.Resolve();
     nlohmann::ordered_json out;
-    out["duration_s"] = *duration;
-    out["water_viscosity"] = o->params.water.viscosity;
-    out["drive"] = {{"frequency_hz", o->drive.frequency_hz},
-                    {"depth", o->drive.depth},
-                    {"phase_lag_deg", o->phase_lag_deg}};
-    for (const std::string& name : *integrators) {
-      fish::sim::StepParams p = o->params;
+    out["duration_s"] = a->duration;
+    out["water_viscosity"] = o.params.water.viscosity;
+    out["drive"] = {{"frequency_hz", o.drive.frequency_hz},
+                    {"depth", o.drive.depth},
+                    {"phase_lag_deg", o.phase_lag_deg}};
+    for (const std::string& name : a->integrators) {
+      fish::sim::StepParams p = o.params;
       p.integrator = *fish::sim::ParseIntegrator(name);
       std::fprintf(stderr, "stable-dt: %s ...\n", name.c_str());
-      const Search s =
-          FindStableDt(*model, p, o->drive, *duration, *dt_min, *dt_max, *growth, *rel_tol);
+      const Search s = FindStableDt(*model, p, o.drive, a->duration, a->dt_min, a->dt_max,
+                                    a->growth, a->rel_tol);
       nlohmann::ordered_json e;
       e["largest_stable_dt_s"] = s.largest_stable;
       e["smallest_failing_dt_s"] = s.smallest_failing;

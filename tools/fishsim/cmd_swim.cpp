@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -42,6 +43,13 @@ nlohmann::ordered_json SummaryJson(const SwimSummary& s, const RunOptions& o, do
   return j;
 }
 
+// The options' storage, owned by the callback (which the app keeps until it is destroyed).
+struct SwimArgs {
+  RunOptions run;
+  double duration = 30.0;
+  bool quiet = false;
+};
+
 }  // namespace
 
 void RegisterSwim(CLI::App& app, int* exit_code) {
@@ -50,17 +58,16 @@ void RegisterSwim(CLI::App& app, int* exit_code) {
       "swim the default fish from rest under a fixed sinusoidal drive of the middle and back\n"
       "muscle segments (left and right in antiphase, the back segment lagging), and print a\n"
       "summary (JSON): distance and speed in body lengths, heading change, tail amplitude.");
-  auto* o = new RunOptions();  // lives as long as the app (the process)
-  auto* duration = new double(30.0);
-  auto* quiet = new bool(false);
-  AddRunOptions(cmd, *o);
-  cmd->add_option("--duration", *duration, "simulated time, s")
+  auto a = std::make_shared<SwimArgs>();
+  AddRunOptions(cmd, a->run);
+  cmd->add_option("--duration", a->duration, "simulated time, s")
       ->check(Positive())
       ->capture_default_str();
-  cmd->add_flag("--quiet", *quiet, "no progress on stderr");
-  cmd->callback([o, duration, quiet, exit_code] {
-    o->Resolve();
-    auto model = LoadRunFish(*o);
+  cmd->add_flag("--quiet", a->quiet, "no progress on stderr");
+  cmd->callback([a, exit_code] {
+    RunOptions& o = a->run;
+    o.Resolve();
+    auto model = LoadRunFish(o);
     if (!model) {
       *exit_code = kExitBadInput;
       return;
@@ -69,11 +76,11 @@ void RegisterSwim(CLI::App& app, int* exit_code) {
       std::fprintf(stderr, "\rswim: %3d%%", static_cast<int>(100 * f + 0.5));
       std::fflush(stderr);
     };
-    const SwimSummary s =
-        RunDemoSwim(*model, o->params, o->drive, *duration,
-                    *quiet ? std::function<void(double)>{} : std::function<void(double)>(progress));
-    if (!*quiet) std::fprintf(stderr, "\n");
-    std::cout << SummaryJson(s, *o, model->body_length).dump(2) << "\n";
+    const SwimSummary s = RunDemoSwim(
+        *model, o.params, o.drive, a->duration,
+        a->quiet ? std::function<void(double)>{} : std::function<void(double)>(progress));
+    if (!a->quiet) std::fprintf(stderr, "\n");
+    std::cout << SummaryJson(s, o, model->body_length).dump(2) << "\n";
     if (!s.complete) std::cerr << "fishsim: simulation diverged: " << s.failure << "\n";
     *exit_code = s.complete ? kExitOk : kExitDiverged;
   });

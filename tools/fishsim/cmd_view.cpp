@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <numbers>
 #include <sstream>
 
@@ -543,7 +544,7 @@ void RegisterView(CLI::App& app, int* exit_code) {
       "fishsim run accepts. With several fish every fish is drawn, the camera orbits the whole\n"
       "school (C follows fish 0) and the keys, buttons and sliders steer fish 0; the panel shows\n"
       "the fish count. Needs a display (or xvfb-run).");
-  auto* a = new ViewArgs();
+  auto a = std::make_shared<ViewArgs>();
   cmd->add_option("SCENARIO", a->scenario, "scenario file (.yaml)")->required();
   cmd->add_option("--set", a->sets, "override a scenario value, KEY.PATH=VALUE (as in run)")
       ->take_all();
@@ -561,7 +562,7 @@ void RegisterView(CLI::App& app, int* exit_code) {
                   "press these keys, one per frame from the first (comma-separated names: left "
                   "right up down space . w f t n c r s)");
   AddDisplayOptions(cmd, a->display);
-  cmd->callback([=] { *exit_code = Run(*a); });
+  cmd->callback([a, exit_code] { *exit_code = Run(*a); });
 }
 
 }  // namespace fishsim
