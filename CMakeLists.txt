@@ -13,6 +13,15 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
+# Sanitizers for every target, e.g. -DFISH_SANITIZE=address,undefined (tools/test.sh's build/asan
+# and the asan preset). Any report is fatal: UBSan does not recover (docs/testing.md).
+set(FISH_SANITIZE "" CACHE STRING "Sanitizers to build with (-fsanitize=...), empty for none")
+if(FISH_SANITIZE)
+  add_compile_options(-fsanitize=${FISH_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${FISH_SANITIZE})
+endif()
+
 # Warnings for first-party targets only (linked PRIVATE).
 add_library(fish_warnings INTERFACE)
 target_compile_options(fish_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion)
