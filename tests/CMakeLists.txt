@@ -42,6 +42,15 @@ add_dependencies(scenario_cli_test fishsim)
 target_include_directories(scenario_cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(scenario_cli_test DISCOVERY_TIMEOUT 60)
 
+# The malformed-input corpus (tests/malformed/): every subcommand, exit 2, the exact message.
+add_executable(malformed_input_test malformed_input_test.cpp)
+target_link_libraries(malformed_input_test PRIVATE GTest::gtest_main fish_warnings)
+target_compile_definitions(malformed_input_test PRIVATE FISHSIM_EXE="$<TARGET_FILE:fishsim>"
+                                                        FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_include_directories(malformed_input_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_dependencies(malformed_input_test fishsim)
+gtest_discover_tests(malformed_input_test DISCOVERY_TIMEOUT 60)
+
 add_executable(config_test config_test.cpp)
 target_link_libraries(config_test PRIVATE fish::config GTest::gtest_main fish_warnings)
 target_compile_definitions(config_test PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -326,6 +326,9 @@ ScenarioDef Parse(const std::string& path, const std::vector<std::string>& overr
       sc.fish_file = p.lexically_normal().string();
       fish_doc = std::make_unique<Doc>(sc.fish_file);
       std::error_code ec;
+      if (std::filesystem::is_directory(p, ec))
+        doc.Fail(fish_node, "fish file '" + fish_node.Scalar() + "' is a folder, not a file (" +
+                                sc.fish_file + ")");
       if (!std::filesystem::is_regular_file(p, ec))
         doc.Fail(fish_node, "fish file '" + fish_node.Scalar() + "' not found (looked for " +
                                 sc.fish_file + ")");

@@ -50,6 +50,9 @@ void ParseSwimmerFish(const Doc& doc, const YAML::Node& node, const std::string&
   if (p.is_relative()) p = fs::path(doc.file()).parent_path() / p;
   swimmer.fish_file = p.lexically_normal().string();
   std::error_code ec;
+  if (fs::is_directory(p, ec))
+    doc.Fail(node, what + ": fish file '" + written + "' is a folder, not a file (" +
+                       swimmer.fish_file + ")");
   if (!fs::is_regular_file(p, ec))
     doc.Fail(node, what + ": fish file '" + written + "' not found (looked for " +
                        swimmer.fish_file + ")");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -25,17 +26,51 @@ size_t Distance(const std::string& a, const std::string& b) {
 
 }  // namespace
 
+namespace {
+
+// The message with control characters (a NUL or an escape sequence read from a broken file) and
+// bytes that are not UTF-8 as \xNN, so that it stays one printable line.
+std::string Printable(const std::string& message) {
+  std::string out;
+  const size_t n = message.size();
+  for (size_t i = 0; i < n;) {
+    const auto u = static_cast<unsigned char>(message[i]);
+    // The length of a UTF-8 sequence starting here (1 for ASCII), 0 if it is not one.
+    size_t len = u < 0x80                 ? 1
+                 : u >= 0xc2 && u <= 0xdf ? 2
+                 : u >= 0xe0 && u <= 0xef ? 3
+                 : u >= 0xf0 && u <= 0xf4 ? 4
+                                          : 0;
+    for (size_t k = 1; k < len; ++k)
+      if (i + k >= n || (static_cast<unsigned char>(message[i + k]) & 0xc0) != 0x80) len = 0;
+    if (len == 1 && u >= 0x20 && u != 0x7f) {
+      out += message[i++];
+    } else if (len > 1) {
+      out.append(message, i, len);
+      i += len;
+    } else {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", u);
+      out += buf;
+      ++i;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 void Doc::Fail(const YAML::Node& node, const std::string& message) const {
   for (const auto& [n, text] : overrides_)
-    if (n.is(node)) throw ConfigError("--set " + text + ": " + message);
+    if (n.is(node)) throw ConfigError(Printable("--set " + text + ": " + message));
   FailAt(node.Mark(), message);
 }
 
 void Doc::FailAt(const YAML::Mark& mark, const std::string& message) const {
-  if (mark.is_null()) throw ConfigError(file_ + ": " + message);
+  if (mark.is_null()) throw ConfigError(Printable(file_ + ": " + message));
   std::ostringstream os;
   os << file_ << ":" << (mark.line + 1) << ":" << (mark.column + 1) << ": " << message;
-  throw ConfigError(os.str());
+  throw ConfigError(Printable(os.str()));
 }
 
 MapReader::MapReader(const Doc& doc, const YAML::Node& node, std::string what,

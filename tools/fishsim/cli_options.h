@@ -34,6 +34,23 @@ inline CLI::Validator NumberFrom(double lo, bool strict) {
 }
 /// Numbers > 0.
 inline CLI::Validator Positive() { return NumberFrom(0.0, true); }
+/// Numbers up to hi (a bound on absurd values: a duration, s, at most a scenario's 1e7).
+inline CLI::Validator AtMost(double hi) {
+  const std::string bound = "<= " + CLI::detail::to_string(hi);
+  return CLI::Validator(
+      [hi, bound](std::string& text) -> std::string {
+        double v = 0;
+        try {
+          v = std::stod(text);
+        } catch (const std::exception&) {
+          return "'" + text + "' is not a number";
+        }
+        return v <= hi ? "" : "must be " + bound + " (got " + text + ")";
+      },
+      bound);
+}
+/// The longest simulated time a command accepts, s (as a scenario's simulation.duration).
+inline constexpr double kMaxDurationS = 1e7;
 /// Numbers >= 0.
 inline CLI::Validator NonNegative() { return NumberFrom(0.0, false); }
 

@@ -105,6 +105,12 @@ int Run(RunArgs& a) {
     std::cerr << "fishsim run: --out " << out << ": exists and is not a folder\n";
     return kExitBadInput;
   }
+  // The output folder must be creatable (a missing parent is made, as the run would).
+  if (std::filesystem::create_directories(out, ec); ec) {
+    std::cerr << "fishsim run: --out " << out << ": cannot create the folder (" << ec.message()
+              << ")\n";
+    return kExitBadInput;
+  }
   if (!a.quiet) a.options.progress = ProgressLine();
   a.options.stop = &g_stop;
   std::signal(SIGINT, OnStopSignal);

@@ -95,6 +95,7 @@ void RegisterStableDt(CLI::App& app, int* exit_code) {
       ->capture_default_str();
   cmd->add_option("--duration", a->duration, "simulated time of each trial, s")
       ->check(Positive())
+      ->check(AtMost(kMaxDurationS))
       ->capture_default_str();
   cmd->add_option("--dt-min", a->dt_min, "first dt tried, s")
       ->check(Positive())

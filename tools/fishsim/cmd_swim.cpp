@@ -62,6 +62,7 @@ void RegisterSwim(CLI::App& app, int* exit_code) {
   AddRunOptions(cmd, a->run);
   cmd->add_option("--duration", a->duration, "simulated time, s")
       ->check(Positive())
+      ->check(AtMost(kMaxDurationS))
       ->capture_default_str();
   cmd->add_flag("--quiet", a->quiet, "no progress on stderr");
   cmd->callback([a, exit_code] {

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <utility>
@@ -25,6 +26,8 @@ std::vector<std::string> SplitLine(const std::string& line) {
 
 // Reads a CSV; returns an error message or "".
 std::string Read(const std::string& path, Table& t) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return path + ": is a folder, not a CSV file";
   std::ifstream in(path, std::ios::binary);
   if (!in) return path + ": cannot read the file";
   std::string line;

@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <string>
 
 #include "fishsim/commands.h"
 #include "fishsim/version.h"
@@ -27,6 +28,12 @@ int main(int argc, char** argv) {
   fishsim::RegisterRender(app, &exit_code);
   fishsim::RegisterView(app, &exit_code);
   fishsim::RegisterBench(app, &exit_code);
+  // A usage error is one line naming the subcommand, as every other refusal is.
+  app.failure_message([](const CLI::App* a, const CLI::Error& e) {
+    std::string who = "fishsim";
+    for (const CLI::App* sub : a->get_subcommands()) who += " " + sub->get_name();
+    return who + ": " + e.what() + " (see " + who + " --help)\n";
+  });
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

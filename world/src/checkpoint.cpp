@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -264,6 +265,9 @@ std::string SerializeCheckpoint(const WorldCheckpoint& c) {
 
 sim::Result<WorldCheckpoint> LoadCheckpoint(const std::string& path, std::uint64_t fingerprint,
                                             const World& world) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    return sim::Error{path + ": is a folder, not a checkpoint file"};
   std::ifstream in(path, std::ios::binary);
   if (!in) return sim::Error{path + ": cannot read the checkpoint"};
   std::stringstream ss;

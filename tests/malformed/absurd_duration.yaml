@@ -1,0 +1,7 @@
+fish: ../fish/tu.yaml
+simulation: {dt: 0.002, duration: 1e12}
+water: {viscosity: 0.1, current: [0, 0, 0]}
+controller: {}
+schedule:
+  - {at: 0, action: swim, speed: 0.6}
+output: {every: 10}

@@ -1,0 +1,7 @@
+fish: ../fish/tu.yaml
+simulation: {dt: 0.002, duration: 0.2, integrator: semi-implicit}
+water: {viscosity: 0.1, viscosity: 0.2}
+controller: {}
+schedule:
+  - {at: 0, action: swim, speed: 0.6}
+output: {every: 10}

@@ -1,0 +1,7 @@
+fish: ../fish/tu.yaml
+simulation: 5
+water: {viscosity: 0.1, current: [0, 0, 0]}
+controller: {}
+schedule:
+  - {at: 0, action: swim, speed: 0.6}
+output: {every: 10}
