@@ -3,9 +3,13 @@
 // bad input (exit 2, nothing written), and the viewer under xvfb-run; a school (every fish drawn,
 // framed whole, every path plotted, the level of detail, the viewer with many fish).
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 
@@ -143,6 +147,49 @@ TEST_F(RenderCli, VideoHasOneFramePerStepOfOneOverFps) {
       P("v.mp4") + " > " + P("probe.txt");
   ASSERT_EQ(std::system(probe.c_str()), 0);
   EXPECT_EQ(Slurp(P("probe.txt")), "160,90,11\n");
+}
+
+// Ctrl-C (SIGINT to fishsim's whole process group, as a terminal sends it) or SIGTERM while a
+// video is made: exit 130 / 143, and the video is a valid MP4 of exactly the frames made so far
+// (ffprobe counts them), moved into place with no .tmp left.
+TEST_F(RenderCli, ASignalFinishesAShorterValidVideo) {
+  for (const int sig : {SIGINT, SIGTERM}) {
+    const std::string name = sig == SIGINT ? "int" : "term";
+    const std::string video = P(name + ".mp4"), err = P(name + ".err");
+    const std::string scenario = kCruise, set = "simulation.duration=1000";
+    const pid_t pid = fork();
+    if (pid == 0) {
+      setpgid(0, 0);  // a process group of its own, as a terminal's foreground job
+      const int e = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      const int o = open("/dev/null", O_WRONLY);
+      if (e < 0 || o < 0 || dup2(e, 2) < 0 || dup2(o, 1) < 0) _exit(125);
+      execl(FISHSIM_EXE, FISHSIM_EXE, "render", scenario.c_str(), "--set", set.c_str(), "--size",
+            "64x48", "--video", video.c_str(), static_cast<char*>(nullptr));
+      _exit(126);
+    }
+    ASSERT_GT(pid, 0);
+    // Signalled once the progress line shows a few frames (at most 60 s).
+    for (int k = 0; k < 600 && Slurp(err).find("frame 6/") == std::string::npos; ++k)
+      usleep(100000);
+    ASSERT_EQ(kill(sig == SIGINT ? -pid : pid, sig), 0);
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status)) << Slurp(err);
+    EXPECT_EQ(WEXITSTATUS(status), sig == SIGINT ? 130 : 143) << Slurp(err);
+    ASSERT_TRUE(fs::exists(video)) << Slurp(err);
+    EXPECT_FALSE(fs::exists(video + ".tmp"));
+    const std::string probe =
+        "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+        "stream=nb_read_frames -of csv=p=0 " +
+        video + " > " + P("probe.txt");
+    ASSERT_EQ(std::system(probe.c_str()), 0);
+    const int frames = std::stoi(Slurp(P("probe.txt")));
+    EXPECT_GE(frames, 6);
+    EXPECT_LT(frames, 30001);
+    EXPECT_NE(Slurp(err).find("interrupted after " + std::to_string(frames) + " of 30001 frames"),
+              std::string::npos)
+        << Slurp(err);
+  }
 }
 
 TEST_F(RenderCli, PlotDrawsThePath) {

@@ -1,7 +1,9 @@
 // fishsim render: a scenario drawn headless (EGL surfaceless) to a PNG at one time, or to an MP4
 // video (frames piped to ffmpeg), and/or the top-view trajectory plot.
 
+#include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -19,6 +21,16 @@
 
 namespace fishsim {
 namespace {
+
+// SIGINT / SIGTERM while a video is made: the frames so far are finished as a shorter MP4 and
+// moved into place, exit 130 (143 for SIGTERM). ffmpeg runs in a session of its own
+// (VideoWriter), so a terminal's Ctrl-C reaches fishsim only. Outside the video loop the signals
+// keep their default action (a picture or plot in progress is not written: PNGs are written under
+// a temporary name).
+std::atomic<int> g_stop_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free,
+              "the handler only stores to a lock-free atomic");
+extern "C" void OnRenderStopSignal(int sig) { g_stop_signal.store(sig); }
 
 struct RenderArgs {
   std::string scenario;
@@ -174,7 +186,10 @@ int Run(RenderArgs& a) {
     std::vector<std::uint8_t> rgb;
     const auto wall0 = std::chrono::steady_clock::now();
     FrameClock clock;  // stepping, drawing (with the read-back) and the pipe to ffmpeg
-    for (int f = 0; f < frames; ++f) {
+    std::signal(SIGINT, OnRenderStopSignal);
+    std::signal(SIGTERM, OnRenderStopSignal);
+    int written_frames = 0;
+    for (int f = 0; f < frames && g_stop_signal.load() == 0; ++f) {
       clock.Start();
       const std::string failure = sim.AdvanceTo(f / a.fps);
       clock.Lap(&clock.step_s);
@@ -194,9 +209,26 @@ int Run(RenderArgs& a) {
                   << ": ffmpeg stopped accepting frames\n";
         return kExitBadInput;
       }
+      ++written_frames;
       const double wall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
       if (!a.quiet && (f % 5 == 0 || f + 1 == frames)) Progress(f + 1, frames, wall);
+    }
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    if (const int sig = g_stop_signal.load(); sig != 0) {
+      if (!a.quiet) std::fprintf(stderr, "\n");
+      if (written_frames == 0) {
+        writer.Abort();
+        std::cerr << "fishsim render: interrupted before the first frame; no video written\n";
+      } else if (why = writer.Finish(); !why.empty()) {
+        std::cerr << "fishsim render: interrupted; --video " << a.video << ": " << why << "\n";
+      } else {
+        std::cerr << "fishsim render: interrupted after " << written_frames << " of " << frames
+                  << " frames; " << a.video << " holds them (" << (written_frames - 1) / a.fps
+                  << " s simulated)\n";
+      }
+      return sig == SIGTERM ? 143 : 130;
     }
     why = writer.Finish();
     if (!a.quiet) std::fprintf(stderr, "\n");

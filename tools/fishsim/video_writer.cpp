@@ -37,7 +37,10 @@ std::string VideoWriter::Open(const std::string& path, int width, int height, do
   char geometry[64];
   std::snprintf(geometry, sizeof geometry, "-s %dx%d -r %.6g", width, height, fps);
   const std::string cmd =
-      std::string("ffmpeg -nostdin -y -loglevel error -f rawvideo -pix_fmt rgb24 ") + geometry +
+      // In a session of its own (setsid): a terminal's Ctrl-C goes to fishsim's process group
+      // only, and fishsim ends the stream, so that ffmpeg finishes the file it has.
+      std::string("exec setsid -w ffmpeg -nostdin -y -loglevel error -f rawvideo -pix_fmt rgb24 ") +
+      geometry +
       " -i - -vf vflip -c:v libx264 -preset superfast -crf 20 -pix_fmt yuv420p "
       "-movflags +faststart -f mp4 " +
       Quote(tmp_);
