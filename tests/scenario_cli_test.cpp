@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -53,6 +54,24 @@ const char* kGood =
     "  - {at: 0, action: swim, speed: 0.6}\n"                            // 6
     "  - {at: 1, action: turn, direction: left, angle: 45}\n"            // 7
     "output: {every: 10}\n";                                             // 8
+
+// Whether a CSV is whole: it ends with a newline and every row has the header's cell count.
+bool CsvIsWhole(const std::string& csv, std::string* why) {
+  if (csv.empty() || csv.back() != '\n') {
+    *why = "does not end with a newline";
+    return false;
+  }
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  const auto cells = std::count(line.begin(), line.end(), ',');
+  for (int row = 2; std::getline(in, line); ++row)
+    if (std::count(line.begin(), line.end(), ',') != cells || line.empty()) {
+      *why = "row " + std::to_string(row) + " is cut: '" + line + "'";
+      return false;
+    }
+  return true;
+}
 
 TEST_F(ScenarioCli, GoodScenarioWritesTrajectoryAndSummary) {
   const fs::path sc = Write("good.yaml", kGood);
@@ -132,6 +151,63 @@ TEST_F(ScenarioCli, ASignalStopsTheRunCleanlyAndItResumes) {
   }
 }
 
+// SIGKILL (no handler can run) at many moments of a run, into the same folder each time: every
+// final-named file (trajectory.csv, summary.json, checkpoints/ckpt_*.txt) is absent or whole,
+// and a rerun into that folder completes and leaves no temporary file.
+TEST_F(ScenarioCli, AKilledRunLeavesEveryFileWholeOrAbsent) {
+  const std::string scenario = std::string(FISH_SOURCE_DIR) + "/config/scenarios/tu_zigzag.yaml";
+  const fs::path out = dir_ / "out";
+  const std::string run =
+      "run " + scenario + " --out " + out.string() + " --quiet --checkpoint-every 20";
+  int killed = 0;
+  // 300 s of tu_zigzag take about 1 s here (15 checkpoints, 5 MB of rows): kills from before the
+  // first row to after the renames.
+  for (const char* delay :
+       {"0.02", "0.05", "0.1", "0.15", "0.2", "0.3", "0.4", "0.5", "0.7", "1.0"}) {
+    const ExecResult r = Exec(run + " --set simulation.duration=300 > /dev/null & p=$!; sleep " +
+                                  delay + "; kill -KILL $p 2>/dev/null; wait $p; echo rc=$?",
+                              dir_);
+    killed += r.out == "rc=137\n";
+    if (fs::exists(out / "summary.json")) {
+      const std::string summary = Slurp(out / "summary.json");
+      ASSERT_FALSE(summary.empty()) << "killed after " << delay << " s";
+      EXPECT_EQ(summary.front(), '{');
+      EXPECT_EQ(summary.substr(summary.size() - 2), "}\n") << "killed after " << delay << " s";
+    }
+    std::string why;
+    if (fs::exists(out / "trajectory.csv")) {
+      EXPECT_TRUE(CsvIsWhole(Slurp(out / "trajectory.csv"), &why))
+          << "killed after " << delay << " s: trajectory.csv " << why;
+    }
+    if (fs::exists(out / "checkpoints"))
+      for (const auto& e : fs::directory_iterator(out / "checkpoints")) {
+        if (e.path().extension() != ".txt") continue;  // a .tmp being written when killed
+        const std::string ckpt = Slurp(e.path());
+        EXPECT_NE(ckpt.rfind("checksum "), std::string::npos)
+            << "killed after " << delay << " s: " << e.path() << " has no checksum line";
+      }
+  }
+  EXPECT_GE(killed, 3) << "most kills must land while the run is going";
+  // The rerun into the same folder, killed runs' leftovers and all.
+  const ExecResult rerun = Exec(run + " --set simulation.duration=1", dir_);
+  ASSERT_EQ(rerun.status, 0) << rerun.err;
+  std::string why;
+  EXPECT_TRUE(CsvIsWhole(Slurp(out / "trajectory.csv"), &why)) << why;
+  EXPECT_NE(Slurp(out / "summary.json").find("\"complete\": true"), std::string::npos);
+  EXPECT_FALSE(fs::exists(out / "trajectory.csv.tmp"));
+  EXPECT_FALSE(fs::exists(out / "summary.json.tmp"));
+  // A checkpoint the killed runs left resumes (it is whole, not only named so).
+  std::string last;
+  for (const auto& e : fs::directory_iterator(out / "checkpoints"))
+    if (e.path().extension() == ".txt") last = std::max(last, e.path().string());
+  ASSERT_FALSE(last.empty());
+  const ExecResult resumed =
+      Exec("run " + scenario + " --out " + (dir_ / "resumed").string() + " --quiet --resume " +
+               last + " --set simulation.duration=300",
+           dir_);
+  EXPECT_EQ(resumed.status, 0) << resumed.err;
+}
+
 TEST_F(ScenarioCli, RunsAreByteIdentical) {
   const fs::path sc = Write("good.yaml", kGood);
   ASSERT_EQ(
@@ -154,15 +230,39 @@ TEST_F(ScenarioCli, SetOverridesAValueAndNodesAddsColumns) {
   EXPECT_NE(csv.find(",n22_z"), std::string::npos);
 }
 
+// A step that blows up: caught at that step, exit 3, a message with the time, the step and the
+// node or unit, and a hint with this run's dt and the stable-dt command for the fish; the rows up
+// to that step kept whole, the summary incomplete at that step.
 TEST_F(ScenarioCli, DivergingRunExitsThreeAndKeepsItsRows) {
   const fs::path sc = Write("good.yaml", kGood);
-  const ExecResult r = Exec(
-      "run " + sc.string() + " --out " + (dir_ / "o").string() + " --quiet --set simulation.dt=0.5",
-      dir_);
+  const ExecResult r = Exec("run " + sc.string() + " --out " + (dir_ / "o").string() +
+                                " --quiet --set simulation.dt=0.02 --set output.every=1",
+                            dir_);
   EXPECT_EQ(r.status, 3) << r.err;
-  EXPECT_NE(r.err.find("diverged"), std::string::npos);
-  EXPECT_NE(Slurp(dir_ / "o" / "summary.json").find("\"complete\": false"), std::string::npos);
-  EXPECT_TRUE(fs::exists(dir_ / "o" / "trajectory.csv"));
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(
+      r.err, m,
+      std::regex(
+          "simulation diverged: step ([0-9]+) \\(t = ([0-9.e-]+) s\\): .*(node|unit) [0-9]+")))
+      << r.err;
+  const long step = std::stol(m[1].str());
+  const double t = std::stod(m[2].str());
+  EXPECT_NEAR(t, static_cast<double>(step) * 0.02, 1e-12);
+  EXPECT_NE(r.err.find("hint: this run's dt is 0.02 s; try --set simulation.dt=0.005, or measure "
+                       "the stable dt range of this body with `fishsim stable-dt --fish " +
+                       std::string(FISH_SOURCE_DIR) + "/config/fish/tu.yaml`"),
+            std::string::npos)
+      << r.err;
+  const std::string summary = Slurp(dir_ / "o" / "summary.json");
+  EXPECT_NE(summary.find("\"complete\": false"), std::string::npos);
+  EXPECT_NE(summary.find("\"steps\": " + std::to_string(step) + ","), std::string::npos) << summary;
+  // Every step's row up to the failed step's start, whole; none after.
+  const std::string csv = Slurp(dir_ / "o" / "trajectory.csv");
+  std::string why;
+  EXPECT_TRUE(CsvIsWhole(csv, &why)) << why;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), step + 2) << csv;  // header, steps 0..step
+  const std::string last = csv.substr(csv.rfind('\n', csv.size() - 2) + 1);
+  EXPECT_NEAR(std::stod(last.substr(0, last.find(','))), t, 1e-12) << last;
 }
 
 // Each malformed scenario: exit 2, "FILE:LINE:" (or the --set text) in the message, nothing

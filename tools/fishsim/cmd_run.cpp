@@ -126,9 +126,11 @@ int Run(RunArgs& a) {
   if (!a.quiet) std::fprintf(stderr, "\n");
   std::cout << Printed(r.summary).dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
             << "\n";
-  if (r.exit_code == kExitDiverged)
-    std::cerr << "fishsim: simulation diverged: " << r.summary["failure"].get<std::string>()
-              << "\n";
+  if (r.exit_code == kExitDiverged) {
+    const int fish = r.summary.contains("failed_fish") ? r.summary["failed_fish"].get<int>() : 0;
+    std::cerr << "fishsim: simulation diverged: " << r.summary["failure"].get<std::string>() << "\n"
+              << "fishsim: " << fish::world::StableDtHint(world.value(), fish) << "\n";
+  }
   if (r.exit_code == 130) {
     std::cerr << "fishsim run: interrupted at t = " << r.summary["sim_time_s"].get<double>()
               << " s; the rows so far, summary.json and a checkpoint are written (--resume)\n";

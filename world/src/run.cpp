@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "fish/world/summary.h"
@@ -34,6 +35,28 @@ void WriteCheckpoint(const fs::path& dir, const World& world, std::uint64_t fing
 }
 
 }  // namespace
+
+std::string StableDtHint(const World& world, int fish) {
+  const config::ScenarioDef& sc = world.scenario();
+  // The failed fish's body: a swimmer's own fish file, or the scenario's (school fish too).
+  const sim::FishDef* def = &sc.fish;
+  std::string file = sc.fish_file;
+  if (fish >= 0 && static_cast<size_t>(fish) < sc.swimmers.size() &&
+      sc.swimmers[static_cast<size_t>(fish)].fish) {
+    def = sc.swimmers[static_cast<size_t>(fish)].fish.get();
+    file = sc.swimmers[static_cast<size_t>(fish)].fish_file;
+  }
+  std::ostringstream os;
+  os.precision(6);
+  const double dt = sc.simulation.dt_s;
+  os << "hint: this run's dt is " << dt << " s";
+  if (def->calibration)
+    os << "; its fish file states it stable up to dt = " << def->calibration->dt_s << " s ("
+       << def->calibration->water_model << " water, calibration.dt)";
+  os << "; try --set simulation.dt=" << dt / 4 << ", or measure the stable dt range of this body "
+     << "with `fishsim stable-dt" << (file.empty() ? "" : " --fish " + file) << "`";
+  return os.str();
+}
 
 bool WritesTrajectory(const World& world) {
   switch (world.scenario().output.trajectory) {

@@ -51,6 +51,11 @@ RunOutcome Run(World& world, const RunOptions& options);
 /// World::Create of the scenario, then Run.
 sim::Result<RunOutcome> RunScenario(const config::ScenarioDef& scenario, const RunOptions& options);
 
+/// A hint for a run whose fish `fish` (world index) failed its step: this run's dt (s), the
+/// stable dt its fish file states (calibration.dt, s) when it states one, and the command that
+/// measures the stable dt range of that body (fishsim stable-dt). One sentence, no newline.
+std::string StableDtHint(const World& world, int fish);
+
 /// Whether a run of this world writes trajectory.csv (output.trajectory; auto: up to
 /// config::kAutoTrajectoryFish fish).
 bool WritesTrajectory(const World& world);
