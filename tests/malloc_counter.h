@@ -13,19 +13,29 @@ void* __libc_calloc(std::size_t n, std::size_t size);
 void* __libc_realloc(void* p, std::size_t size);
 }
 
+// Under AddressSanitizer? GCC says so with __SANITIZE_ADDRESS__, clang (14) only through
+// __has_feature.
+#if defined(__SANITIZE_ADDRESS__)
+#define FISH_TESTING_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define FISH_TESTING_UNDER_ASAN 1
+#endif
+#endif
+
 namespace fish::testing {
 /// Heap allocations so far (malloc, calloc, realloc).
 inline std::atomic<long> g_allocations{0};
 /// Whether allocations are counted: not under AddressSanitizer, which owns malloc itself (tests
 /// of allocation skip there).
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(FISH_TESTING_UNDER_ASAN)
 inline constexpr bool kCountingAllocations = false;
 #else
 inline constexpr bool kCountingAllocations = true;
 #endif
 }  // namespace fish::testing
 
-#if !defined(__SANITIZE_ADDRESS__)
+#if !defined(FISH_TESTING_UNDER_ASAN)
 extern "C" {
 void* malloc(std::size_t size) {
   fish::testing::g_allocations.fetch_add(1, std::memory_order_relaxed);

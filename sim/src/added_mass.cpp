@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "fish/sim/result.h"
+#include "target_clones.h"
 
 namespace fish::sim {
 
@@ -121,11 +122,8 @@ namespace {
 
 }  // namespace
 
-__attribute__((target_clones("avx2", "default"))) bool WoodburyCorrect(const FishModel& model,
-                                                                       const ReactiveScratch& s,
-                                                                       double scale,
-                                                                       WoodburyScratch& w,
-                                                                       NodeMatrix& rhs) {
+FISH_TARGET_CLONES_AVX2 bool WoodburyCorrect(const FishModel& model, const ReactiveScratch& s,
+                                             double scale, WoodburyScratch& w, NodeMatrix& rhs) {
   const auto& terms = model.added_mass_terms;
   const int r = w.rank, n = model.num_nodes();
   const int stride = static_cast<int>(w.columns.cols());

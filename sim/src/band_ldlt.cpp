@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "fish/sim/result.h"
+#include "target_clones.h"
 
 namespace fish::sim {
 
@@ -132,8 +133,8 @@ void BandLdlt::Solve(NodeMatrix& rhs) const {
 
 // Compiled for AVX2 and for the baseline, chosen at run time: the same elementwise IEEE
 // operations in the same order (no contraction), so the same bits, in half the instructions.
-__attribute__((target_clones("avx2", "default"))) void BandLdlt::Solve(
-    double* rhs, int cols, const int* leading_chunks) const {
+FISH_TARGET_CLONES_AVX2 void BandLdlt::Solve(double* rhs, int cols,
+                                             const int* leading_chunks) const {
   FISH_ASSERT(cols >= 0 && cols % 4 == 0);
   SolveRows<0>(n_, w_, band_.data(), inverse_diagonal_.data(), first_column_.data(), rhs, cols / 4,
                leading_chunks);
