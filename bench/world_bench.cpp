@@ -6,10 +6,12 @@
 
 #include <benchmark/benchmark.h>
 #include <malloc.h>
+#include <sys/resource.h>
 
 #include <string>
 
 #include "fish/config/scenario.h"
+#include "fish/world/run.h"
 #include "fish/world/world.h"
 
 namespace {
@@ -94,6 +96,35 @@ void BM_BareStep(benchmark::State& state, const char* scenario) {
 }
 BENCHMARK_CAPTURE(BM_BareStep, tu, "tu_cruise.yaml")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_BareStep, lighthill, "cruise.yaml")->Unit(benchmark::kMicrosecond);
+
+// Peak resident memory of the process so far, kB.
+double PeakRssKb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_maxrss);
+}
+
+// Memory against simulated time (issue 14): a whole run of tu_zigzag.yaml (the library's Run,
+// no files) for arg seconds, 10 then 1000 (100x). peak_rss_kb is the process's peak after the
+// run, peak_rss_growth_kb how far the run raised it (0 once an earlier, shorter run set it):
+// streaming meters keep both flat.
+void BM_RunMemory(benchmark::State& state) {
+  auto sc = fish::config::LoadScenarioFile(
+                std::string(FISH_SOURCE_DIR) + "/config/scenarios/tu_zigzag.yaml",
+                {"simulation.duration=" + std::to_string(state.range(0))})
+                .value();
+  fish::world::RunOptions opt;
+  opt.out_dir.clear();
+  const double before = PeakRssKb();
+  for (auto _ : state) {
+    const auto r = fish::world::RunScenario(sc, opt);
+    if (!r.ok() || r.value().exit_code != 0) state.SkipWithError("the run failed");
+  }
+  state.counters["peak_rss_kb"] = PeakRssKb();
+  state.counters["peak_rss_growth_kb"] = PeakRssKb() - before;
+  state.counters["simulated_s"] = static_cast<double>(state.range(0));
+}
+BENCHMARK(BM_RunMemory)->Arg(10)->Arg(1000)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
