@@ -4,6 +4,7 @@ project(fishsim VERSION 0.1.0 LANGUAGES CXX)
 # Options. Benchmarks are off in the test build (docs/architecture.md section 1).
 option(FISH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FISH_BUILD_BENCH "Build the Google Benchmark target" OFF)
+option(FISH_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -20,6 +21,14 @@ if(FISH_SANITIZE)
   add_compile_options(-fsanitize=${FISH_SANITIZE} -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${FISH_SANITIZE})
+endif()
+# libFuzzer: every target gets the fuzzer's coverage instrumentation, so that one build serves
+# the fuzz targets and the sanitizer suite (tools/reliability.sh); fuzz/ links the fuzzer itself.
+if(FISH_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "FISH_BUILD_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # Warnings for first-party targets only (linked PRIVATE).
@@ -39,4 +48,7 @@ if(FISH_BUILD_TESTS)
 endif()
 if(FISH_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(FISH_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

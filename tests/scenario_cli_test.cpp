@@ -188,23 +188,26 @@ TEST_F(ScenarioCli, AKilledRunLeavesEveryFileWholeOrAbsent) {
       }
   }
   EXPECT_GE(killed, 3) << "most kills must land while the run is going";
-  // The rerun into the same folder, killed runs' leftovers and all.
-  const ExecResult rerun = Exec(run + " --set simulation.duration=1", dir_);
+  // The rerun into the same folder, killed runs' leftovers and all (41 s: checkpoints at 20 and
+  // 40 s even where the killed runs wrote none, as under the sanitizers).
+  const ExecResult rerun = Exec(run + " --set simulation.duration=41", dir_);
   ASSERT_EQ(rerun.status, 0) << rerun.err;
   std::string why;
   EXPECT_TRUE(CsvIsWhole(Slurp(out / "trajectory.csv"), &why)) << why;
   EXPECT_NE(Slurp(out / "summary.json").find("\"complete\": true"), std::string::npos);
   EXPECT_FALSE(fs::exists(out / "trajectory.csv.tmp"));
   EXPECT_FALSE(fs::exists(out / "summary.json.tmp"));
-  // A checkpoint the killed runs left resumes (it is whole, not only named so).
+  // The newest checkpoint in the folder (a killed run's when one got further) resumes: it is
+  // whole, not only named so. One more simulated second from its step (dt 2 ms).
   std::string last;
   for (const auto& e : fs::directory_iterator(out / "checkpoints"))
     if (e.path().extension() == ".txt") last = std::max(last, e.path().string());
   ASSERT_FALSE(last.empty());
-  const ExecResult resumed =
-      Exec("run " + scenario + " --out " + (dir_ / "resumed").string() + " --quiet --resume " +
-               last + " --set simulation.duration=300",
-           dir_);
+  const long step = std::stol(fs::path(last).stem().string().substr(5));
+  const ExecResult resumed = Exec(
+      "run " + scenario + " --out " + (dir_ / "resumed").string() + " --quiet --resume " + last +
+          " --set simulation.duration=" + std::to_string(static_cast<double>(step) * 0.002 + 1.0),
+      dir_);
   EXPECT_EQ(resumed.status, 0) << resumed.err;
 }
 

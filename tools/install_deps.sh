@@ -16,6 +16,7 @@ packages=(
   libglfw3-dev libimgui-dev  # fishsim view
   ffmpeg                 # fishsim render --video
   xvfb xauth             # the viewer's test (xvfb-run)
+  clang-14 libclang-rt-14-dev valgrind  # tools/reliability.sh: ASan, UBSan, libFuzzer, memcheck
 )
 missing=()
 for p in "${packages[@]}"; do
