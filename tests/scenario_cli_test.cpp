@@ -119,6 +119,22 @@ TEST_F(ScenarioCli, EveryShippedScenarioRuns) {
   EXPECT_EQ(count, 17);
 }
 
+// Everything after a trajectory's header whose t is at least t0.
+std::string RowsFrom(const std::string& csv, double t0) {
+  std::istringstream in(csv);
+  std::string line, out;
+  std::getline(in, line);
+  out = line + "\n";
+  while (std::getline(in, line))
+    if (std::stod(line.substr(0, line.find(','))) >= t0 - 1e-9) out += line + "\n";
+  return out;
+}
+
+std::string Field(const std::string& json, const std::string& key) {
+  const size_t at = json.find("\"" + key + "\": ");
+  return at == std::string::npos ? "" : json.substr(at, json.find('\n', at) - at);
+}
+
 // Ctrl-C stops a long run at a step boundary: exit 130 (143 for SIGTERM), the rows so far whole
 // and renamed into place, the summary interrupted, and a checkpoint that --resume continues.
 TEST_F(ScenarioCli, ASignalStopsTheRunCleanlyAndItResumes) {
@@ -138,16 +154,26 @@ TEST_F(ScenarioCli, ASignalStopsTheRunCleanlyAndItResumes) {
     const std::string csv = Slurp(out / "trajectory.csv");
     ASSERT_GT(csv.size(), 1000u);
     EXPECT_EQ(csv.back(), '\n');  // whole rows
-    // The checkpoint of the step reached: resumed for one more second it completes.
+    // The checkpoint of the step reached: resumed for one more second it completes, with the
+    // state hash and the rows of an uninterrupted run to the same end (bit-identical).
     std::string ckpt;
     for (const auto& e : fs::directory_iterator(out / "checkpoints")) ckpt = e.path().string();
     ASSERT_FALSE(ckpt.empty());
     const long step = std::stol(fs::path(ckpt).stem().string().substr(5));
-    const ExecResult resumed =
-        Exec("run " + scenario + " --out " + (out / "resumed").string() + " --quiet --resume " +
-                 ckpt + " --set simulation.duration=" + std::to_string(step * 0.002 + 1.0),
-             dir_);
-    EXPECT_EQ(resumed.status, 0) << resumed.err;
+    const double t_stop = static_cast<double>(step) * 0.002;
+    const std::string end = " --set simulation.duration=" + std::to_string(t_stop + 1.0);
+    const ExecResult resumed = Exec("run " + scenario + " --out " + (out / "resumed").string() +
+                                        " --quiet --resume " + ckpt + end,
+                                    dir_);
+    ASSERT_EQ(resumed.status, 0) << resumed.err;
+    const ExecResult whole =
+        Exec("run " + scenario + " --out " + (out / "whole").string() + " --quiet" + end, dir_);
+    ASSERT_EQ(whole.status, 0) << whole.err;
+    const std::string sr = Slurp(out / "resumed" / "summary.json");
+    EXPECT_FALSE(Field(sr, "state_hash").empty());
+    EXPECT_EQ(Field(sr, "state_hash"), Field(Slurp(out / "whole" / "summary.json"), "state_hash"));
+    EXPECT_EQ(RowsFrom(Slurp(out / "whole" / "trajectory.csv"), t_stop),
+              RowsFrom(Slurp(out / "resumed" / "trajectory.csv"), t_stop));
   }
 }
 
@@ -469,22 +495,6 @@ TEST_F(ScenarioCli, CompareExitStatuses) {
   EXPECT_EQ(Exec("compare " + e + " " + extra + " --ignore-extra-columns", dir_).status, 0);
   EXPECT_EQ(Exec("compare " + e + " " + extra_off + " --ignore-extra-columns", dir_).status, 1);
   EXPECT_EQ(Exec("compare " + e + " " + header + " --ignore-extra-columns", dir_).status, 2);
-}
-
-// Everything after a trajectory's header whose t is at least t0.
-std::string RowsFrom(const std::string& csv, double t0) {
-  std::istringstream in(csv);
-  std::string line, out;
-  std::getline(in, line);
-  out = line + "\n";
-  while (std::getline(in, line))
-    if (std::stod(line.substr(0, line.find(','))) >= t0 - 1e-9) out += line + "\n";
-  return out;
-}
-
-std::string Field(const std::string& json, const std::string& key) {
-  const size_t at = json.find("\"" + key + "\": ");
-  return at == std::string::npos ? "" : json.substr(at, json.find('\n', at) - at);
 }
 
 TEST_F(ScenarioCli, ResumeFromACheckpointIsBitIdentical) {
