@@ -118,3 +118,20 @@ add_test(NAME docs_links COMMAND ${FISH_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/docs_c
                                  ${CMAKE_SOURCE_DIR})
 add_test(NAME docs_commands COMMAND ${FISH_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/docs_check.sh
                                     ${CMAKE_SOURCE_DIR} $<TARGET_FILE:fishsim>)
+
+# Tuning (tune/): the optimizers on standard functions, tune files, fish tuning runs.
+add_executable(search_test search_test.cpp)
+target_link_libraries(search_test PRIVATE fish::tune GTest::gtest_main fish_warnings)
+gtest_discover_tests(search_test DISCOVERY_TIMEOUT 60)
+add_executable(tune_test tune_test.cpp)
+target_link_libraries(tune_test PRIVATE fish::tune GTest::gtest_main fish_warnings)
+target_compile_definitions(tune_test PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(tune_test DISCOVERY_TIMEOUT 60)
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(tune_cli_test tune_cli_test.cpp)
+target_link_libraries(tune_cli_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main fish_warnings)
+target_compile_definitions(tune_cli_test PRIVATE FISHSIM_EXE="$<TARGET_FILE:fishsim>"
+                                                 FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_include_directories(tune_cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_dependencies(tune_cli_test fishsim)
+gtest_discover_tests(tune_cli_test DISCOVERY_TIMEOUT 60)

@@ -13,6 +13,7 @@ add_executable(fishsim
   fishsim/cmd_run.cpp
   fishsim/cmd_gait_table.cpp
   fishsim/cmd_bench.cpp
+  fishsim/cmd_tune.cpp
   fishsim/cmd_compare.cpp
   fishsim/csv_compare.cpp
   fishsim/live_sim.cpp
@@ -26,7 +27,7 @@ add_executable(fishsim
   fishsim/cmd_view.cpp
 )
 target_include_directories(fishsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(fishsim PRIVATE fish::sim fish::config fish::world fish::render_gl CLI11::CLI11 nlohmann_json::nlohmann_json fish_warnings)
+target_link_libraries(fishsim PRIVATE fish::sim fish::config fish::world fish::tune fish::render_gl CLI11::CLI11 nlohmann_json::nlohmann_json fish_warnings)
 
 # The viewer: GLFW (only here) and Dear ImGui with its GLFW and OpenGL 3 backends.
 find_package(glfw3 3.3 REQUIRED)

@@ -9,6 +9,8 @@ packages=(
   libcli11-dev           # fishsim CLI
   nlohmann-json3-dev     # summary JSON (world, fishsim)
   libtbb-dev             # world: fish stepped on threads (oneTBB)
+  libpagmo-dev           # tune: CMA-ES (pagmo 2)
+  libnlopt-cxx-dev       # tune: Nelder-Mead, Sbplx (NLopt)
   libgtest-dev           # tests
   libbenchmark-dev       # bench
   libglm-dev libstb-dev  # render: matrices, PNG/JPEG

@@ -5,6 +5,7 @@
 #include "fish/config/scenario.h"
 #include "fish_yaml.h"
 #include "layout.h"
+#include "scenario_parse.h"
 #include "schedule_yaml.h"
 #include "swimmers_yaml.h"
 #include "yaml_doc.h"
@@ -293,9 +294,12 @@ void CheckLayout(const Doc& doc, const YAML::Node& root, const ScenarioDef& sc) 
   doc.Fail(KeyNode(root, sc.school ? "school" : "fish"), f.message);
 }
 
-ScenarioDef Parse(const std::string& path, const std::vector<std::string>& overrides) {
+ScenarioDef Parse(const std::string& path, const std::vector<std::string>& overrides,
+                  const std::string& key) {
   Doc doc(path);
   YAML::Node root = internal::LoadYamlFile(doc);
+  // A scenario held under a key of a bigger file (a tune file's inline scenario).
+  if (!key.empty()) root = internal::EmbeddedScenario(doc, root, key);
   if (!root.IsMap())
     doc.Fail(root,
              "a scenario must be a mapping with keys fish, simulation, water, controller, "
@@ -398,7 +402,13 @@ sim::Result<sim::FishDef> LoadFishFile(const std::string& path) {
 
 sim::Result<ScenarioDef> LoadScenarioFile(const std::string& path,
                                           const std::vector<std::string>& overrides) {
-  return Guard<ScenarioDef>(path, [&] { return Parse(path, overrides); });
+  return Guard<ScenarioDef>(path, [&] { return Parse(path, overrides, ""); });
+}
+
+sim::Result<ScenarioDef> internal::LoadEmbeddedScenario(const std::string& path,
+                                                        const std::string& key,
+                                                        const std::vector<std::string>& overrides) {
+  return Guard<ScenarioDef>(path, [&] { return Parse(path, overrides, key); });
 }
 
 sim::Result<FileKind> DetectFileKind(const std::string& path) {
