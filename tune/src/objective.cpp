@@ -93,6 +93,16 @@ std::string CheckPath(const nlohmann::ordered_json& skeleton, const std::string&
 
 }  // namespace
 
+std::vector<std::string> ReportFigures(const config::TuneDef& tune) {
+  std::vector<std::string> out = kReportFigures;
+  auto add = [&](const std::string& f) {
+    if (std::find(out.begin(), out.end(), f) == out.end()) out.push_back(f);
+  };
+  for (const config::TuneTermDef& t : tune.objective) add(t.figure);
+  for (const config::TuneConstraintDef& c : tune.constraints) add(c.figure);
+  return out;
+}
+
 std::optional<double> FigureValue(const nlohmann::ordered_json& summary, const std::string& path) {
   const nlohmann::ordered_json* cur = &summary;
   for (const std::string& key : Split(path)) {

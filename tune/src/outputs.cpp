@@ -93,9 +93,9 @@ nlohmann::ordered_json TuneReport(const TuneResult& r) {
     initial[t.parameters[i].path] = t.parameters[i].initial;
     if (best) params[t.parameters[i].path] = best->values[i];
   }
+  const std::vector<std::string> names = ReportFigures(t);
   if (best)
-    for (size_t k = 0; k < kReportFigures.size(); ++k)
-      figures[kReportFigures[k]] = JsonNum(best->figures[k]);
+    for (size_t k = 0; k < names.size(); ++k) figures[names[k]] = JsonNum(best->figures[k]);
   j["initial_parameters"] = initial;
   j["best_parameters"] = params;
   j["best_figures"] = figures;
@@ -130,7 +130,7 @@ std::string EvaluationsCsv(const TuneResult& r) {
   std::string s = "index,batch";
   for (const auto& p : r.tune.parameters) s += "," + p.path;
   s += ",objective,status,feasible,penalty";
-  for (const std::string& f : kReportFigures) s += "," + f;
+  for (const std::string& f : ReportFigures(r.tune)) s += "," + f;
   s += ",state_hash\n";
   for (size_t k = 0; k < r.evaluations.size(); ++k) {
     const Evaluation& e = r.evaluations[k];

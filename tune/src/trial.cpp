@@ -78,7 +78,8 @@ const char* TrialStatusName(TrialStatus s) {
 Trial RunTrial(const config::TuneDef& tune, const std::vector<double>& values) {
   Trial t;
   t.values = values;
-  t.figures.assign(kReportFigures.size(), std::numeric_limits<double>::quiet_NaN());
+  const std::vector<std::string> report = ReportFigures(tune);
+  t.figures.assign(report.size(), std::numeric_limits<double>::quiet_NaN());
   try {
     auto sc = config::LoadTuneScenario(tune, Overrides(tune.parameters, values));
     if (!sc.ok()) return Failed(tune, t, TrialStatus::kInvalid, sc.error().message);
@@ -87,8 +88,8 @@ Trial RunTrial(const config::TuneDef& tune, const std::vector<double>& values) {
     w.value().SetEnergyAudit(NeedsEnergy(tune));
     world::RunInfo info;
     const nlohmann::ordered_json s = RunWorld(w.value(), info);
-    for (size_t k = 0; k < kReportFigures.size(); ++k)
-      if (auto f = FigureValue(s, kReportFigures[k])) t.figures[k] = *f;
+    for (size_t k = 0; k < report.size(); ++k)
+      if (auto f = FigureValue(s, report[k])) t.figures[k] = *f;
     t.state_hash = s["state_hash"].get<std::string>();
     if (!info.complete) return Failed(tune, t, TrialStatus::kDiverged, info.failure);
     const Score score = ScoreSummary(tune, s);

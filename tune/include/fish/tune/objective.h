@@ -37,6 +37,10 @@ inline const std::vector<std::string> kReportFigures = {"mean_speed_bl_per_s",
                                                         "activation_rate",
                                                         "activation_accel"};
 
+/// The figures a tuning run reports for every trial: kReportFigures, then each figure the tune
+/// file scores that is not among them (turns.0.tail_beats, ...), in the file's order.
+std::vector<std::string> ReportFigures(const config::TuneDef& tune);
+
 /// The number at a dotted path of a summary ("turns.0.tail_beats"); nullopt when the path is
 /// absent, null or not a number (booleans read as 0 / 1).
 std::optional<double> FigureValue(const nlohmann::ordered_json& summary, const std::string& path);

@@ -24,7 +24,7 @@ nlohmann::ordered_json TuneReport(const TuneResult& result);
 sim::Result<std::string> TunedScenarioYaml(const TuneResult& result);
 
 /// evaluations.csv: index, batch, each parameter (by path), objective, status, feasible,
-/// penalty, kReportFigures, state_hash.
+/// penalty, ReportFigures (the scored ones after the standard ones), state_hash.
 std::string EvaluationsCsv(const TuneResult& result);
 
 /// Writes the three files into dir (created). Throws std::runtime_error (or a filesystem

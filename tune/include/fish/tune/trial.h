@@ -30,7 +30,7 @@ struct Trial {
   bool feasible = false;       ///< Every constraint held (false unless kOk).
   TrialStatus status = TrialStatus::kOk;  ///< How it ended.
   std::string failure;                    ///< Why it failed ("" for kOk).
-  std::vector<double> figures;            ///< kReportFigures' values (NaN when absent).
+  std::vector<double> figures;            ///< ReportFigures' values (NaN when absent).
   std::string state_hash;                 ///< The final state's hash (summary.json's).
 };
 
