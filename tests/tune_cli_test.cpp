@@ -1,10 +1,19 @@
-// fishsim tune through the real executable: a bad tune file exits 2 and writes nothing; a small
-// run writes its three files, and fishsim run takes tuned.yaml as it is.
+// fishsim tune, sweep and gait-table through the real executable: a bad tune file exits 2 and
+// writes nothing; a small run writes its files (convergence.png included), and fishsim run takes
+// tuned.yaml as it is; SIGINT stops a run with the best so far written; a sweep writes its rows
+// and plot; gait-table prints CSV and JSON.
 
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <chrono>
+#include <cstdint>
 #include <filesystem>
+#include <thread>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -30,6 +39,17 @@ fs::path WriteTune(const fs::path& dir, const std::string& parameters) {
                    << parameters << "objective:\n  - {maximize: mean_speed_bl_per_s}\n"
                    << "optimizer: {method: nelder-mead}\nbudget: 6\n";
   return p;
+}
+
+// The width and height in a PNG's IHDR (0, 0 when the bytes are not a PNG).
+std::pair<std::uint32_t, std::uint32_t> PngSize(const std::string& png) {
+  if (png.size() < 24 || png.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0) return {0, 0};
+  auto be = [&](size_t at) {
+    std::uint32_t v = 0;
+    for (size_t k = 0; k < 4; ++k) v = (v << 8) | static_cast<unsigned char>(png[at + k]);
+    return v;
+  };
+  return {be(16), be(20)};
 }
 
 TEST(TuneCli, ABadTuneFileExitsTwoWithOneMessageAndWritesNothing) {
@@ -61,6 +81,9 @@ TEST(TuneCli, ARunWritesItsFilesAndTunedYamlRuns) {
   EXPECT_EQ(report["seed"].get<int>(), 3);
   const std::string csv = fish::testing::Slurp(dir / "out" / "evaluations.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), evaluations + 1);
+  const auto size = PngSize(fish::testing::Slurp(dir / "out" / "convergence.png"));
+  EXPECT_EQ(size.first, 960u);
+  EXPECT_EQ(size.second, 600u);
   const auto run = Exec(
       "run " + (dir / "out" / "tuned.yaml").string() + " --quiet --out " + (dir / "run").string(),
       dir);
@@ -68,6 +91,105 @@ TEST(TuneCli, ARunWritesItsFilesAndTunedYamlRuns) {
   const auto summary = nlohmann::json::parse(fish::testing::Slurp(dir / "run" / "summary.json"));
   EXPECT_EQ(summary["mean_speed_bl_per_s"].get<double>(),
             report["best_figures"]["mean_speed_bl_per_s"].get<double>());
+}
+
+TEST(TuneCli, SigintStopsAfterTheBatchAndWritesTheBestSoFar) {
+  const fs::path dir = Scratch("sigint");
+  const fs::path tune = WriteTune(dir, "  - {path: schedule.0.speed, min: 0.2, max: 1}\n");
+  const fs::path err = dir / "stderr.txt";
+  // A budget it would take hours to spend; one trial per batch (Nelder-Mead).
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const std::string out = (dir / "out").string(), log = err.string();
+    if (!freopen(log.c_str(), "w", stderr) || !freopen("/dev/null", "w", stdout)) _exit(127);
+    execl(FISHSIM_EXE, FISHSIM_EXE, "tune", tune.c_str(), "--out", out.c_str(), "--budget",
+          "100000", "--threads", "1", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  ASSERT_GT(pid, 0);
+  // Wait for the progress line of the second batch, then interrupt.
+  const auto t0 = std::chrono::steady_clock::now();
+  while (fish::testing::Slurp(err).find("batch 2 ") == std::string::npos &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60))
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130) << fish::testing::Slurp(err);
+  const auto report = nlohmann::json::parse(fish::testing::Slurp(dir / "out" / "report.json"));
+  EXPECT_TRUE(report["interrupted"].get<bool>());
+  const int evaluations = report["evaluations"].get<int>();
+  EXPECT_GE(evaluations, 2);
+  EXPECT_LT(evaluations, 100000);
+  const std::string csv = fish::testing::Slurp(dir / "out" / "evaluations.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), evaluations + 1);
+  EXPECT_TRUE(fs::exists(dir / "out" / "tuned.yaml"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "convergence.png"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "report.json.tmp"));
+}
+
+const std::string kCruise = FISH_SOURCE_DIR "/config/scenarios/tu_cruise.yaml";
+
+TEST(SweepCli, AGridWritesOneRowPerRunAndAPlot) {
+  const fs::path dir = Scratch("sweep");
+  const auto t = Exec("sweep " + kCruise +
+                          " --vary schedule.0.speed=0.4,0.8 --vary controller.phase_lag_deg=60:120:60"
+                          " --set simulation.duration=1 --threads 2 --out " +
+                          (dir / "out").string(),
+                      dir);
+  ASSERT_EQ(t.status, 0) << t.err;
+  const std::string csv = fish::testing::Slurp(dir / "out" / "sweep.csv");
+  EXPECT_EQ(csv.rfind("index,schedule.0.speed,controller.phase_lag_deg,status,", 0), 0u) << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);  // 2 x 2 runs
+  EXPECT_NE(csv.find("\n3,0.8,120,ok,"), std::string::npos) << csv;
+  const auto j = nlohmann::json::parse(fish::testing::Slurp(dir / "out" / "sweep.json"));
+  ASSERT_EQ(j["runs"].size(), 4u);
+  EXPECT_EQ(j["runs"][1]["values"]["controller.phase_lag_deg"], "120");
+  EXPECT_EQ(j["runs"][1]["values"]["schedule.0.speed"], "0.4");
+  EXPECT_TRUE(j["runs"][3]["summary"]["mean_speed_bl_per_s"].is_number());
+  EXPECT_TRUE(j["runs"][3]["summary"]["effort"].is_number());
+  EXPECT_EQ(PngSize(fish::testing::Slurp(dir / "out" / "sweep.png")).first, 960u);
+}
+
+TEST(SweepCli, BadInputExitsTwoAndWritesNothing) {
+  const fs::path dir = Scratch("sweep_bad");
+  const std::string out = " --out " + (dir / "out").string();
+  auto t = Exec("sweep " + kCruise + " --vary schedule.0.speed=1:0:0.5" + out, dir);
+  EXPECT_EQ(t.status, 2);
+  EXPECT_EQ(t.err,
+            "fishsim sweep: --vary schedule.0.speed=1:0:0.5: STEP must be non-zero and lead from "
+            "START to STOP\n");
+  t = Exec("sweep " + kCruise + " --vary schedule.0.speed=0.5,1.5" + out, dir);
+  EXPECT_EQ(t.status, 2);
+  EXPECT_NE(t.err.find("schedule[0].speed must be in [0, 1] (got 1.5)"), std::string::npos)
+      << t.err;
+  t = Exec("sweep " + kCruise + " --vary schedule.0.speed=0.5 --plot mean_sped" + out, dir);
+  EXPECT_EQ(t.status, 2);
+  EXPECT_EQ(t.err.rfind("fishsim sweep: --plot mean_sped: not a summary figure", 0), 0u) << t.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(GaitTableCli, PrintsCsvAndJsonWithTheSummaryKeys) {
+  const fs::path dir = Scratch("gait");
+  const std::string args =
+      "gait-table " + kCruise + " --speeds 0.5,0.9 --set simulation.duration=1.5";
+  const auto csv = Exec(args + " --csv", dir);
+  ASSERT_EQ(csv.status, 0) << csv.err;
+  EXPECT_EQ(csv.out.rfind("speed_command,mean_speed_bl_per_s,tail_beat_frequency_hz,", 0), 0u)
+      << csv.out;
+  EXPECT_EQ(std::count(csv.out.begin(), csv.out.end(), '\n'), 3);
+  EXPECT_NE(csv.out.find("\n0.9,"), std::string::npos);
+  const auto json = Exec(args + " --json", dir);
+  ASSERT_EQ(json.status, 0) << json.err;
+  const auto j = nlohmann::json::parse(json.out);
+  ASSERT_EQ(j.size(), 2u);
+  EXPECT_EQ(j[1]["speed_command"].get<double>(), 0.9);
+  EXPECT_TRUE(j[1]["tail_beat_frequency_hz"].is_number());
+  // The same number in both (the CSV's is the shortest text that reads back exactly).
+  EXPECT_EQ(std::stod(csv.out.substr(csv.out.find("\n0.9,") + 5)),
+                   j[1]["mean_speed_bl_per_s"].get<double>());
+  EXPECT_EQ(Exec(args + " --csv --json", dir).status, 2);  // one format at a time
 }
 
 }  // namespace

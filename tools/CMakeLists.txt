@@ -14,6 +14,7 @@ add_executable(fishsim
   fishsim/cmd_gait_table.cpp
   fishsim/cmd_bench.cpp
   fishsim/cmd_tune.cpp
+  fishsim/cmd_sweep.cpp
   fishsim/cmd_compare.cpp
   fishsim/csv_compare.cpp
   fishsim/live_sim.cpp
@@ -22,6 +23,8 @@ add_executable(fishsim
   fishsim/display_options.cpp
   fishsim/fish_painter.cpp
   fishsim/video_writer.cpp
+  fishsim/plot_draw.cpp
+  fishsim/line_chart.cpp
   fishsim/trajectory_plot.cpp
   fishsim/cmd_render.cpp
   fishsim/cmd_view.cpp

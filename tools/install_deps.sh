@@ -11,6 +11,7 @@ packages=(
   libtbb-dev             # world: fish stepped on threads (oneTBB)
   libpagmo-dev           # tune: CMA-ES (pagmo 2)
   libnlopt-cxx-dev       # tune: Nelder-Mead, Sbplx (NLopt)
+  libopenmpi-dev openmpi-bin  # tune, sweep: trials over MPI ranks (optional in CMake; the tune_mpi test)
   libgtest-dev           # tests
   libbenchmark-dev       # bench
   libglm-dev libstb-dev  # render: matrices, PNG/JPEG

@@ -1,7 +1,10 @@
-// fishsim gait-table: the gait figures of a swim scenario over a range of speed commands.
+// fishsim gait-table: the gait figures of a swim scenario over a range of speed commands, as a
+// Markdown table (default), CSV (--csv) or JSON (--json).
 
+#include <charconv>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "fish/config/scenario.h"
@@ -9,17 +12,122 @@
 #include "fishsim/commands.h"
 
 namespace fishsim {
+namespace {
+
+// The table's figures: summary.json key and Markdown heading.
+struct Column {
+  const char* key;
+  const char* heading;
+  const char* format;
+};
+constexpr Column kColumns[] = {
+    {"mean_speed_bl_per_s", "speed (BL/s)", "%.3f"},
+    {"tail_beat_frequency_hz", "tail beat (Hz)", "%.2f"},
+    {"tail_beat_amplitude_bl", "amplitude (BL p-p)", "%.3f"},
+    {"stride_length_bl", "stride (BL/beat)", "%.3f"},
+    {"strouhal", "Strouhal", "%.2f"},
+    {"tail_excursion_bl", "excursion, world (BL p-p)", "%.3f"},
+    {"strouhal_world", "Strouhal, world", "%.2f"},
+    {"heading_change_deg", "heading change (deg)", "%.2f"},
+};
+
+// One speed command's row: its figures (null when absent), or why it diverged.
+struct Row {
+  double speed = 0;
+  std::string failure;  // "" when it ran to the end
+  nlohmann::ordered_json figures;
+  nlohmann::ordered_json steady_from_s;  // null: not steady
+};
+
+// A row's figure, or null when the row has none (it diverged).
+nlohmann::ordered_json Figure(const Row& r, const char* key) {
+  return r.figures.is_object() && r.figures.contains(key) ? r.figures.at(key)
+                                                          : nlohmann::ordered_json(nullptr);
+}
+
+std::string Num(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+void PrintMarkdown(const std::vector<Row>& rows) {
+  std::printf("| speed command |");
+  for (const Column& c : kColumns) std::printf(" %s |", c.heading);
+  std::printf(" steady from (s) |\n|---|");
+  for (size_t k = 0; k < std::size(kColumns); ++k) std::printf("---|");
+  std::printf("---|\n");
+  for (const Row& r : rows) {
+    if (!r.failure.empty()) {
+      std::printf("| %.2f | diverged: %s | | | | | | | | |\n", r.speed, r.failure.c_str());
+      continue;
+    }
+    std::printf("| %.2f |", r.speed);
+    for (const Column& c : kColumns) {
+      const nlohmann::ordered_json v = Figure(r, c.key);
+      if (v.is_number()) {
+        std::printf(" ");
+        std::printf(c.format, v.get<double>());
+        std::printf(" |");
+      } else {
+        std::printf(" |");
+      }
+    }
+    if (r.steady_from_s.is_null())
+      std::printf(" not steady |\n");
+    else
+      std::printf(" %.1f |\n", r.steady_from_s.get<double>());
+  }
+}
+
+// Numbers in shortest round-trip form; empty where absent.
+void PrintCsv(const std::vector<Row>& rows) {
+  std::printf("speed_command");
+  for (const Column& c : kColumns) std::printf(",%s", c.key);
+  std::printf(",steady_from_s,failure\n");
+  for (const Row& r : rows) {
+    std::printf("%s", Num(r.speed).c_str());
+    for (const Column& c : kColumns) {
+      const nlohmann::ordered_json v = Figure(r, c.key);
+      std::printf(",%s", v.is_number() ? Num(v.get<double>()).c_str() : "");
+    }
+    std::string failure = r.failure;
+    for (char& ch : failure)
+      if (ch == ',' || ch == '\n') ch = ';';
+    std::printf(",%s,%s\n",
+                r.steady_from_s.is_null() ? "" : Num(r.steady_from_s.get<double>()).c_str(),
+                failure.c_str());
+  }
+}
+
+void PrintJson(const std::vector<Row>& rows) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::array();
+  for (const Row& r : rows) {
+    nlohmann::ordered_json row{{"speed_command", r.speed}};
+    for (const Column& c : kColumns) row[c.key] = Figure(r, c.key);
+    row["steady_from_s"] = r.steady_from_s;
+    row["failure"] =
+        r.failure.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.failure);
+    j.push_back(row);
+  }
+  std::cout << j.dump(2) << "\n";
+}
+
+}  // namespace
 
 void RegisterGaitTable(CLI::App& app, int* exit_code) {
   auto* cmd = app.add_subcommand(
       "gait-table",
       "run a swim scenario once per speed command (overriding schedule.0.speed) and print a\n"
-      "Markdown table of steady-swimming speed, tail-beat frequency and amplitude (body frame),\n"
+      "table of steady-swimming speed, tail-beat frequency and amplitude (body frame),\n"
       "stride, Strouhal number, the tail's world-frame excursion and the Strouhal number from\n"
-      "it, the net heading change and when the gait settled (no files are written)");
+      "it, the net heading change and when the gait settled: Markdown, or CSV (--csv) or JSON\n"
+      "(--json) with summary.json's key names (no files are written)");
   auto* scenario = new std::string();
   auto* speeds = new std::vector<double>{0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0};
   auto* sets = new std::vector<std::string>();
+  auto* csv = new bool(false);
+  auto* json = new bool(false);
   cmd->add_option("SCENARIO", *scenario, "swim scenario whose schedule entry 0 is a swim")
       ->required();
   cmd->add_option("--speeds", *speeds, "speed commands, each in [0, 1] (comma-separated)")
@@ -27,6 +135,9 @@ void RegisterGaitTable(CLI::App& app, int* exit_code) {
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   cmd->add_option("--set", *sets, "override a value, KEY.PATH=VALUE, as for run")->take_all();
+  auto* csv_flag = cmd->add_flag("--csv", *csv, "print CSV (one row per speed command)");
+  cmd->add_flag("--json", *json, "print a JSON array (one object per speed command)")
+      ->excludes(csv_flag);
   cmd->callback([=] {
     // Check the scenario once before printing anything.
     {
@@ -45,11 +156,7 @@ void RegisterGaitTable(CLI::App& app, int* exit_code) {
         return;
       }
     }
-    std::printf(
-        "| speed command | speed (BL/s) | tail beat (Hz) | amplitude (BL p-p) | stride (BL/beat) | "
-        "Strouhal | excursion, world (BL p-p) | Strouhal, world | heading change (deg) | steady "
-        "from (s) |\n");
-    std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+    std::vector<Row> rows;
     for (double v : *speeds) {
       std::vector<std::string> all = *sets;
       std::ostringstream os;
@@ -72,22 +179,23 @@ void RegisterGaitTable(CLI::App& app, int* exit_code) {
       }
       const fish::world::RunOutcome& r = run.value();
       const auto& s = r.summary;
+      Row row;
+      row.speed = v;
       if (r.exit_code != 0) {
-        std::printf("| %.2f | diverged: %s | | | | | | | | |\n", v,
-                    s["failure"].get<std::string>().c_str());
+        row.failure = s["failure"].get<std::string>();
         *exit_code = kExitDiverged;
-        continue;
+      } else {
+        for (const Column& c : kColumns) row.figures[c.key] = s[c.key];
+        if (s["steady"].get<bool>()) row.steady_from_s = s["steady_window_s"][0];
       }
-      // The window's start, or "not steady" (the figures are then the last beats').
-      char steady[32] = "not steady";
-      if (s["steady"].get<bool>())
-        std::snprintf(steady, sizeof steady, "%.1f", s["steady_window_s"][0].get<double>());
-      std::printf("| %.2f | %.3f | %.2f | %.3f | %.3f | %.2f | %.3f | %.2f | %.2f | %s |\n", v,
-                  s["mean_speed_bl_per_s"].get<double>(), s["tail_beat_frequency_hz"].get<double>(),
-                  s["tail_beat_amplitude_bl"].get<double>(), s["stride_length_bl"].get<double>(),
-                  s["strouhal"].get<double>(), s["tail_excursion_bl"].get<double>(),
-                  s["strouhal_world"].get<double>(), s["heading_change_deg"].get<double>(), steady);
+      rows.push_back(row);
     }
+    if (*csv)
+      PrintCsv(rows);
+    else if (*json)
+      PrintJson(rows);
+    else
+      PrintMarkdown(rows);
   });
 }
 

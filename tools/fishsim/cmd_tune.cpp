@@ -2,17 +2,22 @@
 
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 
 #include "fish/config/tune_file.h"
 #include "fish/tune/outputs.h"
+#include "fish/tune/ranks.h"
 #include "fish/tune/tuner.h"
+#include "fish/world/world.h"
 #include "fishsim/commands.h"
+#include "fishsim/line_chart.h"
 
 namespace fishsim {
 namespace {
@@ -36,39 +41,83 @@ void ProgressLine(const fish::tune::BatchProgress& p) {
                p.batch, p.evaluations, p.budget, p.best_objective, p.evaluations_per_s);
 }
 
+// DIR/convergence.png: per batch, the best objective so far and the mean of the batch's trials
+// that ran, against the evaluations so far.
+fish::render::Image ConvergenceChart(const fish::tune::TuneResult& r) {
+  const nlohmann::ordered_json history = fish::tune::TuneReport(r)["history"];
+  ChartSeries mean{"batch mean (trials that ran)", {}, {}, SeriesColour(1)};
+  ChartSeries best{"best so far", {}, {}, SeriesColour(0)};
+  for (const auto& h : history) {
+    const double n = h["evaluations"].get<double>();
+    mean.x.push_back(n);
+    mean.y.push_back(h["mean"].is_null() ? NAN : h["mean"].get<double>());
+    best.x.push_back(n);
+    best.y.push_back(h["best"].get<double>());
+  }
+  ChartSpec spec;
+  spec.title = "fishsim tune " + r.tune.file + " (seed " + std::to_string(r.tune.seed) + ")";
+  spec.x_label = "evaluations";
+  spec.y_label = "objective (lower is better)";
+  spec.series = {mean, best};
+  return LineChart(spec);
+}
+
+// Every rank validates and searches; rank 0 alone prints and writes.
 int Tune(const TuneArgs& a) {
+  fish::tune::Ranks ranks;
+  auto say = [&](const std::string& msg) {
+    if (ranks.root()) std::cerr << msg << "\n";
+  };
+  if (auto ok = ranks.Check(); !ok.ok()) {
+    say("fishsim tune: " + ok.error().message);
+    return kExitBadInput;
+  }
   auto def = fish::config::LoadTuneFile(a.tune_file);
   if (!def.ok()) {
-    std::cerr << def.error().message << "\n";
+    say(def.error().message);
     return kExitBadInput;
   }
   if (auto ok = fish::tune::CheckTune(def.value()); !ok.ok()) {
-    std::cerr << ok.error().message << "\n";
+    say(ok.error().message);
     return kExitBadInput;
   }
   std::error_code ec;
   if (std::filesystem::exists(a.out, ec) && !std::filesystem::is_directory(a.out, ec)) {
-    std::cerr << "fishsim tune: --out " << a.out << ": exists and is not a folder\n";
+    say("fishsim tune: --out " + a.out + ": exists and is not a folder");
     return kExitBadInput;
   }
   fish::tune::TuneOptions opt;
   opt.budget = a.budget;
   opt.seed = a.seed;
   opt.threads = a.threads;
+  // Under MPI the ranks agree after each batch whether any was signalled.
+  std::atomic<bool> agreed_stop{false};
   opt.stop = &g_stop;
-  if (!a.quiet) opt.progress = ProgressLine;
+  if (ranks.size() > 1) {
+    opt.run_batch = fish::tune::RankedBatchRunner(ranks, def.value(), a.threads, &g_stop,
+                                                  &agreed_stop);
+    opt.stop = &agreed_stop;
+  }
+  if (!a.quiet && ranks.root()) opt.progress = ProgressLine;
   std::signal(SIGINT, OnTuneSignal);
   std::signal(SIGTERM, OnTuneSignal);
-  const fish::tune::TuneResult r = fish::tune::Tune(def.value(), opt);
+  fish::tune::TuneResult r = fish::tune::Tune(def.value(), opt);
+  if (ranks.size() > 1)
+    r.threads = ranks.size() * (a.threads > 0 ? a.threads : fish::world::HardwareThreads());
+  if (!ranks.root()) return r.search.stopped ? 130 : kExitOk;
   if (!a.quiet) std::fprintf(stderr, "\n");
   try {
     fish::tune::WriteTuneOutputs(r, a.out);
+    auto png = fish::render::WritePng(
+        (std::filesystem::path(a.out) / "convergence.png").string(), ConvergenceChart(r));
+    if (!png.ok()) throw std::runtime_error(png.error().message);
   } catch (const std::exception& e) {
     std::cerr << "fishsim tune: cannot write the output: " << e.what() << "\n";
     return kExitBadInput;
   }
   nlohmann::ordered_json report = fish::tune::TuneReport(r);
   report.erase("history");
+  report["ranks"] = ranks.size();
   std::cout << report.dump(2) << "\n";
   if (r.search.stopped) {
     std::cerr << "fishsim tune: interrupted after " << r.evaluations.size()
@@ -87,9 +136,11 @@ void RegisterTune(CLI::App& app, int* exit_code) {
       "(dotted --set paths with bounds), the objective (weighted summary figures, effort,\n"
       "constraints), the optimizer (CMA-ES from pagmo, Nelder-Mead or Sbplx from NLopt), the\n"
       "budget and the seed. Trials run in parallel; the result for a seed is bit-identical on\n"
-      "any number of threads. Writes DIR/tuned.yaml (runs as it is), DIR/evaluations.csv and\n"
-      "DIR/report.json, and prints the report. Exit 0 done, 2 bad input (nothing is written),\n"
-      "130 stopped by SIGINT/SIGTERM after a batch (the outputs hold the best so far).");
+      "any number of threads or MPI ranks (mpirun -np N fishsim tune ...: each batch spread\n"
+      "over the ranks, rank 0 writes). Writes DIR/tuned.yaml (runs as it is),\n"
+      "DIR/evaluations.csv, DIR/report.json and DIR/convergence.png, and prints the report.\n"
+      "Exit 0 done, 2 bad input (nothing is written), 130 stopped by SIGINT/SIGTERM after a\n"
+      "batch (the outputs hold the best so far).");
   auto a = std::make_shared<TuneArgs>();
   cmd->add_option("TUNE", a->tune_file, "tune file (.yaml)")->required();
   cmd->add_option("--out", a->out, "output folder (created)")->capture_default_str();

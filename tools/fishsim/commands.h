@@ -29,5 +29,6 @@ void RegisterRender(CLI::App& app, int* exit_code);
 void RegisterView(CLI::App& app, int* exit_code);
 void RegisterBench(CLI::App& app, int* exit_code);
 void RegisterTune(CLI::App& app, int* exit_code);
+void RegisterSweep(CLI::App& app, int* exit_code);
 
 }  // namespace fishsim

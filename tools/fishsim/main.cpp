@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   fishsim::RegisterView(app, &exit_code);
   fishsim::RegisterBench(app, &exit_code);
   fishsim::RegisterTune(app, &exit_code);
+  fishsim::RegisterSweep(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -40,21 +40,30 @@ nlohmann::ordered_json JsonNum(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
 }
 
-// Per batch: evaluations so far, best so far, the batch's mean.
+// Per batch: evaluations so far, best so far, the mean of the batch's trials that ran (the
+// failed ones' failure_objective would swamp it; null when none ran) and how many failed.
 nlohmann::ordered_json History(const TuneResult& r) {
   nlohmann::ordered_json h = nlohmann::ordered_json::array();
   double best = INFINITY, sum = 0;
-  int count = 0;
+  int count = 0, failed = 0;
   for (size_t k = 0; k < r.evaluations.size(); ++k) {
     const Evaluation& e = r.evaluations[k];
     best = std::min(best, e.trial.objective);
-    sum += e.trial.objective;
-    ++count;
+    if (e.trial.status == TrialStatus::kOk) {
+      sum += e.trial.objective;
+      ++count;
+    } else {
+      ++failed;
+    }
     if (k + 1 == r.evaluations.size() || r.evaluations[k + 1].batch != e.batch) {
-      h.push_back(
-          {{"batch", e.batch}, {"evaluations", k + 1}, {"best", best}, {"mean", sum / count}});
+      h.push_back({{"batch", e.batch},
+                   {"evaluations", k + 1},
+                   {"best", best},
+                   {"mean", count > 0 ? nlohmann::ordered_json(sum / count) : nullptr},
+                   {"failed", failed}});
       sum = 0;
       count = 0;
+      failed = 0;
     }
   }
   return h;

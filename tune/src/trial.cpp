@@ -37,8 +37,23 @@ Trial Failed(const config::TuneDef& tune, Trial t, TrialStatus status, std::stri
   return t;
 }
 
-// Steps the world to its end, feeding the effort meter; the summary with the effort figures.
-nlohmann::ordered_json RunWorld(world::World& w, world::RunInfo& info) {
+}  // namespace
+
+const char* TrialStatusName(TrialStatus s) {
+  switch (s) {
+    case TrialStatus::kOk:
+      return "ok";
+    case TrialStatus::kDiverged:
+      return "diverged";
+    case TrialStatus::kInvalid:
+      return "invalid";
+    case TrialStatus::kMissingFigure:
+      return "missing_figure";
+  }
+  return "?";
+}
+
+nlohmann::ordered_json RunWorldSummary(world::World& w, world::RunInfo& info) {
   const double dt = w.params().dt;
   const long long total = std::llround(w.scenario().simulation.duration_s / dt);
   EffortMeter effort(w.size(), dt);
@@ -59,22 +74,6 @@ nlohmann::ordered_json RunWorld(world::World& w, world::RunInfo& info) {
   return s;
 }
 
-}  // namespace
-
-const char* TrialStatusName(TrialStatus s) {
-  switch (s) {
-    case TrialStatus::kOk:
-      return "ok";
-    case TrialStatus::kDiverged:
-      return "diverged";
-    case TrialStatus::kInvalid:
-      return "invalid";
-    case TrialStatus::kMissingFigure:
-      return "missing_figure";
-  }
-  return "?";
-}
-
 Trial RunTrial(const config::TuneDef& tune, const std::vector<double>& values) {
   Trial t;
   t.values = values;
@@ -87,7 +86,7 @@ Trial RunTrial(const config::TuneDef& tune, const std::vector<double>& values) {
     if (!w.ok()) return Failed(tune, t, TrialStatus::kInvalid, w.error().message);
     w.value().SetEnergyAudit(NeedsEnergy(tune));
     world::RunInfo info;
-    const nlohmann::ordered_json s = RunWorld(w.value(), info);
+    const nlohmann::ordered_json s = RunWorldSummary(w.value(), info);
     for (size_t k = 0; k < report.size(); ++k)
       if (auto f = FigureValue(s, report[k])) t.figures[k] = *f;
     t.state_hash = s["state_hash"].get<std::string>();
@@ -105,23 +104,25 @@ Trial RunTrial(const config::TuneDef& tune, const std::vector<double>& values) {
   }
 }
 
+void ForEachJob(size_t n, int threads, const std::function<void(size_t)>& job) {
+  const int t = threads > 0 ? threads : tbb::info::default_concurrency();
+  if (t == 1 || n <= 1) {
+    for (size_t k = 0; k < n; ++k) job(k);
+    return;
+  }
+  // One task per job; each writes only its own slot, so the order of work does not matter.
+  tbb::task_arena arena(t);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1), [&](const tbb::blocked_range<size_t>& r) {
+      for (size_t k = r.begin(); k < r.end(); ++k) job(k);
+    });
+  });
+}
+
 std::vector<Trial> RunTrials(const config::TuneDef& tune,
                              const std::vector<std::vector<double>>& values, int threads) {
   std::vector<Trial> out(values.size());
-  const int n = threads > 0 ? threads : tbb::info::default_concurrency();
-  if (n == 1 || values.size() == 1) {
-    for (size_t k = 0; k < values.size(); ++k) out[k] = RunTrial(tune, values[k]);
-    return out;
-  }
-  // One trial per task; each writes only its own slot, so the order of work does not matter.
-  tbb::task_arena arena(n);
-  arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, values.size(), 1),
-                      [&](const tbb::blocked_range<size_t>& r) {
-                        for (size_t k = r.begin(); k < r.end(); ++k)
-                          out[k] = RunTrial(tune, values[k]);
-                      });
-  });
+  ForEachJob(values.size(), threads, [&](size_t k) { out[k] = RunTrial(tune, values[k]); });
   return out;
 }
 

@@ -4,10 +4,14 @@
 /// the world library (no files), scored. A trial that diverges, cannot be built or lacks a
 /// figure gets the tune file's failure_objective and says why; it never throws.
 
+#include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "fish/config/tune_file.h"
+#include "fish/world/summary.h"
+#include "fish/world/world.h"
 
 namespace fish::tune {
 
@@ -42,5 +46,22 @@ Trial RunTrial(const config::TuneDef& tune, const std::vector<double>& values);
 /// the results are in the batch's order and do not depend on the thread count.
 std::vector<Trial> RunTrials(const config::TuneDef& tune,
                              const std::vector<std::vector<double>>& values, int threads);
+
+/// A trial as bytes, for sending between MPI ranks: every field, doubles bit for bit (NaN
+/// figures included). DecodeTrial(EncodeTrial(t)) equals t exactly.
+std::string EncodeTrial(const Trial& trial);
+
+/// The trial of EncodeTrial's bytes. Throws std::runtime_error on bytes too short.
+Trial DecodeTrial(const std::string& bytes);
+
+/// Steps a world from its current step to the end of its scenario's duration, feeding the
+/// tuner's effort meter; returns the summary (summary.json's content) with the effort figures
+/// added. info says whether the run completed and why not. Thread-safe for distinct worlds.
+nlohmann::ordered_json RunWorldSummary(world::World& world, world::RunInfo& info);
+
+/// Calls job(k) for k in 0..n-1 on `threads` threads (0 = every core; oneTBB, one task per
+/// job). Each job must write only its own results, so the outcome does not depend on the
+/// thread count.
+void ForEachJob(size_t n, int threads, const std::function<void(size_t)>& job);
 
 }  // namespace fish::tune
