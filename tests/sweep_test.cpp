@@ -2,6 +2,8 @@
 // each refusal's message), the grid's order, a sweep's rows the same on 1 and 3 threads, and a
 // trial's exact round trip through EncodeTrial / DecodeTrial.
 
+#include "fish/tune/sweep.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +12,6 @@
 #include <string>
 
 #include "fish/tune/ranks.h"
-#include "fish/tune/sweep.h"
 #include "fish/tune/trial.h"
 
 namespace fish::tune {

@@ -4,7 +4,6 @@
 // and plot; gait-table prints CSV and JSON.
 
 #include <gtest/gtest.h>
-
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -13,9 +12,9 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
-#include <thread>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <thread>
 
 #include "exec_util.h"
 
@@ -133,11 +132,12 @@ const std::string kCruise = FISH_SOURCE_DIR "/config/scenarios/tu_cruise.yaml";
 
 TEST(SweepCli, AGridWritesOneRowPerRunAndAPlot) {
   const fs::path dir = Scratch("sweep");
-  const auto t = Exec("sweep " + kCruise +
-                          " --vary schedule.0.speed=0.4,0.8 --vary controller.phase_lag_deg=60:120:60"
-                          " --set simulation.duration=1 --threads 2 --out " +
-                          (dir / "out").string(),
-                      dir);
+  const auto t =
+      Exec("sweep " + kCruise +
+               " --vary schedule.0.speed=0.4,0.8 --vary controller.phase_lag_deg=60:120:60"
+               " --set simulation.duration=1 --threads 2 --out " +
+               (dir / "out").string(),
+           dir);
   ASSERT_EQ(t.status, 0) << t.err;
   const std::string csv = fish::testing::Slurp(dir / "out" / "sweep.csv");
   EXPECT_EQ(csv.rfind("index,schedule.0.speed,controller.phase_lag_deg,status,", 0), 0u) << csv;
@@ -188,7 +188,7 @@ TEST(GaitTableCli, PrintsCsvAndJsonWithTheSummaryKeys) {
   EXPECT_TRUE(j[1]["tail_beat_frequency_hz"].is_number());
   // The same number in both (the CSV's is the shortest text that reads back exactly).
   EXPECT_EQ(std::stod(csv.out.substr(csv.out.find("\n0.9,") + 5)),
-                   j[1]["mean_speed_bl_per_s"].get<double>());
+            j[1]["mean_speed_bl_per_s"].get<double>());
   EXPECT_EQ(Exec(args + " --csv --json", dir).status, 2);  // one format at a time
 }
 

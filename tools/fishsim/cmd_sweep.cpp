@@ -67,8 +67,7 @@ fish::render::Image SweepChart(const fish::tune::SweepDef& s,
     series.colour = SeriesColour(c);
     // Points of one curve share every axis but the first: index = i * curves + c.
     for (size_t a = 1; a < s.axes.size(); ++a)
-      series.label += (a > 1 ? ", " : "") + s.axes[a].key + "=" +
-                      s.axes[a].values[points[c][a]];
+      series.label += (a > 1 ? ", " : "") + s.axes[a].key + "=" + s.axes[a].values[points[c][a]];
     if (series.label.empty()) series.label = figure;
     for (size_t i = 0; i < per_curve; ++i) {
       const size_t k = i * curves + c;
@@ -172,7 +171,7 @@ void RegisterSweep(CLI::App& app, int* exit_code) {
   cmd->add_option("--out", a->out, "output folder (created)")->capture_default_str();
   cmd->add_option("--plot", a->plot, "the summary figure sweep.png plots")->capture_default_str();
   cmd->add_option("--threads", a->threads,
-                  "threads to run on (0 = every core); the files do not depend on it")
+                  "threads to run on, per MPI rank (0 = every core); the files do not depend on it")
       ->check(CLI::Range(0, 1024))
       ->default_str("0 (every core)");
   cmd->callback([a, exit_code] { *exit_code = Sweep(*a); });

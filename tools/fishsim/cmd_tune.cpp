@@ -94,8 +94,8 @@ int Tune(const TuneArgs& a) {
   std::atomic<bool> agreed_stop{false};
   opt.stop = &g_stop;
   if (ranks.size() > 1) {
-    opt.run_batch = fish::tune::RankedBatchRunner(ranks, def.value(), a.threads, &g_stop,
-                                                  &agreed_stop);
+    opt.run_batch =
+        fish::tune::RankedBatchRunner(ranks, def.value(), a.threads, &g_stop, &agreed_stop);
     opt.stop = &agreed_stop;
   }
   if (!a.quiet && ranks.root()) opt.progress = ProgressLine;
@@ -108,8 +108,8 @@ int Tune(const TuneArgs& a) {
   if (!a.quiet) std::fprintf(stderr, "\n");
   try {
     fish::tune::WriteTuneOutputs(r, a.out);
-    auto png = fish::render::WritePng(
-        (std::filesystem::path(a.out) / "convergence.png").string(), ConvergenceChart(r));
+    auto png = fish::render::WritePng((std::filesystem::path(a.out) / "convergence.png").string(),
+                                      ConvergenceChart(r));
     if (!png.ok()) throw std::runtime_error(png.error().message);
   } catch (const std::exception& e) {
     std::cerr << "fishsim tune: cannot write the output: " << e.what() << "\n";
@@ -148,7 +148,8 @@ void RegisterTune(CLI::App& app, int* exit_code) {
       ->check(CLI::Range(2, 10000000));
   cmd->add_option("--seed", a->seed, "seed of the search (replaces the file's seed)");
   cmd->add_option("--threads", a->threads,
-                  "threads to run trials on (0 = every core); the result does not depend on it")
+                  "threads to run trials on, per MPI rank (0 = every core); the result does not "
+                  "depend on it")
       ->check(CLI::Range(0, 1024))
       ->default_str("0 (every core)");
   cmd->add_flag("--quiet", a->quiet, "no progress line on stderr");

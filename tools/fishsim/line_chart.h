@@ -12,9 +12,9 @@ namespace fishsim {
 
 /// One curve: points joined in order (a non-finite y breaks the line), each marked by a dot.
 struct ChartSeries {
-  std::string label;      ///< Legend text.
-  std::vector<double> x;  ///< Abscissae, in the x axis's unit.
-  std::vector<double> y;  ///< Ordinates (same size), in the y axis's unit; NaN = no point.
+  std::string label;        ///< Legend text.
+  std::vector<double> x;    ///< Abscissae, in the x axis's unit.
+  std::vector<double> y;    ///< Ordinates (same size), in the y axis's unit; NaN = no point.
   Rgb colour{30, 90, 170};  ///< Line and dot colour.
 };
 

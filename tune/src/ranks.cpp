@@ -63,17 +63,18 @@ Ranks::~Ranks() {
 
 sim::Result<bool> Ranks::Check() const {
   if (!MpiBuilt() && launched_size_ > 1)
-    return sim::Error{"fishsim was built without MPI (no OpenMPI found by CMake), so under mpirun "
-                      "each of the " +
-                      std::to_string(launched_size_) +
-                      " processes would run the whole job; install libopenmpi-dev and rebuild, "
-                      "or run one process"};
+    return sim::Error{
+        "fishsim was built without MPI (no OpenMPI found by CMake), so under mpirun "
+        "each of the " +
+        std::to_string(launched_size_) +
+        " processes would run the whole job; install libopenmpi-dev and rebuild, "
+        "or run one process"};
   return true;
 }
 
 std::vector<std::string> Ranks::Spread(
-    size_t n, const std::function<std::vector<std::string>(const std::vector<size_t>&)>& run)
-    const {
+    size_t n,
+    const std::function<std::vector<std::string>(const std::vector<size_t>&)>& run) const {
   std::vector<size_t> mine;
   for (size_t k = static_cast<size_t>(rank_); k < n; k += static_cast<size_t>(size_))
     mine.push_back(k);
@@ -91,11 +92,10 @@ std::vector<std::string> Ranks::Spread(
   // Lengths per job, in job order: rank r owns jobs r, r + size, ...
   std::vector<int> count_of(static_cast<size_t>(size_)), offset_of(static_cast<size_t>(size_));
   for (int r = 0; r < size_; ++r)
-    count_of[static_cast<size_t>(r)] =
-        static_cast<int>(n > static_cast<size_t>(r)
-                             ? (n - static_cast<size_t>(r) + static_cast<size_t>(size_) - 1) /
-                                   static_cast<size_t>(size_)
-                             : 0);
+    count_of[static_cast<size_t>(r)] = static_cast<int>(
+        n > static_cast<size_t>(r) ? (n - static_cast<size_t>(r) + static_cast<size_t>(size_) - 1) /
+                                         static_cast<size_t>(size_)
+                                   : 0);
   for (int r = 1; r < size_; ++r)
     offset_of[static_cast<size_t>(r)] =
         offset_of[static_cast<size_t>(r - 1)] + count_of[static_cast<size_t>(r - 1)];
@@ -108,8 +108,8 @@ std::vector<std::string> Ranks::Spread(
   std::vector<int> bytes_of(static_cast<size_t>(size_), 0), bytes_at(static_cast<size_t>(size_));
   for (int r = 0; r < size_; ++r)
     for (int j = 0; j < count_of[static_cast<size_t>(r)]; ++j)
-      bytes_of[static_cast<size_t>(r)] += static_cast<int>(
-          lengths[static_cast<size_t>(offset_of[static_cast<size_t>(r)] + j)]);
+      bytes_of[static_cast<size_t>(r)] +=
+          static_cast<int>(lengths[static_cast<size_t>(offset_of[static_cast<size_t>(r)] + j)]);
   for (int r = 1; r < size_; ++r)
     bytes_at[static_cast<size_t>(r)] =
         bytes_at[static_cast<size_t>(r - 1)] + bytes_of[static_cast<size_t>(r - 1)];

@@ -50,9 +50,7 @@ void Flatten(const nlohmann::ordered_json& j, const std::string& prefix,
 }  // namespace
 
 sim::Result<SweepAxis> ParseVary(const std::string& text) {
-  auto bad = [&](const std::string& why) {
-    return sim::Error{"--vary " + text + ": " + why};
-  };
+  auto bad = [&](const std::string& why) { return sim::Error{"--vary " + text + ": " + why}; };
   const size_t eq = text.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
     return bad("expected KEY=V1,V2,... or KEY=START:STOP:STEP");
@@ -153,18 +151,17 @@ std::vector<SweepRun> RunSweep(const SweepDef& s, const Ranks& ranks, int thread
         std::vector<std::string> out(mine.size());
         ForEachJob(mine.size(), threads, [&](size_t j) {
           const SweepRun r = RunSweepPoint(s, PointOverrides(s, points[mine[j]]));
-          out[j] = nlohmann::ordered_json{{"status", r.status},
-                                          {"failure", r.failure},
-                                          {"summary", r.summary}}
-                       .dump();
+          out[j] =
+              nlohmann::ordered_json{
+                  {"status", r.status}, {"failure", r.failure}, {"summary", r.summary}}
+                  .dump();
         });
         return out;
       });
   std::vector<SweepRun> runs;
   for (const std::string& b : bytes) {
     const auto j = nlohmann::ordered_json::parse(b);
-    runs.push_back({j["status"].get<std::string>(), j["failure"].get<std::string>(),
-                    j["summary"]});
+    runs.push_back({j["status"].get<std::string>(), j["failure"].get<std::string>(), j["summary"]});
   }
   return runs;
 }

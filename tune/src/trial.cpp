@@ -113,9 +113,10 @@ void ForEachJob(size_t n, int threads, const std::function<void(size_t)>& job) {
   // One task per job; each writes only its own slot, so the order of work does not matter.
   tbb::task_arena arena(t);
   arena.execute([&] {
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1), [&](const tbb::blocked_range<size_t>& r) {
-      for (size_t k = r.begin(); k < r.end(); ++k) job(k);
-    });
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1),
+                      [&](const tbb::blocked_range<size_t>& r) {
+                        for (size_t k = r.begin(); k < r.end(); ++k) job(k);
+                      });
   });
 }
 

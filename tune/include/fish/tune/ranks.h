@@ -44,8 +44,8 @@ class Ranks {
   /// the results of the jobs `mine` (ascending) as bytes, in that order. Returns every job's
   /// bytes in job order, on every rank (a collective call: every rank must make it).
   std::vector<std::string> Spread(
-      size_t n, const std::function<std::vector<std::string>(const std::vector<size_t>&)>& run)
-      const;
+      size_t n,
+      const std::function<std::vector<std::string>(const std::vector<size_t>&)>& run) const;
 
   /// True on every rank when `flag` is true on any (a collective call).
   bool AnyOf(bool flag) const;
@@ -53,7 +53,7 @@ class Ranks {
  private:
   int rank_ = 0;
   int size_ = 1;
-  bool started_ = false;  // MPI_Init was called here
+  bool started_ = false;   // MPI_Init was called here
   bool launched_ = false;  // the environment names an MPI launcher
   int launched_size_ = 1;  // its world size
 };
