@@ -94,9 +94,15 @@ TEST(TuneCli, ARunWritesItsFilesAndTunedYamlRuns) {
 
 TEST(TuneCli, SigintStopsAfterTheBatchAndWritesTheBestSoFar) {
   const fs::path dir = Scratch("sigint");
-  const fs::path tune = WriteTune(dir, "  - {path: schedule.0.speed, min: 0.2, max: 1}\n");
+  // CMA-ES with restarts spends any budget (Nelder-Mead could converge and end on its own
+  // before the signal); 100000 trials of 2 s would take about 20 minutes here.
+  const fs::path tune = dir / "tune.yaml";
+  std::ofstream(tune) << "scenario: " FISH_SOURCE_DIR "/config/scenarios/tu_cruise.yaml\n"
+                      << "set: [simulation.duration=2]\nparameters:\n"
+                      << "  - {path: schedule.0.speed, min: 0.2, max: 1}\n"
+                      << "objective:\n  - {maximize: mean_speed_bl_per_s}\n"
+                      << "optimizer: {method: cmaes, population: 5, restarts: true}\n";
   const fs::path err = dir / "stderr.txt";
-  // A budget it would take hours to spend; one trial per batch (Nelder-Mead).
   const pid_t pid = fork();
   if (pid == 0) {
     const std::string out = (dir / "out").string(), log = err.string();
