@@ -378,7 +378,7 @@ TEST_F(ManyFish, MalformedDefinitionsAreRefusedAtTheirPlace) {
        "DIR/s.yaml:8:22: swimmers[0].position z must be in [-1e+09, 1e+09] (got 2e9)"},
       {"swimmers:\n  - {position: [0, 0, 0]}\n  - fish: missing.yaml\n",
        "DIR/s.yaml:9:11: swimmers[1].fish: fish file 'missing.yaml' not found (looked for "
-       "DIR/missing.yaml)"},
+       "DIR/missing.yaml and in the search path)"},
       {"swimmers:\n  - headng_deg: 30\n",
        "DIR/s.yaml:8:5: unknown key 'headng_deg' in swimmers[0] (did you mean 'heading_deg'?)"},
       {"swimmers:\n  - speed_delta: 2\n",

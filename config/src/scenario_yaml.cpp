@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "fish/config/scenario.h"
+#include "fish/config/search_path.h"
 #include "fish_yaml.h"
 #include "layout.h"
 #include "schedule_yaml.h"
@@ -293,8 +294,7 @@ void CheckLayout(const Doc& doc, const YAML::Node& root, const ScenarioDef& sc) 
   doc.Fail(KeyNode(root, sc.school ? "school" : "fish"), f.message);
 }
 
-ScenarioDef Parse(const std::string& path, const std::vector<std::string>& overrides) {
-  Doc doc(path);
+ScenarioDef Parse(Doc& doc, const std::vector<std::string>& overrides) {
   YAML::Node root = internal::LoadYamlFile(doc);
   if (!root.IsMap())
     doc.Fail(root,
@@ -321,14 +321,18 @@ ScenarioDef Parse(const std::string& path, const std::vector<std::string>& overr
     for (const auto& kv : root)
       if (kv.first.IsScalar() && kv.first.Scalar() == "fish") fish_node = kv.second;
     if (fish_node.IsDefined() && fish_node.IsScalar()) {
-      std::filesystem::path p(fish_node.Scalar());
-      if (p.is_relative()) p = std::filesystem::path(path).parent_path() / p;
-      sc.fish_file = p.lexically_normal().string();
+      // Relative to the file that wrote the key (a base scenario's own folder), then the
+      // search path (search_path.h).
+      const std::string folder = doc.FolderOf(fish_node);
+      const std::optional<std::string> found = FindDataFile(fish_node.Scalar(), folder);
+      if (!found)
+        doc.Fail(
+            fish_node,
+            "fish file '" + fish_node.Scalar() + "' not found (looked for " +
+                (std::filesystem::path(folder) / fish_node.Scalar()).lexically_normal().string() +
+                " and in the search path)");
+      sc.fish_file = *found;
       fish_doc = std::make_unique<Doc>(sc.fish_file);
-      std::error_code ec;
-      if (!std::filesystem::is_regular_file(p, ec))
-        doc.Fail(fish_node, "fish file '" + fish_node.Scalar() + "' not found (looked for " +
-                                sc.fish_file + ")");
       fish_root = internal::LoadYamlFile(*fish_doc);
     }
   }
@@ -387,23 +391,39 @@ sim::Result<T> Guard(const std::string& path, Fn&& fn) {
   }
 }
 
+// A file named on the command line: from the current folder, else the search path.
+std::string CommandLineFile(const std::string& path) {
+  return FindDataFile(path, "").value_or(path);
+}
+
 }  // namespace
 
 sim::Result<sim::FishDef> LoadFishFile(const std::string& path) {
   return Guard<sim::FishDef>(path, [&] {
-    Doc doc(path);
+    Doc doc(CommandLineFile(path));
     return internal::ParseFish(doc, internal::LoadYamlFile(doc));
   });
 }
 
 sim::Result<ScenarioDef> LoadScenarioFile(const std::string& path,
                                           const std::vector<std::string>& overrides) {
-  return Guard<ScenarioDef>(path, [&] { return Parse(path, overrides); });
+  return Guard<ScenarioDef>(path, [&] {
+    Doc doc(CommandLineFile(path));
+    return Parse(doc, overrides);
+  });
+}
+
+sim::Result<ScenarioDef> LoadScenarioText(const std::string& yaml, const std::string& name,
+                                          const std::vector<std::string>& overrides) {
+  return Guard<ScenarioDef>(name, [&] {
+    Doc doc(name, yaml);
+    return Parse(doc, overrides);
+  });
 }
 
 sim::Result<FileKind> DetectFileKind(const std::string& path) {
   return Guard<FileKind>(path, [&] {
-    Doc doc(path);
+    Doc doc(CommandLineFile(path));
     const YAML::Node root = internal::LoadYamlFile(doc);
     if (root.IsMap())
       for (const auto& kv : root)

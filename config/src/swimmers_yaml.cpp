@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "fish/config/search_path.h"
 #include "fish_yaml.h"
 #include "schedule_yaml.h"
 
@@ -46,16 +47,17 @@ void ParseSwimmerFish(const Doc& doc, const YAML::Node& node, const std::string&
     return;
   }
   const std::string written = ReadString(doc, node, what + " (a fish file path or a mapping)");
-  fs::path p(written);
-  if (p.is_relative()) p = fs::path(doc.file()).parent_path() / p;
-  swimmer.fish_file = p.lexically_normal().string();
-  std::error_code ec;
-  if (!fs::is_regular_file(p, ec))
+  const std::string folder = doc.FolderOf(node);
+  const std::optional<std::string> found = FindDataFile(written, folder);
+  if (!found)
     doc.Fail(node, what + ": fish file '" + written + "' not found (looked for " +
-                       swimmer.fish_file + ")");
+                       (fs::path(folder) / written).lexically_normal().string() +
+                       " and in the search path)");
+  swimmer.fish_file = *found;
+  const fs::path p(*found);
   std::shared_ptr<const sim::FishDef>& fish = loaded[SharingKey(p)];
   if (!fish) {
-    const Doc fish_doc(swimmer.fish_file);
+    Doc fish_doc(swimmer.fish_file);
     fish = std::make_shared<const sim::FishDef>(ParseFish(fish_doc, LoadYamlFile(fish_doc)));
   }
   swimmer.fish = fish;

@@ -25,10 +25,38 @@ size_t Distance(const std::string& a, const std::string& b) {
 
 }  // namespace
 
+void Doc::AddOrigin(const YAML::Node& node, const Doc& from) {
+  origins_.emplace_back(node, from.FileOf(node));
+  if (node.IsMap())
+    for (const auto& kv : node) {
+      AddOrigin(kv.first, from);
+      AddOrigin(kv.second, from);
+    }
+  if (node.IsSequence())
+    for (const auto& item : node) AddOrigin(item, from);
+}
+
+const std::string& Doc::FileOf(const YAML::Node& node) const {
+  for (const auto& [n, file] : origins_)
+    if (n.is(node)) return file;
+  return file_;
+}
+
+std::string Doc::FolderOf(const YAML::Node& node) const {
+  for (const auto& [n, file] : origins_)
+    if (n.is(node)) return std::filesystem::path(file).parent_path().string();
+  return Folder();
+}
+
 void Doc::Fail(const YAML::Node& node, const std::string& message) const {
   for (const auto& [n, text] : overrides_)
     if (n.is(node)) throw ConfigError("--set " + text + ": " + message);
-  FailAt(node.Mark(), message);
+  const YAML::Mark mark = node.Mark();
+  const std::string& file = FileOf(node);
+  if (mark.is_null()) throw ConfigError(file + ": " + message);
+  std::ostringstream os;
+  os << file << ":" << (mark.line + 1) << ":" << (mark.column + 1) << ": " << message;
+  throw ConfigError(os.str());
 }
 
 void Doc::FailAt(const YAML::Mark& mark, const std::string& message) const {
@@ -220,7 +248,21 @@ std::string Num(double v) {
   return std::string(buf, r.ptr);
 }
 
-YAML::Node LoadYamlFile(const Doc& doc) {
+std::string Doc::Folder() const {
+  if (text_) return "";
+  return std::filesystem::path(file_).parent_path().string();
+}
+
+YAML::Node LoadYamlTree(const Doc& doc) {
+  if (doc.text()) {
+    try {
+      YAML::Node root = YAML::Load(*doc.text());
+      if (!root.IsDefined() || root.IsNull()) throw ConfigError(doc.file() + ": it is empty");
+      return root;
+    } catch (const YAML::ParserException& e) {
+      doc.FailAt(e.mark, "YAML syntax error: " + e.msg);
+    }
+  }
   std::error_code ec;
   if (!std::filesystem::is_regular_file(doc.file(), ec))
     throw ConfigError(doc.file() + ": not a readable file (does it exist?)");

@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -21,7 +22,14 @@ struct ConfigError : std::runtime_error {
 class Doc {
  public:
   explicit Doc(std::string file) : file_(std::move(file)) {}
+  /// A document held in memory (a Python dict as YAML): `name` is what messages call it, and
+  /// relative file names in it are resolved from the current folder.
+  Doc(std::string name, std::string text) : file_(std::move(name)), text_(std::move(text)) {}
   const std::string& file() const { return file_; }
+  /// The folder relative file names are resolved from: the file's ("" = the current folder).
+  std::string Folder() const;
+  /// The in-memory text, when the doc is not a file.
+  const std::optional<std::string>& text() const { return text_; }
   /// Remembers that node and everything below it came from the override text (for messages).
   void AddOverride(const YAML::Node& node, const std::string& text) {
     overrides_.emplace_back(node, text);
@@ -33,6 +41,14 @@ class Doc {
     if (node.IsSequence())
       for (const auto& item : node) AddOverride(item, text);
   }
+  /// Remembers that node and everything below it came from `file` (a base file, base_yaml.cpp),
+  /// so that messages about them name that file; `from` says where each node of the base came
+  /// from in turn (its own bases).
+  void AddOrigin(const YAML::Node& node, const Doc& from);
+  /// The file a node was written in: this doc's file, or the base file it came from.
+  const std::string& FileOf(const YAML::Node& node) const;
+  /// The folder relative file names written at node are resolved from (FileOf's folder).
+  std::string FolderOf(const YAML::Node& node) const;
   /// "FILE:LINE:COL: message" at node (1-based), or "--set K=V: message".
   [[noreturn]] void Fail(const YAML::Node& node, const std::string& message) const;
   /// "FILE:LINE:COL: message" at a mark.
@@ -40,7 +56,9 @@ class Doc {
 
  private:
   std::string file_;
+  std::optional<std::string> text_;
   std::vector<std::pair<YAML::Node, std::string>> overrides_;
+  std::vector<std::pair<YAML::Node, std::string>> origins_;  // nodes of base files
 };
 
 /// A mapping whose keys are checked: duplicates on construction, unknown keys by Done().
@@ -94,8 +112,12 @@ void RequireSequence(const Doc& doc, const YAML::Node& node, const std::string& 
 /// The shortest text that reads back as exactly v (std::to_chars), for emitting numbers.
 std::string Num(double v);
 
-/// Loads a file's YAML; syntax errors and unreadable files become FILE:LINE:COL errors.
-YAML::Node LoadYamlFile(const Doc& doc);
+/// Loads a file's YAML; syntax errors and unreadable files become FILE:LINE:COL errors. A
+/// top-level `base: FILE` is resolved (base_yaml.cpp): the result is the base's tree with this
+/// file's keys laid over it, and the doc remembers which nodes came from which file.
+YAML::Node LoadYamlFile(Doc& doc);
+/// One file's (or in-memory doc's) YAML as written, `base` not resolved.
+YAML::Node LoadYamlTree(const Doc& doc);
 
 /// Applies one override, already split into path and value, to the tree rooted at root (a
 /// fish-file override arrives with its leading "fish" removed); text is the whole --set text.

@@ -131,13 +131,21 @@ struct ScenarioDef {
 sim::Result<std::vector<SwimmerDef>> LayOutSwimmers(const ScenarioDef& scenario);
 
 /// Loads and validates a fish file. The body is also built (BuildModel) so that a bad body is
-/// reported against the file.
+/// reported against the file. A relative path not found from the current folder is looked for
+/// in the search path (search_path.h); so are the files that fish and scenario files name
+/// (`fish:`, `base:`, a swimmer's `fish:`), first from the folder of the file naming them.
 sim::Result<sim::FishDef> LoadFishFile(const std::string& path);
 
 /// Loads and validates a scenario file, applying overrides "key.path=value" (list indices as
 /// numbers: "schedule.1.angle=45"; "fish.classes.cross.stiffness=40" reaches into the fish file)
 /// before validation, so an override is checked exactly like the file.
 sim::Result<ScenarioDef> LoadScenarioFile(const std::string& path,
+                                          const std::vector<std::string>& overrides = {});
+
+/// LoadScenarioFile of a scenario held in memory (YAML text; JSON is YAML): `name` is what its
+/// messages call it ("NAME:LINE:COL: ..."), and relative file names in it are taken from the
+/// current folder, then the search path (search_path.h).
+sim::Result<ScenarioDef> LoadScenarioText(const std::string& yaml, const std::string& name,
                                           const std::vector<std::string>& overrides = {});
 
 /// What a YAML file holds.

@@ -1,0 +1,143 @@
+// `base:` in fish and scenario files, and the search path (config/src/base_yaml.cpp,
+// config/src/search_path.cpp; docs/scenarios.md, Starting from another file).
+
+#include <gtest/gtest.h>
+#include <stdlib.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "fish/config/scenario.h"
+#include "fish/config/search_path.h"
+
+namespace fish::config {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kRoot = FISH_SOURCE_DIR;
+
+class BaseYaml : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(::testing::TempDir()) /
+           ("base_yaml_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "sub");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Write(const std::string& name, const std::string& text) {
+    const fs::path p = dir_ / name;
+    std::ofstream(p) << text;
+    return p.string();
+  }
+  // The error of loading path, with the scratch folder written as DIR.
+  std::string ErrorOf(const std::string& path) {
+    auto r = LoadScenarioFile(path);
+    EXPECT_FALSE(r.ok());
+    if (r.ok()) return "";
+    std::string m = r.error().message;
+    for (size_t at; (at = m.find(dir_.string())) != std::string::npos;)
+      m.replace(at, dir_.string().size(), "DIR");
+    return m;
+  }
+  fs::path dir_;
+};
+
+TEST_F(BaseYaml, AScenarioWithABaseEqualsTheBaseWithItsKeysOverridden) {
+  const std::string cruise = (kRoot / "config/scenarios/cruise.yaml").string();
+  // Only what differs: a mapping merges key by key (dt and integrator stay the base's).
+  const std::string mine =
+      Write("mine.yaml",
+            "base: " + cruise + "\nsimulation: {duration: 2}\ncontroller: {phase_lag_deg: 90}\n");
+  auto a = LoadScenarioFile(mine);
+  ASSERT_TRUE(a.ok()) << a.error().message;
+  auto b = LoadScenarioFile(cruise, {"simulation.duration=2", "controller.phase_lag_deg=90"});
+  ASSERT_TRUE(b.ok()) << b.error().message;
+  EXPECT_EQ(ScenarioToYaml(a.value()), ScenarioToYaml(b.value()));
+  // The base's fish file was taken from the base's folder, not from this file's.
+  EXPECT_EQ(fs::weakly_canonical(a.value().fish_file),
+            fs::weakly_canonical(kRoot / "config/fish/tu_lighthill.yaml"));
+}
+
+TEST_F(BaseYaml, ABaseIsResolvedRelativeToTheFileAndListsReplaceTheBasesLists) {
+  Write("sub/parent.yaml", "base: " + (kRoot / "config/scenarios/turn_left.yaml").string() + "\n");
+  const std::string child = Write(
+      "child.yaml", "base: sub/parent.yaml\nschedule:\n  - {at: 0, action: swim, speed: 0.3}\n");
+  auto r = LoadScenarioFile(child);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  ASSERT_EQ(r.value().schedule.size(), 1u);  // the turn of turn_left.yaml is gone
+  EXPECT_EQ(r.value().schedule[0].speed, 0.3);
+  EXPECT_EQ(r.value().controller.turn_frequency_hz, 5.0);  // kept from two files up
+}
+
+TEST_F(BaseYaml, AFishFileWithABaseChangesOnlyWhatItWrites) {
+  const std::string fish =
+      Write("stiff.yaml", "base: " + (kRoot / "config/fish/tu_lighthill.yaml").string() +
+                              "\nname: stiff\nclasses: {cross: {stiffness: 40}}\n");
+  auto a = LoadFishFile(fish);
+  ASSERT_TRUE(a.ok()) << a.error().message;
+  auto b = LoadFishFile((kRoot / "config/fish/tu_lighthill.yaml").string());
+  ASSERT_TRUE(b.ok());
+  // The same as the base with the two values changed, and nothing else.
+  sim::FishDef expected = b.value();
+  expected.name = "stiff";
+  auto& cross = expected.class_constants[static_cast<int>(sim::UnitClass::kCross)];
+  ASSERT_NE(cross.stiffness, 40.0);
+  cross.stiffness = 40.0;
+  EXPECT_EQ(FishToYaml(a.value()), FishToYaml(expected));
+}
+
+TEST_F(BaseYaml, ACycleIsRefusedWithTheChainNamed) {
+  Write("a.yaml", "base: b.yaml\n");
+  Write("b.yaml", "base: c.yaml\n");
+  Write("c.yaml", "base: a.yaml\n");
+  EXPECT_EQ(ErrorOf((dir_ / "a.yaml").string()),
+            "DIR/c.yaml:1:7: base files form a cycle: DIR/a.yaml -> DIR/b.yaml -> DIR/c.yaml -> "
+            "DIR/a.yaml");
+  Write("self.yaml", "base: self.yaml\n");
+  EXPECT_EQ(ErrorOf((dir_ / "self.yaml").string()),
+            "DIR/self.yaml:1:7: base files form a cycle: DIR/self.yaml -> DIR/self.yaml");
+}
+
+TEST_F(BaseYaml, AnErrorKeepsTheFileAndPositionItWasWrittenAt) {
+  Write("sub/bad_base.yaml",
+        "base: " + (kRoot / "config/scenarios/cruise.yaml").string() + "\nsimulation:\n  dt: -1\n");
+  const std::string child = Write("child.yaml", "base: sub/bad_base.yaml\noutput: {every: 20}\n");
+  EXPECT_EQ(ErrorOf(child),
+            "DIR/sub/bad_base.yaml:3:7: simulation.dt (s) must be in (0, 10] (got -1)");
+  const std::string typo =
+      Write("typo.yaml", "base: sub/bad_base.yaml\nsimulation: {dt: 0.001}\noutptu: {}\n");
+  EXPECT_EQ(ErrorOf(typo),
+            "DIR/typo.yaml:3:1: unknown key 'outptu' in scenario (did you mean 'output'?)");
+  const std::string missing = Write("missing.yaml", "base: nowhere.yaml\n");
+  EXPECT_EQ(ErrorOf(missing),
+            "DIR/missing.yaml:1:7: base file 'nowhere.yaml' not found (looked for "
+            "DIR/nowhere.yaml and in the search path)");
+}
+
+TEST_F(BaseYaml, RelativeFilesNotNextToTheFileAreFoundInTheSearchPath) {
+  fs::create_directories(dir_ / "data" / "fish");
+  fs::copy_file(kRoot / "config/fish/tu_lighthill.yaml", dir_ / "data/fish/mine.yaml");
+  const std::string sc =
+      Write("sub/s.yaml", "base: " + (kRoot / "config/scenarios/cruise.yaml").string() +
+                              "\nfish: fish/mine.yaml\n");
+  const std::string env = (dir_ / "nowhere").string() + ":" + (dir_ / "data").string();
+  ::setenv("FISHSIM_PATH", env.c_str(), 1);
+  auto r = LoadScenarioFile(sc);
+  const std::vector<std::string> path = SearchPath();
+  ::unsetenv("FISHSIM_PATH");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_EQ(r.value().fish_file, (dir_ / "data/fish/mine.yaml").string());
+  ASSERT_FALSE(path.empty());
+  EXPECT_EQ(path.front(), (dir_ / "data").string());  // folders that do not exist are left out
+  // Without FISHSIM_PATH, the file is not found, and the message says where it looked.
+  EXPECT_EQ(ErrorOf(sc),
+            "DIR/sub/s.yaml:2:7: fish file 'fish/mine.yaml' not found (looked for "
+            "DIR/sub/fish/mine.yaml and in the search path)");
+}
+
+}  // namespace
+}  // namespace fish::config
