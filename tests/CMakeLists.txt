@@ -118,3 +118,18 @@ add_test(NAME docs_links COMMAND ${FISH_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/docs_c
                                  ${CMAKE_SOURCE_DIR})
 add_test(NAME docs_commands COMMAND ${FISH_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/docs_check.sh
                                     ${CMAKE_SOURCE_DIR} $<TARGET_FILE:fishsim>)
+
+# base: in fish and scenario files, and the search path (config/src/base_yaml.cpp).
+add_executable(base_yaml_test base_yaml_test.cpp)
+target_link_libraries(base_yaml_test PRIVATE fish::config GTest::gtest_main fish_warnings)
+target_compile_definitions(base_yaml_test PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(base_yaml_test DISCOVERY_TIMEOUT 60)
+
+# fishsim init: every kind's scenario runs as it is.
+add_executable(init_cli_test init_cli_test.cpp)
+target_link_libraries(init_cli_test PRIVATE GTest::gtest_main fish_warnings)
+target_compile_definitions(init_cli_test PRIVATE FISHSIM_EXE="$<TARGET_FILE:fishsim>")
+target_include_directories(init_cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_dependencies(init_cli_test fishsim)
+gtest_discover_tests(init_cli_test DISCOVERY_TIMEOUT 60)
+

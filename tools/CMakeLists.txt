@@ -24,6 +24,8 @@ add_executable(fishsim
   fishsim/trajectory_plot.cpp
   fishsim/cmd_render.cpp
   fishsim/cmd_view.cpp
+  fishsim/cmd_init.cpp
+  fishsim/scenario_templates.cpp
 )
 target_include_directories(fishsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(fishsim PRIVATE fish::sim fish::config fish::world fish::render_gl CLI11::CLI11 nlohmann_json::nlohmann_json fish_warnings)

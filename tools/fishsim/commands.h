@@ -28,5 +28,6 @@ void RegisterCompare(CLI::App& app, int* exit_code);
 void RegisterRender(CLI::App& app, int* exit_code);
 void RegisterView(CLI::App& app, int* exit_code);
 void RegisterBench(CLI::App& app, int* exit_code);
+void RegisterInit(CLI::App& app, int* exit_code);
 
 }  // namespace fishsim

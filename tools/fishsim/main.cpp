@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   fishsim::RegisterRender(app, &exit_code);
   fishsim::RegisterView(app, &exit_code);
   fishsim::RegisterBench(app, &exit_code);
+  fishsim::RegisterInit(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,113 @@
+#include "fishsim/scenario_templates.h"
+
+#include <map>
+
+namespace fishsim {
+namespace {
+
+// The parts every kind shares: the fish, time, water, controller and fins of cruise.yaml.
+const char* const kHeadTop =
+    R"(# Every key, unit, range and default: docs/scenarios.md. Run it with `fishsim run FILE`,
+# change a value for one run with `--set KEY.PATH=VALUE` (for example --set schedule.0.speed=0.8).
+#
+# The fish: the shipped Tu & Terzopoulos body tuned for Lighthill's water, 26 length units long.
+# A relative path is taken from this file's folder, then from the search path (FISHSIM_PATH, the
+# installed share/fishsim, docs/install.md). Or start from another scenario with
+# `base: OTHER.yaml` and keep only the keys that differ.
+fish: fish/tu_lighthill.yaml
+simulation:
+  dt: 0.00025               # time step, s (0.5 ms still runs this fish; 1 ms diverges)
+)";  // then the duration line (Make)
+
+const char* const kHeadRest = R"(  integrator: semi-implicit # Tu's scheme; or symplectic
+water:
+  model: lighthill          # tu (Tu's face law), lighthill (+ reactive added mass), taylor
+  viscosity: 0.02           # mu of the face law, mass / length^3
+  added_mass_beta: 0.5      # 3-D correction of the added mass, [0, 1]
+  density: 0                # mass / length^3; 0 = neutrally buoyant
+  current: [0, 0, 0]        # uniform water velocity, length / s
+controller:
+  phase_lag_deg: 110        # lag of the back segment behind the middle one, degrees
+  # speed command -> [speed, tail-beat frequency Hz, peak activation], interpolated linearly
+  swim_map: [[0, 0.8, 0], [0.3, 1.0, 1], [1, 3.0, 0.9]]
+  heading_gain_per_deg: 0.2 # heading hold while swimming, bend per degree of error
+)";
+
+const char* const kTurnController =
+    R"(  # the held-bend turn of turn_left.yaml: front and middle bent, the tail beating at 5 Hz
+  turn_bend: 1
+  turn_tail_bias: 0.5
+  turn_tail_swing: 1.5
+  turn_frequency_hz: 5
+  turn_tolerance_deg: 3     # a turn ends this close to its target, degrees
+)";
+
+const char* const kFins = R"(fins:
+  enabled: true             # the pectoral fins hold the fish level (roll and pitch)
+)";
+
+const char* const kCruiseSchedule =
+    R"(# Timed commands, `at` in s; before the first the fish glides (relaxed).
+schedule:
+  - {at: 0, action: swim, speed: 0.6}   # speed command in [0, 1]: 0.6 beats the tail at 1.86 Hz
+)";
+
+const char* const kTurnSchedule =
+    R"(# Timed commands, `at` in s: cruise, a 90 degree turn to the left at 4 s, cruise on.
+schedule:
+  - {at: 0, action: swim, speed: 0.6}   # speed command in [0, 1]
+  - {at: 4, action: turn, direction: left, angle: 90}   # angle in degrees, (0, 360]
+)";
+
+const char* const kSchool =
+    R"(# Many fish: 10 of the same body, centres of mass laid out at random (seeded) in a box with
+# no overlap; they do not interact. Each holds its own heading.
+school:
+  count: 10
+  shape: box                # or sphere (with radius)
+  center: [0, 0, 0]         # length units
+  size: [130, 26, 130]      # edge lengths along x, y, z, length units
+  heading_deg: 0            # mean initial heading, degrees, left positive
+  heading_spread_deg: 20    # each heading is heading_deg + U(-20, 20)
+  speed_spread: 0.1         # each fish's speed command is shifted by U(-0.1, 0.1)
+  seed: 1                   # seed of the layout (recorded in the summary)
+)";
+
+const char* const kOutput = R"(output:
+  every: 40                 # write every 40th step to trajectory.csv (every 10 ms here)
+  nodes: false              # also write every node's position
+)";
+
+std::string Make(const std::string& duration, const char* controller_extra, const char* schedule,
+                 const char* school) {
+  // The duration's comment lines up with the others' (column 29).
+  std::string line = "  duration: " + duration;
+  line += std::string(line.size() < 28 ? 28 - line.size() : 1, ' ') + "# simulated time, s\n";
+  return kHeadTop + line + kHeadRest + controller_extra + kFins + schedule + school + kOutput;
+}
+
+const std::map<std::string, std::string>& Templates() {
+  static const std::map<std::string, std::string> t = {
+      {"cruise",
+       "# A fish cruising straight at speed command 0.6 for 20 s (fishsim init --kind cruise).\n" +
+           Make("20", "", kCruiseSchedule, "")},
+      {"turn",
+       "# Cruise, a 90 degree turn to the left, cruise on: 12 s (fishsim init --kind turn).\n" +
+           Make("12", kTurnController, kTurnSchedule, "")},
+      {"school", "# Ten fish cruising in a box for 5 s (fishsim init --kind school).\n" +
+                     Make("5", "", kCruiseSchedule, kSchool)},
+  };
+  return t;
+}
+
+}  // namespace
+
+const std::string* ScenarioTemplate(const std::string& kind) {
+  const auto& t = Templates();
+  const auto it = t.find(kind);
+  return it == t.end() ? nullptr : &it->second;
+}
+
+std::string ScenarioTemplateKinds() { return "cruise, turn, school"; }
+
+}  // namespace fishsim
