@@ -1,9 +1,21 @@
 cmake_minimum_required(VERSION 3.25)
 project(fishsim VERSION 0.1.0 LANGUAGES CXX)
 
-# Options. Benchmarks are off in the test build (docs/architecture.md section 1).
-option(FISH_BUILD_TESTS "Build the GoogleTest suite" ON)
+# Options: build only what is needed (docs/install.md). Built on its own, everything is on; as a
+# subproject (add_subdirectory) only the libraries without rendering, so a program that wants
+# the simulation needs no GL, GLFW or ImGui. Each option needs the ones above it.
+option(FISH_BUILD_CONFIG "fish::config: fish and scenario files (yaml-cpp)" ON)
+option(FISH_BUILD_WORLD "fish::world: the run loop (needs config; oneTBB, nlohmann-json)" ON)
+option(FISH_BUILD_RENDER "fish::render_surface and fish::render_gl (GLM, stb, OpenGL, EGL)"
+       ${PROJECT_IS_TOP_LEVEL})
+option(FISH_BUILD_TOOLS "the fishsim program (needs world, render; CLI11, GLFW, ImGui)"
+       ${PROJECT_IS_TOP_LEVEL})
+option(FISH_BUILD_PYTHON "the Python module 'fishsim' (needs world; pybind11, when found)"
+       ${PROJECT_IS_TOP_LEVEL})
+option(FISH_BUILD_TESTS "Build the GoogleTest suite (needs everything)" ${PROJECT_IS_TOP_LEVEL})
 option(FISH_BUILD_BENCH "Build the Google Benchmark target" OFF)
+option(FISH_INSTALL "Install the program, libraries, headers, data and CMake package"
+       ${PROJECT_IS_TOP_LEVEL})
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -12,6 +24,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
+include(cmake/FishOptions.cmake)
 
 # Warnings for first-party targets only (linked PRIVATE).
 add_library(fish_warnings INTERFACE)
@@ -20,14 +33,28 @@ target_compile_options(fish_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(sim)
-add_subdirectory(config)
-add_subdirectory(world)
-add_subdirectory(render)
-add_subdirectory(tools)
+if(FISH_BUILD_CONFIG)
+  add_subdirectory(config)
+endif()
+if(FISH_BUILD_WORLD)
+  add_subdirectory(world)
+endif()
+if(FISH_BUILD_RENDER)
+  add_subdirectory(render)
+endif()
+if(FISH_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+if(FISH_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 if(FISH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
 if(FISH_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(FISH_INSTALL)
+  include(cmake/FishInstall.cmake)
 endif()

@@ -21,7 +21,10 @@ add_library(fish_sim
   src/water_force.cpp
 )
 add_library(fish::sim ALIAS fish_sim)
-target_include_directories(fish_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+add_library(fishsim::sim ALIAS fish_sim)  # the installed package's name
+target_include_directories(fish_sim PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                       $<INSTALL_INTERFACE:include>)
+set_target_properties(fish_sim PROPERTIES EXPORT_NAME sim)
 target_link_libraries(fish_sim PUBLIC Eigen3::Eigen PRIVATE fish_warnings)
 # Determinism contract (docs/architecture.md section 4): no contraction of a*b+c into FMA, no
 # fast-math.

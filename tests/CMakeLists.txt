@@ -125,6 +125,22 @@ target_link_libraries(base_yaml_test PRIVATE fish::config GTest::gtest_main fish
 target_compile_definitions(base_yaml_test PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(base_yaml_test DISCOVERY_TIMEOUT 60)
 
+# The Python module, with pytest (python/tests; docs/python.md).
+if(TARGET fishsim_python)
+  add_test(NAME python_tests
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_SOURCE_DIR}/python/tests)
+  set_tests_properties(python_tests PROPERTIES ENVIRONMENT
+    "PYTHONPATH=$<TARGET_FILE_DIR:fishsim_python>;FISHSIM_EXE=$<TARGET_FILE:fishsim>;FISH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+endif()
+
+# The installed package: cmake --install into a scratch prefix, examples/embed built against it
+# and with add_subdirectory, the installed program and Python module (tests/install_check.sh).
+add_test(NAME install_package COMMAND ${FISH_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/install_check.sh
+                                      ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                                      $<$<TARGET_EXISTS:fishsim_python>:${Python3_EXECUTABLE}>)
+set_tests_properties(install_package PROPERTIES TIMEOUT 900)
+
 # fishsim init: every kind's scenario runs as it is.
 add_executable(init_cli_test init_cli_test.cpp)
 target_link_libraries(init_cli_test PRIVATE GTest::gtest_main fish_warnings)
@@ -132,4 +148,3 @@ target_compile_definitions(init_cli_test PRIVATE FISHSIM_EXE="$<TARGET_FILE:fish
 target_include_directories(init_cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(init_cli_test fishsim)
 gtest_discover_tests(init_cli_test DISCOVERY_TIMEOUT 60)
-

@@ -16,6 +16,8 @@ packages=(
   libglfw3-dev libimgui-dev  # fishsim view
   ffmpeg                 # fishsim render --video
   xvfb xauth             # the viewer's test (xvfb-run)
+  pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module and its tests
+  python3-matplotlib     # tools/python_sweep.py (the figure of docs/python.md)
 )
 missing=()
 for p in "${packages[@]}"; do

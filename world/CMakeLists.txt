@@ -16,7 +16,10 @@ add_library(fish_world
   src/run.cpp
 )
 add_library(fish::world ALIAS fish_world)
-target_include_directories(fish_world PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+add_library(fishsim::world ALIAS fish_world)  # the installed package's name
+target_include_directories(fish_world PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                         $<INSTALL_INTERFACE:include>)
+set_target_properties(fish_world PROPERTIES EXPORT_NAME world)
 target_link_libraries(fish_world PUBLIC fish::sim fish::config nlohmann_json::nlohmann_json
                                  PRIVATE TBB::tbb fish_warnings)
 # The meters' figures follow the determinism contract too (docs/architecture.md section 4).

@@ -105,6 +105,14 @@ class Swimmer {
   /// Turns the energy budget on or off; off, Figures().energy stays as it was.
   void SetEnergyAudit(bool on) { energy_audit_ = on; }
 
+  /// Raw muscle activations to apply from the next step on instead of the controller's (the
+  /// Python API's direct drive), each in [0, 1]; none (the default) = the controller's command.
+  /// The controller still runs every step (its clock, schedule and turns move on), only its
+  /// command is not used. Not part of a Snapshot.
+  void SetActivations(std::optional<sim::MuscleCommand> activations) { activations_ = activations; }
+  /// The raw activations in use, if any.
+  const std::optional<sim::MuscleCommand>& activations() const { return activations_; }
+
   /// Everything that changes as it runs (state, controller, heading, meters), for checkpoints.
   struct Snapshot {
     sim::FishState state;                           ///< The fish.
@@ -134,6 +142,7 @@ class Swimmer {
   sim::EnergyScratch energy_scratch_;
   Ledger energy_{};
   bool energy_audit_ = true;
+  std::optional<sim::MuscleCommand> activations_;  // raw drive instead of the controller's
   double yaw_prev_ = 0, yaw_ = 0, yaw0_ = 0;
   sim::Action last_action_ = sim::Action::kGlide;
   sim::MuscleCommand last_command_;

@@ -1,0 +1,17 @@
+# The Python module `fishsim` (pybind11; docs/python.md): fishsim.run and the step-level World,
+# over fish::world. Built when pybind11 is found (cmake/FishOptions.cmake).
+pybind11_add_module(fishsim_python
+  src/module.cpp
+  src/py_run.cpp
+  src/py_world.cpp
+  src/py_errors.cpp
+)
+set_target_properties(fishsim_python PROPERTIES OUTPUT_NAME fishsim)
+target_link_libraries(fishsim_python PRIVATE fish::world fish::config fish::sim fish_warnings)
+target_compile_definitions(fishsim_python PRIVATE FISHSIM_VERSION="${PROJECT_VERSION}")
+# Installed next to Debian's own modules (/usr/lib/python3/dist-packages for prefix /usr).
+set(FISH_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
+    "Where cmake --install puts the Python module, relative to the prefix")
+if(FISH_INSTALL)
+  install(TARGETS fishsim_python LIBRARY DESTINATION ${FISH_PYTHON_INSTALL_DIR})
+endif()
