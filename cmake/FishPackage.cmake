@@ -15,6 +15,7 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # fishsim_0.1.0_amd64.deb
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_STRIP_FILES ON)  # no debug information in the package
 # fishsim render --video pipes frames into ffmpeg; the Python module needs numpy and Python 3.
 set(fish_deb_depends)
 if(FISH_BUILD_TOOLS)
