@@ -404,6 +404,59 @@ TEST_F(ManyFish, SwimmersFishFileErrorsPointIntoThatFile) {
             "DIR/fish/bad.yaml:1:1: fish: missing required key 'classes'");
 }
 
+// --set is checked like the file (issue 15): a misspelt key gets the closest valid one, and a
+// quoted string where a number belongs is refused, in the file and in --set.
+TEST_F(ManyFish, OverrideAndQuotedNumberMessages) {
+  const std::string out = "output: {every: 10}\n";
+  const std::vector<std::pair<std::vector<std::string>, std::string>> sets = {
+      {{"controller.phase_lag=90"},
+       "--set controller.phase_lag=90: unknown key 'phase_lag' in controller (did you mean "
+       "'phase_lag_deg'?)"},
+      {{"controler.phase_lag_deg=90"},
+       "--set controler.phase_lag_deg=90: unknown key 'controler' in scenario (did you mean "
+       "'controller'?)"},
+      {{"simulation.duraton=5"},
+       "--set simulation.duraton=5: unknown key 'duraton' in simulation (did you mean "
+       "'duration'?)"},
+      {{"schedule.0.sped=0.5"},
+       "--set schedule.0.sped=0.5: unknown key 'sped' in schedule[0] (did you mean 'speed'?)"},
+      {{"fish.time_scal=2"},
+       "--set fish.time_scal=2: unknown key 'time_scal' in fish (did you mean 'time_scale'?)"},
+      {{"simulation.duration=\"20\""},
+       "--set simulation.duration=\"20\": simulation.duration (s) must be a number, not the "
+       "quoted string \"20\" (write it without quotes)"},
+      {{"output.every='10'"},
+       "--set output.every='10': output.every must be an integer, not the quoted string \"10\" "
+       "(write it without quotes)"},
+      {{"fish.time_scale=\"2\""},
+       "--set fish.time_scale=\"2\": time_scale must be a number, not the quoted string \"2\" "
+       "(write it without quotes)"},
+      {{"fins.enabled='true'"},
+       "--set fins.enabled='true': fins.enabled must be true or false, not the quoted string "
+       "\"true\" (write it without quotes)"},
+  };
+  for (const auto& [overrides, message] : sets)
+    EXPECT_EQ(Error("", out, overrides), message) << overrides[0];
+  // Unquoted, the same override loads; quoted in a file (the scenario's, a fish file reached
+  // through base:), a value is refused at its FILE:LINE:COL.
+  EXPECT_EQ(Error("", out, {"simulation.duration=20"}), "(loaded)");
+  const std::string path = Write("", "output: {every: \"10\"}\n");
+  auto sc = LoadScenarioFile(path);
+  ASSERT_FALSE(sc.ok());
+  EXPECT_EQ(sc.error().message,
+            path + ":7:17: output.every must be an integer, not the quoted string \"10\" (write "
+                   "it without quotes)");
+  Write("", out);  // s.yaml valid again, as the base of a scenario whose fish has a quoted value
+  std::ofstream(dir_ / "fish" / "quoted.yaml") << "base: tu.yaml\ntime_scale: '2'\n";
+  const std::string quoted = (dir_ / "quoted.yaml").string();
+  std::ofstream(quoted) << "base: s.yaml\nfish: fish/quoted.yaml\n";
+  auto fq = LoadScenarioFile(quoted);
+  ASSERT_FALSE(fq.ok());
+  EXPECT_EQ(fq.error().message, (dir_ / "fish" / "quoted.yaml").string() +
+                                    ":2:13: time_scale must be a number, not the quoted string "
+                                    "\"2\" (write it without quotes)");
+}
+
 TEST(Scenarios, ShippedSchoolLoadsAndLaysOut) {
   auto sc = LoadScenarioFile(kRoot + "/config/scenarios/school.yaml");
   ASSERT_TRUE(sc.ok()) << sc.error().message;

@@ -213,6 +213,9 @@ std::int64_t ReadWholeNumber(const Doc& doc, const YAML::Node& node, const std::
 
 bool ReadBool(const Doc& doc, const YAML::Node& node, const std::string& what) {
   if (!node.IsScalar()) doc.Fail(node, what + " must be true or false");
+  if (node.Tag() == "!")
+    doc.Fail(node, what + " must be true or false, not the quoted string \"" + node.Scalar() +
+                       "\" (write it without quotes)");
   try {
     return node.as<bool>();
   } catch (const YAML::Exception&) {
