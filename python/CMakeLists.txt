@@ -1,11 +1,15 @@
-# The Python module `fishsim` (pybind11; docs/python.md): fishsim.run and the step-level World,
+# The Python module `fishsim` (pybind11; docs/python.md): fishsim.run, fishsim.compare and the step-level World,
 # over fish::world. Built when pybind11 is found (cmake/FishOptions.cmake).
 pybind11_add_module(fishsim_python
   src/module.cpp
   src/py_run.cpp
   src/py_world.cpp
   src/py_errors.cpp
+  src/py_compare.cpp
+  # The CLI's trajectory comparison, compiled in (a standalone file, no other part of the CLI).
+  ${PROJECT_SOURCE_DIR}/tools/fishsim/csv_compare.cpp
 )
+target_include_directories(fishsim_python PRIVATE ${PROJECT_SOURCE_DIR}/tools)
 set_target_properties(fishsim_python PROPERTIES OUTPUT_NAME fishsim)
 target_link_libraries(fishsim_python PRIVATE fish::world fish::config fish::sim fish_warnings)
 target_compile_definitions(fishsim_python PRIVATE FISHSIM_VERSION="${PROJECT_VERSION}")

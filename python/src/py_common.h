@@ -42,5 +42,7 @@ void BindErrors(py::module_& m);
 void BindRun(py::module_& m);
 /// Registers World and WorldState.
 void BindWorld(py::module_& m);
+/// Registers compare().
+void BindCompare(py::module_& m);
 
 }  // namespace fishsim_py

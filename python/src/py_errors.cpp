@@ -21,11 +21,11 @@ struct SimulationException {
 };
 
 // One override value as YAML text: Python's bool as true/false, numbers by repr (which reads
-// back exactly), a str as itself, anything else (a list) as JSON, which is YAML.
+// back exactly), anything else (a str, a list) as JSON, which is YAML: a str is a quoted YAML
+// string, so "20" where a number belongs is refused as in a file, and "tu" is the word tu.
 std::string ValueText(const py::handle& v) {
   if (py::isinstance<py::bool_>(v)) return v.cast<bool>() ? "true" : "false";
   if (py::isinstance<py::int_>(v) || py::isinstance<py::float_>(v)) return py::repr(v);
-  if (py::isinstance<py::str>(v)) return v.cast<std::string>();
   return py::module_::import("json").attr("dumps")(v).cast<std::string>();
 }
 

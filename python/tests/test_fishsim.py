@@ -77,6 +77,12 @@ def test_errors_raise_config_error_with_the_command_lines_message(tmp_path):
     assert not (tmp_path / "out").exists()
     with pytest.raises(fishsim.ConfigError, match=r"^--set controller.phase_lag=90: unknown key"):
         fishsim.World(CRUISE, {"controller.phase_lag": 90})
+    # A str where a number belongs is refused, as a quoted number in a file; a str word is a word.
+    with pytest.raises(fishsim.ConfigError) as e:
+        fishsim.World(CRUISE, {"simulation.duration": "20"})
+    assert str(e.value) == ('--set simulation.duration="20": simulation.duration (s) must be a '
+                            'number, not the quoted string "20" (write it without quotes)')
+    assert fishsim.World(CRUISE, {"water.model": "tu", "simulation.duration": 20}).duration == 20
     assert issubclass(fishsim.ConfigError, ValueError)
 
 
@@ -201,3 +207,25 @@ def test_step_releases_the_gil_so_threads_run_worlds_in_parallel():
     for th in threads:
         th.join()
     assert len(results) == 2 and results[0] == results[1]
+
+
+def test_compare_agrees_with_itself_and_finds_the_first_divergence(tmp_path):
+    fishsim.run(TURN, {"simulation.duration": 2.0}, out=tmp_path / "a")
+    fishsim.run(TURN, {"simulation.duration": 2.0, "schedule.0.speed": 0.7}, out=tmp_path / "b")
+    a, b = tmp_path / "a" / "trajectory.csv", tmp_path / "b" / "trajectory.csv"
+    same = fishsim.compare(a, str(a))
+    assert same["agree"] and same["message"] == ""
+    assert same["rows"] > 10 and same["columns"]["com_x"]["mismatches"] == 0
+    diff = fishsim.compare(a, b, columns=["com_x", "speed_bl_per_s"])
+    assert not diff["agree"]
+    assert sorted(diff["columns"]) == ["com_x", "speed_bl_per_s"]
+    assert diff["message"].startswith("first divergence at t = ")
+    # The CLI says the same and exits 1.
+    cli = subprocess.run([os.environ["FISHSIM_EXE"], "compare", str(a), str(b), "--columns",
+                          "com_x,speed_bl_per_s"], capture_output=True, text=True)
+    assert cli.returncode == 1 and diff["message"] in cli.stdout + cli.stderr
+    # A loose enough tolerance makes them agree; a missing file is bad input.
+    assert fishsim.compare(a, b, rtol=0, atol=1e9)["agree"]
+    with pytest.raises(fishsim.ConfigError) as e:
+        fishsim.compare(a, tmp_path / "none.csv")
+    assert str(e.value) == str(tmp_path / "none.csv") + ": cannot read the file"
