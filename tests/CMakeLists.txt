@@ -141,6 +141,13 @@ add_test(NAME install_package COMMAND ${FISH_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/i
                                       $<$<TARGET_EXISTS:fishsim_python>:${Python3_EXECUTABLE}>)
 set_tests_properties(install_package PROPERTIES TIMEOUT 900)
 
+# The Debian package: cpack -G DEB, its control fields and files, apt-get --simulate, and the
+# unpacked program and module run (tests/deb_check.sh).
+add_test(NAME deb_package COMMAND ${FISH_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/deb_check.sh
+                                  ${CMAKE_BINARY_DIR}
+                                  $<$<TARGET_EXISTS:fishsim_python>:${Python3_EXECUTABLE}>)
+set_tests_properties(deb_package PROPERTIES TIMEOUT 600)
+
 # fishsim init: every kind's scenario runs as it is.
 add_executable(init_cli_test init_cli_test.cpp)
 target_link_libraries(init_cli_test PRIVATE GTest::gtest_main fish_warnings)

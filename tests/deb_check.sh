@@ -1,0 +1,99 @@
+#!/usr/bin/env bash
+# The Debian package (CTest: deb_package; docs/install.md, The Debian package).
+#   tests/deb_check.sh BUILD_DIR [PYTHON]   (PYTHON: the interpreter the module was built for;
+#                                           without it, the package has no module to check)
+# 1. cpack -G DEB in BUILD_DIR makes fishsim_VERSION_ARCH.deb (in a scratch folder).
+# 2. Its control fields: the package's name, version, architecture, and dependencies on the
+#    shared libraries the program links (found by dpkg-shlibdeps) and on ffmpeg (and numpy).
+# 3. Its dependencies are satisfiable here: `apt-get install --simulate ./fishsim_*.deb`.
+# 4. Its files: the program, the shipped scenarios and fish, headers, libraries, the CMake
+#    package and the Python module, all under /usr, and no file outside /usr.
+# 5. Unpacked into a scratch root (dpkg -x), the program runs the shipped cruise.yaml as the
+#    issue's user would run /usr/share/fishsim/scenarios/cruise.yaml, finds the shipped fish from
+#    an empty folder through its own share/fishsim, and the module imports and runs.
+set -euo pipefail
+build=$(cd "${1:?usage: deb_check.sh BUILD_DIR [PYTHON]}" && pwd)
+python=${2:-}
+scratch=$(mktemp -d "${TMPDIR:-/tmp}/fishsim-deb.XXXXXX")
+trap 'rm -rf "$scratch"' EXIT
+step() { echo "deb_check: $*"; }
+fail() { echo "deb_check: FAILED: $*" >&2; exit 1; }
+
+step "cpack -G DEB"
+(cd "$scratch" && cpack -G DEB --config "$build/CPackConfig.cmake" -B "$scratch/pkg" \
+  > "$scratch/cpack.log" 2>&1) || { tail -30 "$scratch/cpack.log"; fail "cpack"; }
+mapfile -t debs < <(ls "$scratch"/pkg/fishsim_*.deb 2> /dev/null)
+[ "${#debs[@]}" -eq 1 ] || fail "expected one fishsim_*.deb in $scratch/pkg, found ${#debs[@]}"
+deb=${debs[0]}
+step "made $(basename "$deb") ($(du -k "$deb" | cut -f1) KiB)"
+
+step "control fields"
+field() { dpkg-deb -f "$deb" "$1"; }
+[ "$(field Package)" = fishsim ] || fail "Package: $(field Package)"
+arch=$(dpkg --print-architecture)
+[ "$(field Architecture)" = "$arch" ] || fail "Architecture: $(field Architecture), not $arch"
+[ "$(basename "$deb")" = "fishsim_$(field Version)_$arch.deb" ] || fail "file name $(basename "$deb")"
+depends=$(field Depends)
+wanted=(libc6 libstdc++6 libyaml-cpp0.7 libtbb12 libglfw3 libegl1 libopengl0 ffmpeg)
+[ -n "$python" ] && wanted+=(python3 python3-numpy)
+# The package names of Depends, one a line (versions dropped).
+names=$(sed 's/([^)]*)//g; s/, */\n/g; s/ //g' <<< "$depends")
+for p in "${wanted[@]}"; do
+  grep -qxF "$p" <<< "$names" || fail "Depends lacks $p: $depends"
+done
+
+step "dependencies satisfiable: apt-get install --simulate"
+apt-get install --simulate --no-install-recommends "$deb" > "$scratch/apt.log" 2>&1 ||
+  { cat "$scratch/apt.log"; fail "apt-get cannot install the package's dependencies"; }
+grep -qE "^Inst fishsim " "$scratch/apt.log" || { cat "$scratch/apt.log"; fail "apt-get would not install fishsim"; }
+
+step "file list"
+dpkg-deb -c "$deb" | awk '{print $6}' | sed 's|^\./|/|' > "$scratch/files.txt"
+for f in /usr/bin/fishsim /usr/share/fishsim/scenarios/cruise.yaml \
+         /usr/share/fishsim/fish/tu_lighthill.yaml /usr/include/fish/sim/step.h \
+         /usr/include/fish/world/world.h; do
+  grep -qxF "$f" "$scratch/files.txt" || fail "the package lacks $f"
+done
+# The libraries and the CMake package: in /usr/lib/<multiarch> when the tree was configured for
+# prefix /usr (GNUInstallDirs), else in /usr/lib; find_package(fishsim) looks in both.
+multiarch=$(dpkg-architecture -qDEB_HOST_MULTIARCH 2> /dev/null || gcc -print-multiarch)
+libdir=
+for d in "/usr/lib/$multiarch" /usr/lib; do
+  grep -qxF "$d/libfish_sim.a" "$scratch/files.txt" && { libdir=$d; break; }
+done
+[ -n "$libdir" ] || fail "the package lacks libfish_sim.a in /usr/lib/$multiarch or /usr/lib"
+for f in libfish_config.a libfish_world.a cmake/fishsim/fishsimConfig.cmake \
+         cmake/fishsim/fishsimConfigVersion.cmake cmake/fishsim/fishsimTargets.cmake; do
+  grep -qxF "$libdir/$f" "$scratch/files.txt" || fail "the package lacks $libdir/$f"
+done
+if [ -n "$python" ]; then
+  grep -qE '^/usr/lib/python3/dist-packages/fishsim.*\.so$' "$scratch/files.txt" ||
+    fail "the package lacks the Python module under /usr/lib/python3/dist-packages"
+fi
+outside=$(grep -vE '^/$|^/usr(/|$)' "$scratch/files.txt" || true)
+[ -z "$outside" ] || fail "files outside /usr: $outside"
+
+step "unpacked with dpkg -x: the program runs the shipped cruise"
+root=$scratch/root
+dpkg -x "$deb" "$root"
+"$root/usr/bin/fishsim" --version > /dev/null || fail "the packaged fishsim does not start"
+"$root/usr/bin/fishsim" run "$root/usr/share/fishsim/scenarios/cruise.yaml" --out "$scratch/cruise" \
+  --quiet > /dev/null || fail "fishsim run usr/share/fishsim/scenarios/cruise.yaml"
+grep -q '"complete": true' "$scratch/cruise/summary.json" ||
+  fail "the cruise did not complete: $(cat "$scratch/cruise/summary.json")"
+mkdir "$scratch/empty"
+(cd "$scratch/empty" && "$root/usr/bin/fishsim" run scenarios/turn_left.yaml \
+  --set simulation.duration=0.2 --out o --quiet > /dev/null) ||
+  fail "the packaged fishsim did not find scenarios/turn_left.yaml in its share/fishsim"
+
+if [ -n "$python" ]; then
+  step "unpacked: the Python module"
+  PYTHONPATH=$root/usr/lib/python3/dist-packages "$python" - "$root" <<'PY' || fail "python"
+import sys, fishsim
+root = sys.argv[1]
+assert fishsim.__file__.startswith(root), fishsim.__file__
+r = fishsim.run(root + "/usr/share/fishsim/scenarios/cruise.yaml", {"simulation.duration": 0.2})
+assert r.complete and len(r.trajectory["t"]) > 10
+PY
+fi
+step "ok"
