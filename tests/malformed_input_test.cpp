@@ -182,7 +182,7 @@ const MalformedCase kCases[] = {
      "malformed/fish_is_directory.yaml:1:7: fish file '../fish' is a folder, not a file (fish)"},
     {"RunFishMissing", "run malformed/fish_missing.yaml",
      "malformed/fish_missing.yaml:1:7: fish file '../fish/nowhere.yaml' not found (looked for "
-     "fish/nowhere.yaml)"},
+     "fish/nowhere.yaml and in the search path)"},
     {"RunFishIsGarbage", "run malformed/fish_is_garbage.yaml",
      "malformed/garbage.yaml:2:20: YAML syntax error: unknown escape character: \\x90"},
     {"RunFishNotAString", "run malformed/fish_not_a_string.yaml",

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "fish/config/search_path.h"
 #include "fish_yaml.h"
 #include "schedule_yaml.h"
 
@@ -46,19 +47,11 @@ void ParseSwimmerFish(const Doc& doc, const YAML::Node& node, const std::string&
     return;
   }
   const std::string written = ReadString(doc, node, what + " (a fish file path or a mapping)");
-  fs::path p(written);
-  if (p.is_relative()) p = fs::path(doc.file()).parent_path() / p;
-  swimmer.fish_file = p.lexically_normal().string();
-  std::error_code ec;
-  if (fs::is_directory(p, ec))
-    doc.Fail(node, what + ": fish file '" + written + "' is a folder, not a file (" +
-                       swimmer.fish_file + ")");
-  if (!fs::is_regular_file(p, ec))
-    doc.Fail(node, what + ": fish file '" + written + "' not found (looked for " +
-                       swimmer.fish_file + ")");
+  swimmer.fish_file = FindFishFile(doc, node, written, what + ": ");
+  const fs::path p(swimmer.fish_file);
   std::shared_ptr<const sim::FishDef>& fish = loaded[SharingKey(p)];
   if (!fish) {
-    const Doc fish_doc(swimmer.fish_file);
+    Doc fish_doc(swimmer.fish_file);
     fish = std::make_shared<const sim::FishDef>(ParseFish(fish_doc, LoadYamlFile(fish_doc)));
   }
   swimmer.fish = fish;
@@ -100,6 +93,20 @@ void ParseSchoolRegion(const Doc& doc, MapReader& m, SchoolDef& s) {
 }
 
 }  // namespace
+
+std::string FindFishFile(const Doc& doc, const YAML::Node& node, const std::string& written,
+                         const std::string& prefix) {
+  const std::string folder = doc.FolderOf(node);
+  const std::optional<std::string> found = FindDataFile(written, folder);
+  const std::string looked = (fs::path(folder) / written).lexically_normal().string();
+  std::error_code ec;
+  if (!found && fs::is_directory(looked, ec))
+    doc.Fail(node, prefix + "fish file '" + written + "' is a folder, not a file (" + looked + ")");
+  if (!found || !fs::is_regular_file(*found, ec))
+    doc.Fail(node, prefix + "fish file '" + written + "' not found (looked for " + looked +
+                       " and in the search path)");
+  return *found;
+}
 
 std::vector<SwimmerDef> ParseSwimmers(const Doc& doc, const YAML::Node& node) {
   RequireSequence(doc, node, "swimmers");

@@ -10,6 +10,11 @@
 
 namespace fish::config::internal {
 
+/// The fish file a scenario names at node (written as given): relative to the folder of the file
+/// that wrote node, then the search path (search_path.h). A folder or a missing file fails at
+/// node with prefix before the message ("" for the scenario's fish key).
+std::string FindFishFile(const Doc& doc, const YAML::Node& node, const std::string& written,
+                         const std::string& prefix);
 /// Parses the swimmers list. A swimmer's fish path is relative to the scenario file (doc.file())
 /// or absolute; swimmers naming the same file (after resolving, symbolic links followed) share
 /// one FishDef object. A fish mapping instead of a path gives that swimmer its own inline body.

@@ -30,5 +30,6 @@ void RegisterView(CLI::App& app, int* exit_code);
 void RegisterBench(CLI::App& app, int* exit_code);
 void RegisterTune(CLI::App& app, int* exit_code);
 void RegisterSweep(CLI::App& app, int* exit_code);
+void RegisterInit(CLI::App& app, int* exit_code);
 
 }  // namespace fishsim
