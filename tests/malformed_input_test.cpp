@@ -201,8 +201,8 @@ const MalformedCase kCases[] = {
     {"RunAliasLoop", "run malformed/alias_loop.yaml",
      "malformed/alias_loop.yaml:4:13: controller.phase_lag_deg must be a number"},
     {"RunMergeKey", "run malformed/anchor_merge.yaml",
-     "malformed/anchor_merge.yaml:4:1: unknown key 'base' in scenario; valid keys: fish simulation "
-     "water fins controller schedule output swimmers school"},
+     "malformed/anchor_merge.yaml:4:1: unknown key 'defaults' in scenario; valid keys: fish "
+     "simulation water fins controller schedule output swimmers school"},
     {"RunDeepNesting", "run malformed/deep_nesting.yaml",
      "malformed/deep_nesting.yaml:4:6013: YAML syntax error: bad file"},
     {"RunSwimmerPositionTooShort", "run malformed/swimmer_position_short.yaml",
@@ -378,6 +378,56 @@ const MalformedCase kCases[] = {
      "fishsim swim: --duration: must be <= 1e+07 (got 1e12) (see fishsim swim --help)"},
     {"SwimFishGarbage", "swim --fish malformed/garbage.yaml",
      "malformed/garbage.yaml:2:20: YAML syntax error: unknown escape character: \\x90"},
+    // tune: tune files (their base scenario is malformed/good.yaml) and its options.
+    {"TuneEmptyFile", "tune malformed/empty.yaml", "malformed/empty.yaml:1:1: the file is empty"},
+    {"TuneBinaryGarbage", "tune malformed/garbage.yaml",
+     "malformed/garbage.yaml:2:20: YAML syntax error: unknown escape character: \\x90"},
+    {"TuneAScenarioFile", "tune malformed/good.yaml",
+     "malformed/good.yaml:2:1: unknown key 'fish' in tune file; valid keys: scenario set "
+     "parameters objective constraints optimizer budget seed failure_objective"},
+    {"TuneUnknownKey", "tune malformed/tune_unknown_key.yaml",
+     "malformed/tune_unknown_key.yaml:6:1: unknown key 'budgett' in tune file (did you mean "
+     "'budget'?)"},
+    {"TuneMinAboveMax", "tune malformed/tune_min_above_max.yaml",
+     "malformed/tune_min_above_max.yaml:3:53: parameters[0].max (30) must be above min (180)"},
+    {"TuneNaNBound", "tune malformed/tune_nan_bound.yaml",
+     "malformed/tune_nan_bound.yaml:3:43: parameters[0].min must be finite (got .nan)"},
+    {"TuneNoObjective", "tune malformed/tune_no_objective.yaml",
+     "malformed/tune_no_objective.yaml:1:1: tune file: missing required key 'objective'"},
+    {"TuneScenarioMissing", "tune malformed/tune_scenario_missing.yaml",
+     "malformed/tune_scenario_missing.yaml:1:11: scenario file 'nowhere.yaml' not found (looked "
+     "for malformed/nowhere.yaml)"},
+    {"TuneAbsurdBudget", "tune malformed/tune_absurd_budget.yaml",
+     "malformed/tune_absurd_budget.yaml:6:9: budget (simulations) must be in [2, 10000000] (got "
+     "1000000000000)"},
+    {"TuneUnknownMethod", "tune malformed/tune_unknown_method.yaml",
+     "malformed/tune_unknown_method.yaml:6:21: optimizer.method must be one of cmaes, "
+     "nelder-mead, sbplx (got 'simulated_annealing')"},
+    {"TuneBudgetOne", "tune malformed/tune_ok.yaml --budget 1",
+     "fishsim tune: --budget: Value 1 not in range 2 to 10000000 (see fishsim tune --help)"},
+    {"TuneNegativeSeed", "tune malformed/tune_ok.yaml --seed -3",
+     "fishsim tune: --seed: Value -3 is not a whole number >= 0 (see fishsim tune --help)"},
+    {"TuneOutIsAFile", "tune malformed/tune_ok.yaml --out malformed/good.yaml",
+     "fishsim tune: --out malformed/good.yaml: exists and is not a folder"},
+    {"TuneOutUncreatable", "tune malformed/tune_ok.yaml --out /proc/fishsim/out --quiet",
+     "fishsim tune: --out /proc/fishsim/out: cannot create the folder (No such file or "
+     "directory)"},
+    // sweep: its grid and outputs.
+    {"SweepNoVary", "sweep malformed/good.yaml",
+     "fishsim sweep: --vary is required (see fishsim sweep --help)"},
+    {"SweepStepAway", "sweep malformed/good.yaml --vary controller.phase_lag_deg=30:10:5",
+     "fishsim sweep: --vary controller.phase_lag_deg=30:10:5: STEP must be non-zero and lead "
+     "from START to STOP"},
+    {"SweepTooManyValues", "sweep malformed/good.yaml --vary controller.phase_lag_deg=0:1e9:1e-9",
+     "fishsim sweep: --vary controller.phase_lag_deg=0:1e9:1e-9: more than 100000 values"},
+    {"SweepNotANumber", "sweep malformed/good.yaml --vary controller.phase_lag_deg=a,b",
+     "--vary controller.phase_lag_deg=a: controller.phase_lag_deg must be a number (got 'a')"},
+    {"SweepUnknownFigure",
+     "sweep malformed/good.yaml --vary controller.phase_lag_deg=30,60 --plot no_such_figure",
+     "fishsim sweep: --plot no_such_figure: not a summary figure (a key of summary.json, dotted, "
+     "or effort, activation_rate, activation_accel)"},
+    {"SweepNaNDt", "sweep malformed/nan_dt.yaml --vary controller.phase_lag_deg=30,60",
+     "malformed/nan_dt.yaml:2:18: simulation.dt (s) must be finite (got .nan)"},
     {"StableDtGrowthOne", "stable-dt --growth 1",
      "fishsim stable-dt: --growth: Value 1 not in range 1.010000 to 10.000000 (see fishsim "
      "stable-dt --help)"},
@@ -387,8 +437,8 @@ const MalformedCase kCases[] = {
 };
 
 INSTANTIATE_TEST_SUITE_P(Corpus, MalformedInput, ::testing::ValuesIn(kCases),
-                         [](const ::testing::TestParamInfo<MalformedCase>& info) {
-                           return std::string(info.param.name);
+                         [](const ::testing::TestParamInfo<MalformedCase>& param_info) {
+                           return std::string(param_info.param.name);
                          });
 
 TEST(MalformedInputCorpus, HasAtLeastSixtyCasesWithDistinctNames) {

@@ -25,9 +25,10 @@ phase() { echo "reliability.sh: $1 ($((SECONDS - start)) s so far)"; }
 unit_tests=(model_test band_ldlt_test added_mass_test block_band_ldlt_test unit_force_test
   water_force_test muscle_test metrics_test step_test physics_test controller_test
   reactive_force_test resistive_force_test pectoral_fin_test config_test layout_test
-  beat_meter_test energy_test world_test skin_test trails_test)
-cli_tests=(cli_test scenario_cli_test malformed_input_test)
-fuzzers=(scenario_fuzz fish_fuzz csv_fuzz)
+  beat_meter_test energy_test world_test skin_test trails_test base_yaml_test search_test
+  sweep_test)
+cli_tests=(cli_test scenario_cli_test malformed_input_test tune_cli_test)
+fuzzers=(scenario_fuzz fish_fuzz tune_fuzz csv_fuzz)
 cmake -S . -B "$b" -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" -DFISH_SANITIZE=address,undefined \
   -DFISH_BUILD_FUZZ=ON -DFISH_BUILD_TESTS=ON >"$b.configure.log" 2>&1 ||
@@ -88,6 +89,7 @@ unset ASAN_OPTIONS UBSAN_OPTIONS
 declare -A seeds=(
   [scenario_fuzz]="config/scenarios tests/malformed fuzz/corpus/scenario"
   [fish_fuzz]="config/fish tests/malformed fuzz/corpus/fish"
+  [tune_fuzz]="config/tune tests/malformed fuzz/corpus/tune"
   [csv_fuzz]="tests/malformed fuzz/corpus/csv"
 )
 # The fuzzers run side by side, one per core (each is single-threaded).

@@ -86,6 +86,13 @@ int Tune(const TuneArgs& a) {
     say("fishsim tune: --out " + a.out + ": exists and is not a folder");
     return kExitBadInput;
   }
+  // The folder before the trials, so an output that cannot be written is known at once (rank 0
+  // creates it; every rank learns whether it could).
+  if (ranks.root()) std::filesystem::create_directories(a.out, ec);
+  if (ranks.AnyOf(static_cast<bool>(ec))) {
+    say("fishsim tune: --out " + a.out + ": cannot create the folder (" + ec.message() + ")");
+    return kExitBadInput;
+  }
   fish::tune::TuneOptions opt;
   opt.budget = a.budget;
   opt.seed = a.seed;
@@ -146,7 +153,13 @@ void RegisterTune(CLI::App& app, int* exit_code) {
   cmd->add_option("--out", a->out, "output folder (created)")->capture_default_str();
   cmd->add_option("--budget", a->budget, "simulations to run (replaces the file's budget)")
       ->check(CLI::Range(2, 10000000));
-  cmd->add_option("--seed", a->seed, "seed of the search (replaces the file's seed)");
+  cmd->add_option("--seed", a->seed, "seed of the search (replaces the file's seed), >= 0")
+      ->check(CLI::Validator(
+          [](const std::string& v) {
+            return v.find('-') == std::string::npos ? std::string()
+                                                    : "Value " + v + " is not a whole number >= 0";
+          },
+          "UINT"));
   cmd->add_option("--threads", a->threads,
                   "threads to run trials on, per MPI rank (0 = every core); the result does not "
                   "depend on it")

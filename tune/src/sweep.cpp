@@ -106,7 +106,12 @@ sim::Result<bool> CheckSweep(const SweepDef& s) {
       std::vector<size_t> point(s.axes.size(), 0);
       point[a] = k;
       auto sc = config::LoadScenarioFile(s.scenario, PointOverrides(s, point));
-      if (!sc.ok()) return sc.error();
+      if (!sc.ok()) {
+        // The loader names an override --set; this one came from --vary.
+        const std::string set = "--set " + s.axes[a].key + "=";
+        const std::string& m = sc.error().message;
+        return sim::Error{m.rfind(set, 0) == 0 ? "--vary " + m.substr(6) : m};
+      }
       auto w = world::World::Create(sc.value());
       if (!w.ok())
         return sim::Error{s.scenario + ": with " + s.axes[a].key + "=" + s.axes[a].values[k] +

@@ -1,0 +1,5 @@
+scenario: good.yaml
+parameters:
+  - {path: controller.phase_lag_deg, min: 180, max: 30, initial: 90}
+objective:
+  - {figure: mean_speed_bl_per_s, target: 1.0}

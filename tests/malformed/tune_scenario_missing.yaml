@@ -1,0 +1,5 @@
+scenario: nowhere.yaml
+parameters:
+  - {path: controller.phase_lag_deg, min: 30, max: 180, initial: 90}
+objective:
+  - {figure: mean_speed_bl_per_s, target: 1.0}

@@ -1,0 +1,5 @@
+scenario: good.yaml
+parameters:
+  - {path: controller.phase_lag_deg, min: 30, max: 180, initial: 90}
+objective:
+  - {figure: mean_sped, target: 1.0}
