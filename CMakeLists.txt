@@ -60,9 +60,12 @@ endif()
 if(FISH_BUILD_RENDER)
   add_subdirectory(render)
 endif()
-# fish::tune (pagmo, NLopt) serves the program; as a subproject it is off with it.
-if(FISH_BUILD_TOOLS)
+# fish::tune (pagmo, NLopt) serves the program and the Python module; off with both (as a
+# subproject).
+if(FISH_BUILD_TOOLS OR FISH_BUILD_PYTHON)
   add_subdirectory(tune)
+endif()
+if(FISH_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()
 if(FISH_BUILD_PYTHON)

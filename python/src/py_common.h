@@ -44,5 +44,9 @@ void BindRun(py::module_& m);
 void BindWorld(py::module_& m);
 /// Registers compare().
 void BindCompare(py::module_& m);
+/// Registers render() (built with the program's painter: FISHSIM_PY_RENDER).
+void BindRender(py::module_& m);
+/// Registers tune().
+void BindTune(py::module_& m);
 
 }  // namespace fishsim_py

@@ -229,3 +229,74 @@ def test_compare_agrees_with_itself_and_finds_the_first_divergence(tmp_path):
     with pytest.raises(fishsim.ConfigError) as e:
         fishsim.compare(a, tmp_path / "none.csv")
     assert str(e.value) == str(tmp_path / "none.csv") + ": cannot read the file"
+
+
+def test_render_draws_what_the_cli_draws(tmp_path):
+    picture = fishsim.render(CRUISE, SHORT, time=0.25, size=(160, 90), png=tmp_path / "py.png")
+    assert picture.shape == (90, 160, 3) and picture.dtype == np.uint8
+    # The fish is drawn: the picture is not one colour, and it differs from the empty floor's.
+    assert len(np.unique(picture.reshape(-1, 3), axis=0)) > 50
+    subprocess.run([os.environ["FISHSIM_EXE"], "render", CRUISE, "--set",
+                    "simulation.duration=0.5", "--time", "0.25", "--size", "160x90", "--png",
+                    str(tmp_path / "cli.png"), "--quiet"], check=True)
+    assert (tmp_path / "py.png").read_bytes() == (tmp_path / "cli.png").read_bytes()
+    # Later in the swim the picture changes; drawing twice in one process works.
+    later = fishsim.render(CRUISE, SHORT, time=0.5, size=(160, 90), view="top")
+    assert later.shape == picture.shape and not np.array_equal(later, picture)
+
+
+def test_render_refuses_bad_arguments():
+    with pytest.raises(fishsim.ConfigError, match="view 'under' must be side, top, front or follow"):
+        fishsim.render(CRUISE, SHORT, view="under")
+    with pytest.raises(fishsim.ConfigError, match="outside the scenario"):
+        fishsim.render(CRUISE, SHORT, time=2.0)
+    with pytest.raises(fishsim.ConfigError, match="must be within 16-8192 pixels"):
+        fishsim.render(CRUISE, SHORT, size=(100000, 100000))
+
+
+def write_tune_file(folder):
+    path = folder / "t.yaml"
+    path.write_text(
+        f"scenario: {CRUISE}\n"
+        "set: [simulation.duration=1.0, schedule.0.speed=1.0]\n"
+        "parameters:\n"
+        "  - {path: controller.phase_lag_deg, min: 30, max: 180}\n"
+        "objective:\n"
+        "  - {maximize: mean_speed_bl_per_s}\n"
+        "optimizer: {method: cmaes, sigma0: 0.3}\n"
+        "budget: 6\n")
+    return path
+
+
+def test_tune_runs_the_search_the_cli_runs(tmp_path):
+    tune_file = write_tune_file(tmp_path)
+    r = fishsim.tune(tune_file, out=tmp_path / "py", threads=2)
+    report = r["report"]
+    assert 2 <= report["evaluations"] <= 6 and len(report["history"]) >= 1
+    rows = (tmp_path / "py" / "evaluations.csv").read_text().strip().splitlines()
+    assert len(rows) == 1 + report["evaluations"]
+    assert report["best_objective"] <= report["initial_objective"]
+    subprocess.run([os.environ["FISHSIM_EXE"], "tune", str(tune_file), "--out",
+                    str(tmp_path / "cli"), "--threads", "1", "--quiet"], check=True,
+                   stdout=subprocess.DEVNULL)
+    # The same trials, bit for bit, whatever the thread count.
+    for name in ["evaluations.csv", "tuned.yaml"]:
+        assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes()
+    assert r["tuned_yaml"] == (tmp_path / "cli" / "tuned.yaml").read_text()
+    # The tuned scenario runs and gives the best trial's speed.
+    best = fishsim.run(tmp_path / "py" / "tuned.yaml")
+    assert best.summary["mean_speed_bl_per_s"] == pytest.approx(
+        report["best_figures"]["mean_speed_bl_per_s"], rel=0, abs=0)
+
+
+def test_tune_refuses_a_bad_tune_file_with_the_clis_message(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(f"scenario: {CRUISE}\nparameters: []\nobjective: []\nbudgett: 3\n")
+    cli = subprocess.run([os.environ["FISHSIM_EXE"], "tune", str(bad)], capture_output=True,
+                         text=True)
+    assert cli.returncode == 2
+    with pytest.raises(fishsim.ConfigError) as e:
+        fishsim.tune(bad)
+    assert str(e.value) == cli.stderr.strip()
+    with pytest.raises(fishsim.ConfigError, match="budget 1 must be in"):
+        fishsim.tune(write_tune_file(tmp_path), budget=1)
