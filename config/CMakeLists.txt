@@ -10,6 +10,7 @@ add_library(fish_config
   src/swimmers_yaml.cpp
   src/layout.cpp
   src/base_yaml.cpp
+  src/over_base_yaml.cpp
   src/search_path.cpp
 )
 add_library(fish::config ALIAS fish_config)

@@ -139,5 +139,50 @@ TEST_F(BaseYaml, RelativeFilesNotNextToTheFileAreFoundInTheSearchPath) {
             "DIR/sub/fish/mine.yaml and in the search path)");
 }
 
+// Saving over a base (ScenarioToYamlOverBase): base: and only what changed, and the file loads
+// back to the same scenario from where it is saved.
+TEST_F(BaseYaml, SavingOverABaseWritesOnlyWhatDiffersAndLoadsBackTheSame) {
+  const std::string cruise = (kRoot / "config/scenarios/cruise.yaml").string();
+  auto sc = LoadScenarioFile(cruise, {"controller.phase_lag_deg=95", "simulation.duration=3",
+                                      "schedule.0.speed=0.8"});
+  ASSERT_TRUE(sc.ok()) << sc.error().message;
+  const std::string saved = (dir_ / "sub" / "saved.yaml").string();
+  auto text = ScenarioToYamlOverBase(sc.value(), cruise, saved);
+  ASSERT_TRUE(text.ok()) << text.error().message;
+  // The base relative to the saved file's folder, and the three changes alone: a mapping key by
+  // key (one controller key, one simulation key), the schedule list whole; no fish.
+  const std::string rel = fs::path(cruise).lexically_relative(dir_ / "sub").string();
+  EXPECT_EQ(text.value().rfind("base: " + rel + "\n", 0), 0u) << text.value();
+  EXPECT_NE(text.value().find("phase_lag_deg: 95"), std::string::npos) << text.value();
+  EXPECT_NE(text.value().find("duration: 3"), std::string::npos) << text.value();
+  EXPECT_NE(text.value().find("speed: 0.8"), std::string::npos) << text.value();
+  EXPECT_EQ(text.value().find("fish:"), std::string::npos) << text.value();
+  EXPECT_EQ(text.value().find("dt:"), std::string::npos) << text.value();
+  EXPECT_LT(text.value().size(), ScenarioToYaml(sc.value()).size() / 10) << text.value();
+  std::ofstream(saved) << text.value();
+  auto again = LoadScenarioFile(saved);
+  ASSERT_TRUE(again.ok()) << again.error().message;
+  EXPECT_EQ(ScenarioToYaml(again.value()), ScenarioToYaml(sc.value()));
+  // Unchanged, only the base is written.
+  auto same = LoadScenarioFile(cruise);
+  ASSERT_TRUE(same.ok());
+  EXPECT_EQ(ScenarioToYamlOverBase(same.value(), cruise, saved).value(), "base: " + rel + "\n");
+  // A scenario's own base is the file it names; a file without one is its own.
+  const std::string mine = Write("mine.yaml", "base: " + cruise + "\noutput: {every: 20}\n");
+  EXPECT_EQ(ScenarioBaseFile(mine).value(), cruise);
+  EXPECT_EQ(ScenarioBaseFile(cruise).value(), cruise);
+}
+
+TEST_F(BaseYaml, SavingOverABaseWithAKeyTheScenarioLacksIsRefused) {
+  const std::string school = (kRoot / "config/scenarios/school.yaml").string();
+  auto cruise = LoadScenarioFile((kRoot / "config/scenarios/cruise.yaml").string());
+  ASSERT_TRUE(cruise.ok());
+  auto text = ScenarioToYamlOverBase(cruise.value(), school, (dir_ / "s.yaml").string());
+  ASSERT_FALSE(text.ok());
+  EXPECT_NE(text.error().message.find("cannot save over this base: it has school"),
+            std::string::npos)
+      << text.error().message;
+}
+
 }  // namespace
 }  // namespace fish::config

@@ -364,6 +364,24 @@ TEST_F(RenderCli, ViewerRunsUnderXvfbAndSavesARunnableScenario) {
   EXPECT_EQ(run.status, 0) << run.err;
 }
 
+// --keep-base: S saves base: (cruise.yaml, which has no base of its own) and only the edits.
+TEST_F(RenderCli, ViewerSavesOverTheScenarioWithKeepBase) {
+  ASSERT_TRUE(HaveXvfb()) << "xvfb-run is needed (tools/install_deps.sh installs xvfb)";
+  const std::string cmd = "cd " + dir_.string() + " && xvfb-run -a -s '-screen 0 800x600x24' " +
+                          std::string(FISHSIM_EXE) + " view " + kCruise +
+                          " --size 320x180 --frames 3 --keys up,s --keep-base --save " +
+                          P("saved.yaml") + " > " + P("view.txt") + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << Slurp(P("view.txt"));
+  const std::string saved = Slurp(P("saved.yaml"));
+  EXPECT_NE(saved.find("\nbase: "), std::string::npos) << saved;
+  EXPECT_NE(saved.find("cruise.yaml\n"), std::string::npos) << saved;
+  EXPECT_EQ(saved.find("\nfish:"), std::string::npos) << saved;  // the fish is the base's
+  EXPECT_LT(saved.size(), 400u) << saved;
+  const ExecResult run =
+      Run("run " + P("saved.yaml") + " --out " + P("out") + " --quiet --set simulation.duration=1");
+  EXPECT_EQ(run.status, 0) << run.err;
+}
+
 TEST_F(RenderCli, ViewerDrawsASchoolUnderXvfb) {
   ASSERT_TRUE(HaveXvfb()) << "xvfb-run is needed (tools/install_deps.sh installs xvfb)";
   const std::string exe = FISHSIM_EXE;

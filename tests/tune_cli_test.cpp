@@ -92,6 +92,38 @@ TEST(TuneCli, ARunWritesItsFilesAndTunedYamlRuns) {
             report["best_figures"]["mean_speed_bl_per_s"].get<double>());
 }
 
+// --keep-base: tuned.yaml is base: (the tune file's scenario) and what the tuning changed; it
+// runs to the same figures as the whole file the same search writes without it.
+TEST(TuneCli, KeepBaseWritesTunedYamlOverTheScenario) {
+  const fs::path dir = Scratch("keep_base");
+  const fs::path tune =
+      WriteTune(dir, "  - {path: controller.phase_lag_deg, min: 30, max: 180, initial: 90}\n");
+  const std::string common = "tune " + tune.string() + " --threads 1 --budget 4 --quiet --out ";
+  ASSERT_EQ(Exec(common + (dir / "whole").string(), dir).status, 0);
+  const auto t = Exec(common + (dir / "over").string() + " --keep-base", dir);
+  ASSERT_EQ(t.status, 0) << t.err;
+  const std::string over = fish::testing::Slurp(dir / "over" / "tuned.yaml");
+  const fs::path scenario = FISH_SOURCE_DIR "/config/scenarios/tu_cruise.yaml";
+  EXPECT_NE(over.find("\nbase: " + scenario.lexically_relative(dir / "over").string() + "\n"),
+            std::string::npos)
+      << over;
+  EXPECT_NE(over.find("phase_lag_deg:"), std::string::npos) << over;
+  EXPECT_NE(over.find("duration: 2"), std::string::npos) << over;  // the tune file's set
+  EXPECT_EQ(over.find("\nfish:"), std::string::npos) << over;
+  EXPECT_EQ(fish::testing::Slurp(dir / "over" / "evaluations.csv"),
+            fish::testing::Slurp(dir / "whole" / "evaluations.csv"));
+  std::string hashes[2];
+  for (int k = 0; k < 2; ++k) {
+    const fs::path out = dir / (k == 0 ? "run_whole" : "run_over");
+    const auto run = Exec("run " + (dir / (k == 0 ? "whole" : "over") / "tuned.yaml").string() +
+                              " --quiet --out " + out.string(),
+                          dir);
+    ASSERT_EQ(run.status, 0) << run.err;
+    hashes[k] = nlohmann::json::parse(fish::testing::Slurp(out / "summary.json"))["state_hash"];
+  }
+  EXPECT_EQ(hashes[0], hashes[1]);
+}
+
 TEST(TuneCli, SigintStopsAfterTheBatchAndWritesTheBestSoFar) {
   const fs::path dir = Scratch("sigint");
   // CMA-ES with restarts spends any budget (Nelder-Mead could converge and end on its own

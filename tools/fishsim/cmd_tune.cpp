@@ -33,6 +33,7 @@ struct TuneArgs {
   std::optional<std::uint64_t> seed;
   int threads = 0;
   bool quiet = false;
+  bool keep_base = false;
 };
 
 // "tune: batch 12  evaluations 96/200  best -1.23456  3.1 evaluations/s" on stderr.
@@ -81,6 +82,26 @@ int Tune(const TuneArgs& a) {
     say(ok.error().message);
     return kExitBadInput;
   }
+  // tuned.yaml over the base: tried on the starting scenario before any trial.
+  if (a.keep_base) {
+    if (!def.value().scenario_key.empty()) {
+      say("fishsim tune: --keep-base: " + a.tune_file +
+          " holds its scenario inline, so tuned.yaml cannot start from it (base:)");
+      return kExitBadInput;
+    }
+    auto start = fish::config::LoadTuneScenario(def.value());
+    if (!start.ok()) {
+      say(start.error().message);
+      return kExitBadInput;
+    }
+    auto over = fish::config::ScenarioToYamlOverBase(
+        start.value(), def.value().scenario_file,
+        (std::filesystem::path(a.out) / "tuned.yaml").string());
+    if (!over.ok()) {
+      say("fishsim tune: --keep-base: " + over.error().message);
+      return kExitBadInput;
+    }
+  }
   std::error_code ec;
   if (std::filesystem::exists(a.out, ec) && !std::filesystem::is_directory(a.out, ec)) {
     say("fishsim tune: --out " + a.out + ": exists and is not a folder");
@@ -114,7 +135,7 @@ int Tune(const TuneArgs& a) {
   if (!ranks.root()) return r.search.stopped ? 130 : kExitOk;
   if (!a.quiet) std::fprintf(stderr, "\n");
   try {
-    fish::tune::WriteTuneOutputs(r, a.out);
+    fish::tune::WriteTuneOutputs(r, a.out, a.keep_base);
     auto png = fish::render::WritePng((std::filesystem::path(a.out) / "convergence.png").string(),
                                       ConvergenceChart(r));
     if (!png.ok()) throw std::runtime_error(png.error().message);
@@ -166,6 +187,9 @@ void RegisterTune(CLI::App& app, int* exit_code) {
       ->check(CLI::Range(0, 1024))
       ->default_str("0 (every core)");
   cmd->add_flag("--quiet", a->quiet, "no progress line on stderr");
+  cmd->add_flag("--keep-base", a->keep_base,
+                "write tuned.yaml as base: (the tune file's scenario) and only what the tuning "
+                "changed, instead of the whole scenario");
   cmd->callback([a, exit_code] { *exit_code = Tune(*a); });
 }
 

@@ -45,6 +45,7 @@ struct ViewArgs {
   std::string scenario;
   std::vector<std::string> sets;
   std::string save = "view_scenario.yaml";
+  bool keep_base = false;
   std::string screenshot;
   std::string keys;
   int frames = 0;  // 0 = until the window closes
@@ -77,6 +78,7 @@ struct Viewer {
   FishPainter* painter = nullptr;
   ViewerState v;
   std::string save_path;
+  std::string save_over;  // --keep-base: the file saved over (base:), else ""
   double last_x = 0, last_y = 0;
   bool dragging = false;
   bool save_failed = false;
@@ -144,8 +146,17 @@ struct Viewer {
     const std::string tmp = save_path + ".tmp";
     {
       std::ofstream out(tmp, std::ios::trunc);
-      out << "# Saved by fishsim view; run it with: fishsim run " << save_path << "\n"
-          << fish::config::ScenarioToYaml(s);
+      std::string text = fish::config::ScenarioToYaml(s);
+      if (!save_over.empty()) {
+        auto over = fish::config::ScenarioToYamlOverBase(s, save_over, save_path);
+        if (!over.ok()) {
+          v.message = over.error().message;
+          save_failed = true;
+          return;
+        }
+        text = over.value();
+      }
+      out << "# Saved by fishsim view; run it with: fishsim run " << save_path << "\n" << text;
       if (!out.flush()) {
         v.message = "cannot write " + tmp;
         save_failed = true;
@@ -313,6 +324,18 @@ int Run(ViewArgs& a) {
   }
   PrintScenarioWarnings(sc.value());
   if (!ResolveDisplayOptions(a.display, "view")) return kExitBadInput;
+  // --keep-base: the file saved over, and a first try of it before the window opens.
+  std::string base_file;
+  if (a.keep_base) {
+    auto b = fish::config::ScenarioBaseFile(a.scenario);
+    auto over = b.ok() ? fish::config::ScenarioToYamlOverBase(sc.value(), b.value(), a.save)
+                       : fish::sim::Result<std::string>(b.error());
+    if (!over.ok()) {
+      std::cerr << "fishsim view: --keep-base: " << over.error().message << "\n";
+      return kExitBadInput;
+    }
+    base_file = b.value();
+  }
   if (!a.screenshot.empty() && a.frames == 0) {
     std::cerr << "fishsim view: --screenshot needs --frames N (the frame to save is the last)\n";
     return kExitBadInput;
@@ -391,6 +414,7 @@ int Run(ViewArgs& a) {
     viewer.sim = &sim;
     viewer.painter = painter.get();
     viewer.save_path = a.save;
+    if (a.keep_base) viewer.save_over = base_file;
     viewer.v.turn_angle_deg = a.turn_angle_deg;
     // One fish: 1.6 body lengths (or --distance). Several: the orbit frames the school and
     // follow starts 1.6 from fish 0 (or both at --distance).
@@ -550,6 +574,9 @@ void RegisterView(CLI::App& app, int* exit_code) {
       ->take_all();
   cmd->add_option("--save", a->save, "where the panel's save button writes the scenario (YAML)")
       ->capture_default_str();
+  cmd->add_flag("--keep-base", a->keep_base,
+                "save as base: (the scenario's own base, or the scenario file when it has none) "
+                "and only what differs from it, instead of the whole scenario");
   cmd->add_option("--turn-angle", a->turn_angle_deg, "angle of a left/right key turn, degrees")
       ->check(CLI::Range(1.0, 360.0))
       ->capture_default_str();

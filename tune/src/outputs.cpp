@@ -123,7 +123,7 @@ nlohmann::ordered_json TuneReport(const TuneResult& r) {
   return j;
 }
 
-sim::Result<std::string> TunedScenarioYaml(const TuneResult& r) {
+sim::Result<std::string> TunedScenarioYaml(const TuneResult& r, const std::string& over_base_at) {
   const Trial& best = r.evaluations.at(static_cast<size_t>(r.best)).trial;
   const std::vector<std::string> sets = Overrides(r.tune.parameters, best.values);
   auto sc = config::LoadTuneScenario(r.tune, sets);
@@ -132,7 +132,13 @@ sim::Result<std::string> TunedScenarioYaml(const TuneResult& r) {
                      std::to_string(r.tune.seed) + ", objective " + Num(best.objective) +
                      "): the base scenario with\n";
   for (const std::string& s : sets) head += "#   " + s + "\n";
-  return head + config::ScenarioToYaml(sc.value());
+  if (over_base_at.empty()) return head + config::ScenarioToYaml(sc.value());
+  if (!r.tune.scenario_key.empty())
+    return sim::Error{r.tune.file + ": the scenario is inline in the tune file, so tuned.yaml "
+                                    "cannot start from it (base:); save it whole"};
+  auto over = config::ScenarioToYamlOverBase(sc.value(), r.tune.scenario_file, over_base_at);
+  if (!over.ok()) return over.error();
+  return head + over.value();
 }
 
 std::string EvaluationsCsv(const TuneResult& r) {
@@ -153,12 +159,12 @@ std::string EvaluationsCsv(const TuneResult& r) {
   return s;
 }
 
-void WriteTuneOutputs(const TuneResult& r, const std::string& dir) {
+void WriteTuneOutputs(const TuneResult& r, const std::string& dir, bool keep_base) {
   fs::create_directories(dir);
   const fs::path d(dir);
   WriteWhole(d / "evaluations.csv", EvaluationsCsv(r));
   if (!r.evaluations.empty()) {
-    auto yaml = TunedScenarioYaml(r);
+    auto yaml = TunedScenarioYaml(r, keep_base ? (d / "tuned.yaml").string() : std::string());
     if (!yaml.ok()) throw std::runtime_error(yaml.error().message);
     WriteWhole(d / "tuned.yaml", yaml.value());
   }

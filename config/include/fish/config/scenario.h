@@ -159,4 +159,17 @@ std::string FishToYaml(const sim::FishDef& fish);
 /// path (so swimmers of one file still share it); LoadScenarioFile of it gives the same scenario.
 std::string ScenarioToYaml(const ScenarioDef& scenario);
 
+/// The scenario as YAML over a base scenario file: `base: base_file` (relative to the folder of
+/// saved_file, where the text is to be written) and only the keys whose values differ from what
+/// the base gives (mappings compared key by key; a list, a value or the fish written whole).
+/// Checked: loaded where it will be saved, the text gives this scenario (the same
+/// ScenarioToYaml). Fails when the base does not load or has a key the scenario lacks.
+sim::Result<std::string> ScenarioToYamlOverBase(const ScenarioDef& scenario,
+                                                const std::string& base_file,
+                                                const std::string& saved_file);
+
+/// The file a scenario file starts from: its `base:` resolved as the loader does (its folder,
+/// then the search path), or the file itself when it has none.
+sim::Result<std::string> ScenarioBaseFile(const std::string& scenario_file);
+
 }  // namespace fish::config

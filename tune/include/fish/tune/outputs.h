@@ -21,7 +21,11 @@ nlohmann::ordered_json TuneReport(const TuneResult& result);
 /// The scenario of the best evaluation as YAML (a header comment names the tune file and the
 /// values); fails when the scenario does not load (it loaded for the trial, so only when the
 /// files changed meanwhile).
-sim::Result<std::string> TunedScenarioYaml(const TuneResult& result);
+/// With over_base_at (the path it is to be saved at), the scenario is written over the tune
+/// file's base scenario instead (`base:` and only what the tuning changed;
+/// config::ScenarioToYamlOverBase); an inline scenario cannot be.
+sim::Result<std::string> TunedScenarioYaml(const TuneResult& result,
+                                           const std::string& over_base_at = "");
 
 /// evaluations.csv: index, batch, each parameter (by path), objective, status, feasible,
 /// penalty, ReportFigures (the scored ones after the standard ones), state_hash.
@@ -29,6 +33,7 @@ std::string EvaluationsCsv(const TuneResult& result);
 
 /// Writes the three files into dir (created). Throws std::runtime_error (or a filesystem
 /// error) when a file cannot be written.
-void WriteTuneOutputs(const TuneResult& result, const std::string& dir);
+/// keep_base: tuned.yaml over the base scenario (TunedScenarioYaml's over_base_at).
+void WriteTuneOutputs(const TuneResult& result, const std::string& dir, bool keep_base = false);
 
 }  // namespace fish::tune
