@@ -93,7 +93,12 @@ TEST_P(Golden, RunsAreByteIdenticalWithTheSameStateHash) {
   EXPECT_EQ(hash(sa), hash(sb));
 }
 
-INSTANTIATE_TEST_SUITE_P(ShippedScenarios, Golden, ::testing::ValuesIn(kScenarios));
+// Tests named by scenario (Golden.ScenarioMatchesItsGolden/cruise), so filters can name them.
+std::string ScenarioName(const ::testing::TestParamInfo<const char*>& param_info) {
+  return param_info.param;
+}
+
+INSTANTIATE_TEST_SUITE_P(ShippedScenarios, Golden, ::testing::ValuesIn(kScenarios), ScenarioName);
 
 // The tolerance is meant to pass round-off and catch real changes: the nose raised by 1e-12 body
 // lengths (every shipped fish file has a 26-long body at its nose, node 0, at y = 0) must stay
@@ -117,7 +122,8 @@ TEST_P(GoldenRoundOff, ATrillionthOfABodyLengthStaysInsideTheTolerance) {
   EXPECT_EQ(r.status, knife_edge ? 1 : 0) << r.message;
 }
 
-INSTANTIATE_TEST_SUITE_P(ShippedScenarios, GoldenRoundOff, ::testing::ValuesIn(kScenarios));
+INSTANTIATE_TEST_SUITE_P(ShippedScenarios, GoldenRoundOff, ::testing::ValuesIn(kScenarios),
+                         ScenarioName);
 
 // Mutation check: one physical constant changed by 1e-6 relative must fail the comparison.
 TEST(GoldenMutation, AMillionthChangeOfOneConstantIsCaught) {

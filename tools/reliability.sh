@@ -3,9 +3,9 @@
 # normal suite.
 #  1. build/sanitize: clang-14 at -O1 -g1 with AddressSanitizer, LeakSanitizer and
 #     UndefinedBehaviorSanitizer (no recovery) and the fuzzers' coverage: the libraries, the fast
-#     test executables, fishsim and the fuzz targets only. The fast suites run there (not the
-#     scenario-length ones: goldens, behaviour, real-fish targets, the school; not GL); any report,
-#     of a test or of a fishsim it starts, fails.
+#     test executables, fishsim and the fuzz targets only. The fast suites and every shipped
+#     scenario's golden run there (not the school, the behaviour and real-fish target suites, or
+#     GL); any report, of a test or of a fishsim it starts, fails.
 #  2. Each fuzz target replays its corpus (the shipped files, tests/malformed, fuzz/corpus) and
 #     then fuzzes for FISH_FUZZ_SECONDS (default 60).
 #  3. valgrind memcheck of a short `fishsim run` and a small `fishsim render --png` of the normal
@@ -22,7 +22,7 @@ start=$SECONDS
 phase() { echo "reliability.sh: $1 ($((SECONDS - start)) s so far)"; }
 
 # 1. The sanitizer build. Only these targets: a test executable not listed here is not built.
-unit_tests=(model_test band_ldlt_test added_mass_test block_band_ldlt_test unit_force_test
+unit_tests=(golden_test model_test band_ldlt_test added_mass_test block_band_ldlt_test unit_force_test
   water_force_test muscle_test metrics_test step_test physics_test controller_test
   reactive_force_test resistive_force_test pectoral_fin_test config_test layout_test
   beat_meter_test energy_test world_test skin_test trails_test base_yaml_test search_test
@@ -44,9 +44,13 @@ rm -rf "$reports" "$b/logs"
 mkdir -p "$reports" "$b/logs"
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:check_initialization_order=1:strict_init_order=1:log_path=$reports/asan"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$reports/ubsan"
-# Not under the sanitizers (they step the same code as the rest for minutes, 20-60 times slower
-# here): whole shipped scenarios and 1e6-step runs; peak RSS means nothing under ASan.
+# Left out under the sanitizers, which run the step 20-60 times slower here: the school, repeat
+# runs of code already run, and 1e6-step runs; peak RSS means nothing under ASan.
 declare -A skip=(
+  # Every shipped scenario's full run against its golden (7 min at 1 core here), first so that
+  # it overlaps the rest; not the 100-fish school's (some 15 min here), nor the repeat and
+  # round-off runs of the same code.
+  [golden_test]='*/school:ShippedScenarios/Golden.RunsAreByteIdentical*:ShippedScenarios/GoldenRoundOff.*:GoldenMutation.*'
   [energy_test]='NoSelfExcitation.*'
   [physics_test]='PhysicsIntegrators.AgreeAtSmallDt*'
   [world_test]='School.*:World.MemoryDoesNotGrowWithSimulatedTime'
