@@ -12,6 +12,7 @@ add_library(fish_config
   src/base_yaml.cpp
   src/over_base_yaml.cpp
   src/search_path.cpp
+  src/suggest.cpp
 )
 add_library(fish::config ALIAS fish_config)
 add_library(fishsim::config ALIAS fish_config)  # the installed package's name

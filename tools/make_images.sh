@@ -8,14 +8,7 @@
 # pictures with that change.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-if [ -n "${FISHSIM:-}" ]; then
-  fishsim=$FISHSIM
-else
-  tools/install_deps.sh >&2
-  cmake -S . -B build/main -DCMAKE_BUILD_TYPE=Release -DFISH_BUILD_TESTS=OFF >&2
-  cmake --build build/main -j"$(nproc)" --target fishsim >&2
-  fishsim=build/main/tools/fishsim
-fi
+fishsim=$(tools/built_fishsim.sh)
 mkdir -p docs/images
 # The commands are the ones the README quotes under each picture.
 "$fishsim" render config/scenarios/cruise.yaml --png docs/images/cruise_side.png --time 5 \

@@ -6,14 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # FISHSIM=path uses that binary instead of building build/main (e.g. the test build's).
-if [ -n "${FISHSIM:-}" ]; then
-  fishsim=$FISHSIM
-else
-  tools/install_deps.sh >&2
-  cmake -S . -B build/main -DCMAKE_BUILD_TYPE=Release -DFISH_BUILD_TESTS=OFF >&2
-  cmake --build build/main -j"$(nproc)" --target fishsim >&2
-  fishsim=build/main/tools/fishsim
-fi
+fishsim=$(tools/built_fishsim.sh)
 version=$($fishsim --version)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT

@@ -8,24 +8,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "fish/config/suggest.h"
+
 namespace fish::config::internal {
-namespace {
-
-// Edit distance, for "did you mean" suggestions.
-size_t Distance(const std::string& a, const std::string& b) {
-  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j)
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
-}
-
-}  // namespace
-
 namespace {
 
 // The message with control characters (a NUL or an escape sequence read from a broken file) and
@@ -120,15 +105,7 @@ MapReader::MapReader(const Doc& doc, const YAML::Node& node, std::string what,
   for (const auto& kv : node_) {
     const std::string key = kv.first.Scalar();
     if (std::find(keys_.begin(), keys_.end(), key) != keys_.end()) continue;
-    std::string best;
-    size_t best_d = 3;  // suggest only close matches
-    for (const std::string& k : keys_) {
-      const size_t d = Distance(key, k);
-      if (d < best_d) {
-        best_d = d;
-        best = k;
-      }
-    }
+    std::string best = ClosestName(key, keys_, 3);  // suggest only close matches
     // A valid key that begins with the word given (phase_lag -> phase_lag_deg: a unit left off).
     if (best.empty())
       for (const std::string& k : keys_)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "fish/config/suggest.h"
+
 namespace fish::tune {
 namespace {
 
@@ -24,29 +26,12 @@ long Index(const std::string& s) {
   return std::stol(s);
 }
 
-// Edit distance, for "did you mean".
-size_t Distance(const std::string& a, const std::string& b) {
-  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j)
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] != b[j - 1])});
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
-}
-
 // Why `key` is not a key of object `o` (with the closest key), for figure messages.
 std::string UnknownKey(const nlohmann::ordered_json& o, const std::string& key,
                        const std::string& figure) {
-  std::string best;
-  size_t best_d = 4;
-  for (const auto& [k, v] : o.items())
-    if (const size_t d = Distance(key, k); d < best_d) {
-      best_d = d;
-      best = k;
-    }
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : o.items()) keys.push_back(k);
+  const std::string best = config::ClosestName(key, keys, 4);
   std::string msg = "unknown figure '" + figure + "': no key '" + key + "'";
   if (!best.empty()) return msg + " (did you mean '" + best + "'?)";
   msg += "; keys:";
