@@ -89,13 +89,10 @@ sim::Result<std::string> ScenarioBaseFile(const std::string& scenario_file) {
     return sim::Error{scenario_file + ": " + e.what()};
   }
   if (!root.IsMap() || !root["base"] || !root["base"].IsScalar()) return scenario_file;
-  const fs::path written(root["base"].Scalar());
-  if (written.is_absolute()) return written.string();
-  const fs::path here = fs::path(scenario_file).parent_path() / written;
-  std::error_code ec;
-  if (fs::is_regular_file(here, ec)) return here.lexically_normal().string();
-  const auto found = FindDataFile(written.string(), fs::path(scenario_file).parent_path().string());
-  if (!found) return sim::Error{scenario_file + ": its base " + written.string() + " is not found"};
+  // Resolved as the loader resolves base: (its file's folder, then the search path).
+  const std::string written = root["base"].Scalar();
+  const auto found = FindDataFile(written, fs::path(scenario_file).parent_path().string());
+  if (!found) return sim::Error{scenario_file + ": its base " + written + " is not found"};
   return *found;
 }
 

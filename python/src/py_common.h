@@ -33,6 +33,9 @@ std::vector<std::string> OverrideTexts(const py::object& overrides);
 /// applied before validation. Raises ConfigError with the loader's message.
 fish::config::ScenarioDef LoadScenario(const py::object& scenario, const py::object& overrides);
 
+/// A path argument (str or os.PathLike) as text (os.fspath).
+std::string PathText(const py::object& path);
+
 /// nlohmann JSON text -> a Python object (json.loads).
 py::object JsonToPython(const std::string& json_text);
 

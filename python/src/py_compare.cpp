@@ -12,11 +12,6 @@
 namespace fishsim_py {
 namespace {
 
-// os.PathLike or str -> str.
-std::string PathText(const py::object& path) {
-  return py::str(py::module_::import("os").attr("fspath")(path));
-}
-
 py::dict Compare(const py::object& expected, const py::object& actual, double rtol, double atol,
                  const std::vector<std::string>& columns, bool ignore_extra) {
   if (!(rtol >= 0) || !(atol >= 0)) RaiseConfigError("compare: rtol and atol must be >= 0");

@@ -59,10 +59,13 @@ fish::config::ScenarioDef LoadScenario(const py::object& scenario, const py::obj
     if (!sc.ok()) RaiseConfigError(sc.error().message);
     return std::move(sc).value();
   }
-  const std::string path = py::module_::import("os").attr("fspath")(scenario).cast<std::string>();
-  auto sc = fish::config::LoadScenarioFile(path, sets);
+  auto sc = fish::config::LoadScenarioFile(PathText(scenario), sets);
   if (!sc.ok()) RaiseConfigError(sc.error().message);
   return std::move(sc).value();
+}
+
+std::string PathText(const py::object& path) {
+  return py::module_::import("os").attr("fspath")(path).cast<std::string>();
 }
 
 py::object JsonToPython(const std::string& json_text) {

@@ -64,13 +64,14 @@ py::array_t<std::uint8_t> Render(const py::object& scenario, const py::object& o
     RaiseConfigError("render: time " + std::to_string(t) + " s is outside the scenario [0, " +
                      std::to_string(duration) + "] s");
   const auto [width, height] = size;
-  if (width < 16 || height < 16 || width > 8192 || height > 8192)
+  if (width < fishsim::kMinPictureSide || height < fishsim::kMinPictureSide ||
+      width > fishsim::kMaxPictureSide || height > fishsim::kMaxPictureSide)
     RaiseConfigError("render: size (" + std::to_string(width) + ", " + std::to_string(height) +
                      ") must be within 16-8192 pixels each way");
   const std::optional<fish::render::ViewMode> mode = fish::render::ParseViewMode(view);
   if (!mode) RaiseConfigError("render: view '" + view + "' must be side, top, front or follow");
   std::optional<std::string> png_path;
-  if (!png.is_none()) png_path = py::str(py::module_::import("os").attr("fspath")(png));
+  if (!png.is_none()) png_path = PathText(png);
 
   auto live = fishsim::LiveSim::Create(sc);
   if (!live.ok()) RaiseConfigError(live.error().message);

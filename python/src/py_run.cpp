@@ -98,8 +98,7 @@ RunResult Run(const py::object& scenario, const py::object& overrides, const py:
   options.threads = threads;
   const bool keep = !out.is_none();
   const fs::path folder =
-      keep ? fs::path(py::module_::import("os").attr("fspath")(out).cast<std::string>())
-           : MakeTempFolder();
+      keep ? fs::path(PathText(out)) : MakeTempFolder();
   options.out_dir = folder.string();
   struct Cleanup {
     fs::path dir;

@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 
 py::dict Tune(const py::object& tune_file, const py::object& out, std::optional<int> budget,
               std::optional<std::int64_t> seed, int threads) {
-  const std::string path = py::str(py::module_::import("os").attr("fspath")(tune_file));
+  const std::string path = PathText(tune_file);
   if (budget && (*budget < 2 || *budget > 10000000))
     RaiseConfigError("tune: budget " + std::to_string(*budget) + " must be in [2, 10000000]");
   if (seed && *seed < 0) RaiseConfigError("tune: seed " + std::to_string(*seed) + " must be >= 0");
@@ -30,7 +30,7 @@ py::dict Tune(const py::object& tune_file, const py::object& out, std::optional<
   if (auto ok = fish::tune::CheckTune(def.value()); !ok.ok()) RaiseConfigError(ok.error().message);
   std::optional<std::string> dir;
   if (!out.is_none()) {
-    dir = py::str(py::module_::import("os").attr("fspath")(out));
+    dir = PathText(out);
     std::error_code ec;
     if (fs::exists(*dir, ec) && !fs::is_directory(*dir, ec))
       RaiseConfigError("tune: out " + *dir + ": exists and is not a folder");

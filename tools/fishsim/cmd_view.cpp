@@ -143,20 +143,20 @@ struct Viewer {
   void SaveYaml() {
     fish::config::ScenarioDef s = sim->scenario();
     s.controller = sim->controller().params();
+    // The text first, so a scenario that cannot be saved over its base leaves no file.
+    auto text = save_over.empty()
+                    ? fish::sim::Result<std::string>(fish::config::ScenarioToYaml(s))
+                    : fish::config::ScenarioToYamlOverBase(s, save_over, save_path);
+    if (!text.ok()) {
+      v.message = text.error().message;
+      save_failed = true;
+      return;
+    }
     const std::string tmp = save_path + ".tmp";
     {
       std::ofstream out(tmp, std::ios::trunc);
-      std::string text = fish::config::ScenarioToYaml(s);
-      if (!save_over.empty()) {
-        auto over = fish::config::ScenarioToYamlOverBase(s, save_over, save_path);
-        if (!over.ok()) {
-          v.message = over.error().message;
-          save_failed = true;
-          return;
-        }
-        text = over.value();
-      }
-      out << "# Saved by fishsim view; run it with: fishsim run " << save_path << "\n" << text;
+      out << "# Saved by fishsim view; run it with: fishsim run " << save_path << "\n"
+          << text.value();
       if (!out.flush()) {
         v.message = "cannot write " + tmp;
         save_failed = true;
@@ -414,7 +414,7 @@ int Run(ViewArgs& a) {
     viewer.sim = &sim;
     viewer.painter = painter.get();
     viewer.save_path = a.save;
-    if (a.keep_base) viewer.save_over = base_file;
+    viewer.save_over = base_file;
     viewer.v.turn_angle_deg = a.turn_angle_deg;
     // One fish: 1.6 body lengths (or --distance). Several: the orbit frames the school and
     // follow starts 1.6 from fish 0 (or both at --distance).

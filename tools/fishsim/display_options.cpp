@@ -60,8 +60,8 @@ void AddDisplayOptions(CLI::App* cmd, DisplayOptions& o) {
 bool ResolveDisplayOptions(DisplayOptions& o, const char* command) {
   int w = 0, h = 0;
   char rest = 0;
-  if (std::sscanf(o.size.c_str(), "%dx%d%c", &w, &h, &rest) != 2 || w < 16 || h < 16 || w > 8192 ||
-      h > 8192) {
+  if (std::sscanf(o.size.c_str(), "%dx%d%c", &w, &h, &rest) != 2 || w < kMinPictureSide ||
+      h < kMinPictureSide || w > kMaxPictureSide || h > kMaxPictureSide) {
     std::cerr << "fishsim " << command << ": --size " << o.size
               << ": expected WIDTHxHEIGHT in pixels, each 16 to 8192 (e.g. 1280x720)\n";
     return false;

@@ -13,6 +13,10 @@
 
 namespace fishsim {
 
+/// Smallest and largest picture or window side, pixels.
+constexpr int kMinPictureSide = 16;
+constexpr int kMaxPictureSide = 8192;
+
 /// Values of the display options.
 struct DisplayOptions {
   std::string size = "1280x720";  ///< WIDTHxHEIGHT, pixels.
