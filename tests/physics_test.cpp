@@ -50,7 +50,11 @@ TEST_P(Physics, WithoutWaterMusclesLeaveTheCentreOfMassAndMomentumUnchanged) {
   FishState s = RestState(model_);
   const Vec3 com0 = CenterOfMass(model_, s);
   double max_drift = 0, max_momentum = 0, max_node_momentum = 0;
-  Simulate(model_, Params(0.0), FullDrive(), 10.0, s, [&](const FishState& st) {
+  // In a vacuum nothing limits the flailing: the peduncle folds past a right angle at about
+  // 8.4 s (ring 5 across ring 4's plane), which the step would refuse; momentum does not care.
+  StepParams p = Params(0.0);
+  p.limits.refuse_inside_out = false;
+  Simulate(model_, p, FullDrive(), 10.0, s, [&](const FishState& st) {
     max_drift = std::max(max_drift, (CenterOfMass(model_, st) - com0).norm() / model_.body_length);
     max_momentum = std::max(max_momentum, LinearMomentum(model_, st).norm());
     for (int i = 0; i < model_.num_nodes(); ++i)

@@ -294,6 +294,28 @@ TEST_F(ScenarioCli, DivergingRunExitsThreeAndKeepsItsRows) {
   EXPECT_NEAR(std::stod(last.substr(0, last.find(','))), t, 1e-12) << last;
 }
 
+// A body turned inside out (the C-start's tail fin folded through its last ring): exit 3, the
+// ring named, and a hint that names the drive rather than dt, which does not help there.
+TEST_F(ScenarioCli, ABodyTurnedInsideOutExitsThreeAndHintsAtTheDrive) {
+  const ExecResult r =
+      Exec("run " + std::string(FISH_SOURCE_DIR) + "/config/scenarios/taylor_cstart.yaml --out " +
+               (dir_ / "o").string() +
+               " --quiet --set controller.cstart_stage1_s=0.05"
+               " --set controller.cstart_stage2_s=0.06"
+               " --set controller.cstart_return_fraction=1",
+           dir_);
+  EXPECT_EQ(r.status, 3) << r.err;
+  EXPECT_NE(r.err.find("the body turned inside out: the tail fin's edge crossed the plane of "
+                       "ring 5"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("hint: the muscles bent the body further than its mesh folds, which no "
+                       "time step fixes; lower the drive"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(Slurp(dir_ / "o" / "summary.json").find("\"complete\": false"), std::string::npos);
+}
+
 // Each malformed scenario: exit 2, "FILE:LINE:" (or the --set text) in the message, nothing
 // written.
 struct BadCase {

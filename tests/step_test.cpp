@@ -216,6 +216,44 @@ TEST(StepFailure, OverCompressedUnitIsCaught) {
   EXPECT_EQ(st.unit, 86);
 }
 
+// The tail fin swung through its last ring like a hinge: the fin's edge mirrored through ring 5's
+// plane keeps the length of every unit between them, so only the inside-out check sees it.
+TEST(StepFailure, TailFinFoldedThroughItsRingIsCaughtAsInsideOut) {
+  const FishModel m = testing::DefaultModel();
+  StepParams p;
+  p.water.viscosity = 0;
+  Workspace ws(m);
+  FishState s = RestState(m);
+  const double ring5_x = s.positions(m.rings.back()[0], 0);
+  for (int k : m.tail) s.positions(k, 0) = 2 * ring5_x - s.positions(k, 0);
+  const StepStatus st = Step(m, p, MuscleCommand{}, s, ws);
+  ASSERT_EQ(st.kind, FailureKind::kInverted) << st.Describe(m);
+  EXPECT_EQ(st.station, 1);  // ring 5, the first station after the tail edge
+  EXPECT_EQ(st.node, 0);     // the tail edge crossed it
+  EXPECT_NEAR(st.value, -1.0, 0.01);
+  EXPECT_NE(st.Describe(m).find("the tail fin's edge crossed the plane of ring 5"),
+            std::string::npos)
+      << st.Describe(m);
+}
+
+// A ring pushed forward through the ring ahead of it turns the body inside out there as well.
+TEST(StepFailure, RingPushedThroughTheRingAheadIsCaughtAsInsideOut) {
+  const FishModel m = testing::DefaultModel();
+  StepParams p;
+  p.water.viscosity = 0;
+  // So that the compressed and stretched units do not fail the step first.
+  p.limits.min_ratio = 0.0;
+  p.limits.max_ratio = 100.0;
+  Workspace ws(m);
+  FishState s = RestState(m);
+  const double ring2_x = s.positions(m.rings[1][0], 0), ring3_x = s.positions(m.rings[2][0], 0);
+  for (int k : m.rings[2]) s.positions(k, 0) = ring2_x + 0.25 * (ring2_x - ring3_x);
+  const StepStatus st = Step(m, p, MuscleCommand{}, s, ws);
+  ASSERT_EQ(st.kind, FailureKind::kInverted) << st.Describe(m);
+  EXPECT_LT(st.value, 0);
+  EXPECT_NE(st.Describe(m).find("ring 3"), std::string::npos) << st.Describe(m);
+}
+
 TEST(StepFailure, ActivationOutsideUnitIntervalIsRejected) {
   const FishModel m = testing::DefaultModel();
   Workspace ws(m);

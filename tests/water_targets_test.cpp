@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -152,7 +153,8 @@ TEST(TaylorWater, RoutineTurnIsNotASprint) {
 TEST(TaylorWater, EveryScenarioShrugsOffAMillionthOfABodyLengthInAnyDirection) {
   // Seeded offsets of up to 1e-6 body lengths on several nodes and axes (the nose up, ring
   // nodes sideways, the tail fin's tip forward, ...): pitch and roll stay under 2 degrees.
-  for (const char* name : {"taylor_cruise.yaml", "taylor_glide.yaml", "taylor_turn_left.yaml"}) {
+  for (const char* name :
+       {"taylor_cruise.yaml", "taylor_glide.yaml", "taylor_turn_left.yaml", "taylor_cstart.yaml"}) {
     fish::config::ScenarioDef sc = Load(name);
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> offset(-1e-6, 1e-6);
@@ -166,6 +168,56 @@ TEST(TaylorWater, EveryScenarioShrugsOffAMillionthOfABodyLengthInAnyDirection) {
     EXPECT_LT(tr.max_pitch_deg, 2.0) << name;
     EXPECT_LT(tr.max_roll_deg, 2.0) << name;
   }
+}
+
+TEST(TaylorWater, CStartPeaksWithinTwoTenthsOfASecondOnARadiusUnderAThirdOfABodyLength) {
+  // Domenici & Blake 1997: peak speed within about 0.2 s of the start, the centre of mass on a
+  // radius under 0.3 BL in stages 1-2. (Their heading change of 30-180 degrees is not met:
+  // docs/water.md, C-start.) The stroke starts at 0.5 s; speeds are 10 ms chords.
+  const Trace tr = RunTrace(Load("taylor_cstart.yaml"));
+  ASSERT_TRUE(tr.complete) << "the C-start must keep the body right side out";
+  const double t0 = 0.5;
+  double peak = 0, at = -1;
+  for (double s = t0; s + 0.01 <= t0 + 1.0; s += 0.01)
+    if (const double u = tr.Speed(s, s + 0.01); u > peak) {
+      peak = u;
+      at = s + 0.005 - t0;
+    }
+  EXPECT_GT(peak, 1.0);
+  EXPECT_LE(at, 0.2) << "peak " << peak << " BL/s";
+  // Circumradius of the centre of mass at 0, 0.1 and 0.2 s after the start, in the horizontal.
+  const auto p = [&](double s) {
+    const fish::sim::Vec3& c = tr.com[static_cast<size_t>(std::lround(s / 0.01))];
+    return std::array<double, 2>{c.x(), c.z()};
+  };
+  const auto a = p(t0), b = p(t0 + 0.1), c = p(t0 + 0.2);
+  const auto dist = [](std::array<double, 2> u, std::array<double, 2> v) {
+    return std::hypot(u[0] - v[0], u[1] - v[1]);
+  };
+  const double area2 = std::abs((b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]));
+  ASSERT_GT(area2, 0);
+  const double radius = dist(a, b) * dist(b, c) * dist(a, c) / (2 * area2) / tr.body_length;
+  EXPECT_LT(radius, 0.3);
+}
+
+TEST(TaylorWater, ACStartThatFoldsTheTailFinThroughItsRingIsRefused) {
+  // Shorter, full-strength stages turn the fish 45-70 degrees, but only by swinging the tail
+  // fin's edge through the plane of ring 5 and leaving it folded forward against the body (a
+  // cell turned inside out; no unit changes its length): the step fails there.
+  fish::config::ScenarioDef sc = Load("taylor_cstart.yaml");
+  sc.controller.cstart_stage1_s = 0.05;
+  sc.controller.cstart_stage2_s = 0.06;
+  sc.controller.cstart_return_fraction = 1;
+  auto world = fish::world::World::Create(sc);
+  ASSERT_TRUE(world.ok());
+  fish::world::WorldStepStatus st;
+  while (world.value().time() < 1.0 && (st = world.value().Step()).ok()) {
+  }
+  ASSERT_FALSE(st.ok());
+  EXPECT_EQ(st.status.kind, fish::sim::FailureKind::kInverted);
+  EXPECT_EQ(st.status.node, 0) << "the tail fin's edge";
+  EXPECT_GT(st.status.time, 0.5);
+  EXPECT_LT(st.status.time, 0.7) << "within the stroke";
 }
 
 TEST(TaylorWater, SteadyCruiseHasTheStrideStrouhalAmplitudeAndFroudeEfficiencyOfARealFish) {

@@ -60,6 +60,18 @@ std::optional<Error> CheckClosedOutwardSkin(const std::vector<Face>& faces, cons
 
 }  // namespace
 
+Vec3 RingPlaneNormal(const NodeMatrix& x, const RingDef& ring) {
+  const Vec3 d02 = (x.row(ring[0]) - x.row(ring[2])).transpose();
+  const Vec3 d13 = (x.row(ring[1]) - x.row(ring[3])).transpose();
+  return d02.cross(d13);
+}
+
+Vec3 StationCentroid(const NodeMatrix& x, const BackboneStation& station) {
+  Vec3 sum = Vec3::Zero();
+  for (int k : station.nodes) sum += x.row(k).transpose();
+  return sum / static_cast<double>(station.nodes.size());
+}
+
 const char* UnitClassName(UnitClass c) {
   switch (c) {
     case UnitClass::kCross:
@@ -262,6 +274,18 @@ Result<FishModel> BuildModel(const FishDef& def) {
     tip.nodes = {def.nose};
     tip.span = 0.0;
     model.stations.push_back(tip);
+    // Each ring's neighbours' heights above its plane at rest (the inside-out check's signs).
+    NodeMatrix x(model.num_nodes(), 3);
+    for (int i = 0; i < model.num_nodes(); ++i) x.row(i) = p[i].transpose();
+    for (size_t j = 1; j + 1 < model.stations.size(); ++j) {
+      BackboneStation& st = model.stations[j];
+      const Vec3 c = StationCentroid(x, st);
+      const Vec3 normal = RingPlaneNormal(x, def.rings[st.ring]).normalized();
+      st.rest_height_ahead = (StationCentroid(x, model.stations[j + 1]) - c).dot(normal);
+      st.rest_height_behind = (StationCentroid(x, model.stations[j - 1]) - c).dot(normal);
+      if (st.rest_height_ahead == 0 || st.rest_height_behind == 0)
+        return Fail("ring ", st.ring, ": a neighbouring station lies in the ring's plane at rest");
+    }
   }
   // Lighthill's added mass, one rank-1 term per motion of a cross-section (added_mass.h). The
   // sideways motion of station K is the mean of its nodes' velocities along n_K: weights 1/N_K,

@@ -6,12 +6,6 @@
 namespace fish::sim {
 namespace {
 
-Vec3 Mean(const NodeMatrix& a, const std::vector<int>& nodes) {
-  Vec3 s = Vec3::Zero();
-  for (int k : nodes) s += a.row(k).transpose();
-  return s / static_cast<double>(nodes.size());
-}
-
 // Right-minus-left vector of a ring (RingDef order: top-right, top-left, bottom-left,
 // bottom-right) and its rate.
 Vec3 RingLateral(const NodeMatrix& a, const RingDef& r) {
@@ -51,8 +45,8 @@ void ComputeReactiveForces(const FishModel& model, const NodeMatrix& x, const No
 
   // Station positions and velocities.
   for (int j = 0; j < count; ++j) {
-    s.c[j] = Mean(x, model.stations[j].nodes);
-    s.c_dot[j] = Mean(v, model.stations[j].nodes);
+    s.c[j] = StationCentroid(x, model.stations[j]);
+    s.c_dot[j] = StationCentroid(v, model.stations[j]);  // the same mean of the velocities
     s.m[j] = coeff * model.stations[j].span * model.stations[j].span;
   }
   // Lengths: each station owns half of each neighbouring segment. Its lumped added mass is the

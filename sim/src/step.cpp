@@ -94,6 +94,33 @@ int SolveLighthill(const FishModel& model, const StepParams& params, const FishS
   return WoodburyCorrect(model, ws.reactive, inv_dt, ws.woodbury, rhs) ? -1 : -2;
 }
 
+// Each ring's neighbours must stay on the side of its plane they had at rest: the height of
+// each neighbouring station's centroid over the plane (along RingPlaneNormal), divided by its
+// rest height, must stay positive. A body bent into a C keeps every ratio near 1 (0.74 or more
+// in the shipped scenarios); a tail fin swung through its last ring makes one negative.
+StepStatus CheckNotInverted(const FishModel& model, const NodeMatrix& x, StepStatus status) {
+  const int count = static_cast<int>(model.stations.size());
+  for (int j = 1; j + 1 < count; ++j) {
+    const BackboneStation& st = model.stations[j];
+    const Vec3 c = StationCentroid(x, st);
+    const Vec3 normal = RingPlaneNormal(x, model.rings[st.ring]).normalized();
+    const int neighbours[2] = {j + 1, j - 1};
+    const double rest[2] = {st.rest_height_ahead, st.rest_height_behind};
+    for (int a = 0; a < 2; ++a) {
+      const double ratio =
+          (StationCentroid(x, model.stations[neighbours[a]]) - c).dot(normal) / rest[a];
+      if (!(ratio > 0)) {
+        status.kind = FailureKind::kInverted;
+        status.station = j;
+        status.node = neighbours[a];
+        status.value = ratio;
+        return status;
+      }
+    }
+  }
+  return status;
+}
+
 // Finite-value and unit-length checks on the candidate state at t + dt.
 StepStatus CheckCandidate(const FishModel& model, const StretchLimits& limits,
                           const Workspace& ws) {
@@ -122,7 +149,7 @@ StepStatus CheckCandidate(const FishModel& model, const StretchLimits& limits,
       return status;
     }
   }
-  return status;
+  return limits.refuse_inside_out ? CheckNotInverted(model, ws.next_positions, status) : status;
 }
 
 }  // namespace

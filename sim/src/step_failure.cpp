@@ -1,4 +1,5 @@
 #include <sstream>
+#include <string>
 
 #include "fish/sim/step.h"
 
@@ -34,6 +35,17 @@ std::string StepStatus::Describe(const FishModel& model) const {
       os << unit_name(unit) << " compressed to " << value
          << " x its rest length (the body is collapsing; reduce dt or the muscle drive)";
       break;
+    case FailureKind::kInverted: {
+      auto station_name = [&](int j) {
+        const BackboneStation& st = model.stations[j];
+        if (st.ring >= 0) return "ring " + std::to_string(st.ring + 1);
+        return std::string(j == 0 ? "the tail fin's edge" : "the nose");
+      };
+      os << "the body turned inside out: " << station_name(node) << " crossed the plane of "
+         << station_name(station) << " (height " << value
+         << " x its rest height; a bend too sharp for the mesh: reduce the muscle drive, or dt)";
+      break;
+    }
     case FailureKind::kNotPositiveDefinite:
       os << "the semi-implicit system matrix is not positive definite at node " << node
          << " (reduce dt)";

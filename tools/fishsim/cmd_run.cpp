@@ -129,7 +129,8 @@ int Run(RunArgs& a) {
   if (r.exit_code == kExitDiverged) {
     const int fish = r.summary.contains("failed_fish") ? r.summary["failed_fish"].get<int>() : 0;
     std::cerr << "fishsim: simulation diverged: " << r.summary["failure"].get<std::string>() << "\n"
-              << "fishsim: " << fish::world::StableDtHint(world.value(), fish) << "\n";
+              << "fishsim: " << fish::world::FailureHint(world.value(), fish, r.failure_kind)
+              << "\n";
   }
   if (r.exit_code == 130) {
     std::cerr << "fishsim run: interrupted at t = " << r.summary["sim_time_s"].get<double>()

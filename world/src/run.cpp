@@ -36,7 +36,10 @@ void WriteCheckpoint(const fs::path& dir, const World& world, std::uint64_t fing
 
 }  // namespace
 
-std::string StableDtHint(const World& world, int fish) {
+std::string FailureHint(const World& world, int fish, sim::FailureKind kind) {
+  if (kind == sim::FailureKind::kInverted)
+    return "hint: the muscles bent the body further than its mesh folds, which no time step "
+           "fixes; lower the drive (controller.cstart_depth, the swim map's depth, turn_depth)";
   const config::ScenarioDef& sc = world.scenario();
   // The failed fish's body: a swimmer's own fish file, or the scenario's (school fish too).
   const sim::FishDef* def = &sc.fish;
@@ -102,6 +105,7 @@ RunOutcome Run(World& world, const RunOptions& opt) {
   const std::int64_t every = sc.output.every;
   const auto wall0 = std::chrono::steady_clock::now();
   RunInfo info;
+  sim::FailureKind failure_kind = sim::FailureKind::kNone;
   // The first row: the state now (a resumed run's only if the uninterrupted run wrote it).
   if (rows && world.step() % every == 0) writer.Rows(world);
   for (std::int64_t k = world.step(); k < total; ++k) {
@@ -112,6 +116,7 @@ RunOutcome Run(World& world, const RunOptions& opt) {
     const WorldStepStatus st = world.Step();
     if (!st.ok()) {
       info.failed_fish = st.fish;
+      failure_kind = st.status.kind;
       info.failure = st.status.Describe(world.fish(st.fish).model());
       if (world.size() > 1) info.failure = "fish " + std::to_string(st.fish) + ": " + info.failure;
       break;
@@ -142,6 +147,7 @@ RunOutcome Run(World& world, const RunOptions& opt) {
     fs::rename(summary_tmp, summary_path);
   }
   outcome.exit_code = info.interrupted ? 130 : info.failure.empty() ? 0 : 3;
+  outcome.failure_kind = failure_kind;
   return outcome;
 }
 

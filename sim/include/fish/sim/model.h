@@ -50,7 +50,22 @@ struct BackboneStation {
   double width = 0.0;
   /// Its wetted perimeter (a ring's four edges; both sides of the tail fin, 2 span), length units.
   double perimeter = 0.0;
+  /// Rings only: the signed heights at rest of the neighbouring stations' centroids above the
+  /// ring's plane, along the unit RingPlaneNormal (ahead: the next station toward the nose; behind:
+  /// the previous one, toward the tail), length units; 0 for the tail edge and the nose. A body
+  /// whose neighbour has crossed to the other side of a ring's plane (height of the opposite
+  /// sign) has turned inside out there (step.h, FailureKind::kInverted).
+  double rest_height_ahead = 0.0;
+  double rest_height_behind = 0.0;  ///< See rest_height_ahead.
 };
+
+/// Normal of a ring's plane, not normalised: the cross product of its diagonals
+/// (node 0 - node 2) x (node 1 - node 3), RingDef order (top-right, top-left, bottom-left,
+/// bottom-right), length units^2. Its sign is fixed by the ring's node order, not by the shape.
+Vec3 RingPlaneNormal(const NodeMatrix& x, const RingDef& ring);
+
+/// Mean position of a station's nodes, length units.
+Vec3 StationCentroid(const NodeMatrix& x, const BackboneStation& station);
 
 /// One rank-1 term of Lighthill's added mass (docs/model.md section o; added_mass.h): the water's
 /// kinetic energy (1/2) factor M_K (n_K . sum_k c_k v_k)^2, with M_K and n_K the lumped added mass

@@ -41,6 +41,8 @@ std::optional<Integrator> ParseIntegrator(std::string_view name);
 struct StretchLimits {
   double max_ratio = 2.0;  ///< Over-stretched above this; > 1.
   double min_ratio = 0.2;  ///< Over-compressed below this; in [0, 1).
+  /// Fail a step that turns the body inside out (FailureKind::kInverted).
+  bool refuse_inside_out = true;
 };
 
 /// Integration parameters.
@@ -65,6 +67,11 @@ enum class FailureKind {
   kOverStretched,        ///< A unit's length exceeded max_ratio x its natural length.
   kOverCompressed,       ///< A unit's length fell below min_ratio x its natural length.
   kNotPositiveDefinite,  ///< The semi-implicit system matrix lost positive definiteness.
+  /// The body turned inside out: a station's centroid crossed to the other side of a
+  /// neighbouring ring's plane (BackboneStation::rest_height_ahead). No unit need change its
+  /// length for that (the tail fin can swing through its last ring like a hinge), so the
+  /// stretch limits alone do not see it.
+  kInverted,
 };
 
 /// The outcome of a step. On failure the state is left exactly as it was before the step.
@@ -73,9 +80,12 @@ struct StepStatus {
   int node = -1;                          ///< Offending node (kNonFinite, kNotPositiveDefinite).
   int unit = -1;                          ///< Offending unit (stretch failures).
   int muscle_group = -1;                  ///< Offending MuscleCommand index (kBadActivation).
-  double value = 0.0;                     ///< Offending value (a ratio, an activation, ...).
-  double time = 0.0;                      ///< Time at the start of the failed step, s.
-  std::int64_t step = 0;                  ///< Index of the failed step.
+  /// kInverted: index into FishModel::stations of the ring whose plane was crossed; `node` is
+  /// then the index of the station that crossed it, and `value` its height over the rest height.
+  int station = -1;
+  double value = 0.0;     ///< Offending value (a ratio, an activation, ...).
+  double time = 0.0;      ///< Time at the start of the failed step, s.
+  std::int64_t step = 0;  ///< Index of the failed step.
 
   /// True when the step succeeded.
   bool ok() const { return kind == FailureKind::kNone; }

@@ -38,6 +38,8 @@ struct RunOptions {
 struct RunOutcome {
   int exit_code = 0;               ///< 0 complete, 3 diverged, 130 interrupted.
   nlohmann::ordered_json summary;  ///< summary.json's content.
+  /// Why the failed fish's step failed (kNone unless exit_code is 3).
+  sim::FailureKind failure_kind = sim::FailureKind::kNone;
 };
 
 /// Runs a world from its current step (0, or a restored checkpoint's) to its scenario's
@@ -51,10 +53,12 @@ RunOutcome Run(World& world, const RunOptions& options);
 /// World::Create of the scenario, then Run.
 sim::Result<RunOutcome> RunScenario(const config::ScenarioDef& scenario, const RunOptions& options);
 
-/// A hint for a run whose fish `fish` (world index) failed its step: this run's dt (s), the
-/// stable dt its fish file states (calibration.dt, s) when it states one, and the command that
-/// measures the stable dt range of that body (fishsim stable-dt). One sentence, no newline.
-std::string StableDtHint(const World& world, int fish);
+/// A hint for a run whose fish `fish` (world index) failed its step for `kind`. A body turned
+/// inside out (sim::FailureKind::kInverted) was bent too far by its muscles, which no time step
+/// fixes: the hint names the drive. Otherwise: this run's dt (s), the stable dt its fish file
+/// states (calibration.dt, s) when it states one, and the command that measures the stable dt
+/// range of that body (fishsim stable-dt). One sentence, no newline.
+std::string FailureHint(const World& world, int fish, sim::FailureKind kind);
 
 /// Whether a run of this world writes trajectory.csv (output.trajectory; auto: up to
 /// config::kAutoTrajectoryFish fish).
