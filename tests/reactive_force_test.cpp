@@ -85,6 +85,32 @@ TEST(ReactiveForce, HeavingAddedMassIsLateralAndSumsTheStations) {
               0.5 * 0.25 * std::numbers::pi * ReactiveDensity(r.model, Lighthill()) * 36, 1e-12);
 }
 
+// A body heaving sideways at V while it stretches uniformly along its length at rate alpha: the
+// normals do not turn, so the whole reactive force is the momentum flux leaving at the tail edge
+// plus -d/dt of the water's lateral momentum, sum_K M_K V n, whose M_K grow at alpha M_K as the
+// segments lengthen (the dm/dt term).
+TEST(ReactiveForce, StretchingSectionsChangeTheWatersMomentumByTheirAddedMassRate) {
+  Reactive r;
+  FishState s = RestState(r.model);
+  const double v_side = 3.0, alpha = 0.5;  // length units / s; 1 / s
+  const double x0 = s.positions(r.model.nose, 0);
+  for (int i = 0; i < r.model.num_nodes(); ++i) {
+    s.velocities(i, 0) = alpha * (s.positions(i, 0) - x0);
+    s.velocities(i, 2) = v_side;
+  }
+  r.Run(s, Lighthill());
+  Vec3 total = Vec3::Zero();
+  for (int i = 0; i < r.model.num_nodes(); ++i) total += r.force.row(i).transpose();
+  double lumped = 0;
+  for (double m : r.scratch.lumped) lumped += m;
+  const Vec3 n = r.scratch.n[0];
+  ASSERT_NEAR(std::abs(n.z()), 1.0, 1e-12);
+  const Vec3 expected = -r.scratch.q[0] - alpha * lumped * (n.dot(Vec3(0, 0, v_side))) * n;
+  EXPECT_LT((total - expected).norm(), 1e-9 * expected.norm()) << total.transpose();
+  // The dm/dt part is not small here: without it the force would be the flux alone.
+  EXPECT_GT((total + r.scratch.q[0]).norm(), 0.1 * expected.norm());
+}
+
 TEST(ReactiveForce, ATailSweepingSidewaysPushesTheFishForward) {
   Reactive r;
   FishState s = RestState(r.model);

@@ -29,6 +29,7 @@ ReactiveScratch::ReactiveScratch(const FishModel& model)
       q(model.stations.size()),
       m(model.stations.size()),
       lumped(model.stations.size()),
+      lumped_dot(model.stations.size()),
       ds(model.stations.size()),
       w(model.stations.size()) {}
 
@@ -55,15 +56,23 @@ void ComputeReactiveForces(const FishModel& model, const NodeMatrix& x, const No
   // over the half of a segment of length l next to a station of span d_j, with d_k the
   // neighbour's span and D = d_k - d_j,
   //   int m ds = beta (pi/4) rho (l/2) (d_j^2 + d_j D / 2 + D^2 / 12).
-  for (int j = 0; j < count; ++j) s.ds[j] = s.lumped[j] = 0;
+  // Its rate follows from the segment's rate of length l_dot = (c_k - c_j) . (c_dot_k - c_dot_j) /
+  // l (the spans are the sections' own, fixed at rest).
+  for (int j = 0; j < count; ++j) s.ds[j] = s.lumped[j] = s.lumped_dot[j] = 0;
   for (int j = 0; j + 1 < count; ++j) {
-    const double l = (s.c[j + 1] - s.c[j]).norm();
+    const Vec3 seg = s.c[j + 1] - s.c[j];
+    const double l = seg.norm();
+    const double l_dot = l > 0 ? seg.dot(s.c_dot[j + 1] - s.c_dot[j]) / l : 0.0;
     s.ds[j] += 0.5 * l;
     s.ds[j + 1] += 0.5 * l;
     const double da = model.stations[j].span, db = model.stations[j + 1].span;
     const double dd = db - da;
-    s.lumped[j] += coeff * 0.5 * l * (da * da + 0.5 * da * dd + dd * dd / 12.0);
-    s.lumped[j + 1] += coeff * 0.5 * l * (db * db - 0.5 * db * dd + dd * dd / 12.0);
+    const double share_a = coeff * 0.5 * (da * da + 0.5 * da * dd + dd * dd / 12.0);
+    const double share_b = coeff * 0.5 * (db * db - 0.5 * db * dd + dd * dd / 12.0);
+    s.lumped[j] += share_a * l;
+    s.lumped[j + 1] += share_b * l;
+    s.lumped_dot[j] += share_a * l_dot;
+    s.lumped_dot[j + 1] += share_b * l_dot;
   }
   // Tangent toward the nose (central differences, one-sided at the ends), normal and rates.
   // A station whose neighbours coincide (qn = 0) or whose lateral vector lies along the backbone
@@ -115,8 +124,10 @@ void ComputeReactiveForces(const FishModel& model, const NodeMatrix& x, const No
   // Station forces, shared equally among each station's nodes.
   for (int j = 0; j < count; ++j) {
     const Vec3 rel = s.c_dot[j] - water.current;
-    // Explicit part of -d/dt(m w n): -m ((v . n_dot) n + w n_dot), times the station's length.
-    Vec3 f = -s.lumped[j] * (rel.dot(s.n_dot[j]) * s.n[j] + s.w[j] * s.n_dot[j]);
+    // Explicit part of -d/dt(M w n): -M ((v . n_dot) n + w n_dot) - (dM/dt) w n, with M the
+    // station's lumped added mass.
+    Vec3 f = -s.lumped[j] * (rel.dot(s.n_dot[j]) * s.n[j] + s.w[j] * s.n_dot[j]) -
+             s.lumped_dot[j] * s.w[j] * s.n[j];
     // Flux: Q at the midpoint toward the nose minus Q at the midpoint toward the tail; the body
     // ends at the tail edge (station 0) and the nose (Q = 0 there, m = 0).
     const Vec3 ahead = j + 1 < count ? 0.5 * (s.q[j] + s.q[j + 1]) : s.q[j];

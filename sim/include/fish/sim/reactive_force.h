@@ -20,8 +20,10 @@ struct ReactiveScratch {
   std::vector<Vec3> q;         ///< Momentum flux m u w n - m w^2 t / 2 at each station.
   std::vector<double> m;       ///< Added mass per length at the station, mass / length.
   std::vector<double> lumped;  ///< Added mass lumped on the station (m integrated over ds), mass.
-  std::vector<double> ds;      ///< The station's share of the backbone's length, length units.
-  std::vector<double> w;       ///< Lateral relative velocity v . n.
+  /// Its rate as the neighbouring segments stretch or shorten, mass / s.
+  std::vector<double> lumped_dot;
+  std::vector<double> ds;  ///< The station's share of the backbone's length, length units.
+  std::vector<double> w;   ///< Lateral relative velocity v . n.
 };
 
 /// Density used by the reactive force: params.density, or the model's neutral buoyancy
@@ -37,7 +39,9 @@ double ReactiveDensity(const FishModel& model, const WaterParams& water);
 /// centroid, whose acceleration a_K is the mean of its N_K nodes', and a section's roll its added
 /// moment of inertia (added_mass.h). The rest is
 /// explicit and goes to force (per node, force units), each station's share split equally among
-/// its nodes: -M ((v . n_dot) n + w n_dot) from the rotating normal, and the flux term, the
+/// its nodes: -M ((v . n_dot) n + w n_dot) from the rotating normal, -(dM/dt) w n from the
+/// station's share of the backbone stretching or shortening (M = int m ds over a share whose
+/// length changes with the segments' lengths), and the flux term, the
 /// difference of the flux between the midpoints around each station, which sums over the body to
 /// -(m u w n - m w^2 t / 2) at the tail edge (m = 0 at the nose). Writes force whole.
 void ComputeReactiveForces(const FishModel& model, const NodeMatrix& positions,
