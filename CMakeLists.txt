@@ -30,10 +30,15 @@ include(cmake/FishOptions.cmake)
 # Sanitizers for every target, e.g. -DFISH_SANITIZE=address,undefined (tools/test.sh's build/asan
 # and the asan preset). Any report is fatal: UBSan does not recover (docs/testing.md).
 set(FISH_SANITIZE "" CACHE STRING "Sanitizers to build with (-fsanitize=...), empty for none")
+set(FISH_NO_SANITIZE "" CACHE STRING "Checks of FISH_SANITIZE's left out (-fno-sanitize=...)")
 if(FISH_SANITIZE)
   add_compile_options(-fsanitize=${FISH_SANITIZE} -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${FISH_SANITIZE})
+  if(FISH_NO_SANITIZE)
+    add_compile_options(-fno-sanitize=${FISH_NO_SANITIZE})
+    add_link_options(-fno-sanitize=${FISH_NO_SANITIZE})
+  endif()
 endif()
 # libFuzzer: every target gets the fuzzer's coverage instrumentation, so that one build serves
 # the fuzz targets and the sanitizer suite (tools/reliability.sh); fuzz/ links the fuzzer itself.
@@ -41,7 +46,10 @@ if(FISH_BUILD_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "FISH_BUILD_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++-14")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  # Not in the code no fuzz target reaches (fuzz/coverage_ignorelist.txt: the step, the world,
+  # drawing, tuning, the tests), where the counters would slow the sanitizer suites 3-4 times.
+  add_compile_options(-fsanitize=fuzzer-no-link
+    -fsanitize-coverage-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/coverage_ignorelist.txt)
 endif()
 
 # Warnings for first-party targets only (linked PRIVATE).

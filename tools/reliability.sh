@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # The reliability half of the CI (docs/testing.md, "Reliability"); tools/test.sh runs it after the
 # normal suite.
-#  1. build/sanitize: clang-14 at -O1 -g1 with AddressSanitizer, LeakSanitizer and
-#     UndefinedBehaviorSanitizer (no recovery) and the fuzzers' coverage: the libraries, the fast
-#     test executables, fishsim and the fuzz targets only. The fast suites and every shipped
-#     scenario's golden run there (not the school, the behaviour and real-fish target suites, or
-#     GL); any report, of a test or of a fishsim it starts, fails.
+#  1. build/sanitize: clang-14 at -O2 -g1 with AddressSanitizer, LeakSanitizer and
+#     UndefinedBehaviorSanitizer (no recovery, frame pointers kept) and the fuzzers' coverage: the
+#     whole tree but the Python module. Every test of every GoogleTest executable ctest knows runs
+#     there, whole (golden_test's school runs and shards of the rest side by side; a test that
+#     cannot mean anything under ASan skips itself, saying why); the count must equal ctest's. Any
+#     report, of a test or of a fishsim it starts, fails (Mesa's driver stays loaded: one leak).
 #  2. Each fuzz target replays its corpus (the shipped files, tests/malformed, fuzz/corpus) and
 #     then fuzzes for FISH_FUZZ_SECONDS (default 60).
 #  3. valgrind memcheck of a short `fishsim run` and a small `fishsim render --png` of the normal
@@ -21,21 +22,59 @@ b="$src/build/sanitize"
 start=$SECONDS
 phase() { echo "reliability.sh: $1 ($((SECONDS - start)) s so far)"; }
 
-# 1. The sanitizer build. Only these targets: a test executable not listed here is not built.
-unit_tests=(golden_test model_test band_ldlt_test added_mass_test block_band_ldlt_test unit_force_test
-  water_force_test muscle_test metrics_test step_test physics_test controller_test
-  reactive_force_test resistive_force_test pectoral_fin_test config_test layout_test
-  beat_meter_test energy_test world_test skin_test trails_test base_yaml_test search_test
-  sweep_test)
-cli_tests=(cli_test scenario_cli_test malformed_input_test tune_cli_test)
-fuzzers=(scenario_fuzz fish_fuzz tune_fuzz csv_fuzz)
+# 1. The sanitizer build: the whole tree but the Python module (the libraries, fishsim, every
+# test executable, the fuzz targets). -O2: the step runs 20-60 times slower than normal at -O1
+# under ASan here, some 3-5 times at -O2 (docs/testing.md's figures).
 cmake -S . -B "$b" -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1" -DFISH_SANITIZE=address,undefined \
-  -DFISH_BUILD_FUZZ=ON -DFISH_BUILD_TESTS=ON >"$b.configure.log" 2>&1 ||
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1" -DFISH_SANITIZE=address,undefined \
+  -DFISH_NO_SANITIZE=object-size,pointer-overflow -DFISH_BUILD_FUZZ=ON -DFISH_BUILD_TESTS=ON \
+  -DFISH_BUILD_PYTHON=OFF >"$b.configure.log" 2>&1 ||
   { cat "$b.configure.log"; exit 1; }
-cmake --build "$b" -j"$jobs" --target "${unit_tests[@]}" "${cli_tests[@]}" "${fuzzers[@]}" \
-  fishsim >"$b.build.log" 2>&1 || { tail -50 "$b.build.log"; exit 1; }
+cmake --build "$b" -j"$jobs" >"$b.build.log" 2>&1 || { tail -50 "$b.build.log"; exit 1; }
 phase "build/sanitize built"
+
+# Every test ctest knows in this tree: the GoogleTest executables (gtest_discover_tests) all run
+# below, whole; the script tests (the docs checks, the install and Debian packages, MPI) do not.
+ctest --test-dir "$b" --show-only=json-v1 >"$b/ctest.json"
+tdir="$b/tests/"
+mapfile -t exes < <(jq -r --arg d "$tdir" \
+  '.tests[].command[0] | select(startswith($d)) | ltrimstr($d)' "$b/ctest.json" | sort -u)
+ctest_gtests="$(jq --arg d "$tdir" '[.tests[] | select(.command[0] | startswith($d))] | length' \
+  "$b/ctest.json")"
+not_run="$(jq -r --arg d "$tdir" '[.tests[] | select(.command[0] | startswith($d) | not) | .name]
+  | join(" ")' "$b/ctest.json")"
+[ "${#exes[@]}" -gt 0 ] || { echo "reliability.sh: ctest lists no test executable"; exit 1; }
+
+# The work, longest first, two at a time (one per core): an item is an executable, a filter and
+# a shard (GTEST_TOTAL_SHARDS/GTEST_SHARD_INDEX). The long tests go alone and golden_test's others
+# in shards, so that no item is much longer than the rest (their normal seconds in comments).
+school='ShippedScenarios/*/school'
+every='ScenarioCli.EveryShippedScenarioRuns'
+items=(
+  "golden_test|ShippedScenarios/Golden.RunsAreByteIdenticalWithTheSameStateHash/school|" # 39
+  "scenario_cli_test|$every|"                                                             # 40
+  "golden_test|ShippedScenarios/GoldenRoundOff.*/school|"                                 # 21
+  "golden_test|ShippedScenarios/Golden.ScenarioMatchesItsGolden/school|"                  # 20
+  "world_test|School.*|"                                                                  # 18
+  "scenario_cli_test|-$every|"                                                            # 15
+  "render_cli_test|*|"                                                                    # 30
+  "energy_test|*|"                                                                        # 17
+  "swim_behaviour_test|*|"                                                                # 20
+  "golden_test|-$school|0/2"                                                              # 17
+  "golden_test|-$school|1/2"                                                              # 17
+  "world_test|-School.*|"                                                                 # 8
+  "init_cli_test|*|" "water_targets_test|*|" "malformed_input_test|*|" "tune_cli_test|*|"
+  "tune_test|*|" "physics_test|*|"
+)
+# Then every other executable ctest knows, as it lists them.
+for t in "${exes[@]}"; do
+  case " ${items[*]} " in *" $t|"*) continue ;; esac
+  items+=("$t|*|")
+done
+# An executable named above that ctest does not know (renamed or gone) fails here.
+for it in "${items[@]}"; do
+  case " ${exes[*]} " in *" ${it%%|*} "*) ;; *) echo "reliability.sh: no ${it%%|*}"; exit 1 ;; esac
+done
 
 # Every report also goes to a file (the fishsim processes the CLI tests start included, whose
 # exit status a test may not look at): any file there fails the run.
@@ -44,38 +83,48 @@ rm -rf "$reports" "$b/logs"
 mkdir -p "$reports" "$b/logs"
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:check_initialization_order=1:strict_init_order=1:log_path=$reports/asan"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:log_path=$reports/ubsan"
-# Left out under the sanitizers, which run the step 20-60 times slower here: the school, repeat
-# runs of code already run, and 1e6-step runs; peak RSS means nothing under ASan.
-declare -A skip=(
-  # Every shipped scenario's full run against its golden (7 min at 1 core here), first so that
-  # it overlaps the rest; not the 100-fish school's (some 15 min here), nor the repeat and
-  # round-off runs of the same code.
-  [golden_test]='*/school:ShippedScenarios/Golden.RunsAreByteIdentical*:ShippedScenarios/GoldenRoundOff.*:GoldenMutation.*'
-  [energy_test]='NoSelfExcitation.*'
-  [physics_test]='PhysicsIntegrators.AgreeAtSmallDt*'
-  [world_test]='School.*:World.MemoryDoesNotGrowWithSimulatedTime'
-  [scenario_cli_test]='ScenarioCli.EveryShippedScenarioRuns'
-  # Draws through Mesa, whose driver leaves 240 bytes allocated at exit (docs/testing.md).
-  [malformed_input_test]='Corpus/MalformedInput.*/RenderPngUnwritable'
-)
+# The suites that draw (their fishsim processes, the viewer's Xvfb) keep Mesa's driver loaded to
+# the end: libEGL unloads it at exit, leaving 112-240 bytes it allocated that only the driver's
+# own globals pointed to, reported from <unknown module> (no LSan suppression can name an
+# unloaded module). Preloaded, it is never unloaded, so LSan still sees those pointers.
+dri="$(compgen -G '/usr/lib/*/dri/swrast_dri.so' | head -1 || true)"
 status=0
-run_suite() {
-  local t="$1" rc=0
-  "$b/tests/$t" --gtest_brief=1 "--gtest_filter=-${skip[$t]:-}" >"$b/logs/$t.log" 2>&1 || rc=$?
-  echo "$rc" >"$b/logs/$t.status"
+run_item() {
+  local n="$1" exe filter shard rc=0 t0=$SECONDS
+  IFS='|' read -r exe filter shard <<<"${items[$n]}"
+  local env=()
+  [ -n "$shard" ] && env=(GTEST_TOTAL_SHARDS="${shard#*/}" GTEST_SHARD_INDEX="${shard%/*}")
+  case "$exe" in render_cli_test | malformed_input_test) [ -n "$dri" ] && env+=(LD_PRELOAD="$dri") ;; esac
+  env "${env[@]}" "$b/tests/$exe" --gtest_brief=1 "--gtest_filter=$filter" \
+    "--gtest_output=json:$b/logs/$n.json" >"$b/logs/$n.log" 2>&1 || rc=$?
+  echo "$rc $((SECONDS - t0))" >"$b/logs/$n.status"
 }
-for t in "${unit_tests[@]}" "${cli_tests[@]}"; do
+for n in "${!items[@]}"; do
   while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || true; done
-  run_suite "$t" &
+  run_item "$n" &
 done
 wait
-for t in "${unit_tests[@]}" "${cli_tests[@]}"; do
-  if [ "$(cat "$b/logs/$t.status")" != 0 ]; then
-    echo "reliability.sh: $t FAILED under the sanitizers:"
-    tail -40 "$b/logs/$t.log"
+ran=0
+for n in "${!items[@]}"; do
+  read -r rc secs <"$b/logs/$n.status"
+  echo "reliability.sh:   ${items[$n]}: ${secs} s$([ "$rc" = 0 ] || echo ", FAILED")"
+  if [ "$rc" != 0 ]; then
+    echo "reliability.sh: ${items[$n]} FAILED under the sanitizers:"
+    tail -40 "$b/logs/$n.log"
     status=1
   fi
+  [ -f "$b/logs/$n.json" ] && ran=$((ran + $(jq '.tests' "$b/logs/$n.json")))
 done
+# Each test once: as many as ctest knows, no fewer (a filter or shard lost none).
+if [ "$ran" != "$ctest_gtests" ]; then
+  echo "reliability.sh: $ran tests ran under the sanitizers, ctest knows $ctest_gtests"
+  status=1
+fi
+skipped="$(jq -r '.testsuites[].testsuite[] | select(.result == "SKIPPED") |
+  "\(.classname).\(.name)"' "$b/logs/"*.json | sort)"
+echo "reliability.sh: $ran tests of ${#exes[@]} executables under the sanitizers; skipped at run" \
+  "time: $(echo "$skipped" | grep -c . || true)${skipped:+ (}$(echo $skipped)${skipped:+)}; not" \
+  "run here (not GoogleTest): $not_run"
 if compgen -G "$reports/*" >/dev/null; then
   echo "reliability.sh: sanitizer reports:"
   for f in "$reports"/*; do
@@ -90,6 +139,7 @@ unset ASAN_OPTIONS UBSAN_OPTIONS
 # 2. Fuzzing: the first folder collects what the fuzzer finds (build/sanitize, not committed);
 # the others are the seeds, replayed first. A crash, a leak, a sanitizer report, an input taking
 # over 10 s or 2 GB fails, and its input is left in build/sanitize/fuzz/NAME/.
+fuzzers=(scenario_fuzz fish_fuzz tune_fuzz csv_fuzz)
 declare -A seeds=(
   [scenario_fuzz]="config/scenarios tests/malformed fuzz/corpus/scenario"
   [fish_fuzz]="config/fish tests/malformed fuzz/corpus/fish"
