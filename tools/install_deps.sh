@@ -20,6 +20,7 @@ packages=(
   ffmpeg                 # fishsim render --video
   xvfb xauth             # the viewer's test (xvfb-run)
   clang-14 libclang-rt-14-dev valgrind  # tools/reliability.sh: ASan, UBSan, libFuzzer, memcheck
+  jq                     # tools/reliability.sh: reads ctest's and GoogleTest's JSON
   pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module and its tests
   python3-matplotlib     # tools/python_sweep.py (the figure of docs/python.md)
 )
