@@ -100,23 +100,25 @@ int SolveLighthill(const FishModel& model, const StepParams& params, const FishS
 // in the shipped scenarios); a tail fin swung through its last ring makes one negative.
 StepStatus CheckNotInverted(const FishModel& model, const NodeMatrix& x, StepStatus status) {
   const int count = static_cast<int>(model.stations.size());
+  // Centroids of the stations behind, at and ahead of ring station j, each computed once.
+  Vec3 behind = StationCentroid(x, model.stations[0]), here = StationCentroid(x, model.stations[1]);
   for (int j = 1; j + 1 < count; ++j) {
     const BackboneStation& st = model.stations[j];
-    const Vec3 c = StationCentroid(x, st);
+    const Vec3 ahead = StationCentroid(x, model.stations[j + 1]);
     const Vec3 normal = RingPlaneNormal(x, model.rings[st.ring]).normalized();
-    const int neighbours[2] = {j + 1, j - 1};
-    const double rest[2] = {st.rest_height_ahead, st.rest_height_behind};
+    const double ratios[2] = {(ahead - here).dot(normal) / st.rest_height_ahead,
+                              (behind - here).dot(normal) / st.rest_height_behind};
     for (int a = 0; a < 2; ++a) {
-      const double ratio =
-          (StationCentroid(x, model.stations[neighbours[a]]) - c).dot(normal) / rest[a];
-      if (!(ratio > 0)) {
+      if (!(ratios[a] > 0)) {
         status.kind = FailureKind::kInverted;
         status.station = j;
-        status.node = neighbours[a];
-        status.value = ratio;
+        status.node = a == 0 ? j + 1 : j - 1;
+        status.value = ratios[a];
         return status;
       }
     }
+    behind = here;
+    here = ahead;
   }
   return status;
 }
