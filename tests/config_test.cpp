@@ -46,6 +46,7 @@ void ExpectSameFish(const sim::FishDef& a, const sim::FishDef& b) {
   EXPECT_EQ(a.nose, b.nose);
   EXPECT_EQ(a.tail, b.tail);
   EXPECT_EQ(a.contracted_ratio, b.contracted_ratio);
+  EXPECT_EQ(a.fast_contracted_ratio, b.fast_contracted_ratio);
   EXPECT_EQ(a.body_length, b.body_length);
 }
 
@@ -444,8 +445,9 @@ TEST_F(ManyFish, OverrideAndQuotedNumberMessages) {
   auto sc = LoadScenarioFile(path);
   ASSERT_FALSE(sc.ok());
   EXPECT_EQ(sc.error().message,
-            path + ":7:17: output.every must be an integer, not the quoted string \"10\" (write "
-                   "it without quotes)");
+            path +
+                ":7:17: output.every must be an integer, not the quoted string \"10\" (write "
+                "it without quotes)");
   Write("", out);  // s.yaml valid again, as the base of a scenario whose fish has a quoted value
   std::ofstream(dir_ / "fish" / "quoted.yaml") << "base: tu.yaml\ntime_scale: '2'\n";
   const std::string quoted = (dir_ / "quoted.yaml").string();

@@ -366,17 +366,22 @@ TEST(MotorController, CStartContractsOneSideThenTheOtherThenResumes) {
     EXPECT_EQ(side(m, Side::kRight), std::pair(0.8, 0.8)) << k;
     EXPECT_EQ(side(m, Side::kLeft), std::pair(0.0, 0.0)) << k;
     EXPECT_EQ(c.state().action, Action::kCStart);
+    EXPECT_TRUE(m.fast_fibres) << "a fast-start recruits the fast fibres";
   }
   // Stage 2: the left side, the return stroke.
   for (int k = 1100; k < 1150; ++k) {
     const MuscleCommand m = c.Update(k * dt, dt, 0.2, 0.0);
     EXPECT_EQ(side(m, Side::kLeft), std::pair(0.8, 0.8)) << k;
     EXPECT_EQ(side(m, Side::kRight), std::pair(0.0, 0.0)) << k;
+    EXPECT_TRUE(m.fast_fibres) << k;
   }
-  // Then the swim resumes, holding the heading the fish has at the end (0.3 rad here).
-  c.Update(1.15, dt, 0.3, 0.0);
+  // Then the swim resumes on the slow fibres from relaxed muscles (one slew step from zero),
+  // holding the heading the fish has at the end (0.3 rad here).
+  const MuscleCommand after = c.Update(1.15, dt, 0.3, 0.0);
   EXPECT_EQ(c.state().action, Action::kSwim);
   EXPECT_DOUBLE_EQ(c.state().heading_ref, 0.3);
+  EXPECT_FALSE(after.fast_fibres);
+  for (double a : after.values) EXPECT_LE(a, p.slew_per_s * dt + 1e-15);
 }
 
 // A swim at command 0.6 whose steady speed is 1.5 BL/s, with the speed hold at gain 0.5.

@@ -334,6 +334,10 @@ const MalformedCase kCases[] = {
      "malformed/fish_negative_mass.yaml:20:15: nodes[0] mass must be in (0, 1e+300] (got -1.1)"},
     {"InfoUnitOutOfRange", "info malformed/fish_unit_out_of_range.yaml",
      "malformed/fish_unit_out_of_range.yaml:44:9: units[0] node j must be in [0, 22] (got 99)"},
+    {"InfoFastFibresContractingLessThanTheSlowOnes",
+     "info malformed/fish_fast_ratio_above_slow.yaml",
+     "malformed/fish_fast_ratio_above_slow.yaml:15:24: fast_contracted_ratio must be in (0, 0.75] "
+     "(got 0.9)"},
     {"InfoNoNodes", "info malformed/fish_no_nodes.yaml",
      "malformed/fish_no_nodes.yaml:1:1: fish: missing required key 'classes'"},
     {"InfoBadScenarioJson", "info malformed/nan_dt.yaml --json",

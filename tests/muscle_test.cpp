@@ -34,6 +34,33 @@ TEST(MuscleRestLength, MovesLinearlyFromRelaxedToContracted) {
   for (int u = 0; u < m.num_units(); ++u) EXPECT_EQ(rest[u], m.units[u].rest_length);
 }
 
+TEST(MuscleRestLength, FastFibresMoveTowardTheFastContractedLength) {
+  FishDef def = DefaultFishDef();
+  def.fast_contracted_ratio = 0.5;
+  const auto built = BuildModel(def);
+  ASSERT_TRUE(built.ok());
+  const FishModel& m = built.value();
+  std::vector<double> rest = NaturalRestLengths(m);
+  MuscleCommand c;
+  c.at(0, Side::kLeft) = 1.0;
+  c.at(2, Side::kLeft) = 0.4;
+  c.fast_fibres = true;
+  MuscleRestLengths(m, c, rest);
+  for (const Muscle& mu : m.muscles) {
+    const double a = c.at(mu.segment, mu.side);
+    EXPECT_DOUBLE_EQ(mu.fast_contracted_length, 0.5 * mu.relaxed_length);
+    EXPECT_DOUBLE_EQ(rest[mu.unit], mu.relaxed_length * (1.0 - 0.5 * a));
+  }
+  // The slow fibres keep the fish's contracted_ratio (0.75 here) for the same activations.
+  c.fast_fibres = false;
+  MuscleRestLengths(m, c, rest);
+  for (const Muscle& mu : m.muscles)
+    EXPECT_DOUBLE_EQ(rest[mu.unit], mu.relaxed_length * (1.0 - 0.25 * c.at(mu.segment, mu.side)));
+  EXPECT_FALSE(c.Mirrored().fast_fibres);
+  c.fast_fibres = true;
+  EXPECT_TRUE(c.Mirrored().fast_fibres);
+}
+
 TEST(MuscleCommand, MirroredSwapsSides) {
   MuscleCommand c;
   c.at(0, Side::kLeft) = 0.1;

@@ -294,8 +294,9 @@ TEST_F(ScenarioCli, DivergingRunExitsThreeAndKeepsItsRows) {
   EXPECT_NEAR(std::stod(last.substr(0, last.find(','))), t, 1e-12) << last;
 }
 
-// A body turned inside out (the C-start's tail fin folded through its last ring): exit 3, the
-// ring named, and a hint that names the drive rather than dt, which does not help there.
+// A body turned inside out (a C-start too short and strong for the peduncle, which folds ring 5
+// through ring 4): exit 3, the ring named, and a hint that names the drive rather than dt,
+// which does not help there.
 TEST_F(ScenarioCli, ABodyTurnedInsideOutExitsThreeAndHintsAtTheDrive) {
   const ExecResult r =
       Exec("run " + std::string(FISH_SOURCE_DIR) + "/config/scenarios/taylor_cstart.yaml --out " +
@@ -305,8 +306,7 @@ TEST_F(ScenarioCli, ABodyTurnedInsideOutExitsThreeAndHintsAtTheDrive) {
                " --set controller.cstart_return_fraction=1",
            dir_);
   EXPECT_EQ(r.status, 3) << r.err;
-  EXPECT_NE(r.err.find("the body turned inside out: the tail fin's edge crossed the plane of "
-                       "ring 5"),
+  EXPECT_NE(r.err.find("the body turned inside out: ring 5 crossed the plane of ring 4"),
             std::string::npos)
       << r.err;
   EXPECT_NE(r.err.find("hint: the muscles bent the body further than its mesh folds, which no "

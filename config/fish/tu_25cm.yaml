@@ -9,6 +9,16 @@
 # the same time scale the body moves as tu_lighthill's does (the ratios k/m and gamma/m, which
 # set its motion, are Tu's). The shape is Tu's: deep and wide for a real fish (depth and width
 # 0.23 L; skin volume 0.0195 L^3 against a trout's 0.011 L^3; wetted area 0.53 L^2).
+# Two additions to Tu's body, for the fast-start (docs/water.md, C-start):
+# - Fin rays: four cross units from ring 4 past the peduncle ring to the far edge of the tail
+#   fin (its top nodes 13, 14 to the fin's lower tip 22, its bottom nodes 15, 16 to the upper
+#   tip 21), as Tu's cross units brace every other gap diagonally. They stand for the caudal
+#   fin's rays, which a real fish stiffens through its hypural plate; without them the fin,
+#   hung on the small ring 5 alone, folds through that ring like a hinge in any strong stroke.
+#   They are the last four units, so the muscles' unit indices are Tu's.
+# - Fast fibres: a C-start recruits the white muscle of the whole myotome, which shortens the
+#   muscle units to fast_contracted_ratio (0.5) of their natural length; swimming and turning
+#   keep Tu's 0.75 (contracted_ratio) on the red fibres.
 # Units: metres, kilograms, seconds; force in newtons.
 # Frame: x forward, y up, z to the fish's right (the fish's left is -z).
 # nodes: [x, y, z, mass (kg)]; units: [i, j, class]; muscles: [unit, segment, side];
@@ -20,6 +30,7 @@ calibration: {water_model: taylor, dt: 0.00025}
 time_scale: 80
 body_length: 0.25
 contracted_ratio: 0.75
+fast_contracted_ratio: 0.5
 classes:
   cross: {stiffness: 0.108257, damping: 0.000284886}
   muscle: {stiffness: 0.0797682, damping: 0.000284886}
@@ -140,6 +151,11 @@ units:
   - [20, 21, cross]
   - [18, 22, cross]
   - [19, 21, cross]
+  # fin rays: ring 4 to the far edge of the tail fin
+  - [13, 22, cross]
+  - [14, 22, cross]
+  - [15, 21, cross]
+  - [16, 21, cross]
 muscles:
   - [34, front, right]
   - [35, front, left]

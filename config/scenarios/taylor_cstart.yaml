@@ -1,13 +1,12 @@
 # A fast-start (C-start) from rest in Taylor's water (issue 11; docs/water.md, C-start): at
-# 0.5 s every segment of the left side contracts at once for 0.1 s (stage 1: the body bends into
-# a C), then every segment of the right side at 0.3 of that for 0.03 s (stage 2: a short return
-# stroke), then the fish coasts. Domenici & Blake (1997): peak speed within about 0.2 s, a turn of
-# 30-180 degrees on a radius under 0.3 body lengths. This one peaks at 1.37 BL/s 0.14 s after
-# the start on a radius of 0.08 BL, but turns the fish by only 5 degrees: Tu's muscles (25 %
-# contraction over three segments) cannot bend the body into a C deep enough to turn it, and
-# the stronger or shorter strokes that did turn it folded the tail fin through its last ring,
-# which the step now refuses (docs/water.md). Same fish and water as taylor_cruise.yaml; dt
-# 0.125 ms for the fast stroke.
+# 0.5 s every segment of the left side contracts at once on its fast fibres (to 0.5 of the
+# natural length, the fish's fast_contracted_ratio) for 0.09 s (stage 1: the body bends into a
+# C), then every segment of the right side at 0.6 of that for 0.03 s (stage 2: the return
+# stroke), then the fish coasts. Domenici & Blake (1997): peak speed within about 0.2 s, a turn
+# of 30-180 degrees on a radius under 0.3 body lengths. The fin rays of tu_25cm.yaml keep the
+# tail fin right side out. The 120 ms stroke is twice a real fish's 40-60 ms: shorter strokes at
+# full activation fold the peduncle or the back segment (docs/water.md). Same fish and water as
+# taylor_cruise.yaml; dt 0.125 ms for the fast stroke.
 fish: ../fish/tu_25cm.yaml
 simulation: {dt: 0.000125, duration: 2, integrator: semi-implicit}
 water:
@@ -20,10 +19,10 @@ water:
   friction_factor: 3
   current: [0, 0, 0]
 controller:
-  cstart_stage1_s: 0.1
+  cstart_stage1_s: 0.09
   cstart_stage2_s: 0.03
   cstart_depth: 1
-  cstart_return_fraction: 0.3
+  cstart_return_fraction: 0.6
 schedule:
   - {at: 0, action: glide}
   - {at: 0.5, action: c_start, direction: left}

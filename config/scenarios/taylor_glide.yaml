@@ -22,7 +22,7 @@ controller:
   # (fishsim gait-table config/scenarios/taylor_cruise.yaml --set controller.speed_hold_gain=0).
   speed_hold_gain: 0.5      # command per BL/s of speed error
   speed_hold_filter_s: 0.25
-  speed_targets: [[0, 0], [0.1, 0.113], [0.2, 0.299], [0.3, 0.578], [0.45, 0.970], [0.6, 1.466], [0.8, 2.403], [1, 3.606]]
+  speed_targets: [[0, 0], [0.1, 0.115], [0.2, 0.307], [0.3, 0.593], [0.45, 0.982], [0.6, 1.449], [0.8, 2.273], [1, 3.470]]
 schedule:
   - {at: 0, action: swim, speed: 0.45}
   - {at: 12, action: glide}

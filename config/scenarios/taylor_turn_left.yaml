@@ -1,5 +1,5 @@
 # A routine 180 degree left turn in Taylor's water (docs/water.md): cruise at speed 0.6, turn
-# at 8 s. The turn's wave beats at 2 Hz (near the swim's 1.86) with a tail swing of 0.5, so the
+# at 8 s. The turn's wave beats at 2.5 Hz (the swim's is 1.86) with a tail swing of 0.7, so the
 # turn is not a sprint: the speed during it stays within 0.5-1.1 x the speed before it.
 # Same fish, water and swim as taylor_cruise.yaml; the turn controller of turn_left.yaml
 # otherwise.
@@ -23,11 +23,11 @@ controller:
   # (fishsim gait-table config/scenarios/taylor_cruise.yaml --set controller.speed_hold_gain=0).
   speed_hold_gain: 0.5      # command per BL/s of speed error
   speed_hold_filter_s: 0.25
-  speed_targets: [[0, 0], [0.1, 0.113], [0.2, 0.299], [0.3, 0.578], [0.45, 0.970], [0.6, 1.466], [0.8, 2.403], [1, 3.606]]
+  speed_targets: [[0, 0], [0.1, 0.115], [0.2, 0.307], [0.3, 0.593], [0.45, 0.982], [0.6, 1.449], [0.8, 2.273], [1, 3.470]]
   turn_bend: 1
   turn_tail_bias: 0.5
-  turn_tail_swing: 0.5
-  turn_frequency_hz: 2
+  turn_tail_swing: 0.7
+  turn_frequency_hz: 2.5
 schedule:
   - {at: 0, action: swim, speed: 0.6}
   - {at: 8, action: turn, direction: left, angle: 180}

@@ -19,8 +19,9 @@ std::string Item(const std::string& list, size_t k) { return list + "[" + std::t
 sim::FishDef ParseFish(const Doc& doc, const YAML::Node& node) {
   sim::FishDef fish;
   MapReader m(doc, node, "fish",
-              {"name", "description", "time_scale", "body_length", "contracted_ratio", "classes",
-               "nodes", "units", "muscles", "faces", "rings", "nose", "tail", "calibration"});
+              {"name", "description", "time_scale", "body_length", "contracted_ratio",
+               "fast_contracted_ratio", "classes", "nodes", "units", "muscles", "faces", "rings",
+               "nose", "tail", "calibration"});
   if (auto v = m.Get("name"); v.IsDefined()) fish.name = ReadString(doc, v, "name");
   if (auto v = m.Get("description"); v.IsDefined()) ReadString(doc, v, "description");
   if (auto v = m.Get("time_scale"); v.IsDefined())
@@ -29,6 +30,9 @@ sim::FishDef ParseFish(const Doc& doc, const YAML::Node& node) {
     fish.body_length = ReadNumber(doc, v, "body_length", 0, 1e12, true);
   if (auto v = m.Get("contracted_ratio"); v.IsDefined())
     fish.contracted_ratio = ReadNumber(doc, v, "contracted_ratio", 0, 1, true);
+  if (auto v = m.Get("fast_contracted_ratio"); v.IsDefined())
+    fish.fast_contracted_ratio =
+        ReadNumber(doc, v, "fast_contracted_ratio", 0, fish.contracted_ratio, true);
   if (auto v = m.Get("calibration"); v.IsDefined()) {
     MapReader c(doc, v, "calibration", {"water_model", "dt"});
     sim::FishCalibration cal;
@@ -163,6 +167,8 @@ void EmitFish(YAML::Emitter& out, const sim::FishDef& fish) {
   out << YAML::Key << "time_scale" << YAML::Value << Num(fish.time_scale);
   if (fish.body_length) out << YAML::Key << "body_length" << YAML::Value << Num(*fish.body_length);
   out << YAML::Key << "contracted_ratio" << YAML::Value << Num(fish.contracted_ratio);
+  if (fish.fast_contracted_ratio)
+    out << YAML::Key << "fast_contracted_ratio" << YAML::Value << Num(*fish.fast_contracted_ratio);
   if (fish.calibration)
     out << YAML::Key << "calibration" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
         << "water_model" << YAML::Value << fish.calibration->water_model << YAML::Key << "dt"

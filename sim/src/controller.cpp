@@ -194,6 +194,7 @@ MuscleCommand MotorController::Update(double t, double dt, double yaw_rad, doubl
       t - s_.cstart_start_s >= params_.cstart_stage1_s + params_.cstart_stage2_s - 0.5 * dt) {
     s_.action = s_.resume;
     s_.heading_ref = s_.filtered_yaw = yaw_rad;
+    s_.current = MuscleCommand{};  // the fast fibres switch off; the slow ones start relaxed
   }
 
   switch (s_.action) {
@@ -250,6 +251,7 @@ MuscleCommand MotorController::Update(double t, double dt, double yaw_rad, doubl
       const Side side = stage1 ? near : (near == Side::kLeft ? Side::kRight : Side::kLeft);
       const double depth = params_.cstart_depth * (stage1 ? 1.0 : params_.cstart_return_fraction);
       for (int seg = 0; seg < kNumMuscleSegments; ++seg) target.at(seg, side) = depth;
+      target.fast_fibres = true;  // the white fibres of the whole myotome fire
       s_.current = target;
       return s_.current;
     }

@@ -125,6 +125,10 @@ Result<FishModel> BuildModel(const FishDef& def) {
       if (!node_ok(k)) return Fail("ring ", r, ": node ", k, " is out of range [0, ", n, ")");
   if (!(def.contracted_ratio > 0 && def.contracted_ratio <= 1))
     return Fail("contracted_ratio must be in (0, 1] (got ", def.contracted_ratio, ")");
+  const double fast_ratio = def.fast_contracted_ratio.value_or(def.contracted_ratio);
+  if (!(fast_ratio > 0 && fast_ratio <= def.contracted_ratio))
+    return Fail("fast_contracted_ratio must be in (0, contracted_ratio = ", def.contracted_ratio,
+                "] (got ", fast_ratio, ")");
 
   // Positions, scaled about the nose so that the x extent equals body_length when requested.
   double min_x = def.nodes[0].position[0], max_x = min_x;
@@ -213,8 +217,8 @@ Result<FishModel> BuildModel(const FishDef& def) {
     if (muscle_of[md.unit] >= 0)
       return Fail("muscle ", m, ": unit ", md.unit, " is already muscle ", muscle_of[md.unit]);
     muscle_of[md.unit] = static_cast<int>(m);
-    model.muscles.push_back(
-        {md.unit, md.segment, md.side, u.rest_length, def.contracted_ratio * u.rest_length});
+    model.muscles.push_back({md.unit, md.segment, md.side, u.rest_length,
+                             def.contracted_ratio * u.rest_length, fast_ratio * u.rest_length});
   }
   for (int u = 0; u < model.num_units(); ++u)
     if (model.units[u].unit_class == UnitClass::kMuscle && muscle_of[u] < 0)

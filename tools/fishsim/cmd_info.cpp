@@ -52,6 +52,11 @@ nlohmann::ordered_json InfoJson(const FishModel& m, const fish::sim::StepParams&
   for (int s = 0; s < fish::sim::kNumMuscleSegments; ++s)
     muscles[fish::sim::SegmentName(s)] = {{"left", m.CountMuscles(s, Side::kLeft)},
                                           {"right", m.CountMuscles(s, Side::kRight)}};
+  if (!m.muscles.empty()) {  // rest length at full activation over the natural length
+    const fish::sim::Muscle& first = m.muscles.front();
+    muscles["contracted_ratio"] = first.contracted_length / first.relaxed_length;
+    muscles["fast_contracted_ratio"] = first.fast_contracted_length / first.relaxed_length;
+  }
   j["muscles"] = muscles;
   int triangles = 0;
   for (const auto& f : m.faces) triangles += f.num_corners == 3;
@@ -84,8 +89,12 @@ void PrintText(const nlohmann::ordered_json& j) {
             << "muscles:        " << mu["total"] << " (left/right: front " << mu["front"]["left"]
             << "/" << mu["front"]["right"] << ", middle " << mu["middle"]["left"] << "/"
             << mu["middle"]["right"] << ", back " << mu["back"]["left"] << "/"
-            << mu["back"]["right"] << ")\n"
-            << "faces:          " << f["total"] << " (" << f["triangles"] << " triangles, "
+            << mu["back"]["right"] << ")\n";
+  if (mu.contains("contracted_ratio"))
+    std::cout << "contraction:    " << mu["contracted_ratio"].get<double>()
+              << " x natural length at full activation (fast fibres, a C-start: "
+              << mu["fast_contracted_ratio"].get<double>() << ")\n";
+  std::cout << "faces:          " << f["total"] << " (" << f["triangles"] << " triangles, "
             << f["quads"] << " quads)\n"
             << "time scale:     " << j["time_scale"] << " (stiffness x s^2, damping x s)\n"
             << "total mass:     " << j["total_mass"].get<double>() << " mass units\n"

@@ -87,6 +87,12 @@ struct FishDef {
   /// (docs/model.md section d proposes 0.75; an activation a moves the rest length linearly from
   /// the natural length at a = 0 to this at a = 1).
   double contracted_ratio = 0.75;
+  /// Rest length of a muscle whose fast (white) fibres are fully recruited, as a fraction of its
+  /// natural length, in (0, contracted_ratio]; unset, the same as contracted_ratio. Sustained
+  /// swimming runs on the slow (red) fibres, a fast-start recruits the white fibres of the whole
+  /// myotome, which shorten further and faster (Rome et al. 1988, Nature 335:824; Jayne & Lauder
+  /// 1994, J. Comp. Physiol. A 175:123). A MuscleCommand with fast_fibres set uses this range.
+  std::optional<double> fast_contracted_ratio;
   /// Time scale s (> 0): every stiffness is multiplied by s^2 and every damping by s, so the
   /// body moves the same way s times faster (docs/model.md section n); stride length, amplitude
   /// and Strouhal number are unchanged. 1 keeps the constants as given.

@@ -29,6 +29,9 @@ struct Muscle {
   Side side = Side::kLeft;         ///< Body side.
   double relaxed_length = 0.0;     ///< Rest length at activation 0 (natural), length units.
   double contracted_length = 0.0;  ///< Rest length at activation 1, length units.
+  /// Rest length at activation 1 with the fast fibres recruited (MuscleCommand::fast_fibres),
+  /// length units; equals contracted_length unless the fish sets fast_contracted_ratio.
+  double fast_contracted_length = 0.0;
 };
 
 /// One outer face, resolved. Triangles store their first corner again as the fourth, so the
@@ -128,7 +131,8 @@ struct FishModel {
 /// class muscle; each of the 3 segments x 2 sides has a muscle; faces with 3-4 distinct corners in
 /// range, non-degenerate, and closing the skin consistently with outward normals (every edge in
 /// two faces running opposite ways, positive enclosed volume); rings, nose and tail in
-/// range; contracted_ratio in (0, 1]; body_length > 0 when set.
+/// range; contracted_ratio in (0, 1]; fast_contracted_ratio in (0, contracted_ratio]; body_length >
+/// 0 when set.
 Result<FishModel> BuildModel(const FishDef& def);
 
 }  // namespace fish::sim

@@ -15,6 +15,9 @@ struct FishModel;
 /// (natural rest length), 1 fully contracted. The input to Step from the motor controllers.
 struct MuscleCommand {
   std::array<double, 2 * kNumMuscleSegments> values{};  ///< Indexed by Index(segment, side).
+  /// Recruit the fast (white) fibres: activation 1 then means FishDef::fast_contracted_ratio x
+  /// the natural length instead of contracted_ratio (a fast-start; the swim leaves it false).
+  bool fast_fibres = false;
 
   /// Flat index of a (segment, side) pair.
   static constexpr int Index(int segment, Side side) {
@@ -29,8 +32,9 @@ struct MuscleCommand {
 };
 
 /// Rest-length kernel: for each muscle, l = l_r - a (l_r - l_c), with l_r its relaxed (natural)
-/// length, l_c = contracted_ratio * l_r and a its group's activation (docs/model.md section m: the
-/// rest length moves between the relaxed and fully contracted lengths). Writes only the muscle
+/// length, l_c = contracted_ratio * l_r (fast_contracted_ratio * l_r when the command recruits
+/// the fast fibres) and a its group's activation (docs/model.md section m: the rest length moves
+/// between the relaxed and fully contracted lengths). Writes only the muscle
 /// units' entries of rest_lengths (size num_units); the others keep their natural lengths.
 void MuscleRestLengths(const FishModel& model, const MuscleCommand& command,
                        std::vector<double>& rest_lengths);
