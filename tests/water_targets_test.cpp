@@ -139,7 +139,7 @@ TEST(TaylorWater, AStartFromRestReachesNinetyPercentOfCruiseWithinThreeSecondsAn
 
 TEST(TaylorWater, RoutineTurnIsNotASprint) {
   // Issue 11 asks 0.5-1.1 x the speed before the turn (lighthill's turn_left reaches 3.6 x).
-  // With the speed hold, which also sets the turn wave's rhythm, it stays in 0.53-0.93 x over
+  // With the speed hold, which also sets the turn wave's rhythm, it stays in 0.92-0.97 x over
   // half-second windows (docs/water.md, Targets).
   const Trace tr = RunTrace(Load("taylor_turn_left.yaml"));
   ASSERT_TRUE(tr.complete);

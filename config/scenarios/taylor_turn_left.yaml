@@ -1,6 +1,7 @@
 # A routine 180 degree left turn in Taylor's water (docs/water.md): cruise at speed 0.6, turn
-# at 8 s. The turn's wave beats at 2.5 Hz (the swim's is 1.86) with a tail swing of 0.7, so the
-# turn is not a sprint: the speed during it stays within 0.5-1.1 x the speed before it.
+# at 8 s. The turn's wave beats at 3 Hz (the swim's is 1.86) with the tail biased fully to the
+# turn side and a swing of 0.7, so the turn is not a sprint: the speed during it stays within
+# 0.5-1.1 x the speed before it (docs/water.md, Calibration).
 # Same fish, water and swim as taylor_cruise.yaml; the turn controller of turn_left.yaml
 # otherwise.
 fish: ../fish/tu_25cm.yaml
@@ -25,9 +26,9 @@ controller:
   speed_hold_filter_s: 0.25
   speed_targets: [[0, 0], [0.1, 0.115], [0.2, 0.307], [0.3, 0.593], [0.45, 0.982], [0.6, 1.449], [0.8, 2.273], [1, 3.470]]
   turn_bend: 1
-  turn_tail_bias: 0.5
+  turn_tail_bias: 1
   turn_tail_swing: 0.7
-  turn_frequency_hz: 2.5
+  turn_frequency_hz: 3
 schedule:
   - {at: 0, action: swim, speed: 0.6}
   - {at: 8, action: turn, direction: left, angle: 180}
