@@ -2,7 +2,8 @@
 // Counts every heap allocation of the test binary that includes this header (include it in one
 // source file only): malloc, calloc and realloc are interposed and forwarded to glibc's own, so
 // operator new, Eigen's aligned allocations and C code are all counted (a counter on operator
-// new alone misses Eigen, which allocates through malloc).
+// new alone misses Eigen, which allocates through malloc). Under AddressSanitizer the
+// allocator's own hooks count instead.
 
 #include <atomic>
 #include <cstddef>
@@ -24,18 +25,34 @@ void* __libc_realloc(void* p, std::size_t size);
 #endif
 
 namespace fish::testing {
-/// Heap allocations so far (malloc, calloc, realloc).
+/// Heap allocations so far (malloc, calloc, realloc; under AddressSanitizer every allocation its
+/// allocator makes for the program).
 inline std::atomic<long> g_allocations{0};
-/// Whether allocations are counted: not under AddressSanitizer, which owns malloc itself (tests
-/// of allocation skip there).
-#if defined(FISH_TESTING_UNDER_ASAN)
-inline constexpr bool kCountingAllocations = false;
-#else
-inline constexpr bool kCountingAllocations = true;
-#endif
 }  // namespace fish::testing
 
-#if !defined(FISH_TESTING_UNDER_ASAN)
+#if defined(FISH_TESTING_UNDER_ASAN)
+// AddressSanitizer owns malloc, so it cannot be interposed; its allocator calls hooks on every
+// allocation and free instead (compiler-rt's sanitizer/allocator_interface.h, which GCC's
+// libasan exports as well). Declared here so that the header is not needed.
+extern "C" int __sanitizer_install_malloc_and_free_hooks(
+    void (*malloc_hook)(const volatile void* ptr, std::size_t size),
+    void (*free_hook)(const volatile void* ptr));
+
+namespace fish::testing {
+inline void CountAllocationHook(const volatile void*, std::size_t) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+}
+inline void IgnoreFreeHook(const volatile void*) {}
+/// Whether allocations are counted: the hooks installed (at most a handful can be).
+inline const bool kCountingAllocations =
+    __sanitizer_install_malloc_and_free_hooks(&CountAllocationHook, &IgnoreFreeHook) != 0;
+}  // namespace fish::testing
+#else
+namespace fish::testing {
+/// Whether allocations are counted: always, by the interposed functions below.
+inline const bool kCountingAllocations = true;
+}  // namespace fish::testing
+
 extern "C" {
 void* malloc(std::size_t size) {
   fish::testing::g_allocations.fetch_add(1, std::memory_order_relaxed);
