@@ -4,8 +4,8 @@
 #  1. build/sanitize: clang-14 at -O2 -g1 with AddressSanitizer, LeakSanitizer and
 #     UndefinedBehaviorSanitizer (no recovery, frame pointers kept) and the fuzzers' coverage: the
 #     whole tree but the Python module. Every test of every GoogleTest executable ctest knows runs
-#     there, whole (golden_test's school runs and shards of the rest side by side; a test that
-#     cannot mean anything under ASan skips itself, saying why); the count must equal ctest's. Any
+#     there, whole (golden_test's school runs and shards of the rest side by side; none skips,
+#     and any that did would be listed); the count must equal ctest's. Any
 #     report, of a test or of a fishsim it starts, fails (Mesa's driver stays loaded: one leak).
 #  2. Each fuzz target replays its corpus (the shipped files, tests/malformed, fuzz/corpus) and
 #     then fuzzes for FISH_FUZZ_SECONDS (default 60).
