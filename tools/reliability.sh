@@ -5,8 +5,9 @@
 #     UndefinedBehaviorSanitizer (no recovery, frame pointers kept) and the fuzzers' coverage: the
 #     whole tree but the Python module. Every test of every GoogleTest executable ctest knows runs
 #     there, whole (golden_test's school runs and shards of the rest side by side; none skips,
-#     and any that did would be listed); the count must equal ctest's. Any
-#     report, of a test or of a fishsim it starts, fails (Mesa's driver stays loaded: one leak).
+#     and any that did would be listed); the count must equal ctest's. Then the script tests
+#     docs_commands and tune_mpi with this build's fishsim. Any report, of a test or of a
+#     fishsim it starts, fails (Mesa's driver stays loaded: one leak).
 #  2. Each fuzz target replays its corpus (the shipped files, tests/malformed, fuzz/corpus) and
 #     then fuzzes for FISH_FUZZ_SECONDS (default 60).
 #  3. valgrind memcheck of a short `fishsim run` and a small `fishsim render --png` of the normal
@@ -120,11 +121,29 @@ if [ "$ran" != "$ctest_gtests" ]; then
   echo "reliability.sh: $ran tests ran under the sanitizers, ctest knows $ctest_gtests"
   status=1
 fi
+# Two of ctest's script tests run code of their own through fishsim: the documented commands
+# (tests/docs_check.sh) and tune and sweep under mpirun (tests/tune_mpi_test.sh). They run here
+# with this build's fishsim. Leak checking is off for the MPI one: OpenMPI's components leave
+# allocations at MPI_Finalize that LSan reports from modules it cannot name (dlclosed), so no
+# suppression can hold them; fishsim's own tune and sweep code is leak-checked by
+# tune_cli_test and tune_test above.
+script_ok=1
+bash tests/docs_check.sh "$src" "$b/tools/fishsim" >"$b/logs/docs_check.log" 2>&1 || script_ok=0
+if command -v mpiexec >/dev/null; then
+  ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}" bash tests/tune_mpi_test.sh \
+    "$b/tools/fishsim" mpiexec "$src" >"$b/logs/tune_mpi.log" 2>&1 || script_ok=0
+fi
+if [ "$script_ok" = 0 ]; then
+  echo "reliability.sh: a script test FAILED under the sanitizers:"
+  tail -20 "$b/logs/docs_check.log" "$b/logs/tune_mpi.log" 2>/dev/null
+  status=1
+fi
 skipped="$(jq -r '.testsuites[].testsuite[] | select(.result == "SKIPPED") |
   "\(.classname).\(.name)"' "$b/logs/"*.json | sort)"
 echo "reliability.sh: $ran tests of ${#exes[@]} executables under the sanitizers; skipped at run" \
   "time: $(echo "$skipped" | grep -c . || true)${skipped:+ (}$(echo $skipped)${skipped:+)}; not" \
-  "run here (not GoogleTest): $not_run"
+  "run here (not GoogleTest): $not_run; of those, docs_commands and tune_mpi ran with this" \
+  "build's fishsim"
 if compgen -G "$reports/*" >/dev/null; then
   echo "reliability.sh: sanitizer reports:"
   for f in "$reports"/*; do
