@@ -3,11 +3,12 @@
 # normal suite.
 #  1. build/sanitize: clang-14 at -O2 -g1 with AddressSanitizer, LeakSanitizer and
 #     UndefinedBehaviorSanitizer (no recovery, frame pointers kept) and the fuzzers' coverage: the
-#     whole tree but the Python module. Every test of every GoogleTest executable ctest knows runs
+#     whole tree. Every test of every GoogleTest executable ctest knows runs
 #     there, whole (golden_test's school runs and shards of the rest side by side; none skips,
 #     and any that did would be listed); the count must equal ctest's. Then the script tests
-#     docs_commands and tune_mpi with this build's fishsim. Any report, of a test or of a
-#     fishsim it starts, fails (Mesa's driver stays loaded: one leak).
+#     docs_commands, tune_mpi and python_tests with this build's fishsim and Python module.
+#     Any report, of a test or of a fishsim it starts, fails (Mesa's driver stays loaded: one
+#     leak).
 #  2. Each fuzz target replays its corpus (the shipped files, tests/malformed, fuzz/corpus) and
 #     then fuzzes for FISH_FUZZ_SECONDS (default 60).
 #  3. valgrind memcheck of a short `fishsim run` and a small `fishsim render --png` of the normal
@@ -23,13 +24,13 @@ b="$src/build/sanitize"
 start=$SECONDS
 phase() { echo "reliability.sh: $1 ($((SECONDS - start)) s so far)"; }
 
-# 1. The sanitizer build: the whole tree but the Python module (the libraries, fishsim, every
-# test executable, the fuzz targets). -O2: the step runs 20-60 times slower than normal at -O1
+# 1. The sanitizer build: the whole tree (the libraries, fishsim, the Python module, every test
+# executable, the fuzz targets). -O2: the step runs 20-60 times slower than normal at -O1
 # under ASan here, some 3-5 times at -O2 (docs/testing.md's figures).
 cmake -S . -B "$b" -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1" -DFISH_SANITIZE=address,undefined \
   -DFISH_NO_SANITIZE=object-size,pointer-overflow -DFISH_BUILD_FUZZ=ON -DFISH_BUILD_TESTS=ON \
-  -DFISH_BUILD_PYTHON=OFF >"$b.configure.log" 2>&1 ||
+  -DFISH_BUILD_PYTHON=ON >"$b.configure.log" 2>&1 ||
   { cat "$b.configure.log"; exit 1; }
 cmake --build "$b" -j"$jobs" >"$b.build.log" 2>&1 || { tail -50 "$b.build.log"; exit 1; }
 phase "build/sanitize built"
@@ -133,17 +134,32 @@ if command -v mpiexec >/dev/null; then
   ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}" bash tests/tune_mpi_test.sh \
     "$b/tools/fishsim" mpiexec "$src" >"$b/logs/tune_mpi.log" 2>&1 || script_ok=0
 fi
+# The Python module's tests (python_tests): the interpreter is not built with ASan, so it loads
+# the runtime first (LD_PRELOAD); leak checking is off for it (CPython's own allocations at exit
+# would be reported) and on again for the fishsim processes the tests start, through a wrapper
+# that preloads Mesa's driver instead, as for the drawing suites (a fishsim that links ASan
+# itself refuses a second runtime).
+asan_rt="$(clang++-14 -print-file-name=libclang_rt.asan-x86_64.so)"
+python="$(sed -n 's/^_Python3_EXECUTABLE:INTERNAL=//p' "$b/CMakeCache.txt")"  # CMake's
+: "${python:=python3}"
+printf '#!/bin/sh\nexec env LD_PRELOAD="%s" ASAN_OPTIONS="%s" %s "$@"\n' "$dri" "$ASAN_OPTIONS" \
+  "$b/tools/fishsim" >"$b/fishsim_for_python"
+chmod +x "$b/fishsim_for_python"
+env LD_PRELOAD="$asan_rt" ASAN_OPTIONS="${ASAN_OPTIONS/detect_leaks=1/detect_leaks=0}" \
+  PYTHONPATH="$b/python" FISHSIM_EXE="$b/fishsim_for_python" FISH_SOURCE_DIR="$src" \
+  "$python" -m pytest -q -p no:cacheprovider python/tests >"$b/logs/python_tests.log" 2>&1 ||
+  script_ok=0
 if [ "$script_ok" = 0 ]; then
   echo "reliability.sh: a script test FAILED under the sanitizers:"
-  tail -20 "$b/logs/docs_check.log" "$b/logs/tune_mpi.log" 2>/dev/null
+  tail -20 "$b/logs/docs_check.log" "$b/logs/tune_mpi.log" "$b/logs/python_tests.log" 2>/dev/null
   status=1
 fi
 skipped="$(jq -r '.testsuites[].testsuite[] | select(.result == "SKIPPED") |
   "\(.classname).\(.name)"' "$b/logs/"*.json | sort)"
 echo "reliability.sh: $ran tests of ${#exes[@]} executables under the sanitizers; skipped at run" \
   "time: $(echo "$skipped" | grep -c . || true)${skipped:+ (}$(echo $skipped)${skipped:+)}; not" \
-  "run here (not GoogleTest): $not_run; of those, docs_commands and tune_mpi ran with this" \
-  "build's fishsim"
+  "run here (not GoogleTest): $not_run; of those, docs_commands, tune_mpi and python_tests ran" \
+  "with this build's fishsim and module"
 if compgen -G "$reports/*" >/dev/null; then
   echo "reliability.sh: sanitizer reports:"
   for f in "$reports"/*; do
