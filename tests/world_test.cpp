@@ -216,15 +216,17 @@ TEST(World, MemoryDoesNotGrowWithSimulatedTime) {
   EXPECT_LT(PeakRssKb() - before, 4096) << "peak RSS grew from " << before << " kB";
 }
 
-TEST(World, ResumingFromACheckpointGivesTheSameRowsAndSummary) {
-  const config::ScenarioDef sc = Swimmers(Load("tu_zigzag.yaml", {"simulation.duration=20"}), 3);
+// Runs sc whole with a checkpoint every `every_s`, resumes from the checkpoint file `name` and
+// expects the resumed rows to be the whole run's last rows and the summaries equal.
+void ExpectResumeFromCheckpointMatches(const config::ScenarioDef& sc, double every_s,
+                                       const std::string& name) {
   const fs::path whole = TempDir("whole"), part = TempDir("part");
   RunOptions opt;
   opt.out_dir = whole.string();
-  opt.checkpoint_every_s = 9;
+  opt.checkpoint_every_s = every_s;
   const auto full = RunScenario(sc, opt).value();
   ASSERT_EQ(full.exit_code, 0);
-  const fs::path ckpt = whole / "checkpoints" / "ckpt_000000004500.txt";
+  const fs::path ckpt = whole / "checkpoints" / name;
   ASSERT_TRUE(fs::exists(ckpt));
   World w = Make(sc);
   auto c = LoadCheckpoint(ckpt.string(), ScenarioFingerprint(sc), w);
@@ -234,7 +236,7 @@ TEST(World, ResumingFromACheckpointGivesTheSameRowsAndSummary) {
   o2.out_dir = part.string();
   const RunOutcome resumed = fish::world::Run(w, o2);
   ASSERT_EQ(resumed.exit_code, 0);
-  // The resumed rows are the uninterrupted run's rows from t = 9 s on.
+  // The resumed rows are the uninterrupted run's rows from the checkpoint on.
   const std::string a = testing::Slurp(whole / "trajectory.csv");
   const std::string b = testing::Slurp(part / "trajectory.csv");
   const std::string rows_b = b.substr(b.find('\n') + 1);
@@ -243,6 +245,19 @@ TEST(World, ResumingFromACheckpointGivesTheSameRowsAndSummary) {
   auto sa = full.summary, sb = resumed.summary;
   for (auto* j : {&sa, &sb}) j->erase("wall_s");
   EXPECT_EQ(sa, sb);
+}
+
+TEST(World, ResumingFromACheckpointGivesTheSameRowsAndSummary) {
+  ExpectResumeFromCheckpointMatches(Swimmers(Load("tu_zigzag.yaml", {"simulation.duration=20"}), 3),
+                                    9, "ckpt_000000004500.txt");
+}
+
+TEST(World, ResumingInTheMiddleOfACStartKeepsItsFastFibres) {
+  // The checkpoint at 0.55 s falls inside the stroke (0.5-0.62 s), while the muscles run on
+  // their fast fibres: the resumed run must know that, or the step's muscle work (from the
+  // previous command's rest lengths) and everything after it differ.
+  ExpectResumeFromCheckpointMatches(Load("taylor_cstart.yaml", {"simulation.duration=1"}), 0.55,
+                                    "ckpt_000000004400.txt");
 }
 
 TEST(World, ACheckpointOfAnotherWorldIsRefused) {

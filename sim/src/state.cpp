@@ -36,6 +36,11 @@ std::uint64_t StateHash(const FishState& state) {
   HashBytes(h, state.velocities.data(),
             sizeof(double) * static_cast<size_t>(state.velocities.size()));
   HashBytes(h, state.activation.values.data(), sizeof(double) * state.activation.values.size());
+  // The fast fibres only when recruited, so that every state without them hashes as before.
+  if (state.activation.fast_fibres) {
+    const unsigned char fast = 1;
+    HashBytes(h, &fast, 1);
+  }
   return h;
 }
 

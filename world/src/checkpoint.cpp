@@ -139,6 +139,11 @@ void WriteFish(Writer& w, const Swimmer::Snapshot& f) {
   Writer& cmd = w.Key("command");
   for (double a : f.last_command.values) cmd.D(a);
   w.End();
+  w.Key("fast_fibres")
+      .I(f.state.activation.fast_fibres)
+      .I(s.current.fast_fibres)
+      .I(f.last_command.fast_fibres)
+      .End();
   Writer& m = w.Key("meters").I(static_cast<long long>(f.meters.size()));
   for (double v : f.meters) m.D(v);
   w.End();
@@ -210,6 +215,11 @@ Swimmer::Snapshot ReadFish(Reader& r, int num_nodes, std::int64_t step, double t
   r.Done();
   r.Line("command");
   for (double& a : f.last_command.values) a = r.D();
+  r.Done();
+  r.Line("fast_fibres");
+  f.state.activation.fast_fibres = r.I() != 0;
+  s.current.fast_fibres = r.I() != 0;
+  f.last_command.fast_fibres = r.I() != 0;
   r.Done();
   r.Line("meters");
   const long long n = r.I();

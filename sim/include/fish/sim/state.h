@@ -23,8 +23,9 @@ struct FishState {
 /// The model's rest pose: rest positions, zero velocities, relaxed muscles, t = 0.
 FishState RestState(const FishModel& model);
 
-/// FNV-1a (64-bit) over the bytes of time, step, positions, velocities and activations: equal
-/// states give equal hashes on the same platform (docs/architecture.md section 4).
+/// FNV-1a (64-bit) over the bytes of time, step, positions, velocities and activations, and one
+/// byte more when the activation recruits the fast fibres: equal states give equal hashes on the
+/// same platform (docs/architecture.md section 4).
 std::uint64_t StateHash(const FishState& state);
 
 }  // namespace fish::sim
