@@ -75,6 +75,7 @@ Trace RunTrace(const fish::config::ScenarioDef& sc) {
   const auto steps = static_cast<std::int64_t>(std::llround(sc.simulation.duration_s / dt));
   Trace tr;
   tr.body_length = w.fish(0).model().body_length;
+  double prev_yaw = 0;  // radians, the last sample's yaw
   for (std::int64_t k = 0; k <= steps; ++k) {
     if (k > 0 && !w.Step().ok()) return tr;
     if (k % every != 0) continue;
@@ -84,12 +85,13 @@ Trace RunTrace(const fish::config::ScenarioDef& sc) {
     tr.t.push_back(static_cast<double>(k) * dt);
     tr.com.push_back(fish::sim::CenterOfMass(m, s));
     tr.tail_offset_bl.push_back(fish::sim::TailLateralOffset(m, s) / tr.body_length);
-    const double yaw = a.yaw * 180 / std::numbers::pi;
+    const double deg = 180 / std::numbers::pi;
     tr.yaw_deg.push_back(tr.yaw_deg.empty()
-                             ? yaw
-                             : tr.yaw_deg.back() + std::remainder(yaw - tr.yaw_deg.back(), 360.0));
-    tr.max_pitch_deg = std::max(tr.max_pitch_deg, std::abs(a.pitch) * 180 / std::numbers::pi);
-    tr.max_roll_deg = std::max(tr.max_roll_deg, std::abs(a.roll) * 180 / std::numbers::pi);
+                             ? a.yaw * deg
+                             : tr.yaw_deg.back() + fish::sim::AngleStep(prev_yaw, a.yaw) * deg);
+    prev_yaw = a.yaw;
+    tr.max_pitch_deg = std::max(tr.max_pitch_deg, std::abs(a.pitch) * deg);
+    tr.max_roll_deg = std::max(tr.max_roll_deg, std::abs(a.roll) * deg);
   }
   tr.turns = w.fish(0).controller().turns();
   tr.complete = true;
