@@ -196,6 +196,31 @@ TEST(MotorController, HeldBendTurnHoldsTheFrontAndBeatsTheTailAroundABias) {
   }
 }
 
+// turn_ramp_s eases a turn in: the held bend's depth rises linearly from 0 at the turn's start
+// to its full value turn_ramp_s later, and stays there; without it the bend is at full depth as
+// soon as the slew limit lets it.
+TEST(MotorController, TurnRampEasesTheBendInOverItsTime) {
+  ControllerParams p;
+  p.turn_bend = 1;
+  p.turn_depth = 0.8;
+  p.slew_per_s = 1000;  // the ramp, not the slew limit, shapes the onset
+  for (double ramp : {0.0, 0.4}) {
+    p.turn_ramp_s = ramp;
+    MotorController c(
+        p, {{0.0, Action::kSwim, 0.6, Side::kLeft, 0}, {1.0, Action::kTurn, 0.6, Side::kLeft, 90}});
+    const double dt = 0.001;
+    for (int k = 0; k < 2000; ++k) {
+      const double t = k * dt;
+      const MuscleCommand cmd = c.Update(t, dt, 0.0, 0.0);
+      if (t < 1.0 + 0.5 * dt) continue;
+      const double since = t - 1.0;
+      const double expected = ramp > 0 ? 0.8 * std::min(1.0, since / ramp) : 0.8;
+      if (since > 0.01)  // past the first steps, which the slew limit still shapes
+        EXPECT_NEAR(cmd.at(0, Side::kLeft), expected, 1e-9) << "ramp " << ramp << " at " << t;
+    }
+  }
+}
+
 // The two-sided tail beat (turn_tail_swing): the back segment's signed activation is
 // depth x (bias + swing x sin), its positive part on the turn side and its negative part on the
 // other, each at most 1; front and middle still hold the bend.

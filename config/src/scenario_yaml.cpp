@@ -147,12 +147,12 @@ sim::ControllerParams ParseController(const Doc& doc, const YAML::Node& node) {
   sim::ControllerParams c;
   MapReader m(
       doc, node, "controller",
-      {"swim_map",          "phase_lag_deg",      "slew_per_s",        "heading_gain_per_deg",
-       "heading_max",       "heading_filter_s",   "turn_gain_per_deg", "turn_depth",
-       "turn_frequency_hz", "turn_tolerance_deg", "turn_lead_s",       "turn_timeout_s",
-       "turn_bend",         "turn_tail_bias",     "turn_tail_swing",   "cstart_stage1_s",
-       "cstart_stage2_s",   "cstart_depth",       "speed_hold_gain",   "speed_hold_filter_s",
-       "speed_targets",     "cstart_return_fraction"});
+      {"swim_map",          "phase_lag_deg",          "slew_per_s",        "heading_gain_per_deg",
+       "heading_max",       "heading_filter_s",       "turn_gain_per_deg", "turn_depth",
+       "turn_frequency_hz", "turn_tolerance_deg",     "turn_lead_s",       "turn_timeout_s",
+       "turn_bend",         "turn_tail_bias",         "turn_tail_swing",   "cstart_stage1_s",
+       "cstart_stage2_s",   "cstart_depth",           "speed_hold_gain",   "speed_hold_filter_s",
+       "speed_targets",     "cstart_return_fraction", "turn_ramp_s"});
   if (auto v = m.Get("swim_map"); v.IsDefined()) {
     RequireSequence(doc, v, "controller.swim_map");
     if (v.size() < 2)
@@ -186,6 +186,7 @@ sim::ControllerParams ParseController(const Doc& doc, const YAML::Node& node) {
   number("turn_tolerance_deg", c.turn_tolerance_deg, 0, 90);
   number("turn_frequency_hz", c.turn_frequency_hz, 0, 1e3, true);
   number("turn_lead_s", c.turn_lead_s, 0, 1e3);
+  number("turn_ramp_s", c.turn_ramp_s, 0, 1e3);
   number("turn_timeout_s", c.turn_timeout_s, 0, 1e7, true);
   number("turn_bend", c.turn_bend, 0, 1);
   number("turn_tail_bias", c.turn_tail_bias, 0, 1);
@@ -500,6 +501,7 @@ std::string ScenarioToYaml(const ScenarioDef& sc) {
   out << YAML::Key << "turn_tolerance_deg" << YAML::Value << internal::Num(c.turn_tolerance_deg);
   out << YAML::Key << "turn_frequency_hz" << YAML::Value << internal::Num(c.turn_frequency_hz);
   out << YAML::Key << "turn_lead_s" << YAML::Value << internal::Num(c.turn_lead_s);
+  out << YAML::Key << "turn_ramp_s" << YAML::Value << internal::Num(c.turn_ramp_s);
   out << YAML::Key << "turn_timeout_s" << YAML::Value << internal::Num(c.turn_timeout_s);
   out << YAML::Key << "turn_bend" << YAML::Value << internal::Num(c.turn_bend);
   out << YAML::Key << "turn_tail_bias" << YAML::Value << internal::Num(c.turn_tail_bias);
@@ -507,7 +509,8 @@ std::string ScenarioToYaml(const ScenarioDef& sc) {
   out << YAML::Key << "cstart_stage1_s" << YAML::Value << internal::Num(c.cstart_stage1_s);
   out << YAML::Key << "cstart_stage2_s" << YAML::Value << internal::Num(c.cstart_stage2_s);
   out << YAML::Key << "cstart_depth" << YAML::Value << internal::Num(c.cstart_depth);
-  out << YAML::Key << "cstart_return_fraction" << YAML::Value << internal::Num(c.cstart_return_fraction);
+  out << YAML::Key << "cstart_return_fraction" << YAML::Value
+      << internal::Num(c.cstart_return_fraction);
   out << YAML::Key << "speed_hold_gain" << YAML::Value << internal::Num(c.speed_hold_gain);
   out << YAML::Key << "speed_hold_filter_s" << YAML::Value << internal::Num(c.speed_hold_filter_s);
   if (!c.speed_targets.empty()) {

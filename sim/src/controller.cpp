@@ -213,8 +213,11 @@ MuscleCommand MotorController::Update(double t, double dt, double yaw_rad, doubl
     case Action::kTurn: {
       // A one-sided swimming wave toward the turn, as deep as the angle still to turn asks.
       const double remaining_deg = s_.turn_sign * (s_.turn_target - yaw_rad) / kDegToRad;
+      const double since_s = t - s_.turns.back().start_s;
+      const double onset =
+          params_.turn_ramp_s > 0 ? std::min(1.0, since_s / params_.turn_ramp_s) : 1.0;
       const double depth =
-          std::clamp(params_.turn_gain_per_deg * remaining_deg, 0.0, params_.turn_depth);
+          onset * std::clamp(params_.turn_gain_per_deg * remaining_deg, 0.0, params_.turn_depth);
       const Side near = s_.turn_sign > 0 ? Side::kLeft : Side::kRight;
       const double theta[kNumMuscleSegments] = {s_.turn_phase, s_.turn_phase, s_.turn_phase - lag};
       for (int seg = 0; seg < kNumMuscleSegments; ++seg)

@@ -132,6 +132,11 @@ struct ControllerParams {
   /// A turn also ends early when the heading rate would reach the target within this time, s.
   double turn_lead_s = 0.0;
   double turn_timeout_s = 30.0;  ///< A turn that has not finished by then ends anyway, s.
+  /// Onset of a turn: its depth rises linearly from 0 to full over this time from the turn's
+  /// start, s (>= 0; 0 = at once, within the slew limit). A fish eases into a routine turn; a
+  /// bend at full depth within a few tens of milliseconds is a fast-start's first stroke and
+  /// throws the fish forward by 10-30 % (docs/water.md, Calibration).
+  double turn_ramp_s = 0.0;
   /// C-start: duration of stage 1, every segment of the turn side contracted, s; > 0.
   double cstart_stage1_s = 0.1;
   /// C-start: duration of stage 2, every segment of the other side contracted, s; >= 0.
