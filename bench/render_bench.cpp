@@ -87,7 +87,7 @@ void BM_Frame(benchmark::State& bench) {
 }
 
 // A school: n copies of the scene's swimming fish on a square grid one body length apart in x
-// and z (as config/scenarios/school.yaml's 100 fish in 10 x 10 body lengths), heights spread
+// and z (as config/scenarios/lighthill_school.yaml's 100 fish in 10 x 10 body lengths), heights spread
 // over 2 body lengths, each turned by its own heading so that the skins differ.
 std::vector<sim::FishState> School(const Scene& s, int n) {
   std::vector<sim::FishState> fish;

@@ -1,7 +1,8 @@
 // The world library: one world step of N fish (1, 100, 10,000) on 1 and 2 threads, against the
 // bare sim::Step of the same fish in the same run (so the ratio is the world's overhead:
 // controller, fins, heading and the streaming meters). Fish of config/scenarios/tu_cruise.yaml
-// (Tu's water, dt 2 ms) and cruise.yaml (Lighthill's, dt 0.25 ms), swimming when measured.
+// (Tu's water, dt 2 ms), lighthill_cruise.yaml (Lighthill's, dt 0.25 ms) and cruise.yaml (the
+// shipped default: Taylor's water, the 25 cm fish, dt 0.5 ms), swimming when measured.
 // Run: build/release/bench/fishsim_world_bench (docs/world.md, Speed).
 
 #include <benchmark/benchmark.h>
@@ -67,7 +68,12 @@ BENCHMARK_CAPTURE(BM_World, tu, "tu_cruise.yaml")
     ->ArgNames({"fish", "threads"})
     ->Unit(benchmark::kMicrosecond)
     ->UseRealTime();
-BENCHMARK_CAPTURE(BM_World, lighthill, "cruise.yaml")
+BENCHMARK_CAPTURE(BM_World, lighthill, "lighthill_cruise.yaml")
+    ->ArgsProduct({{1, 100, 10000}, {1, 2}})
+    ->ArgNames({"fish", "threads"})
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_World, taylor, "cruise.yaml")
     ->ArgsProduct({{1, 100, 10000}, {1, 2}})
     ->ArgNames({"fish", "threads"})
     ->Unit(benchmark::kMicrosecond)
@@ -95,7 +101,8 @@ void BM_BareStep(benchmark::State& state, const char* scenario) {
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK_CAPTURE(BM_BareStep, tu, "tu_cruise.yaml")->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_BareStep, lighthill, "cruise.yaml")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_BareStep, lighthill, "lighthill_cruise.yaml")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_BareStep, taylor, "cruise.yaml")->Unit(benchmark::kMicrosecond);
 
 // Peak resident memory of the process so far, kB.
 double PeakRssKb() {

@@ -47,7 +47,7 @@ class BaseYaml : public ::testing::Test {
 };
 
 TEST_F(BaseYaml, AScenarioWithABaseEqualsTheBaseWithItsKeysOverridden) {
-  const std::string cruise = (kRoot / "config/scenarios/cruise.yaml").string();
+  const std::string cruise = (kRoot / "config/scenarios/lighthill_cruise.yaml").string();
   // Only what differs: a mapping merges key by key (dt and integrator stay the base's).
   const std::string mine =
       Write("mine.yaml",
@@ -63,12 +63,12 @@ TEST_F(BaseYaml, AScenarioWithABaseEqualsTheBaseWithItsKeysOverridden) {
 }
 
 TEST_F(BaseYaml, ABaseIsResolvedRelativeToTheFileAndListsReplaceTheBasesLists) {
-  Write("sub/parent.yaml", "base: " + (kRoot / "config/scenarios/turn_left.yaml").string() + "\n");
+  Write("sub/parent.yaml", "base: " + (kRoot / "config/scenarios/lighthill_turn_left.yaml").string() + "\n");
   const std::string child = Write(
       "child.yaml", "base: sub/parent.yaml\nschedule:\n  - {at: 0, action: swim, speed: 0.3}\n");
   auto r = LoadScenarioFile(child);
   ASSERT_TRUE(r.ok()) << r.error().message;
-  ASSERT_EQ(r.value().schedule.size(), 1u);  // the turn of turn_left.yaml is gone
+  ASSERT_EQ(r.value().schedule.size(), 1u);  // the turn of lighthill_turn_left.yaml is gone
   EXPECT_EQ(r.value().schedule[0].speed, 0.3);
   EXPECT_EQ(r.value().controller.turn_frequency_hz, 5.0);  // kept from two files up
 }
@@ -104,7 +104,7 @@ TEST_F(BaseYaml, ACycleIsRefusedWithTheChainNamed) {
 
 TEST_F(BaseYaml, AnErrorKeepsTheFileAndPositionItWasWrittenAt) {
   Write("sub/bad_base.yaml",
-        "base: " + (kRoot / "config/scenarios/cruise.yaml").string() + "\nsimulation:\n  dt: -1\n");
+        "base: " + (kRoot / "config/scenarios/lighthill_cruise.yaml").string() + "\nsimulation:\n  dt: -1\n");
   const std::string child = Write("child.yaml", "base: sub/bad_base.yaml\noutput: {every: 20}\n");
   EXPECT_EQ(ErrorOf(child),
             "DIR/sub/bad_base.yaml:3:7: simulation.dt (s) must be in (0, 10] (got -1)");
@@ -122,7 +122,7 @@ TEST_F(BaseYaml, RelativeFilesNotNextToTheFileAreFoundInTheSearchPath) {
   fs::create_directories(dir_ / "data" / "fish");
   fs::copy_file(kRoot / "config/fish/tu_lighthill.yaml", dir_ / "data/fish/mine.yaml");
   const std::string sc =
-      Write("sub/s.yaml", "base: " + (kRoot / "config/scenarios/cruise.yaml").string() +
+      Write("sub/s.yaml", "base: " + (kRoot / "config/scenarios/lighthill_cruise.yaml").string() +
                               "\nfish: fish/mine.yaml\n");
   const std::string env = (dir_ / "nowhere").string() + ":" + (dir_ / "data").string();
   ::setenv("FISHSIM_PATH", env.c_str(), 1);
@@ -142,7 +142,7 @@ TEST_F(BaseYaml, RelativeFilesNotNextToTheFileAreFoundInTheSearchPath) {
 // Saving over a base (ScenarioToYamlOverBase): base: and only what changed, and the file loads
 // back to the same scenario from where it is saved.
 TEST_F(BaseYaml, SavingOverABaseWritesOnlyWhatDiffersAndLoadsBackTheSame) {
-  const std::string cruise = (kRoot / "config/scenarios/cruise.yaml").string();
+  const std::string cruise = (kRoot / "config/scenarios/lighthill_cruise.yaml").string();
   auto sc = LoadScenarioFile(cruise, {"controller.phase_lag_deg=95", "simulation.duration=3",
                                       "schedule.0.speed=0.8"});
   ASSERT_TRUE(sc.ok()) << sc.error().message;
@@ -174,8 +174,8 @@ TEST_F(BaseYaml, SavingOverABaseWritesOnlyWhatDiffersAndLoadsBackTheSame) {
 }
 
 TEST_F(BaseYaml, SavingOverABaseWithAKeyTheScenarioLacksIsRefused) {
-  const std::string school = (kRoot / "config/scenarios/school.yaml").string();
-  auto cruise = LoadScenarioFile((kRoot / "config/scenarios/cruise.yaml").string());
+  const std::string school = (kRoot / "config/scenarios/lighthill_school.yaml").string();
+  auto cruise = LoadScenarioFile((kRoot / "config/scenarios/lighthill_cruise.yaml").string());
   ASSERT_TRUE(cruise.ok());
   auto text = ScenarioToYamlOverBase(cruise.value(), school, (dir_ / "s.yaml").string());
   ASSERT_FALSE(text.ok());

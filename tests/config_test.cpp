@@ -99,7 +99,7 @@ TEST(Scenarios, LoadSaveLoadGivesTheSameScenario) {
 }
 
 TEST(Scenarios, AddedMassSolverIsReadAndSaved) {
-  const std::string file = kRoot + "/config/scenarios/cruise.yaml";
+  const std::string file = kRoot + "/config/scenarios/lighthill_cruise.yaml";
   auto a = LoadScenarioFile(file);
   ASSERT_TRUE(a.ok()) << a.error().message;
   EXPECT_EQ(a.value().simulation.added_mass_solver, sim::AddedMassSolver::kWoodbury);
@@ -460,7 +460,7 @@ TEST_F(ManyFish, OverrideAndQuotedNumberMessages) {
 }
 
 TEST(Scenarios, ShippedSchoolLoadsAndLaysOut) {
-  auto sc = LoadScenarioFile(kRoot + "/config/scenarios/school.yaml");
+  auto sc = LoadScenarioFile(kRoot + "/config/scenarios/lighthill_school.yaml");
   ASSERT_TRUE(sc.ok()) << sc.error().message;
   ASSERT_TRUE(sc.value().school.has_value());
   EXPECT_EQ(sc.value().school->count, 100);

@@ -8,8 +8,8 @@
 # 3. Its dependencies are satisfiable here: `apt-get install --simulate ./fishsim_*.deb`.
 # 4. Its files: the program, the shipped scenarios and fish, headers, libraries, the CMake
 #    package and the Python module, all under /usr, and no file outside /usr.
-# 5. Unpacked into a scratch root (dpkg -x), the program runs the shipped cruise.yaml as the
-#    issue's user would run /usr/share/fishsim/scenarios/cruise.yaml, finds the shipped fish from
+# 5. Unpacked into a scratch root (dpkg -x), the program runs the shipped lighthill_cruise.yaml as the
+#    issue's user would run /usr/share/fishsim/scenarios/lighthill_cruise.yaml, finds the shipped fish from
 #    an empty folder through its own share/fishsim, and the module imports and runs.
 set -euo pipefail
 build=$(cd "${1:?usage: deb_check.sh BUILD_DIR [PYTHON]}" && pwd)
@@ -49,7 +49,7 @@ grep -qE "^Inst fishsim " "$scratch/apt.log" || { cat "$scratch/apt.log"; fail "
 
 step "file list"
 dpkg-deb -c "$deb" | awk '{print $6}' | sed 's|^\./|/|' > "$scratch/files.txt"
-for f in /usr/bin/fishsim /usr/share/fishsim/scenarios/cruise.yaml \
+for f in /usr/bin/fishsim /usr/share/fishsim/scenarios/lighthill_cruise.yaml \
          /usr/share/fishsim/fish/tu_lighthill.yaml /usr/include/fish/sim/step.h \
          /usr/include/fish/world/world.h; do
   grep -qxF "$f" "$scratch/files.txt" || fail "the package lacks $f"
@@ -77,14 +77,14 @@ step "unpacked with dpkg -x: the program runs the shipped cruise"
 root=$scratch/root
 dpkg -x "$deb" "$root"
 "$root/usr/bin/fishsim" --version > /dev/null || fail "the packaged fishsim does not start"
-"$root/usr/bin/fishsim" run "$root/usr/share/fishsim/scenarios/cruise.yaml" --out "$scratch/cruise" \
-  --quiet > /dev/null || fail "fishsim run usr/share/fishsim/scenarios/cruise.yaml"
+"$root/usr/bin/fishsim" run "$root/usr/share/fishsim/scenarios/lighthill_cruise.yaml" --out "$scratch/cruise" \
+  --quiet > /dev/null || fail "fishsim run usr/share/fishsim/scenarios/lighthill_cruise.yaml"
 grep -q '"complete": true' "$scratch/cruise/summary.json" ||
   fail "the cruise did not complete: $(cat "$scratch/cruise/summary.json")"
 mkdir "$scratch/empty"
-(cd "$scratch/empty" && "$root/usr/bin/fishsim" run scenarios/turn_left.yaml \
+(cd "$scratch/empty" && "$root/usr/bin/fishsim" run scenarios/lighthill_turn_left.yaml \
   --set simulation.duration=0.2 --out o --quiet > /dev/null) ||
-  fail "the packaged fishsim did not find scenarios/turn_left.yaml in its share/fishsim"
+  fail "the packaged fishsim did not find scenarios/lighthill_turn_left.yaml in its share/fishsim"
 
 if [ -n "$python" ]; then
   step "unpacked: the Python module"
@@ -92,7 +92,7 @@ if [ -n "$python" ]; then
 import sys, fishsim
 root = sys.argv[1]
 assert fishsim.__file__.startswith(root), fishsim.__file__
-r = fishsim.run(root + "/usr/share/fishsim/scenarios/cruise.yaml", {"simulation.duration": 0.2})
+r = fishsim.run(root + "/usr/share/fishsim/scenarios/lighthill_cruise.yaml", {"simulation.duration": 0.2})
 assert r.complete and len(r.trajectory["t"]) > 10
 PY
 fi

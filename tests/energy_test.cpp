@@ -33,14 +33,14 @@ FishModel ShippedModel(const std::string& name) {
   return m.value();
 }
 
-// The water of the shipped scenarios: cruise.yaml's (lighthill, mu 0.02) or tu_cruise.yaml's.
+// The water of the shipped scenarios: lighthill_cruise.yaml's (lighthill, mu 0.02) or tu_cruise.yaml's.
 StepParams ShippedParams(WaterModel model, Integrator integrator, double dt) {
   StepParams p;
   p.dt = dt;
   p.integrator = integrator;
   p.water.model = model;
   p.water.viscosity = model == WaterModel::kLighthill ? 0.02 : 0.1;
-  if (model == WaterModel::kTaylor) {  // taylor_cruise.yaml's water and fins, in SI units
+  if (model == WaterModel::kTaylor) {  // cruise.yaml's water and fins, in SI units
     p.water.viscosity = 0;
     p.water.density = 1000;
     p.water.added_mass_beta = 1;

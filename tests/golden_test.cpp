@@ -35,7 +35,7 @@ std::string Slurp(const fs::path& p) {
 // the 100-fish school every 2000th, 1 s, with its trajectory on); returns the folder written.
 fs::path RunGoldenScenario(const std::string& name, std::vector<std::string> sets,
                            const std::string& tag) {
-  if (name == "school") {
+  if (name == "school" || name == "lighthill_school") {
     sets.push_back("output.every=2000");
     sets.push_back("output.trajectory=true");
   } else {
@@ -52,10 +52,27 @@ fs::path RunGoldenScenario(const std::string& name, std::vector<std::string> set
   return opt.out_dir;
 }
 
-const char* kScenarios[] = {
-    "cruise",    "sprint",        "turn_left",    "turn_right",       "zigzag",       "glide",
-    "tu_cruise", "tu_sprint",     "tu_turn_left", "tu_turn_right",    "tu_zigzag",    "tu_glide",
-    "school",    "taylor_cruise", "taylor_glide", "taylor_turn_left", "taylor_cstart"};
+const char* kScenarios[] = {"cruise",
+                            "sprint",
+                            "turn_left",
+                            "turn_right",
+                            "zigzag",
+                            "glide",
+                            "school",
+                            "cstart",
+                            "lighthill_cruise",
+                            "lighthill_sprint",
+                            "lighthill_turn_left",
+                            "lighthill_turn_right",
+                            "lighthill_zigzag",
+                            "lighthill_glide",
+                            "lighthill_school",
+                            "tu_cruise",
+                            "tu_sprint",
+                            "tu_turn_left",
+                            "tu_turn_right",
+                            "tu_zigzag",
+                            "tu_glide"};
 
 TEST(Golden, EveryShippedScenarioHasAGolden) {
   for (const auto& e : fs::directory_iterator(kRoot + "/config/scenarios")) {
@@ -105,7 +122,7 @@ INSTANTIATE_TEST_SUITE_P(ShippedScenarios, Golden, ::testing::ValuesIn(kScenario
 // inside it. A scenario that amplifies round-off past it is balanced on a knife's edge (the
 // lighthill turns; docs/water.md, Robustness) and is listed in kKnifeEdge until its physics
 // damps what it amplifies.
-const char* kKnifeEdge[] = {"turn_left", "turn_right", "zigzag"};
+const char* kKnifeEdge[] = {"lighthill_turn_left", "lighthill_turn_right", "lighthill_zigzag"};
 
 class GoldenRoundOff : public ::testing::TestWithParam<const char*> {};
 

@@ -36,7 +36,7 @@ TEST_F(InitCli, EveryKindWritesACommentedScenarioThatRunsAsItIs) {
     ASSERT_EQ(init.status, 0) << init.err;
     const std::string text = Slurp(file);
     EXPECT_NE(text.find("# "), std::string::npos);
-    EXPECT_NE(text.find("fish: fish/tu_lighthill.yaml"), std::string::npos);
+    EXPECT_NE(text.find("fish: fish/tu_25cm.yaml"), std::string::npos);
     const fs::path out = dir_ / ("out_" + kind);
     const auto run = Exec("run " + file.string() + " --quiet --out " + out.string(), dir_);
     ASSERT_EQ(run.status, 0) << run.err;

@@ -26,7 +26,7 @@ cmake --install "$build" --prefix "$prefix" > "$scratch/install.log"
 for f in bin/fishsim include/fish/sim/step.h include/fish/config/scenario.h \
          include/fish/world/world.h include/fish/render/skin_mesh.h \
          lib/cmake/fishsim/fishsimConfig.cmake lib/cmake/fishsim/fishsimConfigVersion.cmake \
-         lib/cmake/fishsim/fishsimTargets.cmake share/fishsim/scenarios/cruise.yaml \
+         lib/cmake/fishsim/fishsimTargets.cmake share/fishsim/scenarios/lighthill_cruise.yaml \
          share/fishsim/fish/tu_lighthill.yaml; do
   [ -e "$prefix/$f" ] || fail "missing $f"
 done
@@ -38,7 +38,7 @@ fi
 
 # A short run of the shipped cruise: its base, only the duration changed.
 cat > "$scratch/short.yaml" <<YAML
-base: $prefix/share/fishsim/scenarios/cruise.yaml
+base: $prefix/share/fishsim/scenarios/lighthill_cruise.yaml
 simulation: {duration: 0.2}
 YAML
 
@@ -54,12 +54,12 @@ step "the installed fishsim finds its own share/fishsim"
 cp "$prefix/share/fishsim/fish/tu_lighthill.yaml" "$prefix/share/fishsim/fish/only_installed.yaml"
 mkdir "$scratch/user"
 cat > "$scratch/user/mine.yaml" <<YAML
-base: scenarios/cruise.yaml
+base: scenarios/lighthill_cruise.yaml
 fish: fish/only_installed.yaml
 simulation: {duration: 0.2}
 YAML
 (cd "$scratch/user" && "$prefix/bin/fishsim" run mine.yaml --out o --quiet > /dev/null) ||
-  fail "the installed fishsim did not find scenarios/cruise.yaml and fish/only_installed.yaml"
+  fail "the installed fishsim did not find scenarios/lighthill_cruise.yaml and fish/only_installed.yaml"
 (cd "$scratch/user" && "$prefix/bin/fishsim" init --kind turn turn.yaml > /dev/null &&
   "$prefix/bin/fishsim" run turn.yaml --set simulation.duration=0.2 --out t --quiet > /dev/null) ||
   fail "fishsim init's scenario did not run with the installed program"
@@ -70,7 +70,7 @@ if [ -n "$python" ]; then
 import sys, fishsim
 prefix = sys.argv[1]
 assert fishsim.__file__.startswith(prefix), fishsim.__file__
-r = fishsim.run(prefix + "/share/fishsim/scenarios/cruise.yaml", {"simulation.duration": 0.2})
+r = fishsim.run(prefix + "/share/fishsim/scenarios/lighthill_cruise.yaml", {"simulation.duration": 0.2})
 assert r.complete and len(r.trajectory["t"]) > 10
 PY
 fi

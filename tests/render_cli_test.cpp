@@ -23,9 +23,10 @@ namespace fs = std::filesystem;
 const std::string kSrc = FISH_SOURCE_DIR;
 const std::string kCruise = kSrc + "/config/scenarios/tu_cruise.yaml";
 const std::string kGolden = kSrc + "/tests/golden/render/cruise_side_t5.png";
-// school.yaml cut down to stay fast: 20 fish (or `count`) swimming for 2 s.
+// lighthill_school.yaml cut down to stay fast: 20 fish (or `count`) swimming for 2 s.
 std::string School(int count = 20) {
-  return kSrc + "/config/scenarios/school.yaml --set school.count=" + std::to_string(count) +
+  return kSrc +
+         "/config/scenarios/lighthill_school.yaml --set school.count=" + std::to_string(count) +
          " --set simulation.duration=2";
 }
 
@@ -364,7 +365,7 @@ TEST_F(RenderCli, ViewerRunsUnderXvfbAndSavesARunnableScenario) {
   EXPECT_EQ(run.status, 0) << run.err;
 }
 
-// --keep-base: S saves base: (cruise.yaml, which has no base of its own) and only the edits.
+// --keep-base: S saves base: (tu_cruise.yaml, which has no base of its own) and only the edits.
 TEST_F(RenderCli, ViewerSavesOverTheScenarioWithKeepBase) {
   ASSERT_TRUE(HaveXvfb()) << "xvfb-run is needed (tools/install_deps.sh installs xvfb)";
   const std::string cmd = "cd " + dir_.string() + " && xvfb-run -a -s '-screen 0 800x600x24' " +
@@ -374,7 +375,7 @@ TEST_F(RenderCli, ViewerSavesOverTheScenarioWithKeepBase) {
   ASSERT_EQ(std::system(cmd.c_str()), 0) << Slurp(P("view.txt"));
   const std::string saved = Slurp(P("saved.yaml"));
   EXPECT_NE(saved.find("\nbase: "), std::string::npos) << saved;
-  EXPECT_NE(saved.find("cruise.yaml\n"), std::string::npos) << saved;
+  EXPECT_NE(saved.find("/tu_cruise.yaml\n"), std::string::npos) << saved;
   EXPECT_EQ(saved.find("\nfish:"), std::string::npos) << saved;  // the fish is the base's
   EXPECT_LT(saved.size(), 400u) << saved;
   const ExecResult run =

@@ -112,11 +112,10 @@ TEST_F(ScenarioCli, EveryShippedScenarioRuns) {
         << e.path();
     ++count;
   }
-  // cruise, sprint, turn_left, turn_right, zigzag, glide (Lighthill's water), tu_cruise,
-  // tu_sprint, tu_turn_left, tu_turn_right, tu_zigzag, tu_glide (Tu's model), school (100
-  // fish, Lighthill's water) and taylor_cruise, taylor_glide, taylor_turn_left, taylor_cstart
-  // (Taylor's water)
-  EXPECT_EQ(count, 17);
+  // cruise, sprint, turn_left, turn_right, zigzag, glide, school (100 fish), cstart (Taylor's
+  // water, the 25 cm fish), the same but cstart with the lighthill_ prefix (Lighthill's water) and
+  // with the tu_ prefix but school (Tu's model)
+  EXPECT_EQ(count, 21);
 }
 
 // Everything after a trajectory's header whose t is at least t0.
@@ -298,13 +297,12 @@ TEST_F(ScenarioCli, DivergingRunExitsThreeAndKeepsItsRows) {
 // through ring 4): exit 3, the ring named, and a hint that names the drive rather than dt,
 // which does not help there.
 TEST_F(ScenarioCli, ABodyTurnedInsideOutExitsThreeAndHintsAtTheDrive) {
-  const ExecResult r =
-      Exec("run " + std::string(FISH_SOURCE_DIR) + "/config/scenarios/taylor_cstart.yaml --out " +
-               (dir_ / "o").string() +
-               " --quiet --set controller.cstart_stage1_s=0.05"
-               " --set controller.cstart_stage2_s=0.06"
-               " --set controller.cstart_return_fraction=1",
-           dir_);
+  const ExecResult r = Exec("run " + std::string(FISH_SOURCE_DIR) +
+                                "/config/scenarios/cstart.yaml --out " + (dir_ / "o").string() +
+                                " --quiet --set controller.cstart_stage1_s=0.05"
+                                " --set controller.cstart_stage2_s=0.06"
+                                " --set controller.cstart_return_fraction=1",
+                            dir_);
   EXPECT_EQ(r.status, 3) << r.err;
   EXPECT_NE(r.err.find("the body turned inside out: ring 5 crossed the plane of ring 4"),
             std::string::npos)
@@ -549,12 +547,12 @@ TEST_F(ScenarioCli, ResumeFromACheckpointIsBitIdentical) {
 TEST_F(ScenarioCli, ResumeWithTheSpeedHoldIsBitIdentical) {
   // The speed hold's filtered speed is part of the controller's state: resumed at 2 s, while
   // the fish is still accelerating, the run goes on exactly as it would have.
-  const std::string sc = std::string(FISH_SOURCE_DIR) + "/config/scenarios/taylor_cruise.yaml";
+  const std::string sc = std::string(FISH_SOURCE_DIR) + "/config/scenarios/cruise.yaml";
   const std::string set = " --quiet --set simulation.duration=3 --set output.every=4";
   const fs::path full = dir_ / "full", resumed = dir_ / "resumed";
   ASSERT_EQ(Exec("run " + sc + set + " --checkpoint-every 2 --out " + full.string(), dir_).status,
             0);
-  const fs::path ckpt = full / "checkpoints" / "ckpt_000000008000.txt";
+  const fs::path ckpt = full / "checkpoints" / "ckpt_000000004000.txt";  // 2 s at 0.5 ms
   ASSERT_TRUE(fs::exists(ckpt));
   const ExecResult r =
       Exec("run " + sc + set + " --resume " + ckpt.string() + " --out " + resumed.string(), dir_);

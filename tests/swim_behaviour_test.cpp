@@ -92,10 +92,10 @@ TEST(SwimBehaviour, TurnsReachTheCommandedAngleBothWays) {
   }
 }
 
-// Issue 11: a straight run has no turn radius (cruise.yaml's path, curved by the body's sway,
+// Issue 11: a straight run has no turn radius (lighthill_cruise.yaml's path, curved by the body's sway,
 // read 24.95 body lengths), a turning one has the radius of its turn.
 TEST(SwimBehaviour, StraightRunsHaveNoTurnRadiusAndTurnsHaveOne) {
-  for (const char* sc : {"cruise.yaml", "tu_cruise.yaml", "tu_sprint.yaml"}) {
+  for (const char* sc : {"lighthill_cruise.yaml", "tu_cruise.yaml", "tu_sprint.yaml"}) {
     const auto s = RunScenarioFile(sc, {});
     ASSERT_TRUE(s["complete"].get<bool>()) << sc;
     EXPECT_TRUE(s["min_turn_radius_bl"].is_null()) << sc << ": " << s["min_turn_radius_bl"];
@@ -124,7 +124,7 @@ TEST(SwimBehaviour, GlidingFishCoastsAndSlows) {
 }
 
 // Issue 6's biology targets under Lighthill's reactive water
-// (config/scenarios/cruise.yaml, its 20 s run: figures over the settled second half):
+// (config/scenarios/lighthill_cruise.yaml, its 20 s run: figures over the settled second half):
 // over commands 0.3-1.0 (1-3 Hz) Strouhal 0.2-0.4, stride 0.4-0.8 body lengths per beat, tail
 // amplitude 0.1-0.3 body lengths peak to peak, speed rising strictly, and the tail beating at the
 // drive frequency (no self-excitation).
@@ -132,7 +132,7 @@ TEST(SwimBehaviour, LighthillCruiseMeetsTheBiologyTargets) {
   // The scenario's swim map: 1.0 Hz at command 0.3 to 3.0 Hz at 1.0, linearly.
   double prev = 0;
   for (double cmd : {0.3, 0.5, 0.7, 0.85, 1.0}) {
-    const auto s = RunScenarioFile("cruise.yaml", {"schedule.0.speed=" + std::to_string(cmd)});
+    const auto s = RunScenarioFile("lighthill_cruise.yaml", {"schedule.0.speed=" + std::to_string(cmd)});
     ASSERT_TRUE(s["complete"].get<bool>()) << cmd << ": " << s.value("failure", "");
     const double hz = 1.0 + (cmd - 0.3) / 0.7 * 2.0;
     EXPECT_NEAR(s["tail_beat_frequency_hz"].get<double>(), hz, 0.01 * hz) << cmd;
@@ -201,7 +201,7 @@ int PeaksOfTheTailOffset(const fs::path& dir, double t0, double t1, double drop 
 }
 
 // Issue 6's turn target under Lighthill's reactive water
-// (config/scenarios/turn_left.yaml: cruise at 0.6, the turn at 8 s, 18 s): 15 to 180
+// (config/scenarios/lighthill_turn_left.yaml: cruise at 0.6, the turn at 8 s, 18 s): 15 to 180
 // degrees both ways within 10 degrees, released within the tolerance and settled within 10
 // degrees. Issue 6 also asked for 180 degrees in at most 8 tail beats; that was checked against
 // duration x cruise frequency (about 4.2), while the tail beats at the turn's 5 Hz: the beats
@@ -211,7 +211,7 @@ TEST(SwimBehaviour, LighthillTurnsAreAccurateAndQuick) {
   for (const char* side : {"left", "right"}) {
     for (double angle : {15.0, 45.0, 90.0, 180.0}) {
       const auto s =
-          RunScenarioFile("turn_left.yaml", {"schedule.1.direction=" + std::string(side),
+          RunScenarioFile("lighthill_turn_left.yaml", {"schedule.1.direction=" + std::string(side),
                                              "schedule.1.angle=" + std::to_string(angle)});
       ASSERT_TRUE(s["complete"].get<bool>()) << side << " " << angle;
       const auto& turn = s["turns"][0];
@@ -240,7 +240,7 @@ TEST(SwimBehaviour, LighthillTurnsAreAccurateAndQuick) {
 TEST(SwimBehaviour, LighthillTurnsAreQuickAtTheTopCommand) {
   for (const char* side : {"left", "right"}) {
     const auto s = RunScenarioFile(
-        "turn_left.yaml", {"schedule.0.speed=1.0", "schedule.1.direction=" + std::string(side)});
+        "lighthill_turn_left.yaml", {"schedule.0.speed=1.0", "schedule.1.direction=" + std::string(side)});
     ASSERT_TRUE(s["complete"].get<bool>()) << side;
     const auto& turn = s["turns"][0];
     const double sign = std::string(side) == "left" ? 1.0 : -1.0;
@@ -302,7 +302,7 @@ std::pair<double, double> MaxPitchRoll(const std::string& dir, double t0 = 0) {
 // of docs/model.md section g it stays level and upright for 60 s.
 TEST(SwimBehaviour, LighthillSprintWithFinsStaysLevelAndUprightFor60s) {
   const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  auto sc = fish::config::LoadScenarioFile(kScenarios + "sprint.yaml", {"simulation.duration=60"});
+  auto sc = fish::config::LoadScenarioFile(kScenarios + "lighthill_sprint.yaml", {"simulation.duration=60"});
   ASSERT_TRUE(sc.ok()) << sc.error().message;
   ASSERT_TRUE(sc.value().fins.enabled);
   const auto [s, out_dir] = RunIntoTempDir(sc.value(), name);
@@ -319,7 +319,7 @@ TEST(SwimBehaviour, LighthillSprintWithFinsStaysLevelAndUprightFor60s) {
 std::pair<double, double> RecoveryFromATilt(double speed, double t_from, double t_to,
                                             const std::vector<std::string>& sets = {}) {
   namespace sim = fish::sim;
-  auto sc = fish::config::LoadScenarioFile(kScenarios + "sprint.yaml", sets);
+  auto sc = fish::config::LoadScenarioFile(kScenarios + "lighthill_sprint.yaml", sets);
   EXPECT_TRUE(sc.ok()) << sc.error().message;
   fish::config::ScenarioDef def = sc.value();
   def.schedule = {{0.0, sim::Action::kSwim, speed}};
@@ -359,11 +359,11 @@ TEST(SwimBehaviour, LighthillFinsRightATiltedFish) {
   }
 }
 
-// The same under Lighthill's water (glide.yaml: 10 s at 0.6, then 10 s of coasting): the face
+// The same under Lighthill's water (lighthill_glide.yaml: 10 s at 0.6, then 10 s of coasting): the face
 // drag at mu = 0.02 slows it by about a third, and the fins keep it level and on course.
 TEST(SwimBehaviour, LighthillGlidingFishCoastsAndSlows) {
   const std::string name = "lighthill_glide";
-  auto sc = fish::config::LoadScenarioFile(kScenarios + "glide.yaml", {});
+  auto sc = fish::config::LoadScenarioFile(kScenarios + "lighthill_glide.yaml", {});
   ASSERT_TRUE(sc.ok()) << sc.error().message;
   const auto [s, out_dir] = RunIntoTempDir(sc.value(), name);
   ASSERT_TRUE(s["complete"].get<bool>());

@@ -100,7 +100,7 @@ Trace RunTrace(const fish::config::ScenarioDef& sc) {
 
 TEST(TaylorWater, GlideFromCruiseNearOneBodyLengthPerSecondHalvesInTwoToSevenSeconds) {
   // Real fish of this shape (drag coefficient on wetted area 0.0075-0.03): 2-7 s.
-  const Trace tr = RunTrace(Load("taylor_glide.yaml"));
+  const Trace tr = RunTrace(Load("glide.yaml"));
   ASSERT_TRUE(tr.complete);
   const double u0 = tr.Speed(11, 12);  // the last second of the cruise; the glide starts at 12 s
   EXPECT_GT(u0, 0.8);
@@ -118,13 +118,13 @@ TEST(TaylorWater, GlideFromCruiseNearOneBodyLengthPerSecondHalvesInTwoToSevenSec
 TEST(TaylorWater, AStartFromRestReachesNinetyPercentOfCruiseWithinThreeSecondsAndSixBeats) {
   // Issue 11's start target; real fish reach cruise within a few beats (routine accelerations
   // about 1-1.5 BL/s^2 in eels). The speed hold makes it (docs/water.md, Start); open loop the
-  // same fish takes 6.8 s.
-  fish::config::ScenarioDef sc = Load("taylor_cruise.yaml");
+  // same fish takes 5.1 s.
+  fish::config::ScenarioDef sc = Load("cruise.yaml");
   sc.simulation.duration_s = 8;
   const Trace tr = RunTrace(sc);
   ASSERT_TRUE(tr.complete);
   const double cruise = tr.Speed(6, 8);
-  EXPECT_GT(cruise, 1.0);  // it is cruising (1.25 BL/s at 6-8 s)
+  EXPECT_GT(cruise, 1.0);  // it is cruising (1.55 BL/s at 6-8 s)
   double t90 = -1;
   for (double s = 0.25; s + 0.25 <= 8; s += 0.05)
     if (tr.Speed(s - 0.25, s + 0.25) >= 0.9 * cruise) {
@@ -141,27 +141,29 @@ TEST(TaylorWater, AStartFromRestReachesNinetyPercentOfCruiseWithinThreeSecondsAn
 
 TEST(TaylorWater, RoutineTurnIsNotASprint) {
   // Issue 11 asks 0.5-1.1 x the speed before the turn (lighthill's turn_left reaches 3.6 x).
-  // With the speed hold, which also sets the turn wave's rhythm, it stays in 0.92-0.97 x over
-  // half-second windows (docs/water.md, Targets).
-  const Trace tr = RunTrace(Load("taylor_turn_left.yaml"));
-  ASSERT_TRUE(tr.complete);
-  ASSERT_EQ(tr.turns.size(), 1u);
-  const fish::sim::TurnRecord& turn = tr.turns[0];
-  EXPECT_NEAR(turn.achieved_deg, 180, 5);
-  const double before = tr.Speed(turn.start_s - 1, turn.start_s);
-  // Speed over each half second of the turn (a tail beat at its 2 Hz wave).
-  for (double s = turn.start_s + 0.25; s + 0.25 <= turn.end_s; s += 0.1) {
-    const double u = tr.Speed(s - 0.25, s + 0.25);
-    EXPECT_GE(u, 0.5 * before) << "at " << s << " s";
-    EXPECT_LE(u, 1.1 * before) << "at " << s << " s";
+  // With the turn eased in over 0.25 s it stays in 0.82-1.08 x over half-second windows, each
+  // way (docs/water.md, Targets; without the ease the onset alone reaches 1.2-1.3 x).
+  for (const char* name : {"turn_left.yaml", "turn_right.yaml"}) {
+    const Trace tr = RunTrace(Load(name));
+    ASSERT_TRUE(tr.complete) << name;
+    ASSERT_EQ(tr.turns.size(), 1u) << name;
+    const fish::sim::TurnRecord& turn = tr.turns[0];
+    EXPECT_NEAR(std::abs(turn.achieved_deg), 180, 5) << name;
+    const double before = tr.Speed(turn.start_s - 1, turn.start_s);
+    // Speed over each half second of the turn (a cruising tail beat).
+    for (double s = turn.start_s + 0.25; s + 0.25 <= turn.end_s; s += 0.1) {
+      const double u = tr.Speed(s - 0.25, s + 0.25);
+      EXPECT_GE(u, 0.5 * before) << name << " at " << s << " s";
+      EXPECT_LE(u, 1.1 * before) << name << " at " << s << " s";
+    }
   }
 }
 
 TEST(TaylorWater, EveryScenarioShrugsOffAMillionthOfABodyLengthInAnyDirection) {
   // Seeded offsets of up to 1e-6 body lengths on several nodes and axes (the nose up, ring
   // nodes sideways, the tail fin's tip forward, ...): pitch and roll stay under 2 degrees.
-  for (const char* name :
-       {"taylor_cruise.yaml", "taylor_glide.yaml", "taylor_turn_left.yaml", "taylor_cstart.yaml"}) {
+  for (const char* name : {"cruise.yaml", "sprint.yaml", "glide.yaml", "turn_left.yaml",
+                           "zigzag.yaml", "cstart.yaml"}) {
     fish::config::ScenarioDef sc = Load(name);
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> offset(-1e-6, 1e-6);
@@ -184,7 +186,7 @@ TEST(TaylorWater, CStartTurnsThirtyToOneEightyDegreesNearsPeakSpeedWithinTwoTent
   // coasts on a plateau that wobbles by about 2 % with the tail, so "peak" is when the speed
   // first comes within 5 % of its largest value in the first second. The turn is the heading's
   // mean over the last 0.3 s of the 2 s run, once the fish coasts straight, from its start.
-  const Trace tr = RunTrace(Load("taylor_cstart.yaml"));
+  const Trace tr = RunTrace(Load("cstart.yaml"));
   ASSERT_TRUE(tr.complete) << "the C-start must keep the body right side out";
   const double t0 = 0.5;
   double peak = 0;
@@ -222,7 +224,7 @@ TEST(TaylorWater, WithoutItsFinRaysTheCStartFoldsTheTailFinThroughItsRingAndIsRe
   // the shipped stroke swings the tail fin's edge through the plane of ring 5 and folds it
   // forward against the body (a cell turned inside out; no unit changes its length): the step
   // fails there.
-  fish::config::ScenarioDef sc = Load("taylor_cstart.yaml");
+  fish::config::ScenarioDef sc = Load("cstart.yaml");
   for (int k = 0; k < 4; ++k) {
     const auto& u = sc.fish.units.back();
     ASSERT_TRUE(u.i >= 13 && u.i <= 16 && (u.j == 21 || u.j == 22)) << "a fin ray";
@@ -243,26 +245,28 @@ TEST(TaylorWater, WithoutItsFinRaysTheCStartFoldsTheTailFinThroughItsRingAndIsRe
 TEST(TaylorWater, SteadyCruiseHasTheStrideStrouhalAmplitudeAndFroudeEfficiencyOfARealFish) {
   // Real fish (docs/water.md, Targets): stride 0.5-0.8 BL per beat, Strouhal 0.2-0.4 from the
   // tail tip's world-frame excursion, excursion 0.1-0.3 BL, Froude efficiency 0.6-0.9; at a
-  // detected steady state.
-  fish::world::RunOptions opt;
-  opt.out_dir = (std::filesystem::path(::testing::TempDir()) /
-                 ("water_targets_" + std::to_string(getpid()) + "_cruise"))
-                    .string();
-  const auto s = fish::world::RunScenario(Load("taylor_cruise.yaml"), opt).value().summary;
-  ASSERT_TRUE(s["complete"].get<bool>());
-  ASSERT_TRUE(s["steady"].get<bool>());
-  const double stride = s["stride_length_bl"], st = s["strouhal_world"];
-  const double excursion = s["tail_excursion_bl"];
-  EXPECT_GE(stride, 0.5);
-  EXPECT_LE(stride, 0.8);
-  EXPECT_GE(st, 0.2);
-  EXPECT_LE(st, 0.4);
-  EXPECT_GE(excursion, 0.1);
-  EXPECT_LE(excursion, 0.3);
-  ASSERT_TRUE(s["energy"]["froude_efficiency"].is_number());
-  const double froude = s["energy"]["froude_efficiency"];
-  EXPECT_GE(froude, 0.6);
-  EXPECT_LE(froude, 0.9);
+  // detected steady state; at the cruise command and the sprint's.
+  for (const char* name : {"cruise.yaml", "sprint.yaml"}) {
+    fish::world::RunOptions opt;
+    opt.out_dir = (std::filesystem::path(::testing::TempDir()) /
+                   ("water_targets_" + std::to_string(getpid()) + "_" + name))
+                      .string();
+    const auto s = fish::world::RunScenario(Load(name), opt).value().summary;
+    ASSERT_TRUE(s["complete"].get<bool>()) << name;
+    ASSERT_TRUE(s["steady"].get<bool>()) << name;
+    const double stride = s["stride_length_bl"], st = s["strouhal_world"];
+    const double excursion = s["tail_excursion_bl"];
+    EXPECT_GE(stride, 0.5) << name;
+    EXPECT_LE(stride, 0.8) << name;
+    EXPECT_GE(st, 0.2) << name;
+    EXPECT_LE(st, 0.4) << name;
+    EXPECT_GE(excursion, 0.1) << name;
+    EXPECT_LE(excursion, 0.3) << name;
+    ASSERT_TRUE(s["energy"]["froude_efficiency"].is_number()) << name;
+    const double froude = s["energy"]["froude_efficiency"];
+    EXPECT_GE(froude, 0.6) << name;
+    EXPECT_LE(froude, 0.9) << name;
+  }
 }
 
 TEST(TaylorWater, AFishRunInWaterItWasNotCalibratedForIsWarnedAbout) {
@@ -280,15 +284,15 @@ TEST(TaylorWater, AFishRunInWaterItWasNotCalibratedForIsWarnedAbout) {
     return sc.value();
   };
   // Its own water at its own step: no warning; the model defaults to the fish's.
-  const auto own = load("{density: 1000}", 0.00025);
+  const auto own = load("{density: 1000}", 0.0005);
   EXPECT_EQ(own.water.model, fish::sim::WaterModel::kTaylor);
   EXPECT_TRUE(own.warnings.empty());
-  const auto other = load("{model: lighthill, viscosity: 64}", 0.00025);
+  const auto other = load("{model: lighthill, viscosity: 64}", 0.0005);
   ASSERT_EQ(other.warnings.size(), 1u);
   EXPECT_NE(other.warnings[0].find("calibrated for water.model taylor"), std::string::npos);
   const auto coarse = load("{model: taylor}", 0.001);
   ASSERT_EQ(coarse.warnings.size(), 1u);
-  EXPECT_NE(coarse.warnings[0].find("dt <= 0.00025 s"), std::string::npos);
+  EXPECT_NE(coarse.warnings[0].find("dt <= 5e-04 s"), std::string::npos) << coarse.warnings[0];
 }
 
 }  // namespace

@@ -162,7 +162,7 @@ TEST(World, ASwimmingWorldStepAllocatesNothing) {
   if (!fish::testing::kCountingAllocations) GTEST_SKIP() << "allocations are not counted here";
   // Three fish (Tu's water; Lighthill's with the fins), swimming: after the first steps a world
   // step, with its controllers, fins and meters, makes no heap allocation at all.
-  for (const char* scenario : {"tu_cruise.yaml", "cruise.yaml"}) {
+  for (const char* scenario : {"tu_cruise.yaml", "lighthill_cruise.yaml"}) {
     World w = Make(Swimmers(Load(scenario), 3));
     for (int k = 0; k < 100; ++k) ASSERT_TRUE(w.Step().ok());
     const long before = fish::testing::g_allocations.load();
@@ -175,7 +175,7 @@ TEST(World, ASwimmingWorldStepAllocatesNothing) {
 // + delta_elastic = the works (muscle, resistive, reactive, fins, damping, integrator) + residual,
 // the residual round-off against the muscles' work; and the signs say who gives and who takes.
 TEST(World, TheSummarysEnergyBudgetCloses) {
-  for (const char* scenario : {"tu_cruise.yaml", "cruise.yaml"}) {
+  for (const char* scenario : {"tu_cruise.yaml", "lighthill_cruise.yaml"}) {
     RunOptions opt;
     opt.out_dir.clear();
     const auto r = RunScenario(Load(scenario, {"simulation.duration=6"}), opt);
@@ -196,7 +196,7 @@ TEST(World, TheSummarysEnergyBudgetCloses) {
       EXPECT_NEAR(stored, works + b["residual"].get<double>(), 1e-9 * muscle)
           << scenario << " " << part;
     }
-    const bool lighthill = std::string(scenario) == "cruise.yaml";
+    const bool lighthill = std::string(scenario) == "lighthill_cruise.yaml";
     EXPECT_EQ(e["total"]["reactive_work"].get<double>() != 0, lighthill) << scenario;
     EXPECT_EQ(e["total"]["fin_work"].get<double>() != 0, lighthill) << scenario;
   }
@@ -256,7 +256,7 @@ TEST(World, ResumingInTheMiddleOfACStartKeepsItsFastFibres) {
   // The checkpoint at 0.55 s falls inside the stroke (0.5-0.62 s), while the muscles run on
   // their fast fibres: the resumed run must know that, or the step's muscle work (from the
   // previous command's rest lengths) and everything after it differ.
-  ExpectResumeFromCheckpointMatches(Load("taylor_cstart.yaml", {"simulation.duration=1"}), 0.55,
+  ExpectResumeFromCheckpointMatches(Load("cstart.yaml", {"simulation.duration=1"}), 0.55,
                                     "ckpt_000000004400.txt");
 }
 
@@ -336,7 +336,7 @@ TEST(World, WrittenTimesAreStepTimesDt) {
   const fs::path dir = TempDir("times");
   RunOptions opt;
   opt.out_dir = dir.string();
-  const RunOutcome r = RunScenario(Load("cruise.yaml", {"simulation.duration=1"}), opt).value();
+  const RunOutcome r = RunScenario(Load("lighthill_cruise.yaml", {"simulation.duration=1"}), opt).value();
   ASSERT_EQ(r.exit_code, 0);
   const auto rows = CsvColumns(dir / "trajectory.csv", {"t"});
   ASSERT_EQ(rows.size(), 101u);  // every 40th step of 4000, and the start
@@ -352,7 +352,7 @@ TEST(World, TheHeadingColumnIsTheYawWithoutTheBeatsSway) {
   const fs::path dir = TempDir("heading");
   RunOptions opt;
   opt.out_dir = dir.string();
-  ASSERT_EQ(RunScenario(Load("cruise.yaml", {"simulation.duration=8", "output.every=4"}), opt)
+  ASSERT_EQ(RunScenario(Load("lighthill_cruise.yaml", {"simulation.duration=8", "output.every=4"}), opt)
                 .value()
                 .exit_code,
             0);
@@ -380,10 +380,10 @@ TEST(World, TheHeadingColumnIsTheYawWithoutTheBeatsSway) {
 namespace fish::world {
 namespace {
 
-// config/scenarios/school.yaml: 100 fish laid out without overlap, each cruising on its own
+// config/scenarios/lighthill_school.yaml: 100 fish laid out without overlap, each cruising on its own
 // speed command, the same bits on one thread and on two.
 TEST(School, TheShippedSchoolCruisesFishByFish) {
-  const config::ScenarioDef sc = Load("school.yaml", {"simulation.duration=3"});
+  const config::ScenarioDef sc = Load("lighthill_school.yaml", {"simulation.duration=3"});
   const auto layout = config::LayOutSwimmers(sc);
   ASSERT_TRUE(layout.ok());
   ASSERT_EQ(layout.value().size(), 100u);

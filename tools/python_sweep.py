@@ -17,7 +17,7 @@ import matplotlib.pyplot as plt
 
 import fishsim
 
-SCENARIO = "config/scenarios/cruise.yaml"
+SCENARIO = "config/scenarios/lighthill_cruise.yaml"
 LAGS = list(range(30, 181, 15))  # degrees
 
 
@@ -43,7 +43,7 @@ def main():
     ax2 = ax.twinx()
     ax2.plot([r[0] for r in rows], [r[2] for r in rows], "s--", color="tab:orange")
     ax2.set_ylabel("tail-beat amplitude (body lengths)", color="tab:orange")
-    ax.set_title("cruise.yaml at speed command 0.6: speed against phase lag")
+    ax.set_title("lighthill_cruise.yaml at speed command 0.6: speed against phase lag")
     ax.grid(True, alpha=0.3)
     fig.tight_layout()
     fig.savefig(out)

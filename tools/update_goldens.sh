@@ -2,7 +2,7 @@
 # Regenerates tests/golden/: every shipped scenario run with output.every=50, plus its provenance.
 # Legitimate only for an intended change of the physics or of the outputs, stated in the commit
 # message (see tests/golden/README.md). Usage: tools/update_goldens.sh [NAME...] (default: every
-# scenario; NAME is a scenario's file name without .yaml, e.g. taylor_cruise for a new scenario).
+# scenario; NAME is a scenario's file name without .yaml, e.g. lighthill_cruise).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # FISHSIM=path uses that binary instead of building build/main (e.g. the test build's).
@@ -18,7 +18,7 @@ for sc in "${scenarios[@]}"; do
   # The overrides golden_test uses: every 50th step; the 100-fish school every 2000th (1 s),
   # with its trajectory on (auto leaves it off above 8 fish).
   sets=(output.every=50)
-  [ "$name" = school ] && sets=(output.every=2000 output.trajectory=true)
+  [[ "$name" = *school ]] && sets=(output.every=2000 output.trajectory=true)
   args=()
   for s in "${sets[@]}"; do args+=(--set "$s"); done
   $fishsim run "$sc" --out "$tmp/$name" --quiet "${args[@]}" > "$tmp/$name.summary.json"

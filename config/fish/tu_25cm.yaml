@@ -25,8 +25,9 @@
 # faces: corners counter-clockwise seen from outside; rings: [top-right, top-left, bottom-left,
 # bottom-right].
 name: tu_25cm
-# Calibrated in Taylor's water (docs/water.md): the shipped taylor_*.yaml scenarios, dt 0.25 ms.
-calibration: {water_model: taylor, dt: 0.00025}
+# Calibrated in Taylor's water (docs/water.md): the shipped default scenarios (cruise.yaml and
+# those built on it), dt 0.5 ms (every gait figure within 0.4 % of 62.5 us; docs/results.md).
+calibration: {water_model: taylor, dt: 0.0005}
 time_scale: 80
 body_length: 0.25
 contracted_ratio: 0.75

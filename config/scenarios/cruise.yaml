@@ -1,15 +1,47 @@
-# Cruise under Lighthill's reactive water (issue 6): swim at speed 0.6 (1.86 Hz) for 20 s,
-# holding the heading. Fish time scale 80, dt 0.25 ms (0.5 ms runs, 1 ms diverges; 0.0625 ms
-# gives the same gait to three digits), Tu's face law at mu 0.02 as the resistive part, added mass
-# beta 0.5 at neutral density. Swim map: commands 0.3-1.0 beat the tail at 1-3 Hz, depth 1 to 0.9
-# (docs/decisions.md).
-fish: ../fish/tu_lighthill.yaml
-simulation: {dt: 0.00025, duration: 20, integrator: semi-implicit}
-water: {model: lighthill, viscosity: 0.02, added_mass_beta: 0.5, density: 0, current: [0, 0, 0]}
+# Cruise, the shipped default (issue 11, docs/water.md): the 25 cm, 0.305 kg fish (tu_25cm.yaml)
+# in fresh water in SI units, swimming at speed 0.6 (2 Hz) for 20 s and holding its heading.
+# Water ("taylor"): Lighthill's reactive force with the slender-body added mass (beta 1) plus
+# Taylor's resistive force per section: crossflow drag C_D 1.2 (a cylinder broadside) and the
+# turbulent flat plate's friction x 2 (a swimming trout's thrust power is 2-3 x that of a
+# turbulent plate of its length and area, Webb, Kostecki & Stevens 1984; the glide's drag
+# coefficient then matches a coasting bluegill's; docs/water.md, Calibration). The body wave's
+# phase lag is 50 degrees (110 in the lighthill_ scenarios): the slip U/V of a real fish (0.64).
+# The other shipped scenarios start from this file (base: cruise.yaml). The same swim in
+# Lighthill's water alone: lighthill_cruise.yaml; in Tu's original model: tu_cruise.yaml.
+fish: ../fish/tu_25cm.yaml
+# dt 0.5 ms: every gait figure within 0.4 % of dt 62.5 us; 0.65 ms diverges (docs/results.md).
+simulation: {dt: 0.0005, duration: 20, integrator: semi-implicit}
+water:
+  model: taylor
+  density: 1000              # kg/m^3, fresh water (the fish is neutrally buoyant)
+  kinematic_viscosity: 1.0e-6  # m^2/s, 20 C
+  added_mass_beta: 1
+  crossflow_drag: 1.2
+  skin_friction: turbulent
+  friction_factor: 2
+  current: [0, 0, 0]
 controller:
-  phase_lag_deg: 110
-  swim_map: [[0, 0.8, 0], [0.3, 1.0, 1], [1, 3.0, 0.9]]
+  phase_lag_deg: 50
+  # Speed command -> [command, tail-beat Hz, depth]: 1 Hz at 0.3, 2 Hz at 0.6 (cruise), 4 Hz at
+  # 1 (sprint.yaml) with less depth, so that the stride stays 0.67-0.77 BL per beat.
+  swim_map: [[0, 0.8, 0], [0.3, 1.0, 1], [0.6, 2.0, 0.95], [1, 4.0, 0.6]]
+  # Speed hold (docs/water.md, Start): the fish beats harder while it is slower than its
+  # command's steady speed, as an accelerating fish does, and reaches 90 % of its cruise in
+  # 1.1 s (5.1 s open loop). The targets are the open-loop steady speeds of this swim map
+  # (fishsim gait-table config/scenarios/cruise.yaml --set controller.speed_hold_gain=0).
+  speed_hold_gain: 0.5      # command per BL/s of speed error
+  speed_hold_filter_s: 0.25
+  speed_targets: [[0, 0], [0.1, 0.158], [0.2, 0.385], [0.3, 0.672], [0.45, 1.080], [0.6, 1.546], [0.8, 2.322], [1, 2.986]]
+  # Routine turns (turn_left.yaml): the turn wave beats at 3 Hz, the front and middle segments
+  # held bent, the tail biased fully to the turn side with a swing of 0.7, its depth eased in
+  # over 0.25 s (half a beat), so that a turn is not a sprint (docs/water.md, Calibration).
+  turn_ramp_s: 0.25
+  turn_bend: 1
+  turn_tail_bias: 1
+  turn_tail_swing: 0.7
+  turn_frequency_hz: 3
 schedule:
   - {at: 0, action: swim, speed: 0.6}
-fins: {enabled: true}
-output: {every: 40}
+# Fin law coefficient k = pi rho U at about the cruise speed, 0.3 m/s (pectoral_fin.h).
+fins: {enabled: true, coefficient: 940}
+output: {every: 20}

@@ -1,15 +1,5 @@
-# Sprint under Lighthill's reactive water (issue 6): swim at full speed (1.0, 3 Hz) for 20 s,
-# holding the heading. Fish time scale 80, dt 0.25 ms (0.5 ms runs, 1 ms diverges; 0.0625 ms
-# gives the same gait to three digits), Tu's face law at mu 0.02 as the resistive part, added mass
-# beta 0.5 at neutral density. Swim map: commands 0.3-1.0 beat the tail at 1-3 Hz, depth 1 to 0.9
-# (docs/decisions.md).
-fish: ../fish/tu_lighthill.yaml
-simulation: {dt: 0.00025, duration: 20, integrator: semi-implicit}
-water: {model: lighthill, viscosity: 0.02, added_mass_beta: 0.5, density: 0, current: [0, 0, 0]}
-controller:
-  phase_lag_deg: 110
-  swim_map: [[0, 0.8, 0], [0.3, 1.0, 1], [1, 3.0, 0.9]]
+# Sprint (docs/water.md): cruise.yaml's fish, water and controller at speed command 1 (4 Hz,
+# depth 0.6) for 20 s, holding the heading: about 3.0 BL/s (0.75 m/s) at a stride of 0.75 BL.
+base: cruise.yaml
 schedule:
   - {at: 0, action: swim, speed: 1.0}
-fins: {enabled: true}
-output: {every: 40}

@@ -1,9 +1,9 @@
-# Fastest cruise for the least muscle effort (issue 13): cruise.yaml's fish in Lighthill's water
+# Fastest cruise for the least muscle effort (issue 13): lighthill_cruise.yaml's fish in Lighthill's water
 # at speed command 0.6, 8 s per trial. Tuned: the swim map's frequencies and depths at commands
 # 0.3 and 1.0 (command 0.6 interpolates between them) and the phase lag. The gait must stay a
 # fish's: tail amplitude at most 0.3 body lengths, Strouhal number within 0.2-0.4.
 # fishsim tune config/tune/cruise_speed.yaml --out out/cruise_speed (docs/tuning.md)
-scenario: ../scenarios/cruise.yaml
+scenario: ../scenarios/lighthill_cruise.yaml
 set: [simulation.duration=8]
 parameters:
   - {path: controller.swim_map.1.1, min: 0.5, max: 2.0}   # frequency at command 0.3, Hz

@@ -1,9 +1,9 @@
-# Exactly 1.0 body length per second at the lowest tail-beat frequency (issue 13): cruise.yaml's
+# Exactly 1.0 body length per second at the lowest tail-beat frequency (issue 13): lighthill_cruise.yaml's
 # fish at speed command 1.0, 8 s per trial, tuning the frequency and depth of the swim map's
 # command-1.0 point and the phase lag. A fish's gait: tail amplitude at most 0.3 body lengths,
 # Strouhal number within 0.2-0.4.
 # fishsim tune config/tune/target_speed.yaml --out out/target_speed (docs/tuning.md)
-scenario: ../scenarios/cruise.yaml
+scenario: ../scenarios/lighthill_cruise.yaml
 set: [simulation.duration=8, schedule.0.speed=1.0]
 parameters:
   - {path: controller.swim_map.2.1, min: 0.5, max: 4.0}   # frequency at command 1.0, Hz

@@ -1,9 +1,9 @@
-# A 90 degree left turn in the fewest tail beats (issue 13): turn_left.yaml's fish cruising at
+# A 90 degree left turn in the fewest tail beats (issue 13): lighthill_turn_left.yaml's fish cruising at
 # 0.6, turning 90 degrees at 3 s, 6 s per trial. Tuned: the turn controller's held bend, the
 # tail's bias and swing, the turn rhythm and the turn gain. The turn must reach its target: the
 # achieved angle is held near 90 degrees.
 # fishsim tune config/tune/turn_90.yaml --out out/turn_90 (docs/tuning.md)
-scenario: ../scenarios/turn_left.yaml
+scenario: ../scenarios/lighthill_turn_left.yaml
 set: [simulation.duration=6, schedule.1.at=3, schedule.1.angle=90]
 parameters:
   - {path: controller.turn_bend, min: 0, max: 1}

@@ -12,9 +12,9 @@ import pytest
 import fishsim
 
 ROOT = os.environ.get("FISH_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
-CRUISE = os.path.join(ROOT, "config", "scenarios", "cruise.yaml")
-TURN = os.path.join(ROOT, "config", "scenarios", "turn_left.yaml")
-SCHOOL = os.path.join(ROOT, "config", "scenarios", "school.yaml")
+CRUISE = os.path.join(ROOT, "config", "scenarios", "lighthill_cruise.yaml")
+TURN = os.path.join(ROOT, "config", "scenarios", "lighthill_turn_left.yaml")
+SCHOOL = os.path.join(ROOT, "config", "scenarios", "lighthill_school.yaml")
 FISH = os.path.join(ROOT, "config", "fish", "tu_lighthill.yaml")
 SHORT = {"simulation.duration": 0.5}
 
@@ -134,7 +134,7 @@ def test_speed_and_turn_commands_steer_the_fish():
     slow.step(8000)
     fast.step(8000)
     assert fast.summary()["distance_bl"] > 1.3 * slow.summary()["distance_bl"]
-    # turn_left.yaml without its own turn (moved past the end), turned from Python instead.
+    # lighthill_turn_left.yaml without its own turn (moved past the end), turned from Python instead.
     w = fishsim.World(TURN, {"schedule.1.at": 100})
     w.step(4000)
     w.turn(90, "right")

@@ -10,46 +10,54 @@ const char* const kHeadTop =
     R"(# Every key, unit, range and default: docs/scenarios.md. Run it with `fishsim run FILE`,
 # change a value for one run with `--set KEY.PATH=VALUE` (for example --set schedule.0.speed=0.8).
 #
-# The fish: the shipped Tu & Terzopoulos body tuned for Lighthill's water, 26 length units long.
+# Units are SI (m, kg, s). The fish: the shipped Tu & Terzopoulos body at 25 cm and 0.305 kg.
 # A relative path is taken from this file's folder, then from the search path (FISHSIM_PATH, the
 # installed share/fishsim, docs/install.md). Or start from another scenario with
 # `base: OTHER.yaml` and keep only the keys that differ.
-fish: fish/tu_lighthill.yaml
+fish: fish/tu_25cm.yaml
 simulation:
-  dt: 0.00025               # time step, s (0.5 ms still runs this fish; 1 ms diverges)
+  dt: 0.0005                # time step, s (0.6 ms still runs this fish; 0.65 ms diverges)
 )";  // then the duration line (Make)
 
 const char* const kHeadRest = R"(  integrator: semi-implicit # Tu's scheme; or symplectic
 water:
-  model: lighthill          # tu (Tu's face law), lighthill (+ reactive added mass), taylor
-  viscosity: 0.02           # mu of the face law, mass / length^3
-  added_mass_beta: 0.5      # 3-D correction of the added mass, [0, 1]
-  density: 0                # mass / length^3; 0 = neutrally buoyant
-  current: [0, 0, 0]        # uniform water velocity, length / s
+  model: taylor             # taylor (reactive added mass + drag and friction), lighthill, tu
+  density: 1000             # kg/m^3, fresh water
+  kinematic_viscosity: 1.0e-6  # m^2/s, sets the Reynolds number of the skin friction
+  added_mass_beta: 1        # Lighthill's slender-body added mass x this, [0, 1]
+  crossflow_drag: 1.2       # C_D across each body section
+  skin_friction: turbulent  # flat-plate law of the friction along it: laminar, turbulent, ittc1957
+  friction_factor: 2        # x the law's C_f (form drag and the swimming boundary layer)
+  current: [0, 0, 0]        # uniform water velocity, m/s
 controller:
-  phase_lag_deg: 110        # lag of the back segment behind the middle one, degrees
+  phase_lag_deg: 50         # lag of the back segment behind the middle one, degrees
   # speed command -> [speed, tail-beat frequency Hz, peak activation], interpolated linearly
-  swim_map: [[0, 0.8, 0], [0.3, 1.0, 1], [1, 3.0, 0.9]]
+  swim_map: [[0, 0.8, 0], [0.3, 1.0, 1], [0.6, 2.0, 0.95], [1, 4.0, 0.6]]
   heading_gain_per_deg: 0.2 # heading hold while swimming, bend per degree of error
+  # speed hold: beat harder while slower than the command's steady speed (BL/s)
+  speed_hold_gain: 0.5      # command per BL/s of speed error
+  speed_targets: [[0, 0], [0.1, 0.158], [0.2, 0.385], [0.3, 0.672], [0.45, 1.080], [0.6, 1.546], [0.8, 2.322], [1, 2.986]]
 )";
 
 const char* const kTurnController =
-    R"(  # the held-bend turn of turn_left.yaml: front and middle bent, the tail beating at 5 Hz
+    R"(  # the routine turn of turn_left.yaml: front and middle bent, the tail beating at 3 Hz
+  turn_ramp_s: 0.25         # the bend eases in over this time, s
   turn_bend: 1
-  turn_tail_bias: 0.5
-  turn_tail_swing: 1.5
-  turn_frequency_hz: 5
+  turn_tail_bias: 1
+  turn_tail_swing: 0.7
+  turn_frequency_hz: 3
   turn_tolerance_deg: 3     # a turn ends this close to its target, degrees
 )";
 
 const char* const kFins = R"(fins:
   enabled: true             # the pectoral fins hold the fish level (roll and pitch)
+  coefficient: 940          # fin lift law k = pi rho U at about the cruise speed, kg/(m^2 s)
 )";
 
 const char* const kCruiseSchedule =
     R"(# Timed commands, `at` in s; before the first the fish glides (relaxed).
 schedule:
-  - {at: 0, action: swim, speed: 0.6}   # speed command in [0, 1]: 0.6 beats the tail at 1.86 Hz
+  - {at: 0, action: swim, speed: 0.6}   # speed command in [0, 1]: 0.6 beats the tail at 2 Hz
 )";
 
 const char* const kTurnSchedule =
@@ -65,8 +73,8 @@ const char* const kSchool =
 school:
   count: 10
   shape: box                # or sphere (with radius)
-  center: [0, 0, 0]         # length units
-  size: [130, 26, 130]      # edge lengths along x, y, z, length units
+  center: [0, 0, 0]         # m
+  size: [1.25, 0.25, 1.25]  # edge lengths along x, y, z, m (5 x 1 x 5 body lengths)
   heading_deg: 0            # mean initial heading, degrees, left positive
   heading_spread_deg: 20    # each heading is heading_deg + U(-20, 20)
   speed_spread: 0.1         # each fish's speed command is shifted by U(-0.1, 0.1)
@@ -74,7 +82,7 @@ school:
 )";
 
 const char* const kOutput = R"(output:
-  every: 40                 # write every 40th step to trajectory.csv (every 10 ms here)
+  every: 20                 # write every 20th step to trajectory.csv (every 10 ms here)
   nodes: false              # also write every node's position
 )";
 

@@ -2,7 +2,7 @@
 /// \file
 /// Where fish::config looks for the files that fish and scenario files name (docs/install.md,
 /// Where fishsim finds fish files). A relative name is first taken from the folder of the file
-/// that names it (a scenario's `fish: ../fish/tu.yaml`, `base: cruise.yaml`), or from the current
+/// that names it (a scenario's `fish: ../fish/tu.yaml`, `base: lighthill_cruise.yaml`), or from the current
 /// folder for a file given on the command line; when no file is there, from each folder of the
 /// search path in turn.
 

@@ -53,9 +53,9 @@ struct FishFigures {
 class Swimmer {
  public:
   /// A run whose beat-filtered heading spans less than this from lowest to highest is straight
-  /// and has no turn radius, degrees. The body's sway curves even a straight path (cruise.yaml's
+  /// and has no turn radius, degrees. The body's sway curves even a straight path (lighthill_cruise.yaml's
   /// smallest circumradius reads 25 body lengths), so the radius alone cannot tell a turn. The
-  /// shipped runs without a turn command span 1.4-4.3 degrees (glide.yaml the most) except
+  /// shipped runs without a turn command span 1.4-4.3 degrees (lighthill_glide.yaml the most) except
   /// tu_glide.yaml, whose coasting fish drifts 11 degrees off course and so has a radius; the
   /// shipped turns span at least 45.
   static constexpr double kStraightRangeDeg = 10.0;

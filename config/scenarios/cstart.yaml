@@ -5,19 +5,10 @@
 # stroke), then the fish coasts. Domenici & Blake (1997): peak speed within about 0.2 s, a turn
 # of 30-180 degrees on a radius under 0.3 body lengths. The fin rays of tu_25cm.yaml keep the
 # tail fin right side out. The 120 ms stroke is twice a real fish's 40-60 ms: shorter strokes at
-# full activation fold the peduncle or the back segment (docs/water.md). Same fish and water as
-# taylor_cruise.yaml; dt 0.125 ms for the fast stroke.
-fish: ../fish/tu_25cm.yaml
-simulation: {dt: 0.000125, duration: 2, integrator: semi-implicit}
-water:
-  model: taylor
-  density: 1000              # kg/m^3, fresh water (the fish is neutrally buoyant)
-  kinematic_viscosity: 1.0e-6  # m^2/s, 20 C
-  added_mass_beta: 1
-  crossflow_drag: 1.2
-  skin_friction: laminar
-  friction_factor: 3
-  current: [0, 0, 0]
+# full activation fold the peduncle or the back segment (docs/water.md). Fish, water and fins of
+# cruise.yaml; dt 0.125 ms for the fast stroke.
+base: cruise.yaml
+simulation: {dt: 0.000125, duration: 2}
 controller:
   cstart_stage1_s: 0.09
   cstart_stage2_s: 0.03
