@@ -6,6 +6,7 @@ add_library(fish_config
   src/fish_yaml.cpp
   src/scenario_yaml.cpp
   src/tune_yaml.cpp
+  src/cycle_yaml.cpp
   src/schedule_yaml.cpp
   src/swimmers_yaml.cpp
   src/layout.cpp

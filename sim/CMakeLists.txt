@@ -3,6 +3,7 @@ add_library(fish_sim
   src/added_mass.cpp
   src/band_ldlt.cpp
   src/block_band_ldlt.cpp
+  src/activation_cycle.cpp
   src/controller.cpp
   src/default_fish.cpp
   src/energy.cpp

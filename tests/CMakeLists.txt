@@ -23,6 +23,7 @@ fish_test(controller_test)
 fish_test(reactive_force_test)
 fish_test(resistive_force_test)
 fish_test(pectoral_fin_test)
+fish_test(activation_cycle_test)
 
 # CLI tests drive the real executable.
 add_executable(cli_test cli_test.cpp)
@@ -190,3 +191,10 @@ target_compile_definitions(init_cli_test PRIVATE FISHSIM_EXE="$<TARGET_FILE:fish
 target_include_directories(init_cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(init_cli_test fishsim)
 gtest_discover_tests(init_cli_test DISCOVERY_TIMEOUT 60)
+
+# Learned muscle cycles through scenario files, the world and the tuner (issue 13).
+add_executable(learned_cycle_test learned_cycle_test.cpp)
+target_link_libraries(learned_cycle_test PRIVATE fish::tune GTest::gtest_main fish_warnings)
+target_include_directories(learned_cycle_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(learned_cycle_test PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(learned_cycle_test DISCOVERY_TIMEOUT 60)

@@ -385,9 +385,8 @@ TEST_F(ManyFish, MalformedDefinitionsAreRefusedAtTheirPlace) {
       {"swimmers:\n  - speed_delta: 2\n",
        "DIR/s.yaml:8:18: swimmers[0].speed_delta must be in [-1, 1] (got 2)"},
       {"swimmers:\n  - schedule: [{at: 0, action: fly}]\n",
-       "DIR/s.yaml:8:32: swimmers[0].schedule[0].action must be one of swim, turn, glide, c_start "
-       "(got "
-       "'fly')"},
+       "DIR/s.yaml:8:32: swimmers[0].schedule[0].action must be one of swim, turn, glide, c_start, "
+       "cycle (got 'fly')"},
       {"swimmers: {position: [0, 0, 0]}\n", "DIR/s.yaml:7:11: swimmers must be a list"},
       {"swimmers:\n  - {position: [0, 0, 0]}\n  - {position: [5, 0, 0]}\n",
        "DIR/s.yaml:9:5: swimmers[1] overlaps swimmers[0]: the axes of their bounding capsules "

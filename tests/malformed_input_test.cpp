@@ -189,7 +189,7 @@ const MalformedCase kCases[] = {
      "malformed/fish_not_a_string.yaml:1:7: fish must be a fish file path or a mapping"},
     {"RunUnknownAction", "run malformed/unknown_action.yaml",
      "malformed/unknown_action.yaml:6:21: schedule[0].action must be one of swim, turn, glide, "
-     "c_start (got 'dive')"},
+     "c_start, cycle (got 'dive')"},
     {"RunSpeedOutOfRange", "run malformed/speed_out_of_range.yaml",
      "malformed/speed_out_of_range.yaml:6:34: schedule[0].speed must be in [0, 1] (got 7)"},
     {"RunTimeGoesBack", "run malformed/time_backwards.yaml",
@@ -198,6 +198,28 @@ const MalformedCase kCases[] = {
     {"RunUnknownWaterModel", "run malformed/unknown_water_model.yaml",
      "malformed/unknown_water_model.yaml:3:16: water.model must be one of tu, lighthill, taylor "
      "(got 'honey')"},
+    // The learned cycle (controller.cycle, the cycle action; issue 13).
+    {"RunCycleUnknownKey", "run malformed/cycle_unknown_key.yaml",
+     "malformed/cycle_unknown_key.yaml:8:5: unknown key 'front_rigth' in controller.cycle (did "
+     "you mean 'front_right'?)"},
+    {"RunCyclePointOutOfRange", "run malformed/cycle_point_out_of_range.yaml",
+     "malformed/cycle_point_out_of_range.yaml:11:25: controller.cycle.back_left[2] must be in "
+     "[0, 1] (got 1.5)"},
+    {"RunCycleGroupsOfUnequalLength", "run malformed/cycle_group_length.yaml",
+     "malformed/cycle_group_length.yaml:12:17: controller.cycle.back_right has 3 control points; "
+     "every group needs as many as front_left (4)"},
+    {"RunCycleTooFewPoints", "run malformed/cycle_too_few_points.yaml",
+     "malformed/cycle_too_few_points.yaml:7:17: controller.cycle.front_left must have 3 to 256 "
+     "control points (got 2)"},
+    {"RunCycleZeroFrequency", "run malformed/cycle_zero_frequency.yaml",
+     "malformed/cycle_zero_frequency.yaml:6:19: controller.cycle.frequency_hz (Hz) must be in (0, "
+     "100] (got 0)"},
+    {"RunCycleActionWithoutACycle", "run malformed/cycle_not_defined.yaml",
+     "malformed/cycle_not_defined.yaml:7:23: schedule[1].action cycle plays controller.cycle, "
+     "which this scenario does not have (frequency_hz and six lists of control points)"},
+    {"RunCyclePointPastTheEnd",
+     "run malformed/cycle_point_out_of_range.yaml --set controller.cycle.front_left.4=0.5",
+     "--set controller.cycle.front_left.4=0.5: index 4 is past the end of a list of 4"},
     {"RunAliasLoop", "run malformed/alias_loop.yaml",
      "malformed/alias_loop.yaml:4:13: controller.phase_lag_deg must be a number"},
     {"RunMergeKey", "run malformed/anchor_merge.yaml",

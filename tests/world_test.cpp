@@ -20,6 +20,7 @@
 #include "fish/world/checkpoint.h"
 #include "fish/world/run.h"
 #include "fish/world/summary.h"
+#include "learned_cycle.h"
 #include "malloc_counter.h"  // counts every heap allocation of this binary
 
 namespace fish::world {
@@ -258,6 +259,14 @@ TEST(World, ResumingInTheMiddleOfACStartKeepsItsFastFibres) {
   // previous command's rest lengths) and everything after it differ.
   ExpectResumeFromCheckpointMatches(Load("taylor_cstart.yaml", {"simulation.duration=1"}), 0.55,
                                     "ckpt_000000004400.txt");
+}
+
+TEST(World, ResumingInTheMiddleOfALearnedCycleIsBitIdentical) {
+  // The checkpoint at 2.5 s falls at 0.425 of the 1.37 Hz cycle's fourth beat: the resumed run
+  // must continue its phase, or every row after it differs.
+  std::vector<std::string> sets = testing::LearnedCycleSets();
+  sets.push_back("simulation.duration=5");
+  ExpectResumeFromCheckpointMatches(Load("tu_cruise.yaml", sets), 2.5, "ckpt_000000001250.txt");
 }
 
 TEST(World, ACheckpointOfAnotherWorldIsRefused) {

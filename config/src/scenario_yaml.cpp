@@ -2,6 +2,7 @@
 #include <map>
 #include <optional>
 
+#include "cycle_yaml.h"
 #include "fish/config/scenario.h"
 #include "fish/config/search_path.h"
 #include "fish_yaml.h"
@@ -145,14 +146,15 @@ void ParseSpeedTargets(const Doc& doc, const YAML::Node& v, std::vector<sim::Spe
 
 sim::ControllerParams ParseController(const Doc& doc, const YAML::Node& node) {
   sim::ControllerParams c;
-  MapReader m(
-      doc, node, "controller",
-      {"swim_map",          "phase_lag_deg",      "slew_per_s",        "heading_gain_per_deg",
-       "heading_max",       "heading_filter_s",   "turn_gain_per_deg", "turn_depth",
-       "turn_frequency_hz", "turn_tolerance_deg", "turn_lead_s",       "turn_timeout_s",
-       "turn_bend",         "turn_tail_bias",     "turn_tail_swing",   "cstart_stage1_s",
-       "cstart_stage2_s",   "cstart_depth",       "speed_hold_gain",   "speed_hold_filter_s",
-       "speed_targets",     "cstart_return_fraction"});
+  std::vector<std::string> keys = {
+      "swim_map",          "phase_lag_deg",         "slew_per_s",        "heading_gain_per_deg",
+      "heading_max",       "heading_filter_s",      "turn_gain_per_deg", "turn_depth",
+      "turn_frequency_hz", "turn_tolerance_deg",    "turn_lead_s",       "turn_timeout_s",
+      "turn_bend",         "turn_tail_bias",        "turn_tail_swing",   "cstart_stage1_s",
+      "cstart_stage2_s",   "cstart_depth",          "speed_hold_gain",   "speed_hold_filter_s",
+      "speed_targets",     "cstart_return_fraction"};
+  keys.emplace_back("cycle");  // the learned cycle (cycle_yaml.h)
+  MapReader m(doc, node, "controller", std::move(keys));
   if (auto v = m.Get("swim_map"); v.IsDefined()) {
     RequireSequence(doc, v, "controller.swim_map");
     if (v.size() < 2)
@@ -197,6 +199,7 @@ sim::ControllerParams ParseController(const Doc& doc, const YAML::Node& node) {
   number("speed_hold_gain", c.speed_hold_gain, 0, 1e3);
   number("speed_hold_filter_s", c.speed_hold_filter_s, 0, 1e3, true);
   ParseSpeedTargets(doc, m.Get("speed_targets"), c.speed_targets);
+  if (auto v = m.Get("cycle"); v.IsDefined()) c.cycle = internal::ParseCycle(doc, v);
   if (c.speed_hold_gain > 0 && c.speed_targets.empty())
     doc.Fail(m.Get("speed_hold_gain"),
              "controller.speed_hold_gain > 0 needs controller.speed_targets ([[speed, "
@@ -360,12 +363,13 @@ ScenarioDef Parse(Doc& doc, const std::vector<std::string>& overrides, const std
   CheckCalibration(water_node, sc);
   sc.controller = ParseController(doc, m.Require("controller"));
   if (auto v = m.Get("fins"); v.IsDefined()) ParseFins(doc, v, sc.fins, sc.controller.balance);
-  if (auto v = m.Get("swimmers"); v.IsDefined()) sc.swimmers = internal::ParseSwimmers(doc, v);
+  if (auto v = m.Get("swimmers"); v.IsDefined())
+    sc.swimmers = internal::ParseSwimmers(doc, v, sc.controller.cycle.defined());
   if (auto v = m.Get("school"); v.IsDefined())
     sc.school = internal::ParseSchool(doc, v, static_cast<int>(sc.swimmers.size()));
   // The schedule may be left out when every fish has its own.
   if (auto v = m.Get("schedule"); v.IsDefined())
-    sc.schedule = internal::ParseSchedule(doc, v, "schedule");
+    sc.schedule = internal::ParseSchedule(doc, v, "schedule", sc.controller.cycle.defined());
   else if (auto user = ScheduleUser(sc))
     doc.Fail(root, "scenario: missing required key 'schedule'" + *user);
   sc.output = ParseOutput(doc, m.Require("output"));
@@ -507,7 +511,8 @@ std::string ScenarioToYaml(const ScenarioDef& sc) {
   out << YAML::Key << "cstart_stage1_s" << YAML::Value << internal::Num(c.cstart_stage1_s);
   out << YAML::Key << "cstart_stage2_s" << YAML::Value << internal::Num(c.cstart_stage2_s);
   out << YAML::Key << "cstart_depth" << YAML::Value << internal::Num(c.cstart_depth);
-  out << YAML::Key << "cstart_return_fraction" << YAML::Value << internal::Num(c.cstart_return_fraction);
+  out << YAML::Key << "cstart_return_fraction" << YAML::Value
+      << internal::Num(c.cstart_return_fraction);
   out << YAML::Key << "speed_hold_gain" << YAML::Value << internal::Num(c.speed_hold_gain);
   out << YAML::Key << "speed_hold_filter_s" << YAML::Value << internal::Num(c.speed_hold_filter_s);
   if (!c.speed_targets.empty()) {
@@ -516,6 +521,10 @@ std::string ScenarioToYaml(const ScenarioDef& sc) {
       out << YAML::Flow << YAML::BeginSeq << internal::Num(p.speed) << internal::Num(p.bl_per_s)
           << YAML::EndSeq;
     out << YAML::EndSeq;
+  }
+  if (c.cycle.defined()) {
+    out << YAML::Key << "cycle" << YAML::Value;
+    internal::EmitCycle(out, c.cycle);
   }
   out << YAML::EndMap;
   out << YAML::Key << "schedule" << YAML::Value;

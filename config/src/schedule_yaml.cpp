@@ -3,13 +3,13 @@
 namespace fish::config::internal {
 namespace {
 
-const std::vector<std::string> kActions = {"swim", "turn", "glide", "c_start"};
+const std::vector<std::string> kActions = {"swim", "turn", "glide", "c_start", "cycle"};
 const std::vector<std::string> kSides = {"left", "right"};
 
 }  // namespace
 
 std::vector<sim::ScheduleEntry> ParseSchedule(const Doc& doc, const YAML::Node& node,
-                                              const std::string& what_list) {
+                                              const std::string& what_list, bool cycle_defined) {
   std::vector<sim::ScheduleEntry> out;
   RequireSequence(doc, node, what_list);
   for (size_t k = 0; k < node.size(); ++k) {
@@ -21,8 +21,8 @@ std::vector<sim::ScheduleEntry> ParseSchedule(const Doc& doc, const YAML::Node& 
     if (!out.empty() && e.at_s < out.back().at_s)
       doc.Fail(at, what + ".at goes back in time (" + Num(e.at_s) + " s after " +
                        Num(out.back().at_s) + " s); list the schedule in time order");
-    e.action =
-        static_cast<sim::Action>(ReadChoice(doc, m.Require("action"), what + ".action", kActions));
+    const YAML::Node action = m.Require("action");
+    e.action = static_cast<sim::Action>(ReadChoice(doc, action, what + ".action", kActions));
     switch (e.action) {
       case sim::Action::kSwim:
         e.speed = ReadNumber(doc, m.Require("speed"), what + ".speed", 0, 1);
@@ -37,6 +37,11 @@ std::vector<sim::ScheduleEntry> ParseSchedule(const Doc& doc, const YAML::Node& 
       case sim::Action::kCStart:
         e.direction = static_cast<sim::Side>(
             ReadChoice(doc, m.Require("direction"), what + ".direction", kSides));
+        break;
+      case sim::Action::kCycle:
+        if (!cycle_defined)
+          doc.Fail(action, what + ".action cycle plays controller.cycle, which this scenario " +
+                               "does not have (frequency_hz and six lists of control points)");
         break;
     }
     m.Done();

@@ -58,7 +58,8 @@ void ParseSwimmerFish(const Doc& doc, const YAML::Node& node, const std::string&
 }
 
 SwimmerDef ParseSwimmer(const Doc& doc, const YAML::Node& node, const std::string& what,
-                        std::map<std::string, std::shared_ptr<const sim::FishDef>>& loaded) {
+                        std::map<std::string, std::shared_ptr<const sim::FishDef>>& loaded,
+                        bool cycle_defined) {
   SwimmerDef s;
   MapReader m(doc, node, what, {"fish", "position", "heading_deg", "schedule", "speed_delta"});
   if (auto v = m.Get("fish"); v.IsDefined()) ParseSwimmerFish(doc, v, what + ".fish", loaded, s);
@@ -67,7 +68,7 @@ SwimmerDef ParseSwimmer(const Doc& doc, const YAML::Node& node, const std::strin
   if (auto v = m.Get("heading_deg"); v.IsDefined())
     s.heading_deg = ReadNumber(doc, v, what + ".heading_deg (degrees)", -360, 360);
   if (auto v = m.Get("schedule"); v.IsDefined())
-    s.schedule = ParseSchedule(doc, v, what + ".schedule");
+    s.schedule = ParseSchedule(doc, v, what + ".schedule", cycle_defined);
   if (auto v = m.Get("speed_delta"); v.IsDefined())
     s.speed_delta = ReadNumber(doc, v, what + ".speed_delta", -1, 1);
   m.Done();
@@ -108,7 +109,7 @@ std::string FindFishFile(const Doc& doc, const YAML::Node& node, const std::stri
   return *found;
 }
 
-std::vector<SwimmerDef> ParseSwimmers(const Doc& doc, const YAML::Node& node) {
+std::vector<SwimmerDef> ParseSwimmers(const Doc& doc, const YAML::Node& node, bool cycle_defined) {
   RequireSequence(doc, node, "swimmers");
   if (node.size() > static_cast<size_t>(kMaxFish))
     doc.Fail(node, "swimmers: " + std::to_string(node.size()) + " swimmers, more than the " +
@@ -117,7 +118,8 @@ std::vector<SwimmerDef> ParseSwimmers(const Doc& doc, const YAML::Node& node) {
   std::vector<SwimmerDef> out;
   out.reserve(node.size());
   for (size_t k = 0; k < node.size(); ++k)
-    out.push_back(ParseSwimmer(doc, node[k], "swimmers[" + std::to_string(k) + "]", loaded));
+    out.push_back(
+        ParseSwimmer(doc, node[k], "swimmers[" + std::to_string(k) + "]", loaded, cycle_defined));
   return out;
 }
 

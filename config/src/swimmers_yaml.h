@@ -18,7 +18,8 @@ std::string FindFishFile(const Doc& doc, const YAML::Node& node, const std::stri
 /// Parses the swimmers list. A swimmer's fish path is relative to the scenario file (doc.file())
 /// or absolute; swimmers naming the same file (after resolving, symbolic links followed) share
 /// one FishDef object. A fish mapping instead of a path gives that swimmer its own inline body.
-std::vector<SwimmerDef> ParseSwimmers(const Doc& doc, const YAML::Node& node);
+/// cycle_defined: the scenario's controller has a learned cycle (schedules may play it).
+std::vector<SwimmerDef> ParseSwimmers(const Doc& doc, const YAML::Node& node, bool cycle_defined);
 /// Parses the school mapping; num_swimmers counts toward kMaxFish with the school's count.
 SchoolDef ParseSchool(const Doc& doc, const YAML::Node& node, int num_swimmers);
 

@@ -54,6 +54,8 @@ const char* ActionName(Action a) {
       return "glide";
     case Action::kCStart:
       return "c_start";
+    case Action::kCycle:
+      return "cycle";
   }
   return "?";
 }
@@ -125,6 +127,9 @@ void MotorController::Begin(const ScheduleEntry& e, double t) {
       s_.cstart_start_s = t;
       if (s_.action != Action::kTurn && s_.action != Action::kCStart) s_.resume = s_.action;
       s_.action = Action::kCStart;
+      break;
+    case Action::kCycle:
+      s_.action = Action::kCycle;
       break;
   }
 }
@@ -243,6 +248,13 @@ MuscleCommand MotorController::Update(double t, double dt, double yaw_rad, doubl
     }
     case Action::kGlide:
       break;  // everything relaxes
+    case Action::kCycle: {
+      // The learned cycle at its phase now, open loop; the phase runs on modulo one cycle.
+      target = CycleCommand(params_.cycle, s_.cycle_phase);
+      s_.cycle_phase += params_.cycle.frequency_hz * dt;
+      s_.cycle_phase -= std::floor(s_.cycle_phase);
+      break;
+    }
     case Action::kCStart: {
       // Stage 1 contracts the turn side (left for +1), stage 2 the other; no slew limit, so
       // each stage starts at once (the muscles of a fast-start fire together).

@@ -118,6 +118,7 @@ void WriteFish(Writer& w, const Swimmer::Snapshot& f) {
       .D(s.turn_phase)
       .D(s.cstart_start_s)
       .D(s.filtered_speed)
+      .D(s.cycle_phase)
       .End();
   Writer& cur = w.Key("controller_output");
   for (double a : s.current.values) cur.D(a);
@@ -185,6 +186,7 @@ Swimmer::Snapshot ReadFish(Reader& r, int num_nodes, std::int64_t step, double t
   s.turn_phase = r.D();
   s.cstart_start_s = r.D();
   s.filtered_speed = r.D();
+  s.cycle_phase = r.D();
   r.Done();
   r.Line("controller_output");
   for (double& a : s.current.values) a = r.D();

@@ -96,7 +96,9 @@ sim::StepStatus Swimmer::Advance(const sim::StepParams& params) {
   const double y = sim::ComputeAttitude(frame).yaw;
   yaw_ += sim::AngleStep(yaw_prev_, y);
   yaw_prev_ = y;
-  const GaitSample s = Sample(*model_, state_, action == sim::Action::kSwim, yaw_, frame, energy_);
+  // The learned cycle swims too: its beats count toward the gait figures.
+  const bool swimming = action == sim::Action::kSwim || action == sim::Action::kCycle;
+  const GaitSample s = Sample(*model_, state_, swimming, yaw_, frame, energy_);
   beats_.Observe(s);
   radius_.Observe(s.com);
   tail_beats_.Observe(s.t, s.tail_offset);

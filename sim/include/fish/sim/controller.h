@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "fish/sim/activation_cycle.h"
 #include "fish/sim/fish_def.h"
 #include "fish/sim/metrics.h"
 #include "fish/sim/model.h"
@@ -28,8 +29,11 @@ enum class Action {
   /// every segment on one side at once (the body bends into a C), stage 2 every segment on the
   /// other (the return stroke), then the fish resumes what it was doing on its new heading.
   kCStart,
+  /// Play the learned cycle (ControllerParams::cycle; Grzeszczuk & Terzopoulos 1995): every
+  /// group follows its free-form periodic activation, open loop (no heading hold).
+  kCycle,
 };
-/// "swim", "turn", "glide" or "c_start".
+/// "swim", "turn", "glide", "c_start" or "cycle".
 const char* ActionName(Action a);
 
 /// One timed command of a schedule.
@@ -163,6 +167,10 @@ struct ControllerParams {
   std::vector<SpeedTarget> speed_targets;
   /// Pectoral-fin balance gains (used only when the scenario's fins are on).
   BalanceParams balance;
+  /// The learned cycle the cycle action plays (not defined() unless the scenario writes
+  /// controller.cycle; a schedule with a cycle entry needs it). Its phase runs on from where it
+  /// was whenever the action starts again, as the swim's does.
+  ActivationCycle cycle;
 };
 
 /// The outcome of one turn command. Headings are changes from the filtered heading at the turn's
@@ -205,6 +213,7 @@ struct ControllerState {
   double cstart_start_s = 0.0;     ///< When the C-start in progress began, s.
   /// Forward speed low-pass filtered over speed_hold_filter_s, body lengths / s.
   double filtered_speed = 0.0;
+  double cycle_phase = 0.0;       ///< Phase of the learned cycle, cycles in [0, 1).
   MuscleCommand current;          ///< Slew-limited output.
   std::vector<TurnRecord> turns;  ///< Every turn so far.
 };

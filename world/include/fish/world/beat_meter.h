@@ -22,7 +22,7 @@ using Ledger = std::array<double, kLedgerSize>;
 /// What the meter sees of a fish after each step.
 struct GaitSample {
   double t = 0.0;                     ///< Time, s.
-  bool swimming = false;              ///< The controller's action for the step was swim.
+  bool swimming = false;              ///< The controller's action for the step was swim or cycle.
   double tail_offset = 0.0;           ///< Lateral tail-tip offset from the body axis, length units.
   sim::Vec3 com = sim::Vec3::Zero();  ///< Centre of mass, length units.
   sim::Vec3 tail_tip = sim::Vec3::Zero();  ///< Tail tip in the world, length units.
