@@ -5,6 +5,7 @@ add_library(fish_sim
   src/block_band_ldlt.cpp
   src/activation_cycle.cpp
   src/controller.cpp
+  src/cycle_fourier.cpp
   src/default_fish.cpp
   src/energy.cpp
   src/gait.cpp

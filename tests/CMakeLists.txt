@@ -24,6 +24,7 @@ fish_test(reactive_force_test)
 fish_test(resistive_force_test)
 fish_test(pectoral_fin_test)
 fish_test(activation_cycle_test)
+fish_test(cycle_fourier_test)
 
 # CLI tests drive the real executable.
 add_executable(cli_test cli_test.cpp)

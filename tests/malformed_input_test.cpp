@@ -220,6 +220,14 @@ const MalformedCase kCases[] = {
     {"RunCyclePointPastTheEnd",
      "run malformed/cycle_point_out_of_range.yaml --set controller.cycle.front_left.4=0.5",
      "--set controller.cycle.front_left.4=0.5: index 4 is past the end of a list of 4"},
+    {"FourierWithoutACycle", "fourier malformed/good.yaml",
+     "fishsim fourier: malformed/good.yaml: the scenario has no controller.cycle (a learned "
+     "cycle) to reduce"},
+    {"FourierBadCycle", "fourier malformed/cycle_group_length.yaml --out compact.yaml",
+     "malformed/cycle_group_length.yaml:12:17: controller.cycle.back_right has 3 control points; "
+     "every group needs as many as front_left (4)"},
+    {"FourierNoHarmonics", "fourier malformed/good.yaml --harmonics 0",
+     "fishsim fourier: --harmonics: Value 0 not in range 1 to 128 (see fishsim fourier --help)"},
     {"RunAliasLoop", "run malformed/alias_loop.yaml",
      "malformed/alias_loop.yaml:4:13: controller.phase_lag_deg must be a number"},
     {"RunMergeKey", "run malformed/anchor_merge.yaml",

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +18,7 @@
 #include <thread>
 
 #include "exec_util.h"
+#include "learned_cycle.h"
 
 namespace {
 
@@ -228,6 +230,76 @@ TEST(GaitTableCli, PrintsCsvAndJsonWithTheSummaryKeys) {
   EXPECT_EQ(std::stod(csv.out.substr(csv.out.find("\n0.9,") + 5)),
             j[1]["mean_speed_bl_per_s"].get<double>());
   EXPECT_EQ(Exec(args + " --csv --json", dir).status, 2);  // one format at a time
+}
+
+}  // namespace
+
+namespace {
+
+// The learned cycle of learned_cycle.h as a scenario file: tu_cruise.yaml's keys with the
+// cycle and its schedule, 3 s.
+fs::path WriteCycleScenario(const fs::path& dir) {
+  const fs::path p = dir / "learned.yaml";
+  std::ofstream f(p);
+  f << "fish: " FISH_SOURCE_DIR "/config/fish/tu.yaml\n"
+    << "simulation: {dt: 0.002, duration: 3, integrator: semi-implicit}\n"
+    << "water: {viscosity: 0.1, current: [0, 0, 0]}\n";
+  const std::vector<std::string> sets = fish::testing::LearnedCycleSets();
+  f << "controller: {cycle: " << sets[0].substr(sets[0].find('=') + 1) << "}\n"
+    << "schedule: [{at: 0, action: cycle}]\noutput: {every: 10}\n";
+  return p;
+}
+
+TEST(FourierCli, TheCompactCycleRunsAndReducesToTheSameHarmonics) {
+  const fs::path dir = Scratch("fourier");
+  const fs::path learned = WriteCycleScenario(dir), compact = dir / "compact.yaml";
+  const auto r = Exec(
+      "fourier " + learned.string() + " --harmonics 2 --points 24 --out " + compact.string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["frequency_hz"].get<double>(), 1.37);
+  EXPECT_EQ(j["compact_points"].get<int>(), 24);
+  ASSERT_TRUE(fs::exists(compact));
+  EXPECT_FALSE(fs::exists(compact.string() + ".tmp"));
+  // The middle segment's sides beat in antiphase at the base frequency: the fundamental
+  // dominates and the two phases are half a cycle apart.
+  const auto& ml = j["groups"]["middle_left"]["harmonics"];
+  const auto& mr = j["groups"]["middle_right"]["harmonics"];
+  ASSERT_EQ(ml.size(), 2u);
+  EXPECT_EQ(ml[0]["order"].get<int>(), 1);
+  EXPECT_DOUBLE_EQ(ml[0]["frequency_hz"].get<double>(), 1.37);
+  EXPECT_GT(ml[0]["amplitude"].get<double>(), 0.4);
+  const double dphase = ml[0]["phase_deg"].get<double>() - mr[0]["phase_deg"].get<double>();
+  EXPECT_NEAR(std::abs(std::remainder(dphase, 360.0)), 180.0, 15.0);
+  // The compact scenario runs as it is, and its own reduction has the same harmonics.
+  const auto run =
+      Exec("run " + compact.string() + " --quiet --out " + (dir / "run").string(), dir);
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto again = Exec("fourier " + compact.string() + " --harmonics 2", dir);
+  ASSERT_EQ(again.status, 0) << again.err;
+  const auto k = nlohmann::json::parse(again.out);
+  EXPECT_EQ(k["compact_points"].get<int>(), 24);
+  for (const auto& [group, g] : j["groups"].items()) {
+    const auto& h = k["groups"][group];
+    EXPECT_NEAR(h["mean"].get<double>(), g["mean"].get<double>(), 0.01) << group;
+    ASSERT_EQ(h["harmonics"].size(), g["harmonics"].size()) << group;
+    for (size_t n = 0; n < g["harmonics"].size(); ++n) {
+      const auto &a = g["harmonics"][n], &b = h["harmonics"][n];
+      EXPECT_EQ(a["order"], b["order"]) << group;
+      EXPECT_NEAR(a["amplitude"].get<double>(), b["amplitude"].get<double>(), 0.01) << group;
+      EXPECT_NEAR(
+          std::remainder(a["phase_deg"].get<double>() - b["phase_deg"].get<double>(), 360.0), 0.0,
+          3.0)
+          << group;
+    }
+    EXPECT_GT(h["kept_variance_fraction"].get<double>(), 0.98) << group;
+  }
+  // fishsim info shows the cycle.
+  const auto info = Exec("info " + compact.string(), dir);
+  ASSERT_EQ(info.status, 0) << info.err;
+  EXPECT_NE(info.out.find("learned cycle:  1.37 Hz, 24 control points per group"),
+            std::string::npos)
+      << info.out;
 }
 
 }  // namespace

@@ -37,6 +37,7 @@ add_executable(fishsim
   fishsim/cmd_render.cpp
   fishsim/cmd_view.cpp
   fishsim/cmd_init.cpp
+  fishsim/cmd_fourier.cpp
   fishsim/scenario_templates.cpp
 )
 target_include_directories(fishsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)

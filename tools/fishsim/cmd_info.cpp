@@ -8,6 +8,7 @@
 #include <string>
 
 #include "fish/config/scenario.h"
+#include "fish/sim/activation_cycle.h"
 #include "fish/sim/default_fish.h"
 #include "fish/sim/model.h"
 #include "fish/sim/step.h"
@@ -78,6 +79,17 @@ nlohmann::ordered_json InfoJson(const FishModel& m, const fish::sim::StepParams&
   return j;
 }
 
+// The learned cycle (controller.cycle): its frequency, points per group, and each group's
+// control points.
+nlohmann::ordered_json CycleJson(const fish::sim::ActivationCycle& c) {
+  nlohmann::ordered_json groups;
+  for (int g = 0; g < fish::sim::kNumMuscleGroups; ++g)
+    groups[fish::sim::CycleGroupName(g)] = c.points[static_cast<size_t>(g)];
+  return {{"frequency_hz", c.frequency_hz},
+          {"points_per_group", c.points[0].size()},
+          {"groups", groups}};
+}
+
 void PrintText(const nlohmann::ordered_json& j) {
   const auto& u = j["units"];
   const auto& mu = j["muscles"];
@@ -123,6 +135,13 @@ void PrintText(const nlohmann::ordered_json& j) {
             << (j["world_fish"].is_null() ? std::string("(set by a scenario)")
                                           : j["world_fish"].dump())
             << " (the scenario's body above; swimmers may have their own)\n";
+  if (j.contains("cycle")) {
+    const auto& c = j["cycle"];
+    std::cout << "learned cycle:  " << c["frequency_hz"].get<double>() << " Hz, "
+              << c["points_per_group"] << " control points per group (controller.cycle)\n";
+    for (const auto& [group, points] : c["groups"].items())
+      std::cout << "  " << group << ": " << points.dump() << "\n";
+  }
 }
 
 }  // namespace
@@ -147,7 +166,8 @@ void RegisterInfo(CLI::App& app, int* exit_code) {
     fish::sim::StepParams params;
     std::string name = "built-in (docs/model.md section m)";
     bool fish_only = false;
-    int fish_count = 1;  // fish in the scenario's world
+    int fish_count = 1;            // fish in the scenario's world
+    nlohmann::ordered_json cycle;  // the scenario's learned cycle, if it has one
     if (!file.empty()) {
       auto kind = fish::config::DetectFileKind(file);
       if (!kind.ok()) {
@@ -172,6 +192,7 @@ void RegisterInfo(CLI::App& app, int* exit_code) {
         params.added_mass_solver = sc.value().simulation.added_mass_solver;
         params.water = sc.value().water;
         params.fins = sc.value().fins;
+        if (sc.value().controller.cycle.defined()) cycle = CycleJson(sc.value().controller.cycle);
       } else {
         auto f = fish::config::LoadFishFile(file);
         if (!f.ok()) {
@@ -207,6 +228,7 @@ void RegisterInfo(CLI::App& app, int* exit_code) {
                            : nlohmann::ordered_json(nullptr);
     j["world_fish"] =
         fish_only ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(fish_count);
+    if (!cycle.is_null()) j["cycle"] = cycle;
     if (a->json)
       std::cout << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     else

@@ -31,5 +31,6 @@ void RegisterBench(CLI::App& app, int* exit_code);
 void RegisterTune(CLI::App& app, int* exit_code);
 void RegisterSweep(CLI::App& app, int* exit_code);
 void RegisterInit(CLI::App& app, int* exit_code);
+void RegisterFourier(CLI::App& app, int* exit_code);
 
 }  // namespace fishsim

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   fishsim::RegisterTune(app, &exit_code);
   fishsim::RegisterSweep(app, &exit_code);
   fishsim::RegisterInit(app, &exit_code);
+  fishsim::RegisterFourier(app, &exit_code);
   // A usage error is one line naming the subcommand, as every other refusal is.
   app.failure_message([](const CLI::App* a, const CLI::Error& e) {
     std::string who = "fishsim";
