@@ -116,3 +116,25 @@ TEST(LearnedCycle, ATinyTuningRunOverTheControlPointsImprovesItsObjective) {
 
 }  // namespace
 }  // namespace fish::tune
+
+namespace fish::tune {
+namespace {
+
+TEST(LearnedCycle, TheShippedLearnSwimFileStartsFromRest) {
+  // config/tune/learn_swim.yaml: the frequency and 24 control points, every point starting at 0
+  // (the fish at rest), on a scenario that plays the cycle.
+  auto t = config::LoadTuneFile(std::string(FISH_SOURCE_DIR) + "/config/tune/learn_swim.yaml");
+  ASSERT_TRUE(t.ok()) << t.error().message;
+  ASSERT_TRUE(CheckTune(t.value()).ok());
+  ASSERT_EQ(t.value().parameters.size(), 25u);
+  EXPECT_EQ(t.value().parameters[0].path, "controller.cycle.frequency_hz");
+  for (size_t k = 1; k < t.value().parameters.size(); ++k)
+    EXPECT_EQ(t.value().parameters[k].initial, 0.0) << t.value().parameters[k].path;
+  auto sc = config::LoadTuneScenario(t.value());
+  ASSERT_TRUE(sc.ok()) << sc.error().message;
+  EXPECT_EQ(sc.value().schedule.at(0).action, sim::Action::kCycle);
+  EXPECT_EQ(sc.value().controller.cycle.points[0].size(), 4u);
+}
+
+}  // namespace
+}  // namespace fish::tune
