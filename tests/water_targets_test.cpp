@@ -1,6 +1,6 @@
 // Taylor's water against real fish (issue 11; docs/water.md, Targets): the glide, the steady
 // cruise, a routine turn, and robustness to a millionth of a body length, each on the shipped
-// taylor_*.yaml scenario it names.
+// Taylor-water scenario it names.
 
 #include <gtest/gtest.h>
 #include <unistd.h>

@@ -2,6 +2,7 @@
 #include <map>
 #include <optional>
 
+#include "cycle_yaml.h"
 #include "fish/config/scenario.h"
 #include "fish/config/search_path.h"
 #include "fish_yaml.h"
@@ -152,7 +153,7 @@ sim::ControllerParams ParseController(const Doc& doc, const YAML::Node& node) {
        "turn_frequency_hz", "turn_tolerance_deg",     "turn_lead_s",       "turn_timeout_s",
        "turn_bend",         "turn_tail_bias",         "turn_tail_swing",   "cstart_stage1_s",
        "cstart_stage2_s",   "cstart_depth",           "speed_hold_gain",   "speed_hold_filter_s",
-       "speed_targets",     "cstart_return_fraction", "turn_ramp_s"});
+       "speed_targets",     "cstart_return_fraction", "turn_ramp_s",       "cycle"});
   if (auto v = m.Get("swim_map"); v.IsDefined()) {
     RequireSequence(doc, v, "controller.swim_map");
     if (v.size() < 2)
@@ -198,6 +199,7 @@ sim::ControllerParams ParseController(const Doc& doc, const YAML::Node& node) {
   number("speed_hold_gain", c.speed_hold_gain, 0, 1e3);
   number("speed_hold_filter_s", c.speed_hold_filter_s, 0, 1e3, true);
   ParseSpeedTargets(doc, m.Get("speed_targets"), c.speed_targets);
+  if (auto v = m.Get("cycle"); v.IsDefined()) c.cycle = internal::ParseCycle(doc, v);
   if (c.speed_hold_gain > 0 && c.speed_targets.empty())
     doc.Fail(m.Get("speed_hold_gain"),
              "controller.speed_hold_gain > 0 needs controller.speed_targets ([[speed, "
@@ -361,12 +363,13 @@ ScenarioDef Parse(Doc& doc, const std::vector<std::string>& overrides, const std
   CheckCalibration(water_node, sc);
   sc.controller = ParseController(doc, m.Require("controller"));
   if (auto v = m.Get("fins"); v.IsDefined()) ParseFins(doc, v, sc.fins, sc.controller.balance);
-  if (auto v = m.Get("swimmers"); v.IsDefined()) sc.swimmers = internal::ParseSwimmers(doc, v);
+  if (auto v = m.Get("swimmers"); v.IsDefined())
+    sc.swimmers = internal::ParseSwimmers(doc, v, sc.controller.cycle.defined());
   if (auto v = m.Get("school"); v.IsDefined())
     sc.school = internal::ParseSchool(doc, v, static_cast<int>(sc.swimmers.size()));
   // The schedule may be left out when every fish has its own.
   if (auto v = m.Get("schedule"); v.IsDefined())
-    sc.schedule = internal::ParseSchedule(doc, v, "schedule");
+    sc.schedule = internal::ParseSchedule(doc, v, "schedule", sc.controller.cycle.defined());
   else if (auto user = ScheduleUser(sc))
     doc.Fail(root, "scenario: missing required key 'schedule'" + *user);
   sc.output = ParseOutput(doc, m.Require("output"));
@@ -519,6 +522,10 @@ std::string ScenarioToYaml(const ScenarioDef& sc) {
       out << YAML::Flow << YAML::BeginSeq << internal::Num(p.speed) << internal::Num(p.bl_per_s)
           << YAML::EndSeq;
     out << YAML::EndSeq;
+  }
+  if (c.cycle.defined()) {
+    out << YAML::Key << "cycle" << YAML::Value;
+    internal::EmitCycle(out, c.cycle);
   }
   out << YAML::EndMap;
   out << YAML::Key << "schedule" << YAML::Value;
