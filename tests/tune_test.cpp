@@ -189,6 +189,21 @@ std::string Refusal(const std::string& body, const std::string& set = "[simulati
   return msg;
 }
 
+// Every shipped tune file loads and passes CheckTune (its figures exist in its scenario's
+// summary, its paths and bounds are the scenario's): docs/tuning.md runs each of them.
+TEST(TuneFile, EveryShippedTuneFileLoadsAndChecks) {
+  int count = 0;
+  for (const auto& e : fs::directory_iterator(std::string(FISH_SOURCE_DIR) + "/config/tune")) {
+    auto t = config::LoadTuneFile(e.path().string());
+    ASSERT_TRUE(t.ok()) << e.path() << ": " << t.error().message;
+    auto ok = CheckTune(t.value());
+    EXPECT_TRUE(ok.ok()) << e.path() << ": " << (ok.ok() ? "" : ok.error().message);
+    ++count;
+  }
+  // calibrate_cruise, cruise_speed, learn_swim, target_speed, turn_90
+  EXPECT_EQ(count, 5);
+}
+
 const char* kObjective = "objective:\n  - {maximize: mean_speed_bl_per_s}\n";
 
 TEST(TuneFile, AnUnknownKeyIsRefusedWithASuggestion) {
