@@ -50,7 +50,9 @@ grep -qE "^Inst fishsim " "$scratch/apt.log" || { cat "$scratch/apt.log"; fail "
 step "file list"
 dpkg-deb -c "$deb" | awk '{print $6}' | sed 's|^\./|/|' > "$scratch/files.txt"
 for f in /usr/bin/fishsim /usr/share/fishsim/scenarios/lighthill_cruise.yaml \
-         /usr/share/fishsim/fish/tu_lighthill.yaml /usr/include/fish/sim/step.h \
+         /usr/share/fishsim/fish/tu_lighthill.yaml /usr/share/fishsim/scenarios/cruise.yaml \
+         /usr/share/fishsim/scenarios/sprint.yaml /usr/share/fishsim/fish/tu_25cm.yaml \
+         /usr/include/fish/sim/step.h \
          /usr/include/fish/world/world.h; do
   grep -qxF "$f" "$scratch/files.txt" || fail "the package lacks $f"
 done
@@ -85,6 +87,10 @@ mkdir "$scratch/empty"
 (cd "$scratch/empty" && "$root/usr/bin/fishsim" run scenarios/lighthill_turn_left.yaml \
   --set simulation.duration=0.2 --out o --quiet > /dev/null) ||
   fail "the packaged fishsim did not find scenarios/lighthill_turn_left.yaml in its share/fishsim"
+# The default sprint is `base: cruise.yaml`: the chain resolves inside the installed share/fishsim.
+(cd "$scratch/empty" && "$root/usr/bin/fishsim" run scenarios/sprint.yaml \
+  --set simulation.duration=0.2 --out s --quiet > /dev/null) ||
+  fail "the packaged fishsim could not run scenarios/sprint.yaml (base: cruise.yaml) from its share/fishsim"
 
 if [ -n "$python" ]; then
   step "unpacked: the Python module"

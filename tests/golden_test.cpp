@@ -153,6 +153,17 @@ TEST(GoldenMutation, AMillionthChangeOfOneConstantIsCaught) {
                             {}, fishsim::ExtraColumns::kIgnore);
     EXPECT_EQ(r.status, 1) << mutation << " went unnoticed";
   }
+  // The same for an SI golden, whose tolerance is in metres (4e-7 body lengths, against 4e-9 in
+  // Tu's 26-long units): the friction factor, the crossflow drag and a node 1e-6 relative off.
+  const fs::path si = kRoot + "/tests/golden/cruise.csv";
+  for (const char* mutation : {"water.friction_factor=2.000002", "water.crossflow_drag=1.2000012",
+                               "fish.nodes.0.3=1.1000011"}) {
+    const fs::path out = RunGoldenScenario("cruise", {mutation}, "mutant");
+    const fishsim::CompareResult r =
+        fishsim::CompareCsv(si.string(), (out / "trajectory.csv").string(), GoldenTolerance(), {},
+                            fishsim::ExtraColumns::kIgnore);
+    EXPECT_EQ(r.status, 1) << mutation << " went unnoticed in cruise";
+  }
 }
 
 }  // namespace

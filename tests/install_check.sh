@@ -27,7 +27,8 @@ for f in bin/fishsim include/fish/sim/step.h include/fish/config/scenario.h \
          include/fish/world/world.h include/fish/render/skin_mesh.h \
          lib/cmake/fishsim/fishsimConfig.cmake lib/cmake/fishsim/fishsimConfigVersion.cmake \
          lib/cmake/fishsim/fishsimTargets.cmake share/fishsim/scenarios/lighthill_cruise.yaml \
-         share/fishsim/fish/tu_lighthill.yaml; do
+         share/fishsim/fish/tu_lighthill.yaml share/fishsim/scenarios/cruise.yaml \
+         share/fishsim/scenarios/sprint.yaml share/fishsim/fish/tu_25cm.yaml; do
   [ -e "$prefix/$f" ] || fail "missing $f"
 done
 ls "$prefix"/lib*/libfish_sim.a "$prefix"/lib*/libfish_world.a > /dev/null || fail "missing libraries"

@@ -142,12 +142,14 @@ TEST(TaylorWater, AStartFromRestReachesNinetyPercentOfCruiseWithinThreeSecondsAn
 TEST(TaylorWater, RoutineTurnIsNotASprint) {
   // Issue 11 asks 0.5-1.1 x the speed before the turn (lighthill's turn_left reaches 3.6 x).
   // With the turn eased in over 0.25 s it stays in 0.82-1.08 x over half-second windows, each
-  // way (docs/water.md, Targets; without the ease the onset alone reaches 1.2-1.3 x).
+  // way (docs/water.md, Targets; without the ease the onset alone reaches up to 1.3 x).
   for (const char* name : {"turn_left.yaml", "turn_right.yaml"}) {
     const Trace tr = RunTrace(Load(name));
     ASSERT_TRUE(tr.complete) << name;
     ASSERT_EQ(tr.turns.size(), 1u) << name;
     const fish::sim::TurnRecord& turn = tr.turns[0];
+    ASSERT_TRUE(turn.ended) << name;
+    ASSERT_GT(turn.end_s, turn.start_s + 1) << name;  // the windows below cover a real turn
     EXPECT_NEAR(std::abs(turn.achieved_deg), 180, 5) << name;
     const double before = tr.Speed(turn.start_s - 1, turn.start_s);
     // Speed over each half second of the turn (a cruising tail beat).
@@ -163,7 +165,7 @@ TEST(TaylorWater, EveryScenarioShrugsOffAMillionthOfABodyLengthInAnyDirection) {
   // Seeded offsets of up to 1e-6 body lengths on several nodes and axes (the nose up, ring
   // nodes sideways, the tail fin's tip forward, ...): pitch and roll stay under 2 degrees.
   for (const char* name : {"cruise.yaml", "sprint.yaml", "glide.yaml", "turn_left.yaml",
-                           "zigzag.yaml", "cstart.yaml"}) {
+                           "turn_right.yaml", "zigzag.yaml", "cstart.yaml"}) {
     fish::config::ScenarioDef sc = Load(name);
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> offset(-1e-6, 1e-6);

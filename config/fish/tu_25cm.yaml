@@ -3,7 +3,7 @@
 # size.
 # Lengths: the nodes are in Tu's units (the body is 26 long, nose at x = 0) and body_length
 # scales them about the nose to 0.25 m. Masses: Tu's 107.03 units scaled by
-# mu = 0.00284886 kg per unit, so that the body (skin volume 342.99 units^3 = 3.0493e-4 m^3 at
+# mu = 0.00284886 kg per unit, so that the body (skin volume 342.99 units^3 = 3.0491e-4 m^3 at
 # this size, `fishsim info`) is neutrally buoyant in fresh water (1000 kg/m^3): 0.3049 kg in all.
 # Constants: stiffness (N/m = kg/s^2) and damping (N s/m = kg/s) are Tu's x mu, so that with
 # the same time scale the body moves as tu_lighthill's does (the ratios k/m and gamma/m, which

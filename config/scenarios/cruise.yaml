@@ -5,7 +5,7 @@
 # turbulent flat plate's friction x 2 (a swimming trout's thrust power is 2-3 x that of a
 # turbulent plate of its length and area, Webb, Kostecki & Stevens 1984; the glide's drag
 # coefficient then matches a coasting bluegill's; docs/water.md, Calibration). The body wave's
-# phase lag is 50 degrees (110 in the lighthill_ scenarios): the slip U/V of a real fish (0.64).
+# phase lag is 50 degrees (110 in the lighthill_ scenarios): the slip U/V of a real fish (0.635).
 # The other shipped scenarios start from this file (base: cruise.yaml). The same swim in
 # Lighthill's water alone: lighthill_cruise.yaml; in Tu's original model: tu_cruise.yaml.
 fish: ../fish/tu_25cm.yaml

@@ -7,7 +7,7 @@
 namespace fishsim {
 
 /// The fish file the templates name, found through the search path (fish/config/search_path.h).
-inline constexpr const char* kTemplateFish = "fish/tu_lighthill.yaml";
+inline constexpr const char* kTemplateFish = "fish/tu_25cm.yaml";
 
 /// The scenario text of a kind ("cruise", "turn", "school"), or null for another word.
 const std::string* ScenarioTemplate(const std::string& kind);
