@@ -50,13 +50,18 @@ not_run="$(jq -r --arg d "$tdir" '[.tests[] | select(.command[0] | startswith($d
 # The work, longest first, two at a time (one per core): an item is an executable, a filter and
 # a shard (GTEST_TOTAL_SHARDS/GTEST_SHARD_INDEX). The long tests go alone and golden_test's others
 # in shards, so that no item is much longer than the rest (their normal seconds in comments).
-school='ShippedScenarios/*/school'
+# The two 100-fish schools (school, lighthill_school) are the longest: each of their runs is an
+# item of its own.
+school='ShippedScenarios/*/school:ShippedScenarios/*/lighthill_school'
 every='ScenarioCli.EveryShippedScenarioRuns'
 items=(
-  "golden_test|ShippedScenarios/Golden.RunsAreByteIdenticalWithTheSameStateHash/school|" # 39
-  "scenario_cli_test|$every|"                                                             # 40
-  "golden_test|ShippedScenarios/GoldenRoundOff.*/school|"                                 # 21
-  "golden_test|ShippedScenarios/Golden.ScenarioMatchesItsGolden/school|"                  # 20
+  "scenario_cli_test|$every|"                                                             # 44
+  "golden_test|ShippedScenarios/Golden.RunsAreByteIdenticalWithTheSameStateHash/lighthill_school|" # 27
+  "golden_test|ShippedScenarios/GoldenRoundOff.*/lighthill_school|"                       # 14
+  "golden_test|ShippedScenarios/Golden.ScenarioMatchesItsGolden/lighthill_school|"        # 14
+  "golden_test|ShippedScenarios/Golden.RunsAreByteIdenticalWithTheSameStateHash/school|" # 14
+  "golden_test|ShippedScenarios/GoldenRoundOff.*/school|"                                 # 7
+  "golden_test|ShippedScenarios/Golden.ScenarioMatchesItsGolden/school|"                  # 7
   "world_test|School.*|"                                                                  # 18
   "scenario_cli_test|-$every|"                                                            # 15
   "render_cli_test|*|"                                                                    # 30
