@@ -212,6 +212,25 @@ TEST(BeatCounter, CountsTheBeatsBetweenTwoMomentsThroughAChangeOfRhythm) {
   EXPECT_NEAR(at_6_25 - at_4_5, 1.75 * 5, 0.02);
 }
 
+TEST(BeatCounter, CountsTheSwingThatTurnsBelowTheLevelWhenTheMeanDrops) {
+  // 3 Hz, 0.1 either side of 0; from the trough at 2.917 s the mean falls to -0.12 over 1/6 s
+  // (a turn biasing the tail). The next swing peaks at -0.012 (3.063 s), below the level the
+  // swing before it set (about 0, midway between its peak and trough), and turns back without
+  // crossing it; it is a whole swing all the same. The signal has 12 peaks in 2-6 s.
+  const auto mean = [](double t) {
+    return t < 2.917 ? 0.0 : -0.12 * std::min(1.0, (t - 2.917) * 6);
+  };
+  BeatCounter c(0.002);
+  double at_2 = 0, at_6 = 0;
+  for (int k = 0; k <= 7000; ++k) {
+    const double t = k * 1e-3;
+    c.Observe(t, mean(t) + 0.1 * std::sin(2 * kPi * 3 * t));
+    if (k == 2000) at_2 = c.Phase(t);
+    if (k == 6000) at_6 = c.Phase(t);
+  }
+  EXPECT_NEAR(at_6 - at_2, 12.0, 0.35);
+}
+
 TEST(BeatCounter, PackAndUnpackContinueExactly) {
   BeatCounter a(0.01), b(0.01);
   for (int k = 0; k < 2500; ++k) a.Observe(k * 1e-3, 0.2 * std::sin(2 * kPi * 3 * k * 1e-3));

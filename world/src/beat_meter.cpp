@@ -76,7 +76,7 @@ double Beat::Speed() const { return std::hypot(x1 - x0, z1 - z0) / (t1 - t0); }
 void TurningPoints::Reset(double x) {
   rising_ = false;
   extreme_ = peak_ = trough_ = x;
-  have_peak_ = armed_ = false;
+  have_peak_ = armed_ = missed_ = false;
   level_ = 0.0;
 }
 
@@ -91,6 +91,10 @@ void TurningPoints::Track(double x) {
       have_peak_ = true;
       rising_ = false;
       extreme_ = x;
+      // Still armed: the swing rose and turned below the level set from the swing before (the
+      // offset's mean moved down by more than half a swing, as when a turn biases the tail).
+      // It was a whole swing all the same: its crossing is counted here, late.
+      missed_ = armed_;
     }
     return;
   }
@@ -107,6 +111,11 @@ void TurningPoints::Track(double x) {
 }
 
 bool TurningPoints::CrossedUp(double prev, double x, double& u) {
+  if (armed_ && missed_) {
+    armed_ = missed_ = false;
+    u = 1.0;
+    return true;
+  }
   const double a = prev - level_, b = x - level_;
   if (!armed_ || !(a < 0 && b >= 0)) return false;
   armed_ = false;
@@ -116,12 +125,12 @@ bool TurningPoints::CrossedUp(double prev, double x, double& u) {
 
 void TurningPoints::Pack(std::vector<double>& v) const {
   Packer p(v);
-  p << rising_ << extreme_ << peak_ << trough_ << have_peak_ << level_ << armed_;
+  p << rising_ << extreme_ << peak_ << trough_ << have_peak_ << level_ << armed_ << missed_;
 }
 
 bool TurningPoints::Unpack(const std::vector<double>& v, size_t& pos) {
   Unpacker u(v, pos);
-  u >> rising_ >> extreme_ >> peak_ >> trough_ >> have_peak_ >> level_ >> armed_;
+  u >> rising_ >> extreme_ >> peak_ >> trough_ >> have_peak_ >> level_ >> armed_ >> missed_;
   return u.ok();
 }
 

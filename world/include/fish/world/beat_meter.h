@@ -54,7 +54,9 @@ struct Beat {
 /// The turning points of the tail's lateral offset and the upward crossings they arm (the beat
 /// boundaries of Beat): a peak (trough) is confirmed once the offset has come back from it by
 /// the hysteresis, kHysteresis of the swing in progress and at least min_hysteresis; each
-/// confirmed trough after a peak sets the level midway between them and arms one crossing.
+/// confirmed trough after a peak sets the level midway between them and arms one crossing. A
+/// swing that turns back below the armed level (the offset's mean fell by more than half a
+/// swing) still counts: its crossing is reported, late, at the sample that confirms its peak.
 class TurningPoints {
  public:
   /// Hysteresis of the turning points, as a fraction of the swing in progress.
@@ -83,8 +85,9 @@ class TurningPoints {
   bool rising_ = false;
   double extreme_ = 0.0, peak_ = 0.0, trough_ = 0.0;
   bool have_peak_ = false;
-  double level_ = 0.0;  // crossing level: midway between the last peak and trough
-  bool armed_ = false;  // a trough since the last crossing
+  double level_ = 0.0;   // crossing level: midway between the last peak and trough
+  bool armed_ = false;   // a trough since the last crossing
+  bool missed_ = false;  // armed, and a peak confirmed below the level: cross at the next call
 };
 
 /// Counts the tail's beats over a whole run, whatever the action (swim, turn or glide), with
