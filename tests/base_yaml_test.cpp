@@ -70,7 +70,9 @@ TEST_F(BaseYaml, ABaseIsResolvedRelativeToTheFileAndListsReplaceTheBasesLists) {
   ASSERT_TRUE(r.ok()) << r.error().message;
   ASSERT_EQ(r.value().schedule.size(), 1u);  // the turn of lighthill_turn_left.yaml is gone
   EXPECT_EQ(r.value().schedule[0].speed, 0.3);
-  EXPECT_EQ(r.value().controller.turn_frequency_hz, 5.0);  // kept from two files up
+  // Kept from two files up (3 Hz, not the default 2; turn_tail_swing 0.7, not 0).
+  EXPECT_EQ(r.value().controller.turn_frequency_hz, 3.0);
+  EXPECT_EQ(r.value().controller.turn_tail_swing, 0.7);
 }
 
 TEST_F(BaseYaml, AFishFileWithABaseChangesOnlyWhatItWrites) {

@@ -119,11 +119,9 @@ INSTANTIATE_TEST_SUITE_P(ShippedScenarios, Golden, ::testing::ValuesIn(kScenario
 
 // The tolerance is meant to pass round-off and catch real changes: the nose raised by 1e-12 body
 // lengths (every shipped fish file has a 26-long body at its nose, node 0, at y = 0) must stay
-// inside it. A scenario that amplifies round-off past it is balanced on a knife's edge (the
-// lighthill turns; docs/water.md, Robustness) and is listed in kKnifeEdge until its physics
-// damps what it amplifies.
-const char* kKnifeEdge[] = {"lighthill_turn_left", "lighthill_turn_right", "lighthill_zigzag"};
-
+// inside it in every shipped scenario. One that amplified round-off past it would be balanced on
+// a knife's edge, as the lighthill turns were before their turn wave went from 5 to 3 Hz
+// (docs/water.md, Robustness).
 class GoldenRoundOff : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(GoldenRoundOff, ATrillionthOfABodyLengthStaysInsideTheTolerance) {
@@ -133,10 +131,7 @@ TEST_P(GoldenRoundOff, ATrillionthOfABodyLengthStaysInsideTheTolerance) {
   const fishsim::CompareResult r =
       fishsim::CompareCsv(golden.string(), (out / "trajectory.csv").string(), GoldenTolerance(), {},
                           fishsim::ExtraColumns::kIgnore);
-  const bool knife_edge =
-      std::find_if(std::begin(kKnifeEdge), std::end(kKnifeEdge),
-                   [&](const char* k) { return name == k; }) != std::end(kKnifeEdge);
-  EXPECT_EQ(r.status, knife_edge ? 1 : 0) << r.message;
+  EXPECT_EQ(r.status, 0) << r.message;
 }
 
 INSTANTIATE_TEST_SUITE_P(ShippedScenarios, GoldenRoundOff, ::testing::ValuesIn(kScenarios),

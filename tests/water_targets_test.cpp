@@ -1,6 +1,6 @@
 // Taylor's water against real fish (issue 11; docs/water.md, Targets): the glide, the steady
-// cruise, a routine turn, and robustness to a millionth of a body length, each on the shipped
-// Taylor-water scenario it names.
+// cruise, a routine turn and the C-start, each on the shipped Taylor-water scenario it names
+// (robustness to a millionth of a body length, of every shipped scenario: robustness_test.cpp).
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -11,7 +11,6 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -31,7 +30,7 @@ fish::config::ScenarioDef Load(const std::string& name) {
   return sc.value();
 }
 
-// The fish's centre of mass, pitch and roll every 10 ms of a whole run.
+// The fish's centre of mass, tail offset and heading every 10 ms of a whole run.
 struct Trace {
   bool complete = false;
   double body_length = 0;
@@ -39,7 +38,6 @@ struct Trace {
   std::vector<fish::sim::Vec3> com;
   std::vector<double> tail_offset_bl;  // the tail's offset from the body's axis
   std::vector<double> yaw_deg;         // the body frame's heading, unwrapped
-  double max_pitch_deg = 0, max_roll_deg = 0;
   std::vector<fish::sim::TurnRecord> turns;
 
   // Tail beats up to time b: the tail's swings from below -0.01 to above +0.01 BL.
@@ -90,8 +88,6 @@ Trace RunTrace(const fish::config::ScenarioDef& sc) {
                              ? a.yaw * deg
                              : tr.yaw_deg.back() + fish::sim::AngleStep(prev_yaw, a.yaw) * deg);
     prev_yaw = a.yaw;
-    tr.max_pitch_deg = std::max(tr.max_pitch_deg, std::abs(a.pitch) * deg);
-    tr.max_roll_deg = std::max(tr.max_roll_deg, std::abs(a.roll) * deg);
   }
   tr.turns = w.fish(0).controller().turns();
   tr.complete = true;
@@ -158,26 +154,6 @@ TEST(TaylorWater, RoutineTurnIsNotASprint) {
       EXPECT_GE(u, 0.5 * before) << name << " at " << s << " s";
       EXPECT_LE(u, 1.1 * before) << name << " at " << s << " s";
     }
-  }
-}
-
-TEST(TaylorWater, EveryScenarioShrugsOffAMillionthOfABodyLengthInAnyDirection) {
-  // Seeded offsets of up to 1e-6 body lengths on several nodes and axes (the nose up, ring
-  // nodes sideways, the tail fin's tip forward, ...): pitch and roll stay under 2 degrees.
-  for (const char* name : {"cruise.yaml", "sprint.yaml", "glide.yaml", "turn_left.yaml",
-                           "turn_right.yaml", "zigzag.yaml", "cstart.yaml"}) {
-    fish::config::ScenarioDef sc = Load(name);
-    std::mt19937_64 rng(11);
-    std::uniform_real_distribution<double> offset(-1e-6, 1e-6);
-    std::uniform_int_distribution<int> node(0, static_cast<int>(sc.fish.nodes.size()) - 1);
-    // Fish-file coordinates: body_length scales them to 0.25 m from a 26-long body.
-    const double bl = 26.0;
-    sc.fish.nodes[0].position[1] += 1e-6 * bl;  // the case that collapsed lighthill's turns
-    for (int k = 0; k < 6; ++k) sc.fish.nodes[node(rng)].position[k % 3] += offset(rng) * bl;
-    const Trace tr = RunTrace(sc);
-    EXPECT_TRUE(tr.complete) << name;
-    EXPECT_LT(tr.max_pitch_deg, 2.0) << name;
-    EXPECT_LT(tr.max_roll_deg, 2.0) << name;
   }
 }
 

@@ -63,6 +63,7 @@ items=(
   "golden_test|ShippedScenarios/GoldenRoundOff.*/school|"                                 # 7
   "golden_test|ShippedScenarios/Golden.ScenarioMatchesItsGolden/school|"                  # 7
   "world_test|School.*|"                                                                  # 18
+  "robustness_test|*/lighthill_school|" "robustness_test|*/school|" "robustness_test|-*school|"
   "scenario_cli_test|-$every|"                                                            # 15
   "render_cli_test|*|"                                                                    # 30
   "energy_test|*|"                                                                        # 17

@@ -10,8 +10,9 @@ controller:
   swim_map: [[0, 0.8, 0], [0.3, 1.0, 1], [1, 3.0, 0.9]]
   turn_bend: 1
   turn_tail_bias: 0.5
-  turn_tail_swing: 1.5
-  turn_frequency_hz: 5
+  turn_tail_swing: 0.7
+  turn_frequency_hz: 3
+  turn_ramp_s: 0.25
 schedule:
   - {at: 0, action: swim, speed: 0.6}
   - {at: 6, action: turn, direction: left, angle: 45}
