@@ -270,5 +270,152 @@ TEST(RecentPath, SpeedAndHeadingOverTheLastSecond) {
   EXPECT_NEAR(r.MeanYaw(1.0), 0.45, 0.002);
 }
 
+// Stations at 0, 1, 2, 3 length units behind the nose.
+WaveStations FourStations() {
+  WaveStations w;
+  w.count = 4;
+  w.distance = {0.0, 1.0, 2.0, 3.0};
+  return w;
+}
+
+// A fish swimming along +x at speed u, its tail beating at f Hz, its four wave stations
+// (FourStations) swinging across the path, each behind the one before by the time the body
+// wave of speed v takes to reach it, with a lateral sway of the whole body added (sway) and
+// a bias of each station (which the wave's mean removes); every dt from first_step x dt to
+// t_end.
+void FeedWave(BeatMeter& m, double f, double u, double v, double dt, double t_end,
+              double sway = 0.0, int first_step = 1) {
+  const WaveStations w = FourStations();
+  for (int k = first_step; k * dt <= t_end + 1e-12; ++k) {
+    const double t = k * dt;
+    GaitSample s;
+    s.t = t;
+    s.swimming = true;
+    s.tail_offset = 0.5 * std::sin(2 * kPi * f * t - 0.3);
+    s.com = sim::Vec3(u * t, 0, 0);
+    s.tail_tip = sim::Vec3(u * t - 3, 0, s.tail_offset);
+    s.wave.count = w.count;
+    for (int j = 0; j < w.count; ++j) {
+      const auto i = static_cast<size_t>(j);
+      const double amplitude = 0.1 + 0.1 * j, lag = 2 * kPi * f * w.distance[i] / v;
+      s.wave.offset[i] = sim::Vec3(-w.distance[i], 0,
+                                   0.05 * j + amplitude * std::sin(2 * kPi * f * t - lag) +
+                                       sway * std::cos(2 * kPi * f * t));
+    }
+    m.Observe(s);
+  }
+}
+
+TEST(BeatMeter, TheBodyWavesSpeedGivesTheSlip) {
+  // Speed 3, wave 5 length units / s at 2 Hz: 0.8 pi between stations (1.6 pi...2.4 pi past
+  // the first, so the phases must be unwrapped station to station); slip 0.6.
+  BeatMeter m(0.0, FourStations());
+  FeedWave(m, 2.0, 3.0, 5.0, 1e-3, 10.0);
+  const StretchFigures g = m.Longest();
+  ASSERT_TRUE(g.steady);
+  EXPECT_NEAR(g.wave_speed, 5.0, 1e-3);
+  EXPECT_NEAR(g.speed / g.wave_speed, 0.6, 1e-4);
+}
+
+TEST(BeatMeter, AFasterWaveIsASmallerSlipAndASwayOfTheWholeBodyChangesIt) {
+  // The same fish with a wave of 10 length units / s: slip 0.3.
+  BeatMeter fast(0.0, FourStations());
+  FeedWave(fast, 2.0, 3.0, 10.0, 1e-3, 10.0);
+  EXPECT_NEAR(fast.Longest().wave_speed, 10.0, 2e-3);
+  // A sway of the whole body in phase at every station is no travelling wave: the phases
+  // between the stations shrink and the wave speeds up (the measurement sees the body's
+  // motion, not a model of it).
+  BeatMeter swaying(0.0, FourStations());
+  FeedWave(swaying, 2.0, 3.0, 5.0, 1e-3, 10.0, 0.3);
+  EXPECT_GT(swaying.Longest().wave_speed, 5.5);
+}
+
+TEST(BeatMeter, NoWaveSpeedWithoutStationsOrASteadyState) {
+  BeatMeter none;  // no stations
+  FeedWave(none, 2.0, 3.0, 5.0, 1e-3, 10.0);
+  EXPECT_TRUE(none.Longest().steady);
+  EXPECT_EQ(none.Longest().wave_speed, 0.0);
+  // Accelerating the whole time: never steady, no wave speed.
+  BeatMeter accelerating(0.0, FourStations());
+  const WaveStations w = FourStations();
+  for (int k = 1; k <= 10000; ++k) {
+    GaitSample s;
+    s.t = k * 1e-3;
+    s.swimming = true;
+    s.tail_offset = 0.5 * std::sin(2 * kPi * 2 * s.t);
+    s.com = sim::Vec3(s.t * s.t, 0, 0);
+    s.tail_tip = s.com;
+    s.wave.count = w.count;
+    for (int j = 0; j < 4; ++j)
+      s.wave.offset[static_cast<size_t>(j)] =
+          sim::Vec3(0, 0, std::sin(2 * kPi * 2 * s.t - 0.5 * j));
+    accelerating.Observe(s);
+  }
+  EXPECT_FALSE(accelerating.Longest().steady);
+  EXPECT_EQ(accelerating.Longest().wave_speed, 0.0);
+}
+
+TEST(BeatMeter, PackAndUnpackContinueTheWaveExactly) {
+  BeatMeter whole(0.0, FourStations()), first(0.0, FourStations());
+  FeedWave(whole, 2.0, 3.0, 5.0, 1e-3, 6.0);
+  FeedWave(first, 2.0, 3.0, 5.0, 1e-3, 3.0);
+  BeatMeter second(0.0, FourStations());
+  size_t pos = 0;
+  ASSERT_TRUE(second.Unpack(first.Pack(), pos));
+  // Continue the second from 3 s: the same samples as the whole run's.
+  FeedWave(second, 2.0, 3.0, 5.0, 1e-3, 6.0, 0.0, 3001);
+  EXPECT_EQ(second.Longest().wave_speed, whole.Longest().wave_speed);
+  EXPECT_GT(whole.Longest().wave_speed, 0.0);
+}
+
+// A path along +x at 1 length unit / s, then during a turn from 8 to 10 s at 0.8 (8-9 s) and
+// 1.2 (9-10 s) length units / s, fed to a RecentPath every 1 ms, with a TurnSpeedMeter started at
+// 8 s and fed while the turn runs.
+TurnSpeedMeter TurnAtChangingSpeeds(double end_s) {
+  GaitSample s0;
+  RecentPath path(1e-3, s0);
+  TurnSpeedMeter turn;
+  double x = 0;
+  for (int k = 1; k <= 12000; ++k) {
+    const double t = k * 1e-3;
+    if (k == 8000 + 1) turn = TurnSpeedMeter(path, 8.0);  // the turn starts after 8 s
+    const double u = t <= 8.0 ? 1.0 : (t <= 9.0 ? 0.8 : 1.2);
+    x += u * 1e-3;
+    GaitSample s;
+    s.t = t;
+    s.com = sim::Vec3(x, 0, 0);
+    if (path.Observe(s) && t > 8.0 && t <= end_s + 1e-9) turn.Observe(path);
+  }
+  return turn;
+}
+
+TEST(TurnSpeedMeter, TheFastestAndSlowestHalfSecondsOfATurnOverTheSecondBefore) {
+  const TurnSpeedMeter turn = TurnAtChangingSpeeds(10.0);
+  ASSERT_TRUE(turn.measured());
+  EXPECT_NEAR(turn.before(), 1.0, 1e-9);
+  EXPECT_NEAR(turn.max_ratio(), 1.2, 1e-9);
+  EXPECT_NEAR(turn.min_ratio(), 0.8, 1e-9);
+  // Windows only wholly inside the turn: ended at 9.2 s, the last window (8.7-9.2 s) mixes
+  // 0.8 and 1.2 (0.96), the first (8-8.5 s) is 0.8.
+  const TurnSpeedMeter shorter = TurnAtChangingSpeeds(9.2);
+  EXPECT_NEAR(shorter.max_ratio(), (0.3 * 0.8 + 0.2 * 1.2) / 0.5, 1e-9);
+  EXPECT_NEAR(shorter.min_ratio(), 0.8, 1e-9);
+  // A turn shorter than a window has no ratios.
+  EXPECT_FALSE(TurnAtChangingSpeeds(8.4).measured());
+}
+
+TEST(TurnSpeedMeter, PackAndUnpackRestoreIt) {
+  const TurnSpeedMeter turn = TurnAtChangingSpeeds(9.2);
+  std::vector<double> v;
+  turn.Pack(v);
+  TurnSpeedMeter back;
+  size_t pos = 0;
+  ASSERT_TRUE(back.Unpack(v, pos));
+  EXPECT_EQ(pos, v.size());
+  EXPECT_EQ(back.max_ratio(), turn.max_ratio());
+  EXPECT_EQ(back.min_ratio(), turn.min_ratio());
+  EXPECT_EQ(back.before(), turn.before());
+}
+
 }  // namespace
 }  // namespace fish::world

@@ -226,6 +226,10 @@ TEST(GaitTableCli, PrintsCsvAndJsonWithTheSummaryKeys) {
   ASSERT_EQ(j.size(), 2u);
   EXPECT_EQ(j[1]["speed_command"].get<double>(), 0.9);
   EXPECT_TRUE(j[1]["tail_beat_frequency_hz"].is_number());
+  // The slip too (null here: 1.5 s from rest is no steady state).
+  EXPECT_NE(csv.out.find(",strouhal_world,slip,"), std::string::npos) << csv.out;
+  ASSERT_TRUE(j[1].contains("slip"));
+  EXPECT_TRUE(j[1]["slip"].is_null());
   // The same number in both (the CSV's is the shortest text that reads back exactly).
   EXPECT_EQ(std::stod(csv.out.substr(csv.out.find("\n0.9,") + 5)),
             j[1]["mean_speed_bl_per_s"].get<double>());

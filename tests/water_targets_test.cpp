@@ -18,6 +18,7 @@
 #include "fish/config/scenario.h"
 #include "fish/sim/metrics.h"
 #include "fish/world/run.h"
+#include "fish/world/summary.h"
 #include "fish/world/world.h"
 
 namespace {
@@ -41,6 +42,7 @@ struct Trace {
   std::vector<double> yaw_deg;         // the body frame's heading, unwrapped
   double max_pitch_deg = 0, max_roll_deg = 0;
   std::vector<fish::sim::TurnRecord> turns;
+  nlohmann::ordered_json summary;  // the fish's summary figures at the end
 
   // Tail beats up to time b: the tail's swings from below -0.01 to above +0.01 BL.
   int BeatsUntil(double b) const {
@@ -94,6 +96,7 @@ Trace RunTrace(const fish::config::ScenarioDef& sc) {
     tr.max_roll_deg = std::max(tr.max_roll_deg, std::abs(a.roll) * deg);
   }
   tr.turns = w.fish(0).controller().turns();
+  tr.summary = fish::world::FishSummary(w, 0);
   tr.complete = true;
   return tr;
 }
@@ -153,11 +156,26 @@ TEST(TaylorWater, RoutineTurnIsNotASprint) {
     EXPECT_NEAR(std::abs(turn.achieved_deg), 180, 5) << name;
     const double before = tr.Speed(turn.start_s - 1, turn.start_s);
     // Speed over each half second of the turn (a cruising tail beat).
+    double lo = 1e9, hi = 0;
     for (double s = turn.start_s + 0.25; s + 0.25 <= turn.end_s; s += 0.1) {
       const double u = tr.Speed(s - 0.25, s + 0.25);
       EXPECT_GE(u, 0.5 * before) << name << " at " << s << " s";
       EXPECT_LE(u, 1.1 * before) << name << " at " << s << " s";
+      lo = std::min(lo, u / before);
+      hi = std::max(hi, u / before);
     }
+    // The summary's figures measure the same, over a window ending at every 10 ms bin instead
+    // of every 0.1 s here: as wide a range or a little wider, within 0.01.
+    const auto& t = tr.summary["turns"][0];
+    ASSERT_TRUE(t["speed_ratio_max"].is_number()) << name;
+    EXPECT_NEAR(t["speed_before_bl_per_s"].get<double>(), before, 1e-9) << name;
+    const double max = t["speed_ratio_max"], min = t["speed_ratio_min"];
+    EXPECT_GE(max, hi - 1e-9) << name;
+    EXPECT_LE(max, hi + 0.01) << name;
+    EXPECT_LE(min, lo + 1e-9) << name;
+    EXPECT_GE(min, lo - 0.01) << name;
+    EXPECT_LE(max, 1.1) << name;
+    EXPECT_GE(min, 0.5) << name;
   }
 }
 
@@ -246,8 +264,8 @@ TEST(TaylorWater, WithoutItsFinRaysTheCStartFoldsTheTailFinThroughItsRingAndIsRe
 
 TEST(TaylorWater, SteadyCruiseHasTheStrideStrouhalAmplitudeAndFroudeEfficiencyOfARealFish) {
   // Real fish (docs/water.md, Targets): stride 0.5-0.8 BL per beat, Strouhal 0.2-0.4 from the
-  // tail tip's world-frame excursion, excursion 0.1-0.3 BL, Froude efficiency 0.6-0.9; at a
-  // detected steady state; at the cruise command and the sprint's.
+  // tail tip's world-frame excursion, excursion 0.1-0.3 BL, slip 0.6-0.85, Froude efficiency
+  // 0.6-0.9; at a detected steady state; at the cruise command and the sprint's.
   for (const char* name : {"cruise.yaml", "sprint.yaml"}) {
     fish::world::RunOptions opt;
     opt.out_dir = (std::filesystem::path(::testing::TempDir()) /
@@ -264,6 +282,9 @@ TEST(TaylorWater, SteadyCruiseHasTheStrideStrouhalAmplitudeAndFroudeEfficiencyOf
     EXPECT_LE(st, 0.4) << name;
     EXPECT_GE(excursion, 0.1) << name;
     EXPECT_LE(excursion, 0.3) << name;
+    ASSERT_TRUE(s["slip"].is_number()) << name;
+    EXPECT_GE(s["slip"].get<double>(), 0.6) << name;
+    EXPECT_LE(s["slip"].get<double>(), 0.85) << name;
     ASSERT_TRUE(s["energy"]["froude_efficiency"].is_number()) << name;
     const double froude = s["energy"]["froude_efficiency"];
     EXPECT_GE(froude, 0.6) << name;

@@ -39,6 +39,7 @@ constexpr Column kColumns[] = {
     {"strouhal", "Strouhal", "%.2f"},
     {"tail_excursion_bl", "excursion, world (BL p-p)", "%.3f"},
     {"strouhal_world", "Strouhal, world", "%.2f"},
+    {"slip", "slip U/V", "%.3f"},
     {"heading_change_deg", "heading change (deg)", "%.2f"},
 };
 
@@ -70,7 +71,10 @@ void PrintMarkdown(const std::vector<Row>& rows) {
   std::printf("---|\n");
   for (const Row& r : rows) {
     if (!r.failure.empty()) {
-      std::printf("| %.2f | diverged: %s | | | | | | | | |\n", r.speed, r.failure.c_str());
+      // The failure in the first figure's cell, the other figures' cells and "steady from" empty.
+      std::printf("| %.2f | diverged: %s |", r.speed, r.failure.c_str());
+      for (size_t k = 1; k <= std::size(kColumns); ++k) std::printf(" |");
+      std::printf("\n");
       continue;
     }
     std::printf("| %.2f |", r.speed);
@@ -132,7 +136,8 @@ void RegisterGaitTable(CLI::App& app, int* exit_code) {
       "run a swim scenario once per speed command (overriding schedule.0.speed) and print a\n"
       "table of steady-swimming speed, tail-beat frequency and amplitude (body frame),\n"
       "stride, Strouhal number, the tail's world-frame excursion and the Strouhal number from\n"
-      "it, the net heading change and when the gait settled: Markdown, or CSV (--csv) or JSON\n"
+      "it, the slip (swimming speed over the body wave's), the net heading change and when the\n"
+      "gait settled: Markdown, or CSV (--csv) or JSON\n"
       "(--json) with summary.json's key names (no files are written)");
   auto a = std::make_shared<GaitTableArgs>();
   cmd->add_option("SCENARIO", a->scenario, "swim scenario whose schedule entry 0 is a swim")

@@ -40,9 +40,10 @@ std::string UnknownKey(const nlohmann::ordered_json& o, const std::string& key,
 }
 
 // The turn record's keys (summary.json's turns entries).
-const std::vector<std::string> kTurnKeys = {"commanded_deg", "achieved_deg", "settled_deg",
-                                            "start_s",       "duration_s",   "tail_beats",
-                                            "timed_out",     "interrupted"};
+const std::vector<std::string> kTurnKeys = {
+    "commanded_deg", "achieved_deg",          "settled_deg",     "start_s",         "duration_s",
+    "tail_beats",    "speed_before_bl_per_s", "speed_ratio_max", "speed_ratio_min", "timed_out",
+    "interrupted"};
 
 // "" when the figure path is valid in the skeleton, else why not.
 std::string CheckPath(const nlohmann::ordered_json& skeleton, const std::string& figure,

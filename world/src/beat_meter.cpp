@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "pack.h"
 
@@ -17,15 +18,25 @@ void PackLedger(Packer& p, const Ledger& l) {
 void UnpackLedger(Unpacker& u, Ledger& l) {
   for (double& v : l) u >> v;
 }
+void PackWave(Packer& p, const WaveSums& w) {
+  p << w.n << w.cos_sum << w.sin_sum;
+  for (size_t k = 0; k < w.y.size(); ++k) p << w.y[k] << w.y_cos[k] << w.y_sin[k];
+}
+void UnpackWave(Unpacker& u, WaveSums& w) {
+  u >> w.n >> w.cos_sum >> w.sin_sum;
+  for (size_t k = 0; k < w.y.size(); ++k) u >> w.y[k] >> w.y_cos[k] >> w.y_sin[k];
+}
 void PackBeat(Packer& p, const Beat& b) {
   p << b.t0 << b.t1 << b.x0 << b.z0 << b.x1 << b.z1 << b.peak_to_peak << b.excursion;
   PackLedger(p, b.ledger0);
   PackLedger(p, b.ledger1);
+  PackWave(p, b.wave);
 }
 void UnpackBeat(Unpacker& u, Beat& b) {
   u >> b.t0 >> b.t1 >> b.x0 >> b.z0 >> b.x1 >> b.z1 >> b.peak_to_peak >> b.excursion;
   UnpackLedger(u, b.ledger0);
   UnpackLedger(u, b.ledger1);
+  UnpackWave(u, b.wave);
 }
 void PackSample(Packer& p, const GaitSample& s) {
   p << s.t << s.swimming << s.tail_offset << s.com << s.tail_tip << s.yaw;
@@ -39,11 +50,13 @@ void PackFigures(Packer& p, const StretchFigures& f) {
   p << f.start_s << f.end_s << f.samples << f.steady << f.beats << f.window_start_s
     << f.window_end_s << f.speed << f.frequency_hz << f.peak_to_peak << f.excursion;
   PackLedger(p, f.ledger_per_beat);
+  p << f.wave_speed;
 }
 void UnpackFigures(Unpacker& u, StretchFigures& f) {
   u >> f.start_s >> f.end_s >> f.samples >> f.steady >> f.beats >> f.window_start_s >>
       f.window_end_s >> f.speed >> f.frequency_hz >> f.peak_to_peak >> f.excursion;
   UnpackLedger(u, f.ledger_per_beat);
+  u >> f.wave_speed;
 }
 
 // Figures over the beats first..last (in time order, count of them), with the given sums.
@@ -70,6 +83,36 @@ bool Settled(const Beat& earlier, const Beat& later) {
 }
 
 }  // namespace
+
+void WaveSums::Add(double theta, const std::array<double, kMaxWaveStations>& lateral, int count) {
+  const double c = std::cos(theta), sn = std::sin(theta);
+  n += 1;
+  cos_sum += c;
+  sin_sum += sn;
+  for (size_t k = 0; k < static_cast<size_t>(count); ++k) {
+    y[k] += lateral[k];
+    y_cos[k] += lateral[k] * c;
+    y_sin[k] += lateral[k] * sn;
+  }
+}
+
+void WaveSums::Merge(const WaveSums& other) {
+  n += other.n;
+  cos_sum += other.cos_sum;
+  sin_sum += other.sin_sum;
+  for (size_t k = 0; k < y.size(); ++k) {
+    y[k] += other.y[k];
+    y_cos[k] += other.y_cos[k];
+    y_sin[k] += other.y_sin[k];
+  }
+}
+
+double WaveSums::Phase(int k) const {
+  // The projections of y minus its mean: sum (y - mean) cos = sum y cos - mean sum cos.
+  const auto i = static_cast<size_t>(k);
+  const double mean = n > 0 ? y[i] / n : 0.0;
+  return std::atan2(y_sin[i] - mean * sin_sum, y_cos[i] - mean * cos_sum);
+}
 
 double Beat::Speed() const { return std::hypot(x1 - x0, z1 - z0) / (t1 - t0); }
 
@@ -188,8 +231,36 @@ void BeatMeter::Observe(const GaitSample& s) {
       open_emin_ = std::min(open_emin_, e);
       open_emax_ = std::max(open_emax_, e);
     }
+    AddWave(s);
   }
   prev_ = s;
+}
+
+void BeatMeter::AddWave(const GaitSample& s) {
+  // Each station's displacement across the direction swum (the excursion's), at the beat's
+  // phase by the previous beat's length.
+  const int count = std::min(s.wave.count, stations_.count);
+  if (!in_beat_ || !(open_period_ > 0) || count < 2) return;
+  std::array<double, kMaxWaveStations> lateral{};
+  for (size_t k = 0; k < static_cast<size_t>(count); ++k)
+    lateral[k] = s.wave.offset[k].x() * open_nx_ + s.wave.offset[k].z() * open_nz_;
+  open_.wave.Add(2 * std::numbers::pi * (s.t - open_.t0) / open_period_, lateral, count);
+}
+
+double BeatMeter::WaveSpeed(double frequency_hz) const {
+  // The phase from the first station to the last, unwrapped station to station.
+  const int count = stations_.count;
+  if (count < 2 || window_wave_.n <= 0) return 0.0;
+  double lag = 0.0, prev = window_wave_.Phase(0);
+  for (int k = 1; k < count; ++k) {
+    const double p = window_wave_.Phase(k);
+    lag += std::remainder(p - prev, 2 * std::numbers::pi);
+    prev = p;
+  }
+  const auto last = static_cast<size_t>(count - 1);
+  const double run = stations_.distance[last] - stations_.distance[0];
+  if (!(lag > 0) || !(run > 0)) return 0.0;
+  return run * 2 * std::numbers::pi * frequency_hz / lag;
 }
 
 void BeatMeter::OpenBeat(const GaitSample& s, double tc, const sim::Vec3& com_c,
@@ -207,9 +278,11 @@ void BeatMeter::OpenBeat(const GaitSample& s, double tc, const sim::Vec3& com_c,
     const double dx = last.x1 - last.x0, dz = last.z1 - last.z0, n = std::hypot(dx, dz);
     open_nx_ = n > 0 ? -dz / n : 0.0;
     open_nz_ = n > 0 ? dx / n : 0.0;
+    open_period_ = last.t1 - last.t0;
   } else {
     open_nx_ = std::sin(s.yaw);
     open_nz_ = std::cos(s.yaw);
+    open_period_ = 0.0;
   }
   const double e = s.tail_tip.x() * open_nx_ + s.tail_tip.z() * open_nz_;
   open_min_ = open_max_ = s.tail_offset;
@@ -226,6 +299,7 @@ void BeatMeter::StartStretch(const GaitSample& s) {
   steady_ = false;
   window_beats_ = 0;
   window_p2p_sum_ = window_exc_sum_ = 0.0;
+  window_wave_ = WaveSums{};
 }
 
 void BeatMeter::CloseBeat(double tc, const sim::Vec3& com_c, const Ledger& ledger_c) {
@@ -247,6 +321,7 @@ void BeatMeter::CloseBeat(double tc, const sim::Vec3& com_c, const Ledger& ledge
     ++window_beats_;
     window_p2p_sum_ += b.peak_to_peak;
     window_exc_sum_ += b.excursion;
+    window_wave_.Merge(b.wave);
     return;
   }
   // Steady once three consecutive beats have settled speeds; the window starts at the first.
@@ -260,6 +335,9 @@ void BeatMeter::CloseBeat(double tc, const sim::Vec3& com_c, const Ledger& ledge
     window_beats_ = 3;
     window_p2p_sum_ = b0.peak_to_peak + b1.peak_to_peak + b.peak_to_peak;
     window_exc_sum_ = b0.excursion + b1.excursion + b.excursion;
+    window_wave_ = b0.wave;
+    window_wave_.Merge(b1.wave);
+    window_wave_.Merge(b.wave);
   }
 }
 
@@ -268,6 +346,7 @@ StretchFigures BeatMeter::CurrentFigures() const {
   if (steady_) {
     f = Average(window_first_, window_last_, window_beats_, window_p2p_sum_, window_exc_sum_);
     f.steady = true;
+    f.wave_speed = WaveSpeed(f.frequency_hz);
   } else if (recent_count_ > 0) {
     double p2p = 0, exc = 0;
     for (int k = 0; k < recent_count_; ++k) {
@@ -307,12 +386,14 @@ std::vector<double> BeatMeter::Pack() const {
   points_.Pack(v);
   p << in_beat_;
   PackBeat(p, open_);
-  p << open_min_ << open_max_ << open_emin_ << open_emax_ << open_nx_ << open_nz_ << recent_count_;
+  p << open_min_ << open_max_ << open_emin_ << open_emax_ << open_nx_ << open_nz_ << open_period_
+    << recent_count_;
   for (const Beat& b : recent_) PackBeat(p, b);
   p << steady_;
   PackBeat(p, window_first_);
   PackBeat(p, window_last_);
   p << window_beats_ << window_p2p_sum_ << window_exc_sum_;
+  PackWave(p, window_wave_);
   PackFigures(p, best_);
   p << have_best_;
   return v;
@@ -325,12 +406,14 @@ bool BeatMeter::Unpack(const std::vector<double>& v, size_t& pos) {
   if (!points_.Unpack(v, pos)) return false;
   u >> in_beat_;
   UnpackBeat(u, open_);
-  u >> open_min_ >> open_max_ >> open_emin_ >> open_emax_ >> open_nx_ >> open_nz_ >> recent_count_;
+  u >> open_min_ >> open_max_ >> open_emin_ >> open_emax_ >> open_nx_ >> open_nz_ >> open_period_ >>
+      recent_count_;
   for (Beat& b : recent_) UnpackBeat(u, b);
   u >> steady_;
   UnpackBeat(u, window_first_);
   UnpackBeat(u, window_last_);
   u >> window_beats_ >> window_p2p_sum_ >> window_exc_sum_;
+  UnpackWave(u, window_wave_);
   UnpackFigures(u, best_);
   u >> have_best_;
   return u.ok() && recent_count_ >= 0 && recent_count_ <= kTransientBeats;

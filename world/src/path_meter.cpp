@@ -100,8 +100,8 @@ double RecentPath::MeanYaw(double window_s) const {
   return weight > 0 ? sum / weight : Back(0).yaw;
 }
 
-double RecentPath::Speed(double window_s) const {
-  if (closed_ == 0) return 0.0;
+PathChord RecentPath::Chord(double window_s) const {
+  if (closed_ == 0) return {};
   const int kept = static_cast<int>(std::min<std::int64_t>(closed_, kBins));
   const Bin& end = Back(0);
   // The start: the newest bin at least window_s before the end, else the oldest point kept.
@@ -111,8 +111,8 @@ double RecentPath::Speed(double window_s) const {
       start = &Back(k);
       break;
     }
-  if (!(end.t > start->t)) return 0.0;
-  return std::hypot(end.x - start->x, end.z - start->z) / (end.t - start->t);
+  if (!(end.t > start->t)) return {end.t, end.t, 0.0};
+  return {start->t, end.t, std::hypot(end.x - start->x, end.z - start->z) / (end.t - start->t)};
 }
 
 void RecentPath::Pack(std::vector<double>& v) const {
@@ -126,6 +126,29 @@ bool RecentPath::Unpack(const std::vector<double>& v, size_t& pos) {
   for (Bin& b : bins_) u >> b.t >> b.x >> b.z >> b.yaw;
   u >> closed_ >> first_.t >> first_.x >> first_.z >> first_.yaw >> yaw_sum_ >> yaw_now_ >> in_bin_;
   return u.ok() && closed_ >= 0;
+}
+
+TurnSpeedMeter::TurnSpeedMeter(const RecentPath& path, double start_s)
+    : start_s_(start_s), before_(path.Speed(kBeforeS)) {}
+
+void TurnSpeedMeter::Observe(const RecentPath& path) {
+  // Only a whole window inside the turn (bins end on whole steps: a nanosecond of slack).
+  const PathChord c = path.Chord(kWindowS);
+  if (c.start_s < start_s_ - 1e-9 || c.end_s - c.start_s < kWindowS - 1e-9) return;
+  max_ = windows_ > 0 ? std::max(max_, c.speed) : c.speed;
+  min_ = windows_ > 0 ? std::min(min_, c.speed) : c.speed;
+  ++windows_;
+}
+
+void TurnSpeedMeter::Pack(std::vector<double>& v) const {
+  internal::Packer p(v);
+  p << start_s_ << before_ << max_ << min_ << windows_;
+}
+
+bool TurnSpeedMeter::Unpack(const std::vector<double>& v, size_t& pos) {
+  internal::Unpacker u(v, pos);
+  u >> start_s_ >> before_ >> max_ >> min_ >> windows_;
+  return u.ok() && windows_ >= 0;
 }
 
 }  // namespace fish::world

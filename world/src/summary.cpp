@@ -10,20 +10,32 @@
 namespace fish::world {
 namespace {
 
-// Each turn: the controller's record and the tail beats counted during it.
-nlohmann::ordered_json Turns(const Swimmer& s, const std::vector<double>& tail_beats) {
+// A number, or null when there is none.
+nlohmann::ordered_json OrNull(bool has, double v) {
+  return has ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
+
+// Each turn: the controller's record, the tail beats counted during it and its speed against
+// the speed before it (null until a whole half second of the turn has passed).
+nlohmann::ordered_json Turns(const Swimmer& s, const FishFigures& f) {
   nlohmann::ordered_json turns = nlohmann::ordered_json::array();
   const double now = s.state().time;
   const std::vector<sim::TurnRecord>& records = s.controller().turns();
   for (size_t k = 0; k < records.size(); ++k) {
     const sim::TurnRecord& r = records[k];
     const double end = r.ended ? r.end_s : now;
+    const bool metered = k < f.turn_speeds.size();
+    const TurnSpeedMeter speed = metered ? f.turn_speeds[k] : TurnSpeedMeter();
+    const double L = s.model().body_length;
     turns.push_back({{"commanded_deg", r.commanded_deg},
                      {"achieved_deg", r.achieved_deg},
                      {"settled_deg", r.settled_deg},
                      {"start_s", r.start_s},
                      {"duration_s", end - r.start_s},
-                     {"tail_beats", k < tail_beats.size() ? tail_beats[k] : 0.0},
+                     {"tail_beats", k < f.turn_tail_beats.size() ? f.turn_tail_beats[k] : 0.0},
+                     {"speed_before_bl_per_s", OrNull(metered, speed.before() / L)},
+                     {"speed_ratio_max", OrNull(speed.measured(), speed.max_ratio())},
+                     {"speed_ratio_min", OrNull(speed.measured(), speed.min_ratio())},
                      {"timed_out", r.timed_out},
                      {"interrupted", r.interrupted}});
   }
@@ -109,10 +121,11 @@ nlohmann::ordered_json FishSummary(const World& world, int i) {
   j["strouhal"] = f.strouhal;
   j["tail_excursion_bl"] = f.tail_excursion_bl;
   j["strouhal_world"] = f.strouhal_world;
+  j["slip"] = OrNull(f.slip.has_value(), f.slip.value_or(0.0));
   j["heading_change_deg"] = f.heading_change_deg;
-  j["turns"] = Turns(s, f.turn_tail_beats);
-  j["min_turn_radius_bl"] = f.min_turn_radius_bl ? nlohmann::ordered_json(*f.min_turn_radius_bl)
-                                                 : nlohmann::ordered_json(nullptr);
+  j["turns"] = Turns(s, f);
+  j["min_turn_radius_bl"] =
+      OrNull(f.min_turn_radius_bl.has_value(), f.min_turn_radius_bl.value_or(0.0));
   j["final_speed_bl_per_s"] = f.final_speed_bl_per_s;
   j["energy"] = f.energy_audited ? Energy(f) : nlohmann::ordered_json(nullptr);
   return j;

@@ -15,6 +15,36 @@ constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 // Tail wiggles smaller than this (body lengths) are not beats: about a hundredth of a cruising
 // beat's 0.19 body lengths peak to peak.
 constexpr double kMinHysteresisBl = 0.002;
+// Numbers a turn takes in a snapshot's meters: its beat phases (start, end, ended) and its
+// TurnSpeedMeter's packed state.
+constexpr double kTurnFields = 3 + 5;
+
+// The body wave's stations, head to tail: the rings from the second to the last, then the tail
+// edge (the stations the slip is measured from: docs/water.md, Targets); at most
+// kMaxWaveStations of them, spread evenly with both ends kept. ids: their indices in
+// model.stations (the tail edge first, the rings from the last to the first, the nose).
+WaveStations FindWaveStations(const sim::FishModel& model, std::array<int, kMaxWaveStations>& ids) {
+  std::vector<int> all;
+  for (int k = static_cast<int>(model.stations.size()) - 1; k >= 0; --k)
+    if (model.stations[static_cast<size_t>(k)].ring >= 1) all.push_back(k);
+  if (!model.stations.empty() && model.stations[0].ring == -1) all.push_back(0);
+  WaveStations w;
+  const int n = static_cast<int>(all.size());
+  if (n < 2) return w;
+  w.count = std::min(n, kMaxWaveStations);
+  const double nose_x = model.rest_positions[static_cast<size_t>(model.nose)].x();
+  for (int k = 0; k < w.count; ++k) {
+    const int pick =
+        w.count == n ? k : static_cast<int>(std::lround(k * (n - 1.0) / (w.count - 1)));
+    const auto i = static_cast<size_t>(k);
+    ids[i] = all[static_cast<size_t>(pick)];
+    double x = 0;
+    const sim::BackboneStation& st = model.stations[static_cast<size_t>(ids[i])];
+    for (int node : st.nodes) x += model.rest_positions[static_cast<size_t>(node)].x();
+    w.distance[i] = nose_x - x / static_cast<double>(st.nodes.size());
+  }
+  return w;
+}
 
 GaitSample Sample(const sim::FishModel& model, const sim::FishState& state, bool swimming,
                   double yaw, const sim::BodyFrame& frame, const Ledger& energy) {
@@ -24,7 +54,19 @@ GaitSample Sample(const sim::FishModel& model, const sim::FishState& state, bool
           sim::CenterOfMass(model, state),
           sim::TailTip(model, state),
           yaw,
-          energy};
+          energy,
+          {}};
+}
+
+// The body wave's stations relative to the centre of mass.
+WaveSample Wave(const sim::FishModel& model, const sim::FishState& state, const sim::Vec3& com,
+                const WaveStations& stations, const std::array<int, kMaxWaveStations>& ids) {
+  WaveSample w;
+  w.count = stations.count;
+  for (size_t k = 0; k < static_cast<size_t>(w.count); ++k)
+    w.offset[k] =
+        sim::StationCentroid(state.positions, model.stations[static_cast<size_t>(ids[k])]) - com;
+  return w;
 }
 
 // The heading of a state, radians in (-pi, pi].
@@ -59,7 +101,8 @@ Swimmer::Swimmer(std::shared_ptr<const sim::FishModel> model,
       yaw0_(yaw_prev_),
       last_command_(state_.activation),
       start_com_(sim::CenterOfMass(*model_, state_)),
-      beats_(kMinHysteresisBl * model_->body_length),
+      wave_stations_(FindWaveStations(*model_, wave_ids_)),
+      beats_(kMinHysteresisBl * model_->body_length, wave_stations_),
       radius_(0.5 * model_->body_length, start_com_),
       recent_(dt, Sample(*model_, state_, false, yaw_, sim::ComputeBodyFrame(*model_, state_),
                          energy_)),
@@ -98,7 +141,8 @@ sim::StepStatus Swimmer::Advance(const sim::StepParams& params) {
   yaw_prev_ = y;
   // The learned cycle swims too: its beats count toward the gait figures.
   const bool swimming = action == sim::Action::kSwim || action == sim::Action::kCycle;
-  const GaitSample s = Sample(*model_, state_, swimming, yaw_, frame, energy_);
+  GaitSample s = Sample(*model_, state_, swimming, yaw_, frame, energy_);
+  if (swimming) s.wave = Wave(*model_, state_, s.com, wave_stations_, wave_ids_);
   beats_.Observe(s);
   radius_.Observe(s.com);
   tail_beats_.Observe(s.t, s.tail_offset);
@@ -107,6 +151,9 @@ sim::StepStatus Swimmer::Advance(const sim::StepParams& params) {
     const double h = beat_heading();
     heading_lo_ = std::min(heading_lo_, h);
     heading_hi_ = std::max(heading_hi_, h);
+    // The speed of each turn in progress over the half second ending now.
+    for (size_t k = first_open_turn_; k < turn_beats_.size(); ++k)
+      if (!turn_beats_[k].ended) turn_beats_[k].speed.Observe(recent_);
   }
   return st;
 }
@@ -115,7 +162,8 @@ void Swimmer::TallyTurnBeats() {
   const std::vector<sim::TurnRecord>& turns = controller_.turns();
   // A new turn starts at the beats counted when it began; an ended one stops at its end.
   for (size_t k = turn_beats_.size(); k < turns.size(); ++k)
-    turn_beats_.push_back({tail_beats_.Phase(turns[k].start_s), 0.0, false});
+    turn_beats_.push_back({tail_beats_.Phase(turns[k].start_s), 0.0, false,
+                           TurnSpeedMeter(recent_, turns[k].start_s)});
   for (; first_open_turn_ < turns.size() && turns[first_open_turn_].ended; ++first_open_turn_) {
     TurnBeats& b = turn_beats_[first_open_turn_];
     b.end = tail_beats_.Phase(turns[first_open_turn_].end_s);
@@ -149,6 +197,7 @@ FishFigures Swimmer::Figures() const {
       f.strouhal = g.frequency_hz * g.peak_to_peak / g.speed;
       f.strouhal_world = g.frequency_hz * g.excursion / g.speed;
     }
+    if (g.steady && g.wave_speed > 0) f.slip = g.speed / g.wave_speed;
   }
   // The end: means over the last beat period (or second), which average out the body's sway.
   const double window = f.tail_beat_frequency_hz > 0 ? 1.0 / f.tail_beat_frequency_hz : 1.0;
@@ -160,8 +209,11 @@ FishFigures Swimmer::Figures() const {
     f.min_turn_radius_bl = radius / L;
   // Each turn's beats: to its end, or to now while it runs.
   f.turn_tail_beats.reserve(turn_beats_.size());
-  for (const TurnBeats& b : turn_beats_)
+  f.turn_speeds.reserve(turn_beats_.size());
+  for (const TurnBeats& b : turn_beats_) {
     f.turn_tail_beats.push_back((b.ended ? b.end : tail_beats_.Phase(state_.time)) - b.start);
+    f.turn_speeds.push_back(b.speed);
+  }
   f.energy = energy_;
   f.energy_audited = energy_audit_;
   return f;
@@ -175,8 +227,10 @@ Swimmer::Snapshot Swimmer::Save() const {
   tail_beats_.Pack(s.meters);
   s.meters.insert(s.meters.end(),
                   {heading_lo_, heading_hi_, static_cast<double>(turn_beats_.size())});
-  for (const TurnBeats& b : turn_beats_)
+  for (const TurnBeats& b : turn_beats_) {
     s.meters.insert(s.meters.end(), {b.start, b.end, b.ended ? 1.0 : 0.0});
+    b.speed.Pack(s.meters);
+  }
   s.meters.insert(s.meters.end(), {yaw0_, start_com_.x(), start_com_.y(), start_com_.z()});
   s.meters.insert(s.meters.end(), energy_.begin(), energy_.end());
   return s;
@@ -204,16 +258,20 @@ Swimmer::Meters Swimmer::UnpackMeters(const std::vector<double>& v) const {
     return m;
   m.heading_lo = v[pos];
   m.heading_hi = v[pos + 1];
-  // The turns' beat phases (start, end, ended), then the start and the energy budget.
+  // The turns' beat phases (start, end, ended) and speed meters, then the start and the energy
+  // budget.
   const double turns = v[pos + 2];
   pos += 3;
-  if (!(turns >= 0) ||
-      turns * 3 + 4 + static_cast<double>(m.energy.size()) != static_cast<double>(v.size() - pos))
+  if (!(turns >= 0) || turns * kTurnFields + 4 + static_cast<double>(m.energy.size()) !=
+                           static_cast<double>(v.size() - pos))
     return m;
   m.turn_beats.resize(static_cast<size_t>(turns));
   for (TurnBeats& b : m.turn_beats) {
-    b = {v[pos], v[pos + 1], v[pos + 2] != 0};
+    b.start = v[pos];
+    b.end = v[pos + 1];
+    b.ended = v[pos + 2] != 0;
     pos += 3;
+    if (!b.speed.Unpack(v, pos)) return m;
   }
   m.yaw0 = v[pos];
   m.start_com = sim::Vec3(v[pos + 1], v[pos + 2], v[pos + 3]);

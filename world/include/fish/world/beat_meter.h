@@ -19,6 +19,41 @@ inline constexpr int kLedgerSize = 12;
 /// the meter differences per beat: the beats' share of each, like the centre of mass's chord.
 using Ledger = std::array<double, kLedgerSize>;
 
+/// Most backbone stations the body wave is measured at (Tu's fish has 5: rings 2-5 and the tail
+/// edge); a body with more is measured at this many of them, spread evenly, both ends kept.
+inline constexpr int kMaxWaveStations = 16;
+
+/// Where the body wave's stations are in one sample: each station's centroid minus the centre
+/// of mass, world frame, length units, head to tail.
+struct WaveSample {
+  int count = 0;  ///< Stations, 0..kMaxWaveStations (0: the wave is not measured).
+  std::array<sim::Vec3, kMaxWaveStations> offset{};  ///< Station minus centre of mass.
+};
+
+/// The body wave's stations along the body: each station's rest distance behind the nose
+/// (along the body axis, length units), head to tail, as WaveSample orders them.
+struct WaveStations {
+  int count = 0;                                    ///< Stations, 0..kMaxWaveStations.
+  std::array<double, kMaxWaveStations> distance{};  ///< Behind the nose at rest, length units.
+};
+
+/// Sums over beats of each wave station's lateral displacement y (across the swimming
+/// direction, length units) against the beat's phase theta (radians, 0 at the beat's start, 2 pi
+/// after one predicted period): n, sum cos theta, sum sin theta, and per station sum y,
+/// sum y cos theta, sum y sin theta; a discrete Fourier projection at the beat frequency locked
+/// to the tail's beats, so that beats of slightly different length add up in phase.
+struct WaveSums {
+  double n = 0, cos_sum = 0, sin_sum = 0;  ///< Samples and the sums of cos, sin of theta.
+  std::array<double, kMaxWaveStations> y{}, y_cos{}, y_sin{};  ///< Per station, length units.
+  /// Adds a sample at phase theta (radians) of the stations' lateral displacements y[0..count).
+  void Add(double theta, const std::array<double, kMaxWaveStations>& lateral, int count);
+  /// Adds another beat's (or window's) sums.
+  void Merge(const WaveSums& other);
+  /// Phase lag of station k's displacement about its mean behind the beat's start, radians in
+  /// (-pi, pi]: atan2 of its projections on sin and cos theta.
+  double Phase(int k) const;
+};
+
 /// What the meter sees of a fish after each step.
 struct GaitSample {
   double t = 0.0;                     ///< Time, s.
@@ -28,6 +63,9 @@ struct GaitSample {
   sim::Vec3 tail_tip = sim::Vec3::Zero();  ///< Tail tip in the world, length units.
   double yaw = 0.0;                        ///< Unwrapped heading, radians, left positive.
   Ledger ledger{};                         ///< Running totals after the step (any units).
+  /// The body wave's stations (the meter measures the slip when it has at least 2); not kept
+  /// by BeatMeter::Pack (only the sample in progress reads them).
+  WaveSample wave;
 };
 
 /// One tail beat: from an upward crossing of the tail's lateral offset through the level midway
@@ -47,6 +85,9 @@ struct Beat {
   /// beat), length units: the wake width of Taylor, Nudds & Thomas (2003).
   double excursion = 0.0;
   Ledger ledger0{}, ledger1{};  ///< Running totals at the start and the end (interpolated).
+  /// The body wave over the beat, its phase from the previous beat's length (empty for a
+  /// stretch's first beat, which has none).
+  WaveSums wave;
   /// Beat-averaged horizontal speed of the centre of mass, length units / s.
   double Speed() const;
 };
@@ -132,6 +173,11 @@ struct StretchFigures {
   double excursion = 0.0;     ///< Mean world-frame tail excursion, length units.
   /// Each running total's change over the window / beats: its mean per beat (the ledger's units).
   Ledger ledger_per_beat{};
+  /// Speed of the body wave over the window, length units / s: from the first wave station to
+  /// the last, their distance along the body over the time the wave takes, the phase between
+  /// them (unwrapped station to station) / (2 pi frequency_hz); 0 when not measured (not steady,
+  /// fewer than 2 stations, no wave samples, or a wave that does not run tailward).
+  double wave_speed = 0.0;
 };
 
 /// Finds beats and stretches in a stream of samples and keeps the figures of the longest
@@ -150,7 +196,9 @@ class BeatMeter {
 
   /// min_hysteresis: the smallest move of the offset that confirms a turning point, length
   /// units (>= 0; wiggles smaller than this are not beats).
-  explicit BeatMeter(double min_hysteresis = 0.0) : points_(min_hysteresis) {}
+  /// stations: where the body wave is measured (none: no wave speed).
+  explicit BeatMeter(double min_hysteresis = 0.0, const WaveStations& stations = {})
+      : points_(min_hysteresis), stations_(stations) {}
 
   /// Feeds the sample after a step (times strictly increasing).
   void Observe(const GaitSample& s);
@@ -170,6 +218,8 @@ class BeatMeter {
   void StartStretch(const GaitSample& s);
   void EndStretch();
   StretchFigures CurrentFigures() const;
+  double WaveSpeed(double frequency_hz) const;
+  void AddWave(const GaitSample& s);
 
   // The sample before, for interpolating crossings.
   GaitSample prev_;
@@ -184,6 +234,8 @@ class BeatMeter {
   Beat open_;
   double open_min_ = 0, open_max_ = 0;
   double open_emin_ = 0, open_emax_ = 0, open_nx_ = 0, open_nz_ = 0;
+  double open_period_ = 0;  // the previous beat's length, s, for the wave's phase (0: none)
+  WaveStations stations_;
   // The stretch's recent whole beats (newest last) and its steady window.
   std::array<Beat, kTransientBeats> recent_{};
   int recent_count_ = 0;
@@ -192,6 +244,7 @@ class BeatMeter {
   Beat window_last_;   // last beat of the steady window so far
   int window_beats_ = 0;
   double window_p2p_sum_ = 0, window_exc_sum_ = 0;
+  WaveSums window_wave_;  // the steady window's beats' wave sums
   // The longest finished stretch.
   StretchFigures best_;
   bool have_best_ = false;

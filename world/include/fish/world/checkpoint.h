@@ -13,8 +13,9 @@
 
 namespace fish::world {
 
-/// Format version written into every checkpoint; a reader refuses any other. Version 8 (issue
-/// 13) adds the controller's learned-cycle phase. Version 7 (issue
+/// Format version written into every checkpoint; a reader refuses any other. Version 9 (issue
+/// 13) adds the gait meter's body-wave sums (the slip) and each turn's speed meter. Version 8
+/// (issue 13) adds the controller's learned-cycle phase. Version 7 (issue
 /// 11) adds whether the state's, the controller's and the last step's muscle commands recruit
 /// the fast fibres (a C-start in progress). Version 6 (issue 11) adds the energy ledgers' thrust
 /// and undulation works. Version 5 (issue 11) adds the controller's filtered speed (the speed
@@ -22,7 +23,7 @@ namespace fish::world {
 /// each turn's interrupted, settled_deg and settling, and the swimmer's per-turn tail beats and
 /// straightness meter; version 2 (issue 10) held any number of fish and their meters; version 1
 /// held one fish and no meters.
-inline constexpr int kCheckpointVersion = 8;
+inline constexpr int kCheckpointVersion = 9;
 
 /// Everything a world needs to continue exactly as if it had never stopped.
 struct WorldCheckpoint {

@@ -24,7 +24,8 @@ struct RunInfo {
 
 /// The figures of fish i as JSON: distance_bl, steady, time_to_steady_s, steady_window_s,
 /// mean_speed_bl_per_s, tail_beat_frequency_hz, tail_beat_amplitude_bl, stride_length_bl,
-/// strouhal, tail_excursion_bl, strouhal_world, heading_change_deg, turns, min_turn_radius_bl,
+/// strouhal, tail_excursion_bl, strouhal_world, slip, heading_change_deg, turns (each with its
+/// speed_before_bl_per_s, speed_ratio_max and speed_ratio_min), min_turn_radius_bl,
 /// final_speed_bl_per_s, energy (the energy budget: units, total, per_beat; docs/energy.md).
 nlohmann::ordered_json FishSummary(const World& world, int i);
 

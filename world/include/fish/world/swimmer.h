@@ -5,6 +5,7 @@
 /// its heading, and the streaming meters of its gait and path. Advance() is one step of the
 /// scenario loop: controller -> fins -> sim::Step -> heading -> meters.
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -32,6 +33,9 @@ struct FishFigures {
   double strouhal = 0.0;                ///< frequency x body-frame amplitude / speed.
   double tail_excursion_bl = 0.0;       ///< World-frame tail excursion peak to peak.
   double strouhal_world = 0.0;          ///< frequency x world-frame excursion / speed.
+  /// Slip U/V: the steady speed over the body wave's speed (gait.wave_speed), 0..1 for a fish
+  /// that swims by its wave; none without a steady state or a measured wave.
+  std::optional<double> slip;
   /// Mean heading over the last beat period (1 / frequency, or 1 s) minus the initial heading.
   double heading_change_deg = 0.0;
   /// Smallest turn radius; none when the run was straight: the beat-filtered heading
@@ -41,6 +45,8 @@ struct FishFigures {
   /// Tail beats during each turn of controller().turns() (same order), counted by a BeatCounter
   /// from the turn's start to its end (or now): whole beats plus the parts cut at either end.
   std::vector<double> turn_tail_beats;
+  /// The speed during each turn against the speed before it (TurnSpeedMeter), same order.
+  std::vector<TurnSpeedMeter> turn_speeds;
   /// Range (highest - lowest) of the beat-filtered heading over the run so far, degrees.
   double heading_range_deg = 0.0;
   /// The energy budget since the start (EnergyTerm order; mass x length^2 / s^2). Per beat over
@@ -53,11 +59,11 @@ struct FishFigures {
 class Swimmer {
  public:
   /// A run whose beat-filtered heading spans less than this from lowest to highest is straight
-  /// and has no turn radius, degrees. The body's sway curves even a straight path (lighthill_cruise.yaml's
-  /// smallest circumradius reads 25 body lengths), so the radius alone cannot tell a turn. The
-  /// shipped runs without a turn command span 1.4-4.3 degrees (lighthill_glide.yaml the most) except
-  /// tu_glide.yaml, whose coasting fish drifts 11 degrees off course and so has a radius; the
-  /// shipped turns span at least 45.
+  /// and has no turn radius, degrees. The body's sway curves even a straight path
+  /// (lighthill_cruise.yaml's smallest circumradius reads 25 body lengths), so the radius alone
+  /// cannot tell a turn. The shipped runs without a turn command span 1.4-4.3 degrees
+  /// (lighthill_glide.yaml the most) except tu_glide.yaml, whose coasting fish drifts 11 degrees
+  /// off course and so has a radius; the shipped turns span at least 45.
   static constexpr double kStraightRangeDeg = 10.0;
 
   /// A fish of `model` starting in `initial`, driven by `controller` on `schedule`; dt is the
@@ -147,16 +153,22 @@ class Swimmer {
   sim::Action last_action_ = sim::Action::kGlide;
   sim::MuscleCommand last_command_;
   sim::Vec3 start_com_;
-  // Phases of the beat counter (BeatCounter::Phase) at a turn's start and end.
+  // Phases of the beat counter (BeatCounter::Phase) at a turn's start and end, and the speed
+  // during it.
   struct TurnBeats {
     double start = 0.0, end = 0.0;
     bool ended = false;
+    TurnSpeedMeter speed;
   };
   // Starts and ends the turns' beat tallies the controller's last update began and ended.
   void TallyTurnBeats();
   struct Meters;
   Meters UnpackMeters(const std::vector<double>& v) const;
 
+  // The body wave's stations: their indices in model().stations (set by the initialiser of
+  // wave_stations_, so declared before it) and rest distances behind the nose.
+  std::array<int, kMaxWaveStations> wave_ids_{};
+  WaveStations wave_stations_;
   BeatMeter beats_;
   TurnRadiusMeter radius_;
   RecentPath recent_;
