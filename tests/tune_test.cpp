@@ -200,8 +200,9 @@ TEST(TuneFile, EveryShippedTuneFileLoadsAndChecks) {
     EXPECT_TRUE(ok.ok()) << e.path() << ": " << (ok.ok() ? "" : ok.error().message);
     ++count;
   }
-  // calibrate_cruise, cruise_speed, learn_swim, target_speed, turn_90
-  EXPECT_EQ(count, 5);
+  // calibrate_cruise, calibrate_slow, calibrate_sprint, calibrate_turn, cruise_speed, learn_swim,
+  // target_speed, turn_90
+  EXPECT_EQ(count, 8);
 }
 
 const char* kObjective = "objective:\n  - {maximize: mean_speed_bl_per_s}\n";
