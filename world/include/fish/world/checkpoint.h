@@ -14,8 +14,9 @@
 namespace fish::world {
 
 /// Format version written into every checkpoint; a reader refuses any other. Version 9 (issue
-/// 11) adds the tail-beat counters' missed-swing flag (TurningPoints). Version 8 (issue
-/// 13) adds the controller's learned-cycle phase. Version 7 (issue
+/// 11) adds the tail-beat counters' missed-swing flag (TurningPoints), and (issue 13) the gait
+/// meter's body-wave sums (the slip) and each turn's speed meter. Version 8 (issue 13) adds the
+/// controller's learned-cycle phase. Version 7 (issue
 /// 11) adds whether the state's, the controller's and the last step's muscle commands recruit
 /// the fast fibres (a C-start in progress). Version 6 (issue 11) adds the energy ledgers' thrust
 /// and undulation works. Version 5 (issue 11) adds the controller's filtered speed (the speed
