@@ -9,7 +9,9 @@ add_library(fish_sim
   src/default_fish.cpp
   src/energy.cpp
   src/gait.cpp
+  src/implicit_midpoint.cpp
   src/metrics.cpp
+  src/midpoint_unit.cpp
   src/model.cpp
   src/muscle.cpp
   src/pectoral_fin.cpp

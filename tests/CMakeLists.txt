@@ -121,6 +121,13 @@ target_include_directories(energy_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(energy_test PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(energy_test DISCOVERY_TIMEOUT 60)
 
+add_executable(implicit_midpoint_test implicit_midpoint_test.cpp)
+target_link_libraries(implicit_midpoint_test PRIVATE fish::sim fish::config GTest::gtest_main
+                                                     fish_warnings)
+target_include_directories(implicit_midpoint_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(implicit_midpoint_test PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(implicit_midpoint_test DISCOVERY_TIMEOUT 60)
+
 # The documentation (tests/docs_check.sh, docs/testing.md): README.md at most 250 lines, every
 # relative link and anchor of the Markdown files resolves, nothing refers to a folder outside the
 # repository; and every fishsim command of a fenced sh block in README.md and docs/ still parses.

@@ -33,7 +33,8 @@ FishModel ShippedModel(const std::string& name) {
   return m.value();
 }
 
-// The water of the shipped scenarios: lighthill_cruise.yaml's (lighthill, mu 0.02) or tu_cruise.yaml's.
+// The water of the shipped scenarios: lighthill_cruise.yaml's (lighthill, mu 0.02) or
+// tu_cruise.yaml's.
 StepParams ShippedParams(WaterModel model, Integrator integrator, double dt) {
   StepParams p;
   p.dt = dt;
@@ -89,9 +90,12 @@ struct Case {
 
 std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
   const Case& c = info.param;
+  const bool midpoint = c.integrator == Integrator::kImplicitMidpoint;
   std::string s = std::string(c.fish) + "_" + WaterModelName(c.water) + "_" +
-                  (c.integrator == Integrator::kSemiImplicit ? "semi" : "symplectic");
-  if (HasReactiveForce(c.water))
+                  (midpoint                                    ? "midpoint"
+                   : c.integrator == Integrator::kSemiImplicit ? "semi"
+                                                               : "symplectic");
+  if (HasReactiveForce(c.water) && !midpoint)  // the midpoint always solves in 3 x 3 blocks
     s += c.solver == AddedMassSolver::kWoodbury ? "_woodbury" : "_blockband";
   if (c.fins) s += "_fins";
   return s;
@@ -202,7 +206,15 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"tu_25cm", WaterModel::kTaylor, Integrator::kSemiImplicit,
                            AddedMassSolver::kWoodbury, 0.00025, true},
                       Case{"tu_25cm", WaterModel::kTaylor, Integrator::kSymplectic,
-                           AddedMassSolver::kWoodbury, 0.0001, false}),
+                           AddedMassSolver::kWoodbury, 0.0001, false},
+                      Case{"tu", WaterModel::kTu, Integrator::kImplicitMidpoint,
+                           AddedMassSolver::kWoodbury, 0.004, true},
+                      Case{"tu_lighthill", WaterModel::kLighthill, Integrator::kImplicitMidpoint,
+                           AddedMassSolver::kWoodbury, 0.001, true},
+                      Case{"tu_25cm", WaterModel::kTaylor, Integrator::kImplicitMidpoint,
+                           AddedMassSolver::kWoodbury, 0.002, true},
+                      Case{"tu_25cm", WaterModel::kTaylor, Integrator::kImplicitMidpoint,
+                           AddedMassSolver::kWoodbury, 0.004, false}),
     CaseName);
 
 // The closure is no identity: the same step accounted as another scheme would have applied its
@@ -372,8 +384,8 @@ void ExpectNoSelfExcitation(const PassiveCase& c) {
         std::printf(
             "%s %s %s dt %.6g beta %.2f glide %.0f BL/s: window gain %.3g, step gain "
             "%.3g, E(3 s)/E(0) %.4f %s\n",
-            c.fish, c.water == WaterModel::kTu ? "tu" : "lighthill", IntegratorName(c.integrator),
-            dt, beta, glide_bl, r.worst_gain, r.worst_step_gain, r.final_ratio, r.failure.c_str());
+            c.fish, WaterModelName(c.water), IntegratorName(c.integrator), dt, beta, glide_bl,
+            r.worst_gain, r.worst_step_gain, r.final_ratio, r.failure.c_str());
         EXPECT_TRUE(r.failure.empty()) << r.failure;
         EXPECT_LE(r.worst_gain, 1e-9) << "dt " << dt << " beta " << beta << " seed " << seed;
         EXPECT_LT(r.final_ratio, 1.0);
@@ -402,6 +414,30 @@ TEST(NoSelfExcitation, PassiveFishInLighthillsWaterSemiImplicit) {
                           Integrator::kSemiImplicit,
                           {0.0000625, 0.000125, 0.00025, 0.0005, 0.00075},
                           {0.0, 0.25, 0.5, 0.75, 1.0}});
+}
+
+TEST(NoSelfExcitation, PassiveFishInTusWaterImplicitMidpoint) {
+  ExpectNoSelfExcitation({"tu",
+                          WaterModel::kTu,
+                          Integrator::kImplicitMidpoint,
+                          {0.0005, 0.001, 0.002, 0.004, 0.006},
+                          {0.0}});
+}
+
+TEST(NoSelfExcitation, PassiveFishInLighthillsWaterImplicitMidpoint) {
+  ExpectNoSelfExcitation({"tu_lighthill",
+                          WaterModel::kLighthill,
+                          Integrator::kImplicitMidpoint,
+                          {0.00025, 0.0005, 0.001, 0.002, 0.004},
+                          {0.0, 0.5, 1.0}});
+}
+
+TEST(NoSelfExcitation, PassiveFishInTaylorsWaterImplicitMidpoint) {
+  ExpectNoSelfExcitation({"tu_25cm",
+                          WaterModel::kTaylor,
+                          Integrator::kImplicitMidpoint,
+                          {0.0005, 0.001, 0.002, 0.004},
+                          {1.0}});
 }
 
 TEST(NoSelfExcitation, PassiveFishInLighthillsWaterSymplectic) {

@@ -245,6 +245,19 @@ TEST_F(ScenarioCli, RunsAreByteIdentical) {
   EXPECT_EQ(Slurp(dir_ / "a" / "trajectory.csv"), Slurp(dir_ / "b" / "trajectory.csv"));
 }
 
+// The implicit midpoint runs the shipped cruise at a four times larger dt than it ships with.
+TEST_F(ScenarioCli, ImplicitMidpointRunsTheCruiseAtTwoMilliseconds) {
+  const std::string cruise = std::string(FISH_SOURCE_DIR) + "/config/scenarios/cruise.yaml";
+  const ExecResult r = Exec("run " + cruise + " --out " + (dir_ / "m").string() +
+                                " --quiet --set simulation.integrator=implicit-midpoint"
+                                " --set simulation.dt=0.002 --set simulation.duration=2",
+                            dir_);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("\"integrator\": \"implicit-midpoint\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"complete\": true"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"steps\": 1000"), std::string::npos) << r.out;
+}
+
 TEST_F(ScenarioCli, SetOverridesAValueAndNodesAddsColumns) {
   const fs::path sc = Write("good.yaml", kGood);
   const ExecResult r =
@@ -370,7 +383,8 @@ INSTANTIATE_TEST_SUITE_P(
                 "missing required key 'duration'"},
         BadCase{"UnknownIntegrator",
                 ReplaceLine(2, "simulation: {dt: 0.002, duration: 2, integrator: rk4}"), 2,
-                "must be one of semi-implicit, symplectic"},
+                "simulation.integrator must be one of semi-implicit, symplectic, "
+                "implicit-midpoint"},
         BadCase{"UnknownAddedMassSolver",
                 ReplaceLine(2, "simulation: {dt: 0.002, duration: 2, added_mass_solver: dense}"), 2,
                 "simulation.added_mass_solver must be one of woodbury, block-band"},

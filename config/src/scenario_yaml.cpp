@@ -23,7 +23,6 @@ using internal::ReadInt;
 using internal::ReadNumber;
 using internal::RequireSequence;
 
-const std::vector<std::string> kIntegrators = {"semi-implicit", "symplectic"};
 const std::vector<std::string> kAddedMassSolvers = {"woodbury", "block-band"};
 
 SimulationDef ParseSimulation(const Doc& doc, const YAML::Node& node) {
@@ -31,10 +30,11 @@ SimulationDef ParseSimulation(const Doc& doc, const YAML::Node& node) {
   MapReader m(doc, node, "simulation", {"dt", "duration", "integrator", "added_mass_solver"});
   s.dt_s = ReadNumber(doc, m.Require("dt"), "simulation.dt (s)", 0, 10, true);
   s.duration_s = ReadNumber(doc, m.Require("duration"), "simulation.duration (s)", 0, 1e7, true);
-  if (auto v = m.Get("integrator"); v.IsDefined())
-    s.integrator = ReadChoice(doc, v, "simulation.integrator", kIntegrators) == 0
-                       ? sim::Integrator::kSemiImplicit
-                       : sim::Integrator::kSymplectic;
+  if (auto v = m.Get("integrator"); v.IsDefined()) {
+    const std::vector<std::string> names = sim::IntegratorNames();
+    s.integrator = *sim::ParseIntegrator(
+        names[static_cast<size_t>(ReadChoice(doc, v, "simulation.integrator", names))]);
+  }
   if (auto v = m.Get("added_mass_solver"); v.IsDefined())
     s.added_mass_solver = ReadChoice(doc, v, "simulation.added_mass_solver", kAddedMassSolvers) == 0
                               ? sim::AddedMassSolver::kWoodbury

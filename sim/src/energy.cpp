@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "fish/sim/added_mass.h"
+#include "fish/sim/midpoint_unit.h"
 #include "fish/sim/muscle.h"
 #include "fish/sim/unit_force.h"
 
@@ -26,33 +27,63 @@ void KineticTerms(const FishModel& model, const FishState& before, const EnergyS
   }
 }
 
-// The units (docs/model.md section c), each as Step applied it: the force on node i is k r_eff and
-// on node j -k r_eff, k = (c e + gamma edot) / |r| at t and r_eff = r + dt (v_j' - v_i') for
-// Tu's semi-implicit scheme (its implicit dt K~ v'), r_eff = r for symplectic Euler; its work is
-// W = -dt k r_eff . (vbar_j - vbar_i), split into the spring's (c e / |r|) and the dashpot's
-// (gamma edot / |r|). Against the spring energy 1/2 c (|r| - l0)^2, per unit:
+// One unit's work over the step, W = -dt f_i . (vbar_j - vbar_i) with f_i the force on node i
+// as Step applied it (node j gets -f_i), split into the spring's and the dashpot's part.
+struct UnitWork {
+  double spring = 0.0;
+  double damper = 0.0;
+};
+
+// Tu's semi-implicit scheme and symplectic Euler: f_i = k r_eff, k = (c e + gamma edot) / |r| at
+// t, r_eff = r + dt (v_j' - v_i') for Tu's scheme (its implicit dt K~ v'), r_eff = r for
+// symplectic Euler; the spring's part is c e / |r|, the dashpot's gamma edot / |r|.
+UnitWork EulerUnitWork(const StepParams& params, const Vec3& r, const Vec3& rdot,
+                       const Vec3& rdot_new, const Vec3& rdot_mean, double rest_length,
+                       const Unit& unit) {
+  const double dt = params.dt;
+  const double implicit = params.integrator == Integrator::kSemiImplicit ? dt : 0.0;
+  const UnitStiffness k =
+      UnitEffectiveStiffness(r, rdot, rest_length, unit.stiffness, unit.damping);
+  const Vec3 r_eff = r + implicit * rdot_new;
+  const double stroke = -dt * r_eff.dot(rdot_mean);  // W per unit of k
+  return {k.spring * stroke, k.damper * stroke};
+}
+
+// The implicit midpoint rule (midpoint_unit.h): f_i = c e r^ + (spring_block + damper_block)
+// (rdot + rdot') = [c e r^ + 2 spring_block rdot_mean] + 2 damper_block rdot_mean.
+UnitWork MidpointUnitWork(const FishModel& model, const StepParams& params, const Vec3& r,
+                          const Vec3& rdot, const Vec3& rdot_mean, double rest_length,
+                          const Unit& unit) {
+  const double dt = params.dt;
+  const double m_red = ReducedMass(model.masses[unit.i], model.masses[unit.j]);
+  const MidpointUnit t =
+      MidpointUnitTerms(r, rdot, rest_length, unit.stiffness, unit.damping, m_red, dt);
+  const Vec3 spring = t.spring_force + 2.0 * (t.spring_block * rdot_mean);
+  const Vec3 damper = 2.0 * (t.damper_block * rdot_mean);
+  return {-dt * spring.dot(rdot_mean), -dt * damper.dot(rdot_mean)};
+}
+
+// The units (docs/model.md section c), each as Step applied it (EulerUnitWork,
+// MidpointUnitWork). Against the spring energy 1/2 c (|r| - l0)^2, per unit:
 //   muscle        1/2 c (e_mid^2 - e_old^2),  e_old = |r| - l0_old, e_mid = |r| - l0_new,
 //   elastic       1/2 c (e_new^2 - e_old^2),  e_new = |r'| - l0_new,
 //   integrator    W_spring + 1/2 c (e_new^2 - e_mid^2),
 // each difference of squares written as (a - b)(a + b).
 void UnitTerms(const FishModel& model, const StepParams& params, const FishState& before,
                const FishState& after, const Workspace& ws, const EnergyScratch& s, StepEnergy& e) {
-  const double dt = params.dt;
-  const double implicit = params.integrator == Integrator::kSemiImplicit ? dt : 0.0;
+  const bool midpoint = params.integrator == Integrator::kImplicitMidpoint;
   const int num_units = model.num_units();
   for (int u = 0; u < num_units; ++u) {
     const Unit& unit = model.units[u];
     const Vec3 r = before.positions.row(unit.j) - before.positions.row(unit.i);
     const Vec3 rdot = before.velocities.row(unit.j) - before.velocities.row(unit.i);
-    const UnitStiffness k =
-        UnitEffectiveStiffness(r, rdot, ws.rest_lengths[u], unit.stiffness, unit.damping);
     const Vec3 rdot_new = after.velocities.row(unit.j) - after.velocities.row(unit.i);
-    const Vec3 r_eff = r + implicit * rdot_new;
     const Vec3 rdot_mean = s.mean_velocity.row(unit.j) - s.mean_velocity.row(unit.i);
-    const double stroke = -dt * r_eff.dot(rdot_mean);  // W per unit of k
-    const double w_spring = k.spring * stroke;
-    e.spring += w_spring;
-    e.damping += k.damper * stroke;
+    const UnitWork w =
+        midpoint ? MidpointUnitWork(model, params, r, rdot, rdot_mean, ws.rest_lengths[u], unit)
+                 : EulerUnitWork(params, r, rdot, rdot_new, rdot_mean, ws.rest_lengths[u], unit);
+    e.spring += w.spring;
+    e.damping += w.damper;
 
     const double c = unit.stiffness;
     const double length = std::sqrt(r.squaredNorm());
@@ -63,7 +94,7 @@ void UnitTerms(const FishModel& model, const StepParams& params, const FishState
     e.elastic += 0.5 * c * e_old * e_old;
     e.muscle += 0.5 * c * (e_mid - e_old) * (e_mid + e_old);
     e.elastic_change += 0.5 * c * (e_new - e_old) * (e_new + e_old);
-    e.integrator += w_spring + 0.5 * c * (e_new - e_mid) * (e_new + e_mid);
+    e.integrator += w.spring + 0.5 * c * (e_new - e_mid) * (e_new + e_mid);
   }
 }
 

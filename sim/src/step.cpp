@@ -5,6 +5,7 @@
 #include "fish/sim/added_mass.h"
 #include "fish/sim/resistive_force.h"
 #include "fish/sim/unit_force.h"
+#include "implicit_midpoint.h"
 
 namespace fish::sim {
 namespace {
@@ -157,12 +158,26 @@ StepStatus CheckCandidate(const FishModel& model, const StretchLimits& limits,
 }  // namespace
 
 const char* IntegratorName(Integrator integrator) {
-  return integrator == Integrator::kSemiImplicit ? "semi-implicit" : "symplectic";
+  switch (integrator) {
+    case Integrator::kSemiImplicit:
+      return "semi-implicit";
+    case Integrator::kSymplectic:
+      return "symplectic";
+    case Integrator::kImplicitMidpoint:
+      return "implicit-midpoint";
+  }
+  return "?";
+}
+
+std::vector<std::string> IntegratorNames() {
+  return {IntegratorName(Integrator::kSemiImplicit), IntegratorName(Integrator::kSymplectic),
+          IntegratorName(Integrator::kImplicitMidpoint)};
 }
 
 std::optional<Integrator> ParseIntegrator(std::string_view name) {
-  if (name == "semi-implicit") return Integrator::kSemiImplicit;
-  if (name == "symplectic") return Integrator::kSymplectic;
+  for (Integrator i :
+       {Integrator::kSemiImplicit, Integrator::kSymplectic, Integrator::kImplicitMidpoint})
+    if (name == IntegratorName(i)) return i;
   return std::nullopt;
 }
 
@@ -262,7 +277,11 @@ StepStatus Step(const FishModel& model, const StepParams& params, const MuscleCo
 
   // The velocities at t + dt, with the added mass when the water has the reactive force.
   const double dt = params.dt;
-  if (reactive) {
+  const bool midpoint = params.integrator == Integrator::kImplicitMidpoint;
+  if (midpoint) {
+    if (const int bad_row = SolveImplicitMidpoint(model, params, state, reactive, ws); bad_row >= 0)
+      return not_positive_definite(bad_row);
+  } else if (reactive) {
     if (const int bad_row = SolveLighthill(model, params, state, ws); bad_row != -1)
       return not_positive_definite(bad_row < 0 ? -1 : bad_row);
   } else if (params.integrator == Integrator::kSemiImplicit) {
@@ -273,8 +292,11 @@ StepStatus Step(const FishModel& model, const StepParams& params, const MuscleCo
     SymplecticVelocities(model, dt, state, ws);
   }
 
-  // Positions at t + dt.
-  ws.next_positions = state.positions + dt * ws.next_velocities;
+  // Positions at t + dt: x + dt v' (Tu's scheme, symplectic Euler) or x + dt (v + v') / 2.
+  if (midpoint)
+    ws.next_positions = state.positions + (0.5 * dt) * (state.velocities + ws.next_velocities);
+  else
+    ws.next_positions = state.positions + dt * ws.next_velocities;
 
   // Check the candidate; commit only if it is sound.
   StepStatus check = CheckCandidate(model, params.limits, ws);

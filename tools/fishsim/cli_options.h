@@ -76,8 +76,9 @@ inline void AddRunOptions(CLI::App* cmd, RunOptions& o, bool with_integrator = t
       "--fish", o.fish_file,
       "fish file (.yaml, e.g. config/fish/tu.yaml); default: the built-in section m fish");
   if (with_integrator)
-    cmd->add_option("--integrator", o.integrator, "semi-implicit (Tu's scheme) or symplectic")
-        ->check(CLI::IsMember({"semi-implicit", "symplectic"}))
+    cmd->add_option("--integrator", o.integrator,
+                    "semi-implicit (Tu's scheme), symplectic or implicit-midpoint")
+        ->check(CLI::IsMember(fish::sim::IntegratorNames()))
         ->capture_default_str();
   if (with_dt)
     cmd->add_option("--dt", o.params.dt, "time step, s")->check(Positive())->capture_default_str();

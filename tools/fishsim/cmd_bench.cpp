@@ -153,8 +153,9 @@ void RegisterBench(CLI::App& app, int* exit_code) {
       ->check(CLI::Range(0, 1024))
       ->default_str("0 (every core)");
   cmd->add_option("--integrator", a->integrator,
-                  "semi-implicit (Tu's scheme) or symplectic; default: the scenario's")
-      ->check(CLI::IsMember({"semi-implicit", "symplectic"}));
+                  "semi-implicit (Tu's scheme), symplectic or implicit-midpoint; default: the "
+                  "scenario's")
+      ->check(CLI::IsMember(fish::sim::IntegratorNames()));
   cmd->add_option(
          "--seconds", a->seconds,
          "wall-clock seconds to measure for (after 20 steps of warm-up; at least 10 steps)")

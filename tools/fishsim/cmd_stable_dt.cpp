@@ -76,7 +76,7 @@ struct StableDtArgs {
   double dt_max = 2.0;
   double growth = 1.25;
   double rel_tol = 0.01;
-  std::vector<std::string> integrators{"semi-implicit", "symplectic"};
+  std::vector<std::string> integrators = fish::sim::IntegratorNames();
 };
 
 }  // namespace
@@ -91,7 +91,7 @@ void RegisterStableDt(CLI::App& app, int* exit_code) {
   AddRunOptions(cmd, a->run, /*with_integrator=*/false, /*with_dt=*/false);
   cmd->add_option("--integrators", a->integrators, "integrators to measure (comma-separated)")
       ->delimiter(',')
-      ->check(CLI::IsMember({"semi-implicit", "symplectic"}))
+      ->check(CLI::IsMember(fish::sim::IntegratorNames()))
       ->capture_default_str();
   cmd->add_option("--duration", a->duration, "simulated time of each trial, s")
       ->check(Positive())

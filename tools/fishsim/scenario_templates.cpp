@@ -19,7 +19,8 @@ simulation:
   dt: 0.0005                # time step, s (0.6 ms still runs this fish; 0.65 ms diverges)
 )";  // then the duration line (Make)
 
-const char* const kHeadRest = R"(  integrator: semi-implicit # Tu's scheme; or symplectic
+const char* const kHeadRest =
+    R"(  integrator: semi-implicit # Tu's scheme; or symplectic, implicit-midpoint
 water:
   model: taylor             # taylor (reactive added mass + drag and friction), lighthill, tu
   density: 1000             # kg/m^3, fresh water

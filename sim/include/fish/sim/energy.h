@@ -11,7 +11,9 @@
 ///   Tu's semi-implicit:  F = F_water(t) + F_fins(t) + sum_units k(t) r_eff,  r_eff = r + dt rdot'
 ///                        (the implicit dt K~ v' turns each unit's k r into k r at t + dt),
 ///   symplectic Euler:    F = the same with r_eff = r (everything at t),
-///   Lighthill (either):  F gains F_reactive(t) (explicit) and the added mass's -A (v' - v) / dt.
+///   implicit midpoint:   F = F_water(t) + F_fins(t) + sum_units f_mid, f_mid the unit's
+///                        linearised midpoint force (midpoint_unit.h), with x' = x + dt vbar,
+///   Lighthill (any):     F gains F_reactive(t) (explicit) and the added mass's -A (v' - v) / dt.
 /// With the mean velocity vbar = (v + v') / 2, the change in kinetic energy is exactly
 ///   T' - T = 1/2 sum m (v'^2 - v^2) = sum m (v' - v) . vbar = sum_terms dt F_term . vbar,
 /// so each term's work is W = dt F_term . vbar and the works add up to T' - T in exact

@@ -30,9 +30,16 @@ enum class Integrator {
   kSemiImplicit,
   /// Symplectic (explicit) Euler: v' = v + dt F(x, v) / m, then x' = x + dt v'.
   kSymplectic,
+  /// The implicit midpoint rule, second order in the units (docs/model.md section f): x' = x +
+  /// dt (v + v') / 2 and (M + A)(v' - v) = dt F, the units' force at t + dt/2 linearised in v'
+  /// with its full 3 x 3 Jacobian (one Newton step; midpoint_unit.h), the water's forces at t;
+  /// one symmetric solve banded in 3 x 3 blocks (BlockBandLdlt).
+  kImplicitMidpoint,
 };
-/// "semi-implicit" or "symplectic".
+/// "semi-implicit", "symplectic" or "implicit-midpoint".
 const char* IntegratorName(Integrator integrator);
+/// Every IntegratorName, in the enum's order (for choice lists and error messages).
+std::vector<std::string> IntegratorNames();
 /// Parses an IntegratorName; nullopt for anything else.
 std::optional<Integrator> ParseIntegrator(std::string_view name);
 

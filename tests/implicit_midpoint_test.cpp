@@ -1,0 +1,151 @@
+// The implicit-midpoint integrator (Integrator::kImplicitMidpoint; sim/src/implicit_midpoint.cpp,
+// sim/src/midpoint_unit.cpp): its unit kernel against finite differences, its name, and its
+// accuracy at a large dt against the converged small-dt reference of Tu's scheme.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "fish/config/scenario.h"
+#include "fish/sim/metrics.h"
+#include "fish/sim/midpoint_unit.h"
+#include "fish/sim/sine_drive.h"
+#include "fish/sim/step.h"
+
+namespace fish::sim {
+namespace {
+
+// The spring's force on node i, c (|r| - l) r / |r|.
+Vec3 SpringForce(const Vec3& r, double rest, double c) {
+  return c * (r.norm() - rest) / r.norm() * r;
+}
+
+// The spring block is (dt / 4) x the Jacobian of the spring's force (central differences) for a
+// stretched unit, whose geometric term is kept; the dashpot block is (gamma / 2) p p^T with p
+// along r + (dt / 2) rdot.
+TEST(MidpointUnit, BlocksAreTheForcesJacobianAndTheMidpointDashpot) {
+  const Vec3 r(0.3, -0.1, 0.2), rdot(0.5, 0.7, -0.2);
+  const double rest = 0.3, c = 40.0, gamma = 0.8, dt = 0.002;
+  const MidpointUnit t = MidpointUnitTerms(r, rdot, rest, c, gamma, 0.01, dt);
+  EXPECT_LT((t.spring_force - SpringForce(r, rest, c)).norm(), 1e-14);
+  const double h = 1e-6;
+  for (int a = 0; a < 3; ++a) {
+    const Vec3 dr = h * Vec3::Unit(a);
+    const Vec3 column = (SpringForce(r + dr, rest, c) - SpringForce(r - dr, rest, c)) / (2 * h);
+    EXPECT_LT((4.0 / dt * t.spring_block.col(a) - column).norm(), 1e-7 * c) << a;
+  }
+  const Vec3 p = (r + 0.5 * dt * rdot).normalized();
+  EXPECT_LT((t.damper_block - 0.5 * gamma * p * p.transpose()).norm(), 1e-15);
+  EXPECT_LT((t.spring_block - t.spring_block.transpose()).norm(), 1e-15);
+}
+
+// A compressed unit keeps its (negative) geometric term (dt / 4) c (e / |r|) across the unit, down
+// to the floor -m_red / (4 c dt^2).
+TEST(MidpointUnit, CompressedUnitKeepsItsGeometricStiffnessDownToTheFloor) {
+  const Vec3 r(0.2, 0, 0);
+  const double dt = 0.004, c = 40.0;
+  for (double m_red : {1.0, 1e-4}) {
+    const MidpointUnit t = MidpointUnitTerms(r, Vec3::Zero(), 0.3, c, 0.0, m_red, dt);
+    const double g = std::max(-0.5, -0.25 * m_red / (c * dt * dt));
+    const Mat3 expected = (0.25 * dt * c) * Vec3(1.0, g, g).asDiagonal().toDenseMatrix();
+    EXPECT_LT((t.spring_block - expected).norm(), 1e-15) << m_red;
+    EXPECT_EQ(t.damper_block.norm(), 0.0);
+  }
+}
+
+TEST(MidpointUnit, NameParsesAndIsListed) {
+  EXPECT_STREQ(IntegratorName(Integrator::kImplicitMidpoint), "implicit-midpoint");
+  EXPECT_EQ(ParseIntegrator("implicit-midpoint"), Integrator::kImplicitMidpoint);
+  const std::vector<std::string> names = IntegratorNames();
+  ASSERT_EQ(names.size(), 3u);
+  for (const std::string& name : names) EXPECT_EQ(IntegratorName(*ParseIntegrator(name)), name);
+}
+
+// cruise.yaml's fish (tu_25cm.yaml) in its water (taylor, fins on and held at 0).
+FishModel CruiseFish() {
+  auto def = config::LoadFishFile(std::string(FISH_SOURCE_DIR) + "/config/fish/tu_25cm.yaml");
+  EXPECT_TRUE(def.ok()) << (def.ok() ? "" : def.error().message);
+  auto m = BuildModel(def.value());
+  EXPECT_TRUE(m.ok()) << (m.ok() ? "" : m.error().message);
+  return m.value();
+}
+
+StepParams CruiseParams(Integrator integrator, double dt) {
+  StepParams p;
+  p.dt = dt;
+  p.integrator = integrator;
+  p.water.model = WaterModel::kTaylor;
+  p.water.viscosity = 0;
+  p.water.density = 1000;
+  p.water.added_mass_beta = 1;
+  p.water.taylor.crossflow_drag = 1.2;
+  p.water.taylor.friction_factor = 2;
+  p.fins.enabled = true;
+  p.fins.coefficient = 940;
+  return p;
+}
+
+// Where a short cruise ends: the centre of mass and every node at `seconds`.
+struct SwimEnd {
+  FishState state;
+  Vec3 com = Vec3::Zero();
+  std::string failure;
+};
+
+SwimEnd Swim(const FishModel& m, const StepParams& p, double seconds) {
+  SineDrive d;
+  d.frequency_hz = 2.0;
+  d.depth = 0.95;
+  d.phase_lag_rad = 50.0 * M_PI / 180.0;
+  d.ramp_s = 0.5;
+  d.front_depth = 0.3;
+  Workspace ws(m);
+  SwimEnd end{RestState(m), Vec3::Zero(), ""};
+  const long steps = std::lround(seconds / p.dt);
+  for (long k = 0; k < steps; ++k) {
+    const StepStatus st = Step(m, p, SineDriveCommand(d, end.state.time), end.state, ws);
+    if (!st.ok()) {
+      end.failure = st.Describe(m);
+      break;
+    }
+  }
+  end.com = CenterOfMass(m, end.state);
+  return end;
+}
+
+// 2 s of a 2 Hz cruise from rest (0.67 BL swum): the implicit midpoint at dt 2 ms ends with its
+// centre of mass within 0.2 % of the distance swum and every node within 0.5 % of the body
+// length of Tu's scheme at 62.5 us (measured: 0.04 % and 0.09 %; Tu's scheme at 0.5 ms: 0.01 %).
+TEST(ImplicitMidpoint, TwoMillisecondCruiseMatchesTheSmallStepReference) {
+  const FishModel m = CruiseFish();
+  const double seconds = 2.0;
+  const SwimEnd ref = Swim(m, CruiseParams(Integrator::kSemiImplicit, 0.0000625), seconds);
+  ASSERT_TRUE(ref.failure.empty()) << ref.failure;
+  const Vec3 start = CenterOfMass(m, RestState(m));
+  const double distance = (ref.com - start).norm();
+  for (double dt : {0.0005, 0.001, 0.002, 0.004}) {
+    for (Integrator integrator : {Integrator::kSemiImplicit, Integrator::kImplicitMidpoint}) {
+      if (integrator == Integrator::kSemiImplicit && dt > 0.0005) continue;
+      const SwimEnd end = Swim(m, CruiseParams(integrator, dt), seconds);
+      const double com_error = (end.com - ref.com).norm() / distance;
+      const double node_error =
+          (end.state.positions - ref.state.positions).rowwise().norm().maxCoeff() / m.body_length;
+      std::printf(
+          "%s dt %.4g: distance %.5g BL, centre-of-mass error %.3g of it, worst node %.3g BL %s\n",
+          IntegratorName(integrator), dt, distance / m.body_length, com_error, node_error,
+          end.failure.c_str());
+      if (integrator == Integrator::kImplicitMidpoint && dt == 0.002) {
+        ASSERT_TRUE(end.failure.empty()) << end.failure;
+        EXPECT_LT(com_error, 0.002);
+        EXPECT_LT(node_error, 0.005);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace fish::sim
