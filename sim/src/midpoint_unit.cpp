@@ -16,7 +16,7 @@ namespace fish::sim {
 // reduced mass, so that a unit's negative block is at most kFloor m_red / (4 dt). kFloor = 1/4 by
 // measurement (implicit_midpoint_test, energy_test's NoSelfExcitation): at 1 and 0.35 perturbed
 // passive fish tear at dt 4 ms, at 0.3-0.2 none does, at 0.1 the cruise's error at 4 ms grows
-// from 0.08 % to 1.3 % of the distance swum; at dt <= 2 ms the shipped swims never reach it.
+// from 0.08 % to 1.3 % of the distance swum; at dt <= 2 ms it does not change that cruise.
 // The dashpot: f_i = gamma (p . rdot_mid) p at the midpoint, rdot_mid = (rdot + rdot') / 2, with
 // p the direction of the predicted midpoint r + (dt / 2) rdot (the midpoint's r to O(dt^2)); the
 // block is (gamma / 2) p p^T on rdot + rdot'.

@@ -32,7 +32,8 @@ enum class Integrator {
   kSymplectic,
   /// The implicit midpoint rule, second order in the units (docs/model.md section f): x' = x +
   /// dt (v + v') / 2 and (M + A)(v' - v) = dt F, the units' force at t + dt/2 linearised in v'
-  /// with its full 3 x 3 Jacobian (one Newton step; midpoint_unit.h), the water's forces at t;
+  /// with its full 3 x 3 Jacobian (one Newton step; midpoint_unit.h), the water's forces, the
+  /// added mass and the command at t (so first order overall: docs/results.md);
   /// one symmetric solve banded in 3 x 3 blocks (BlockBandLdlt).
   kImplicitMidpoint,
 };
