@@ -33,8 +33,8 @@ FishModel ShippedModel(const std::string& name) {
   return m.value();
 }
 
-// The water of the shipped scenarios: lighthill_cruise.yaml's (lighthill, mu 0.02) or
-// tu_cruise.yaml's.
+// The water of the shipped scenarios: cruise.yaml's (taylor), lighthill_cruise.yaml's
+// (lighthill, mu 0.02) or tu_cruise.yaml's.
 StepParams ShippedParams(WaterModel model, Integrator integrator, double dt) {
   StepParams p;
   p.dt = dt;
@@ -45,7 +45,8 @@ StepParams ShippedParams(WaterModel model, Integrator integrator, double dt) {
     p.water.viscosity = 0;
     p.water.density = 1000;
     p.water.added_mass_beta = 1;
-    p.water.taylor.friction_factor = 3;
+    p.water.taylor.friction_law = SkinFrictionLaw::kTurbulent;
+    p.water.taylor.friction_factor = 2;
     p.fins.coefficient = 940;
   }
   return p;

@@ -47,7 +47,7 @@ std::string StepStatus::Describe(const FishModel& model) const {
       break;
     }
     case FailureKind::kNotPositiveDefinite:
-      os << "the semi-implicit system matrix is not positive definite at node " << node
+      os << "the step's system matrix is not positive definite at node " << node
          << " (reduce dt)";
       break;
   }

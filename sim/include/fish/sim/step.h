@@ -74,7 +74,7 @@ enum class FailureKind {
   kNonFinite,            ///< A node position or velocity became NaN or infinite.
   kOverStretched,        ///< A unit's length exceeded max_ratio x its natural length.
   kOverCompressed,       ///< A unit's length fell below min_ratio x its natural length.
-  kNotPositiveDefinite,  ///< The semi-implicit system matrix lost positive definiteness.
+  kNotPositiveDefinite,  ///< The step's system matrix lost positive definiteness.
   /// The body turned inside out: a station's centroid crossed to the other side of a
   /// neighbouring ring's plane (BackboneStation::rest_height_ahead). No unit need change its
   /// length for that (the tail fin can swing through its last ring like a hinge), so the
