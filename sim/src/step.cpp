@@ -157,6 +157,10 @@ StepStatus CheckCandidate(const FishModel& model, const StretchLimits& limits,
 
 }  // namespace
 
+// Every integrator, in the order IntegratorNames lists them.
+constexpr Integrator kIntegrators[] = {Integrator::kSemiImplicit, Integrator::kSymplectic,
+                                       Integrator::kImplicitMidpoint};
+
 const char* IntegratorName(Integrator integrator) {
   switch (integrator) {
     case Integrator::kSemiImplicit:
@@ -170,13 +174,13 @@ const char* IntegratorName(Integrator integrator) {
 }
 
 std::vector<std::string> IntegratorNames() {
-  return {IntegratorName(Integrator::kSemiImplicit), IntegratorName(Integrator::kSymplectic),
-          IntegratorName(Integrator::kImplicitMidpoint)};
+  std::vector<std::string> names;
+  for (Integrator i : kIntegrators) names.emplace_back(IntegratorName(i));
+  return names;
 }
 
 std::optional<Integrator> ParseIntegrator(std::string_view name) {
-  for (Integrator i :
-       {Integrator::kSemiImplicit, Integrator::kSymplectic, Integrator::kImplicitMidpoint})
+  for (Integrator i : kIntegrators)
     if (name == IntegratorName(i)) return i;
   return std::nullopt;
 }
