@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -288,6 +290,22 @@ TEST_F(ManyFish, OverridesReachSwimmersAndSchool) {
   EXPECT_EQ(Error("school: {count: 5, size: [300, 60, 300]}\n", "output: {every: 10}\n",
                   {"school.count=1e9"}),
             "--set school.count=1e9: school.count must be in [1, 100000] (got 1e9)");
+}
+
+TEST(Scenarios, SavedSwimMapKeepsWhichPointsHaveALagOfTheirOwn) {
+  auto a = LoadScenarioFile(kRoot + "/config/scenarios/cruise.yaml");
+  ASSERT_TRUE(a.ok()) << a.error().message;
+  ScenarioDef sc = a.value();
+  for (auto& p : sc.controller.swim_map) p.phase_lag_deg = 30.0;
+  sc.controller.swim_map[0].phase_lag_deg = std::numeric_limits<double>::quiet_NaN();
+  const std::string path = ::testing::TempDir() + "/scenario_lag_roundtrip.yaml";
+  std::ofstream(path) << ScenarioToYaml(sc);
+  auto b = LoadScenarioFile(path);
+  ASSERT_TRUE(b.ok()) << b.error().message;
+  const auto& map = b.value().controller.swim_map;
+  ASSERT_EQ(map.size(), sc.controller.swim_map.size());
+  EXPECT_TRUE(std::isnan(map[0].phase_lag_deg));  // the shared lag, as before
+  for (size_t k = 1; k < map.size(); ++k) EXPECT_EQ(map[k].phase_lag_deg, 30.0) << k;
 }
 
 TEST_F(ManyFish, SaveThenLoadKeepsSwimmersSchoolAndTrajectory) {

@@ -215,8 +215,8 @@ TEST(MotorController, TurnRampEasesTheBendInOverItsTime) {
       if (t < 1.0 + 0.5 * dt) continue;
       const double since = t - 1.0;
       const double expected = ramp > 0 ? 0.8 * std::min(1.0, since / ramp) : 0.8;
-      if (since > 0.01)  // past the first steps, which the slew limit still shapes
-        EXPECT_NEAR(cmd.at(0, Side::kLeft), expected, 1e-9) << "ramp " << ramp << " at " << t;
+      if (since <= 0.01) continue;  // the first steps, which the slew limit still shapes
+      EXPECT_NEAR(cmd.at(0, Side::kLeft), expected, 1e-9) << "ramp " << ramp << " at " << t;
     }
   }
 }
@@ -263,6 +263,40 @@ TEST(MotorController, SwimMapInterpolatesLinearly) {
   EXPECT_DOUBLE_EQ(c.SwimDrive(0.25).depth, 0.4);
   EXPECT_DOUBLE_EQ(c.SwimDrive(0.75).frequency_hz, 2.25);
   EXPECT_DOUBLE_EQ(c.SwimDrive(1.0).depth, 1.0);
+}
+
+TEST(MotorController, SwimMapLagIsInterpolatedAndDefaultsToTheSharedLag) {
+  ControllerParams p;
+  p.phase_lag_deg = 50.0;
+  // Point 0 has no lag of its own (NaN): it stands for the shared 50 degrees.
+  p.swim_map = {{0.0, 1.0, 0.0}, {0.5, 2.0, 0.8, 20.0}, {1.0, 2.5, 1.0, 40.0}};
+  MotorController c(p, {});
+  EXPECT_DOUBLE_EQ(c.SwimDrive(0.0).phase_lag_deg, 50.0);
+  EXPECT_DOUBLE_EQ(c.SwimDrive(0.25).phase_lag_deg, 35.0);
+  EXPECT_DOUBLE_EQ(c.SwimDrive(0.75).phase_lag_deg, 30.0);
+  EXPECT_DOUBLE_EQ(c.SwimDrive(1.0).phase_lag_deg, 40.0);
+}
+
+TEST(MotorController, SwimWaveLagsTheBackSegmentByTheSwimMapsLag) {
+  // A swim at command 0.75 of a map whose lag there is 30 degrees: the back segment's left
+  // activation is the middle one's delayed by 30 degrees of the drive's phase, whatever the
+  // shared lag (used by turns only).
+  ControllerParams p;
+  p.phase_lag_deg = 100.0;
+  p.slew_per_s = 1e9;
+  p.heading_gain_per_deg = 0.0;
+  p.swim_map = {{0.0, 1.0, 0.0, 0.0}, {0.5, 2.0, 1.0, 20.0}, {1.0, 2.0, 1.0, 40.0}};
+  MotorController c(p, {{0.0, Action::kSwim, 0.75}});
+  const double dt = 1e-3;
+  for (int i = 0; i < 300; ++i) {
+    const double phase =
+        2.0 * std::numbers::pi * 2.0 * i * dt;  // the drive's phase before the step
+    const MuscleCommand cmd = c.Update(i * dt, dt, 0.0, 0.0);
+    EXPECT_NEAR(cmd.at(1, Side::kLeft), 0.5 * (1 + std::sin(phase)), 1e-12) << i;
+    EXPECT_NEAR(cmd.at(2, Side::kLeft), 0.5 * (1 + std::sin(phase - 30.0 * std::numbers::pi / 180)),
+                1e-12)
+        << i;
+  }
 }
 
 TEST(Gait, KnownSinusoidGivesItsFrequencyAndAmplitude) {

@@ -435,6 +435,13 @@ INSTANTIATE_TEST_SUITE_P(
                 "fins.enabled"},
         BadCase{"FinCoefficientNegative", ReplaceLine(4, "controller: {}\nfins: {coefficient: -1}"),
                 5, "fins.coefficient (mass / (length^2 s)) must be in [0"},
+        BadCase{"SwimMapPointOfFiveEntries",
+                ReplaceLine(4, "controller: {swim_map: [[0, 1, 0, 40, 1], [1, 2, 1]]}"), 4,
+                "controller.swim_map[0] must be [speed, frequency_hz, depth] or [speed, "
+                "frequency_hz, depth, phase_lag_deg] (got 5 entries)"},
+        BadCase{"SwimMapLagOutOfRange",
+                ReplaceLine(4, "controller: {swim_map: [[0, 1, 0], [1, 2, 1, 400]]}"), 4,
+                "controller.swim_map[1] phase_lag_deg must be in [-360, 360]"},
         BadCase{"SwimMapNotCovering",
                 ReplaceLine(4, "controller: {swim_map: [[0, 1, 0], [0.5, 2, 1]]}"), 4,
                 "from speed 0 to speed 1"},

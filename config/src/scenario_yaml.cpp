@@ -1,3 +1,4 @@
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -161,11 +162,19 @@ sim::ControllerParams ParseController(const Doc& doc, const YAML::Node& node) {
     c.swim_map.clear();
     for (size_t k = 0; k < v.size(); ++k) {
       const std::string what = "controller.swim_map[" + std::to_string(k) + "]";
-      RequireSequence(doc, v[k], what + " ([speed, frequency_hz, depth])", 3);
+      // Three entries, or four: the point's own phase lag.
+      RequireSequence(doc, v[k], what);
+      if (v[k].size() != 3 && v[k].size() != 4)
+        doc.Fail(v[k], what +
+                           " must be [speed, frequency_hz, depth] or [speed, frequency_hz, "
+                           "depth, phase_lag_deg] (got " +
+                           std::to_string(v[k].size()) + " entries)");
       sim::SwimMapPoint p;
       p.speed = ReadNumber(doc, v[k][0], what + " speed", 0, 1);
       p.frequency_hz = ReadNumber(doc, v[k][1], what + " frequency_hz", 0, 1e3, true);
       p.depth = ReadNumber(doc, v[k][2], what + " depth", 0, 1);
+      if (v[k].size() == 4)
+        p.phase_lag_deg = ReadNumber(doc, v[k][3], what + " phase_lag_deg", -360, 360);
       if (k > 0 && !(p.speed > c.swim_map.back().speed))
         doc.Fail(v[k][0], what + " speed must be larger than the previous point's");
       c.swim_map.push_back(p);
@@ -489,9 +498,12 @@ std::string ScenarioToYaml(const ScenarioDef& sc) {
   const sim::ControllerParams& c = sc.controller;
   out << YAML::Key << "controller" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "swim_map" << YAML::Value << YAML::BeginSeq;
-  for (const sim::SwimMapPoint& p : c.swim_map)
+  for (const sim::SwimMapPoint& p : c.swim_map) {
     out << YAML::Flow << YAML::BeginSeq << internal::Num(p.speed) << internal::Num(p.frequency_hz)
-        << internal::Num(p.depth) << YAML::EndSeq;
+        << internal::Num(p.depth);
+    if (!std::isnan(p.phase_lag_deg)) out << internal::Num(p.phase_lag_deg);  // its own lag
+    out << YAML::EndSeq;
+  }
   out << YAML::EndSeq;
   out << YAML::Key << "phase_lag_deg" << YAML::Value << internal::Num(c.phase_lag_deg);
   out << YAML::Key << "slew_per_s" << YAML::Value << internal::Num(c.slew_per_s);

@@ -65,15 +65,22 @@ MotorController::MotorController(ControllerParams params, std::vector<ScheduleEn
 
 SwimMapPoint MotorController::SwimDrive(double speed) const {
   const auto& map = params_.swim_map;
-  if (speed <= map.front().speed) return map.front();
+  // A point without a lag of its own (NaN) has the shared one.
+  auto own = [this](SwimMapPoint p) {
+    if (std::isnan(p.phase_lag_deg)) p.phase_lag_deg = params_.phase_lag_deg;
+    return p;
+  };
+  if (speed <= map.front().speed) return own(map.front());
   for (size_t k = 1; k < map.size(); ++k) {
     if (speed <= map[k].speed) {
-      const double u = (speed - map[k - 1].speed) / (map[k].speed - map[k - 1].speed);
-      return {speed, map[k - 1].frequency_hz + u * (map[k].frequency_hz - map[k - 1].frequency_hz),
-              map[k - 1].depth + u * (map[k].depth - map[k - 1].depth)};
+      const SwimMapPoint a = own(map[k - 1]), b = own(map[k]);
+      const double u = (speed - a.speed) / (b.speed - a.speed);
+      auto lerp = [u](double x, double y) { return x + u * (y - x); };
+      return {speed, lerp(a.frequency_hz, b.frequency_hz), lerp(a.depth, b.depth),
+              lerp(a.phase_lag_deg, b.phase_lag_deg)};
     }
   }
-  return map.back();
+  return own(map.back());
 }
 
 double MotorController::SpeedTargetAt(double speed) const {
@@ -206,7 +213,7 @@ MuscleCommand MotorController::Update(double t, double dt, double yaw_rad, doubl
     case Action::kSwim: {
       const SwimMapPoint drive = SwimDrive(DriveCommand());
       Oscillate(target, 1, drive.depth, s_.phase);
-      Oscillate(target, 2, drive.depth, s_.phase - lag);
+      Oscillate(target, 2, drive.depth, s_.phase - drive.phase_lag_deg * kDegToRad);
       // Heading hold: bend the front segment toward the heading it should have.
       const double error_deg = (s_.heading_ref - s_.filtered_yaw) / kDegToRad;
       Bend(target, 0,

@@ -144,9 +144,8 @@ struct Viewer {
     fish::config::ScenarioDef s = sim->scenario();
     s.controller = sim->controller().params();
     // The text first, so a scenario that cannot be saved over its base leaves no file.
-    auto text = save_over.empty()
-                    ? fish::sim::Result<std::string>(fish::config::ScenarioToYaml(s))
-                    : fish::config::ScenarioToYamlOverBase(s, save_over, save_path);
+    auto text = save_over.empty() ? fish::sim::Result<std::string>(fish::config::ScenarioToYaml(s))
+                                  : fish::config::ScenarioToYamlOverBase(s, save_over, save_path);
     if (!text.ok()) {
       v.message = text.error().message;
       save_failed = true;
@@ -236,6 +235,9 @@ struct Viewer {
         edit(label, &p.swim_map[i].frequency_hz, 0.1, 10, "%.2f");
         std::snprintf(label, sizeof label, "swim map, speed %.2f: depth", p.swim_map[i].speed);
         edit(label, &p.swim_map[i].depth, 0, 1, "%.2f");
+        if (std::isnan(p.swim_map[i].phase_lag_deg)) continue;  // the shared lag above
+        std::snprintf(label, sizeof label, "swim map, speed %.2f: lag, deg", p.swim_map[i].speed);
+        edit(label, &p.swim_map[i].phase_lag_deg, -180, 180, "%.0f");
       }
       if (changed) sim->controller().SetParams(p);
       char save_label[300];

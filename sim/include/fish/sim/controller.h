@@ -6,6 +6,7 @@
 /// (the swim phase, the current activations, the action in progress).
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -50,6 +51,9 @@ struct SwimMapPoint {
   double speed = 0.0;         ///< Speed command in [0, 1].
   double frequency_hz = 1.0;  ///< Drive (tail-beat) frequency, Hz; > 0.
   double depth = 0.0;         ///< Peak activation of the swim segments, [0, 1].
+  /// Lag of the back segment behind the middle one at this command, degrees; NaN (the default)
+  /// stands for ControllerParams::phase_lag_deg. Interpolated like the others.
+  double phase_lag_deg = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// One point of the speed hold's map: a speed command and the steady speed it should give.
@@ -94,7 +98,9 @@ struct ControllerParams {
   /// Speed command -> (frequency, depth), linearly interpolated; speeds strictly increasing,
   /// covering [0, 1].
   std::vector<SwimMapPoint> swim_map{{0.0, 1.2, 0.0}, {1.0, 2.0, 1.0}};
-  double phase_lag_deg = 90.0;  ///< Lag of the back segment behind the middle one, degrees.
+  /// Lag of the back segment behind the middle one, degrees: of the turn wave, and of the swim
+  /// wave where the swim map's points give no lag of their own.
+  double phase_lag_deg = 90.0;
   /// Largest change of any activation per second, 1/s (> 0): keeps every rest length continuous
   /// through action changes.
   double slew_per_s = 20.0;
@@ -248,7 +254,8 @@ class MotorController {
   const ControllerState& state() const { return s_; }
   /// Continues from a saved state (of a controller with the same parameters and schedule).
   void Restore(ControllerState state) { s_ = std::move(state); }
-  /// The drive the swim map gives a speed command: (frequency Hz, depth).
+  /// The drive the swim map gives a speed command: frequency Hz, depth and phase lag in degrees
+  /// (a point's own, or the shared phase_lag_deg where it has none), each linearly interpolated.
   SwimMapPoint SwimDrive(double speed) const;
   /// The steady speed a command stands for (speed_targets, linear), body lengths / s; 0 when
   /// there are no targets.
