@@ -24,6 +24,8 @@ nlohmann::ordered_json Turns(const Swimmer& s, const FishFigures& f) {
   for (size_t k = 0; k < records.size(); ++k) {
     const sim::TurnRecord& r = records[k];
     const double end = r.ended ? r.end_s : now;
+    // Steps x dt, as every time is (end - start would carry their round-off).
+    const double duration = static_cast<double>(std::llround((end - r.start_s) / s.dt())) * s.dt();
     const bool metered = k < f.turn_speeds.size();
     const TurnSpeedMeter speed = metered ? f.turn_speeds[k] : TurnSpeedMeter();
     const double L = s.model().body_length;
@@ -31,7 +33,7 @@ nlohmann::ordered_json Turns(const Swimmer& s, const FishFigures& f) {
                      {"achieved_deg", r.achieved_deg},
                      {"settled_deg", r.settled_deg},
                      {"start_s", r.start_s},
-                     {"duration_s", end - r.start_s},
+                     {"duration_s", duration},
                      {"tail_beats", k < f.turn_tail_beats.size() ? f.turn_tail_beats[k] : 0.0},
                      {"speed_before_bl_per_s", OrNull(metered, speed.before() / L)},
                      {"speed_ratio_max", OrNull(speed.measured(), speed.max_ratio())},

@@ -79,7 +79,8 @@ class Swimmer {
   const sim::FishModel& model() const { return *model_; }  ///< The body.
   /// The shared body.
   const std::shared_ptr<const sim::FishModel>& shared_model() const { return model_; }
-  const sim::FishState& state() const { return state_; }                  ///< Its state now.
+  const sim::FishState& state() const { return state_; }  ///< Its state now.
+  double dt() const { return dt_; }                       ///< The world's step it was made for, s.
   sim::MotorController& controller() { return controller_; }              ///< Its controller.
   const sim::MotorController& controller() const { return controller_; }  ///< Its controller.
   /// The action of the last step (glide before the first).
