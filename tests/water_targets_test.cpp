@@ -238,11 +238,12 @@ TEST(TaylorWater, WithoutItsFinRaysTheCStartFoldsTheTailFinThroughItsRingAndIsRe
   EXPECT_LT(st.status.time, 0.7) << "within the stroke";
 }
 
-TEST(TaylorWater, SteadyCruiseHasTheStrideStrouhalAmplitudeAndFroudeEfficiencyOfARealFish) {
+TEST(TaylorWater, SteadySwimsHaveTheStrideStrouhalAmplitudeSlipAndFroudeEfficiencyOfARealFish) {
   // Real fish (docs/water.md, Targets): stride 0.5-0.8 BL per beat, Strouhal 0.2-0.4 from the
   // tail tip's world-frame excursion, excursion 0.1-0.3 BL, slip 0.6-0.85, Froude efficiency
-  // 0.6-0.9; at a detected steady state; at the cruise command and the sprint's.
-  for (const char* name : {"cruise.yaml", "sprint.yaml"}) {
+  // 0.6-0.9; at a detected steady state; at every shipped swim command: the cruise's (0.6), the
+  // glide's cruise (0.45) and the sprint's (1).
+  for (const char* name : {"cruise.yaml", "glide.yaml", "sprint.yaml"}) {
     fish::world::RunOptions opt;
     opt.out_dir = (std::filesystem::path(::testing::TempDir()) /
                    ("water_targets_" + std::to_string(getpid()) + "_" + name))

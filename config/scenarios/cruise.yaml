@@ -22,16 +22,19 @@ water:
   current: [0, 0, 0]
 controller:
   phase_lag_deg: 50
-  # Speed command -> [command, tail-beat Hz, depth]: 1 Hz at 0.3, 2 Hz at 0.6 (cruise), 4 Hz at
-  # 1 (sprint.yaml) with less depth, so that the stride stays 0.67-0.77 BL per beat.
-  swim_map: [[0, 0.8, 0], [0.3, 1.0, 1], [0.6, 2.0, 0.95], [1, 4.0, 0.6]]
+  # Speed command -> [command, tail-beat Hz, depth, own phase lag in degrees (optional: else
+  # phase_lag_deg)]: 1 Hz at 0.3, 2 Hz at 0.6 (cruise), 4 Hz at 1 (sprint.yaml) with less depth,
+  # so that the stride stays 0.7-0.78 BL per beat. The slow beats lag 20 degrees, not 50: a
+  # slip of 0.61 instead of 0.60 at command 0.45 (glide.yaml), 0.59 instead of 0.57 at 0.3
+  # (docs/water.md, Calibration).
+  swim_map: [[0, 0.8, 0, 20], [0.3, 1.0, 1, 20], [0.6, 2.0, 0.95], [1, 4.0, 0.6]]
   # Speed hold (docs/water.md, Start): the fish beats harder while it is slower than its
   # command's steady speed, as an accelerating fish does, and reaches 90 % of its cruise in
   # 1.1 s (5.1 s open loop). The targets are the open-loop steady speeds of this swim map
   # (fishsim gait-table config/scenarios/cruise.yaml --set controller.speed_hold_gain=0).
   speed_hold_gain: 0.5      # command per BL/s of speed error
   speed_hold_filter_s: 0.25
-  speed_targets: [[0, 0], [0.1, 0.158], [0.2, 0.385], [0.3, 0.672], [0.45, 1.080], [0.6, 1.546], [0.8, 2.322], [1, 2.986]]
+  speed_targets: [[0, 0], [0.1, 0.173], [0.2, 0.424], [0.3, 0.738], [0.45, 1.146], [0.6, 1.546], [0.8, 2.322], [1, 2.986]]
   # Routine turns (turn_left.yaml): the turn wave beats at 3 Hz, the front and middle segments
   # held bent, the tail biased fully to the turn side with a swing of 0.7, its depth eased in
   # over 0.25 s (half a beat), so that a turn is not a sprint (docs/water.md, Calibration).
