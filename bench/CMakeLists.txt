@@ -1,12 +1,13 @@
 # Benchmarks (off by default; the release preset turns them on). Google Benchmark.
 find_package(benchmark REQUIRED)
 
-add_executable(fishsim_bench step_bench.cpp)
+add_executable(fishsim_bench step_bench.cpp dense_tu_peer.cpp)
 target_link_libraries(fishsim_bench PRIVATE fish::sim benchmark::benchmark fish_warnings)
 
-# The step is measured against itself in the same run, as ratios (tools/bench.sh): Tu's
-# semi-implicit step against symplectic Euler, the lighthill step against the tu step
-# (docs/results.md, Speed). No external peer implementation is built.
+# The step is measured in the same run, as ratios (tools/bench.sh): Tu's semi-implicit step
+# against symplectic Euler and against the straightforward peer (dense_tu_peer.h: Tu's scheme
+# written the plain way on the same body), the lighthill step against the tu step
+# (docs/results.md, Speed).
 
 # Display: tessellation and headless frames (render/README.md, docs/display.md).
 add_executable(fishsim_render_bench render_bench.cpp)

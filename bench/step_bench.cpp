@@ -3,9 +3,11 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
-#include <chrono>
+#include <cmath>
 #include <vector>
 
+#include "alternating.h"
+#include "dense_tu_peer.h"
 #include "fish/sim/default_fish.h"
 #include "fish/sim/sine_drive.h"
 #include "fish/sim/step.h"
@@ -72,43 +74,46 @@ void BM_Step(benchmark::State& bench, Integrator integrator, WaterModel water,
 }
 
 // The lighthill step's cost over the tu step's (issue 6: at most 2x), both semi-implicit, in
-// alternating blocks of kBlock steps of each, so that both see the same machine load; the
+// alternating blocks of 2000 steps of each, so that both see the same machine load; the
 // counters are the median over the blocks of the ratio and of each step's time (ns).
 void BM_LighthillOverTu(benchmark::State& bench) {
-  constexpr int kBlock = 2000, kPairs = 151;
   Swimmer tu(Integrator::kSemiImplicit, WaterModel::kTu);
   Swimmer lighthill(Integrator::kSemiImplicit, WaterModel::kLighthill);
-  std::vector<double> ratio, tu_ns, lighthill_ns;
-  auto block = [&](Swimmer& fish) {
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int k = 0; k < kBlock; ++k)
-      if (!fish.Advance()) bench.SkipWithError("a step failed");
-    return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() /
-           kBlock;
-  };
-  for (auto _ : bench) {
-    for (int p = 0; p < kPairs; ++p) {
-      // Alternate which goes first, so neither always follows the other.
-      double a, b;
-      if (p % 2 == 0) {
-        a = block(tu);
-        b = block(lighthill);
-      } else {
-        b = block(lighthill);
-        a = block(tu);
-      }
-      tu_ns.push_back(a);
-      lighthill_ns.push_back(b);
-      ratio.push_back(b / a);
-    }
-  }
-  auto median = [](std::vector<double> v) {
-    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-    return v[v.size() / 2];
-  };
-  bench.counters["ratio"] = median(ratio);
-  bench.counters["tu_ns"] = median(tu_ns);
-  bench.counters["lighthill_ns"] = median(lighthill_ns);
+  bool failed = false;
+  fish::bench::PairedTimes t;
+  for (auto _ : bench)
+    t = fish::bench::TimeAlternating(
+        2000, 151, [&] { failed |= !tu.Advance(); }, [&] { failed |= !lighthill.Advance(); });
+  if (failed) bench.SkipWithError("a step failed");
+  bench.counters["ratio"] = t.ratio;
+  bench.counters["tu_ns"] = t.a_ns;
+  bench.counters["lighthill_ns"] = t.b_ns;
+}
+
+// fishsim's Tu step (semi-implicit, Tu's water, muscles on) against the straightforward peer's
+// (bench/dense_tu_peer.h: dense LDL^T, per-node drag) on the same body at the same dt (0.01 s,
+// the built-in swim's), in 151 alternating pairs of 2000-step blocks: the counters are the
+// median of the peer's time over fishsim's (issue 12's target: at least 3) and each one's ns
+// per step. The peer restarts from rest every kRestartSteps steps, as fishsim's swimmer does.
+void BM_PeerOverFishsim(benchmark::State& bench) {
+  Swimmer fishsim(Integrator::kSemiImplicit, WaterModel::kTu);
+  const fish::bench::DenseTuPeer rest(fishsim.model, fishsim.params.dt);
+  fish::bench::DenseTuPeer peer = rest;
+  int peer_steps = 0;
+  bool failed = false;
+  fish::bench::PairedTimes t;
+  for (auto _ : bench)
+    t = fish::bench::TimeAlternating(
+        2000, 151, [&] { failed |= !fishsim.Advance(); },
+        [&] {
+          if (++peer_steps == kRestartSteps) peer = rest, peer_steps = 0;
+          peer.Step();
+          benchmark::DoNotOptimize(peer);
+        });
+  if (failed || !std::isfinite(peer.nose_x())) bench.SkipWithError("a step failed");
+  bench.counters["ratio"] = t.ratio;
+  bench.counters["fishsim_ns"] = t.a_ns;
+  bench.counters["peer_ns"] = t.b_ns;
 }
 
 // Stage costs, on the same swimming state, to see where a step's time goes.
@@ -167,6 +172,7 @@ BENCHMARK_CAPTURE(BM_Step, symplectic_lighthill, Integrator::kSymplectic, WaterM
 BENCHMARK_CAPTURE(BM_Step, semi_implicit_lighthill_block_band, Integrator::kSemiImplicit,
                   WaterModel::kLighthill, AddedMassSolver::kBlockBand);
 BENCHMARK(BM_LighthillOverTu)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PeerOverFishsim)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

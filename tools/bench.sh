@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Measures fishsim's step (bench/step_bench.cpp, Google Benchmark), Release, pinned to one core:
-# Tu's semi-implicit step and symplectic Euler on the same swimming fish, and the lighthill step
-# against the tu step, run in the same rounds so that both sides of every ratio see the same load
+# Tu's semi-implicit step and symplectic Euler on the same swimming fish, the lighthill step
+# against the tu step, and the straightforward peer (bench/dense_tu_peer.h) against the tu step,
+# run in the same rounds so that both sides of every ratio see the same load
 # (the machine is shared and noisy; compare ratios from one run). fishsim's figure in a round is
 # the median of 3 repetitions; prints the median steps/s of each and the ratios' medians.
 # Usage: tools/bench.sh [ROUNDS]   (default 5)
@@ -27,6 +28,8 @@ for r in $(seq "$rounds"); do
   awk '{printf "%.0f\n", 1e9/$1}' "$tmp/sym.txt.tmp" >> "$tmp/sym.txt"
   $bench --benchmark_filter=BM_LighthillOverTu --benchmark_format=csv 2>/dev/null |
     awk -F, 'NR==1{for(i=1;i<=NF;i++) if($i=="\"ratio\"") c=i} /^"BM_LighthillOverTu/{print $c}' >> "$tmp/lighthill.txt"
+  $bench --benchmark_filter=BM_PeerOverFishsim --benchmark_format=csv 2>/dev/null |
+    awk -F, 'NR==1{for(i=1;i<=NF;i++) if($i=="\"ratio\"") c=i} /^"BM_PeerOverFishsim/{print $c}' >> "$tmp/peer.txt"
 done
 median() { sort -g "$1" | awk '{a[NR]=$1} END{ if (NR%2) print a[(NR+1)/2]; else print (a[NR/2]+a[NR/2+1])/2 }'; }
 semi=$(median "$tmp/semi.txt"); sym=$(median "$tmp/sym.txt")
@@ -38,3 +41,4 @@ paste "$tmp/semi.txt" "$tmp/sym.txt" | awk '{printf "%.4f\n", $2/$1}' > "$tmp/r_
 sort_join() { sort -n "$1" | awk '{printf "%s%.2f", (NR>1?" ":""), $1} END{print ""}'; }
 echo "semi-implicit step cost / symplectic step cost: median $(median "$tmp/r_sym.txt")x  (rounds: $(sort_join "$tmp/r_sym.txt"))"
 echo "lighthill step / tu step (BM_LighthillOverTu): median $(median "$tmp/lighthill.txt")x  (rounds: $(sort_join "$tmp/lighthill.txt"))"
+echo "peer's dense Tu step / fishsim's Tu step (BM_PeerOverFishsim, bench/dense_tu_peer.h): median $(median "$tmp/peer.txt")x  (rounds: $(sort_join "$tmp/peer.txt"))"
