@@ -9,6 +9,10 @@ target_link_libraries(fishsim_bench PRIVATE fish::sim benchmark::benchmark fish_
 # written the plain way on the same body), the lighthill step against the tu step
 # (docs/results.md, Speed).
 
+# The same body as a MuJoCo model, for tools/bench_mujoco.sh (MuJoCo itself is not linked).
+add_executable(fishsim_mjcf mjcf_fish.cpp)
+target_link_libraries(fishsim_mjcf PRIVATE fish::sim fish_warnings)
+
 # Display: tessellation and headless frames (render/README.md, docs/display.md).
 add_executable(fishsim_render_bench render_bench.cpp)
 target_link_libraries(fishsim_render_bench PRIVATE fish::render_gl benchmark::benchmark fish_warnings)
