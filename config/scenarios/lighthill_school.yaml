@@ -1,12 +1,14 @@
 # A school under Lighthill's reactive water (issue 10): 100 fish of tu_lighthill.yaml cruising at
-# speed 0.6 (1.86 Hz) for 10 s, each holding its own initial heading. Their centres of mass are
+# speed 0.6 (1.86 Hz) for 5 s, each holding its own initial heading. Their centres of mass are
 # laid out at random (seed 1) in a box of about 10 x 2 x 10 body lengths (the body is 26 length
 # units long) so that no two fish overlap; headings spread +-20 degrees about +x and each fish's
 # speed command by +-0.1. The fish do not interact through the water (or in any other way): each
 # is an independent body in one world. Same water, fins, controller and swim as lighthill_cruise.yaml, at
-# dt 0.5 ms (lighthill_cruise.yaml's note: 0.5 ms runs) and every 20th step written.
+# dt 0.5 ms (lighthill_cruise.yaml's note: 0.5 ms runs) and every 20th step written. 5 s, as
+# school.yaml: its golden runs three times in the tests, under the sanitizers too (10 s until
+# 2026-12-18: 800 s of the sanitizer suites' item time).
 fish: ../fish/tu_lighthill.yaml
-simulation: {dt: 0.0005, duration: 10, integrator: semi-implicit}
+simulation: {dt: 0.0005, duration: 5, integrator: semi-implicit}
 water: {model: lighthill, viscosity: 0.02, added_mass_beta: 0.5, density: 0, current: [0, 0, 0]}
 controller:
   phase_lag_deg: 110
