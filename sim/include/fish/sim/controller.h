@@ -95,8 +95,8 @@ FinCommand BalanceFins(const BalanceParams& gains, double pitch, double roll, do
 
 /// Controller parameters (all plain data, set from YAML). Defaults suit the shipped tu fish.
 struct ControllerParams {
-  /// Speed command -> (frequency, depth), linearly interpolated; speeds strictly increasing,
-  /// covering [0, 1].
+  /// Speed command -> (frequency, depth and, where the points give one, the swim wave's lag),
+  /// linearly interpolated; speeds strictly increasing, covering [0, 1].
   std::vector<SwimMapPoint> swim_map{{0.0, 1.2, 0.0}, {1.0, 2.0, 1.0}};
   /// Lag of the back segment behind the middle one, degrees: of the turn wave, and of the swim
   /// wave where the swim map's points give no lag of their own.
