@@ -199,7 +199,8 @@ set_tests_properties(deb_package PROPERTIES TIMEOUT 600)
 # fishsim init: every kind's scenario runs as it is.
 add_executable(init_cli_test init_cli_test.cpp)
 target_link_libraries(init_cli_test PRIVATE GTest::gtest_main fish_warnings)
-target_compile_definitions(init_cli_test PRIVATE FISHSIM_EXE="$<TARGET_FILE:fishsim>")
+target_compile_definitions(init_cli_test PRIVATE FISHSIM_EXE="$<TARGET_FILE:fishsim>"
+                                                 FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_include_directories(init_cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(init_cli_test fishsim)
 gtest_discover_tests(init_cli_test DISCOVERY_TIMEOUT 60)

@@ -51,6 +51,28 @@ TEST_F(InitCli, EveryKindWritesACommentedScenarioThatRunsAsItIs) {
   }
 }
 
+// The cruise kind has cruise.yaml's fish, water and controller (its comment says so): the same
+// swim gives the same final state, at a command below the cruise's too, where the swim map's
+// slow points and the speed hold's targets act.
+TEST_F(InitCli, TheCruiseKindSwimsAsCruiseYamlDoes) {
+  const fs::path file = dir_ / "elsewhere" / "cruise.yaml";
+  ASSERT_EQ(Exec("init --kind cruise " + file.string(), dir_).status, 0);
+  auto state_hash = [&](const std::string& scenario, const std::string& out) {
+    const auto run = Exec("run " + scenario +
+                              " --quiet --set simulation.duration=3 --set schedule.0.speed=0.45"
+                              " --out " +
+                              (dir_ / out).string(),
+                          dir_);
+    EXPECT_EQ(run.status, 0) << run.err;
+    const auto at = run.out.find("\"state_hash\"");
+    return at == std::string::npos ? std::string() : run.out.substr(at, 31);  // key and hash
+  };
+  const std::string shipped =
+      state_hash(std::string(FISH_SOURCE_DIR) + "/config/scenarios/cruise.yaml", "shipped");
+  EXPECT_FALSE(shipped.empty());
+  EXPECT_EQ(state_hash(file.string(), "template"), shipped);
+}
+
 TEST_F(InitCli, AnExistingFileOrAnUnknownKindIsRefusedAndNothingWritten) {
   const fs::path file = dir_ / "mine.yaml";
   { std::ofstream(file) << "# mine\n"; }

@@ -32,12 +32,13 @@ water:
   current: [0, 0, 0]        # uniform water velocity, m/s
 controller:
   phase_lag_deg: 50         # lag of the back segment behind the middle one, degrees
-  # speed command -> [speed, tail-beat frequency Hz, peak activation], interpolated linearly
-  swim_map: [[0, 0.8, 0], [0.3, 1.0, 1], [0.6, 2.0, 0.95], [1, 4.0, 0.6]]
+  # speed command -> [speed, tail-beat frequency Hz, peak activation, optional own phase lag
+  # in degrees (else phase_lag_deg)], interpolated linearly
+  swim_map: [[0, 0.8, 0, 20], [0.3, 1.0, 1, 20], [0.6, 2.0, 0.95], [1, 4.0, 0.6]]
   heading_gain_per_deg: 0.2 # heading hold while swimming, bend per degree of error
   # speed hold: beat harder while slower than the command's steady speed (BL/s)
   speed_hold_gain: 0.5      # command per BL/s of speed error
-  speed_targets: [[0, 0], [0.1, 0.158], [0.2, 0.385], [0.3, 0.672], [0.45, 1.080], [0.6, 1.546], [0.8, 2.322], [1, 2.986]]
+  speed_targets: [[0, 0], [0.1, 0.173], [0.2, 0.424], [0.3, 0.738], [0.45, 1.146], [0.6, 1.546], [0.8, 2.322], [1, 2.986]]
 )";
 
 const char* const kTurnController =
