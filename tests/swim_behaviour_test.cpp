@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <iomanip>
 #include <numbers>
 #include <sstream>
 
@@ -91,17 +90,6 @@ TEST(SwimBehaviour, TurnsReachTheCommandedAngleBothWays) {
       EXPECT_FALSE(turn["timed_out"].get<bool>());
     }
   }
-}
-
-// Issue 11: a turn's duration is its steps x dt, like every other time (end minus start read
-// 2.8435000000000006 s in turn_left.yaml).
-TEST(SwimBehaviour, ATurnsDurationIsAWholeNumberOfSteps) {
-  const auto s = RunScenarioFile("turn_left.yaml", {});
-  ASSERT_TRUE(s["complete"].get<bool>());
-  const double dt = s["dt"].get<double>();
-  const double d = s["turns"][0]["duration_s"].get<double>();
-  EXPECT_GT(d, 1.0);
-  EXPECT_EQ(d, static_cast<double>(std::llround(d / dt)) * dt) << std::setprecision(17) << d;
 }
 
 // Issue 11: a straight run has no turn radius (lighthill_cruise.yaml's path, curved by the body's

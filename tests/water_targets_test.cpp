@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -143,7 +144,8 @@ TEST(TaylorWater, RoutineTurnIsNotASprint) {
   // With the turn eased in over 0.25 s it stays in 0.82-1.08 x over half-second windows, each
   // way (docs/water.md, Targets; without the ease the onset alone reaches up to 1.3 x).
   for (const char* name : {"turn_left.yaml", "turn_right.yaml"}) {
-    const Trace tr = RunTrace(Load(name));
+    const auto sc = Load(name);
+    const Trace tr = RunTrace(sc);
     ASSERT_TRUE(tr.complete) << name;
     ASSERT_EQ(tr.turns.size(), 1u) << name;
     const fish::sim::TurnRecord& turn = tr.turns[0];
@@ -172,6 +174,10 @@ TEST(TaylorWater, RoutineTurnIsNotASprint) {
     EXPECT_GE(min, lo - 0.01) << name;
     EXPECT_LE(max, 1.1) << name;
     EXPECT_GE(min, 0.5) << name;
+    // The turn's duration is steps x dt, like every time (end minus start read
+    // 2.8435000000000006 s in turn_left.yaml).
+    const double dt = sc.simulation.dt_s, d = t["duration_s"];
+    EXPECT_EQ(d, static_cast<double>(std::llround(d / dt)) * dt) << std::setprecision(17) << d;
   }
 }
 
