@@ -4,7 +4,7 @@
 /// plain way, on the same body (every node and unit of a FishModel, muscles included), with a
 /// dense system and a per-node drag. It is what a first implementation of Tu & Terzopoulos
 /// (1994) section 3 looks like, and fishsim's step is measured against it in the same run
-/// (bench/peer_bench.cpp, tools/bench.sh).
+/// (BM_PeerOverFishsim in bench/step_bench.cpp, tools/bench.sh).
 ///
 /// Each step, with the unit forces n_u = (c e + gamma de/dt) / |r| along r = x_j - x_i (e the
 /// extension over the rest length, a muscle's rest length set by its activation now):
@@ -35,7 +35,7 @@ class DenseTuPeer {
 
  private:
   using V3 = std::array<double, 3>;
-  void Forces();  // unit forces and drag into f_, secant stiffness into n_
+  void Forces();  // unit forces and drag into f_, each unit's secant stiffness into secant_
 
   int n_;
   int nose_;

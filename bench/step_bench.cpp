@@ -94,7 +94,9 @@ void BM_LighthillOverTu(benchmark::State& bench) {
 // (bench/dense_tu_peer.h: dense LDL^T, per-node drag) on the same body at the same dt (0.01 s,
 // the built-in swim's), in 151 alternating pairs of 2000-step blocks: the counters are the
 // median of the peer's time over fishsim's (issue 12's target: at least 3) and each one's ns
-// per step. The peer restarts from rest every kRestartSteps steps, as fishsim's swimmer does.
+// per step. Both restart every kRestartSteps steps (fishsim's swimmer from its swimming state,
+// the peer from rest; the peer drives its muscles at full depth with no ramp): their costs do
+// not depend on the state.
 void BM_PeerOverFishsim(benchmark::State& bench) {
   Swimmer fishsim(Integrator::kSemiImplicit, WaterModel::kTu);
   const fish::bench::DenseTuPeer rest(fishsim.model, fishsim.params.dt);

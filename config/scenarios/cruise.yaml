@@ -5,7 +5,7 @@
 # turbulent flat plate's friction x 2 (a swimming trout's thrust power is 2-3 x that of a
 # turbulent plate of its length and area, Webb, Kostecki & Stevens 1984; the glide's drag
 # coefficient then matches a coasting bluegill's; docs/water.md, Calibration). The body wave's
-# phase lag is 50 degrees (110 in the lighthill_ scenarios): the slip U/V of a real fish (0.635).
+# phase lag is 50 degrees (110 in the lighthill_ scenarios): the slip U/V of a real fish (0.636).
 # The other shipped scenarios start from this file (base: cruise.yaml). The same swim in
 # Lighthill's water alone: lighthill_cruise.yaml; in Tu's original model: tu_cruise.yaml.
 fish: ../fish/tu_25cm.yaml
@@ -24,9 +24,9 @@ controller:
   phase_lag_deg: 50
   # Speed command -> [command, tail-beat Hz, depth, own phase lag in degrees (optional: else
   # phase_lag_deg)]: 1 Hz at 0.3, 2 Hz at 0.6 (cruise), 4 Hz at 1 (sprint.yaml) with less depth,
-  # so that the stride stays 0.7-0.78 BL per beat. The slow beats lag 20 degrees, not 50: a
-  # slip of 0.61 instead of 0.60 at command 0.45 (glide.yaml), 0.59 instead of 0.57 at 0.3
-  # (docs/water.md, Calibration).
+  # so that the stride stays 0.74-0.78 BL per beat. The slow points lag 20 degrees, the others
+  # the shared 50 (35 read at command 0.45): a slip of 0.61 instead of 0.60 at command 0.45
+  # (glide.yaml), 0.59 instead of 0.57 at 0.3 (docs/water.md, Calibration).
   swim_map: [[0, 0.8, 0, 20], [0.3, 1.0, 1, 20], [0.6, 2.0, 0.95], [1, 4.0, 0.6]]
   # Speed hold (docs/water.md, Start): the fish beats harder while it is slower than its
   # command's steady speed, as an accelerating fish does, and reaches 90 % of its cruise in

@@ -3,8 +3,8 @@
 # box of 10 x 2 x 10 body lengths (2.5 x 0.5 x 2.5 m) so that no two fish overlap; headings
 # spread +-20 degrees about +x and each fish's speed command by +-0.1. The fish do not interact
 # through the water (or in any other way): each is an independent body in one world. Fish,
-# water, fins, controller, time step and output of cruise.yaml, for 5 s (half of
-# lighthill_school.yaml's 10 s: the school's golden runs three times in the tests, under the
+# water, fins, controller, time step and output of cruise.yaml, for 5 s, as
+# lighthill_school.yaml (the school's golden runs three times in the tests, under the
 # sanitizers too).
 base: cruise.yaml
 simulation: {duration: 5}

@@ -5,8 +5,9 @@
 # cruise: stride 0.5-0.8 body lengths per beat, Strouhal number 0.2-0.4 from the tail tip's
 # world-frame excursion, that excursion 0.1-0.3 body lengths, slip 0.6-0.85 (docs/water.md,
 # Targets). docs/tuning.md, Calibration by tuning, compares the result with the hand-set 2 Hz,
-# depth 0.95 and 50 degrees. The lag is one value for every command: calibrate_sprint.yaml
-# checks the sprint point at it.
+# depth 0.95 and 50 degrees. The lag is the shared one (phase_lag_deg), which every swim-map
+# point without a lag of its own uses (the cruise and sprint points; the slow points have
+# 20): calibrate_sprint.yaml checks the sprint point at it.
 #   fishsim tune config/tune/calibrate_cruise.yaml --out out/calibrate_cruise
 scenario: ../scenarios/cruise.yaml
 set: [simulation.duration=12, controller.speed_hold_gain=0]

@@ -237,7 +237,7 @@ struct Viewer {
         edit(label, &p.swim_map[i].depth, 0, 1, "%.2f");
         if (std::isnan(p.swim_map[i].phase_lag_deg)) continue;  // the shared lag above
         std::snprintf(label, sizeof label, "swim map, speed %.2f: lag, deg", p.swim_map[i].speed);
-        edit(label, &p.swim_map[i].phase_lag_deg, -180, 180, "%.0f");
+        edit(label, &p.swim_map[i].phase_lag_deg, -360, 360, "%.0f");
       }
       if (changed) sim->controller().SetParams(p);
       char save_label[300];

@@ -51,8 +51,8 @@ struct SwimMapPoint {
   double speed = 0.0;         ///< Speed command in [0, 1].
   double frequency_hz = 1.0;  ///< Drive (tail-beat) frequency, Hz; > 0.
   double depth = 0.0;         ///< Peak activation of the swim segments, [0, 1].
-  /// Lag of the back segment behind the middle one at this command, degrees; NaN (the default)
-  /// stands for ControllerParams::phase_lag_deg. Interpolated like the others.
+  /// Lag of the back segment behind the middle one at this command, degrees in [-360, 360];
+  /// NaN (the default) stands for ControllerParams::phase_lag_deg. Interpolated like the others.
   double phase_lag_deg = std::numeric_limits<double>::quiet_NaN();
 };
 
