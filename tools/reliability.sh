@@ -49,27 +49,30 @@ not_run="$(jq -r --arg d "$tdir" '[.tests[] | select(.command[0] | startswith($d
 
 # The work, longest first, two at a time (one per core): an item is an executable, a filter and
 # a shard (GTEST_TOTAL_SHARDS/GTEST_SHARD_INDEX). The long tests go alone and golden_test's others
-# in shards, so that no item is much longer than the rest (their normal seconds in comments).
+# in shards, so that no item is much longer than the rest (their normal seconds in comments; the
+# order is that of their seconds under the sanitizers in the CI of 2026-12-18, lighthill_school's
+# halved with its duration).
 # The two 100-fish schools (school, lighthill_school) are the longest: each of their runs is an
 # item of its own.
 school='ShippedScenarios/*/school:ShippedScenarios/*/lighthill_school'
 every='ScenarioCli.EveryShippedScenarioRuns'
 items=(
   "scenario_cli_test|$every|"                                                             # 44
-  "golden_test|ShippedScenarios/Golden.RunsAreByteIdenticalWithTheSameStateHash/lighthill_school|" # 27
-  "golden_test|ShippedScenarios/GoldenRoundOff.*/lighthill_school|"                       # 14
-  "golden_test|ShippedScenarios/Golden.ScenarioMatchesItsGolden/lighthill_school|"        # 14
-  "golden_test|ShippedScenarios/Golden.RunsAreByteIdenticalWithTheSameStateHash/school|" # 14
-  "golden_test|ShippedScenarios/GoldenRoundOff.*/school|"                                 # 7
-  "golden_test|ShippedScenarios/Golden.ScenarioMatchesItsGolden/school|"                  # 7
-  "world_test|School.*|"                                                                  # 18
-  "robustness_test|*/lighthill_school|" "robustness_test|*/school|" "robustness_test|-*school|"
-  "scenario_cli_test|-$every|"                                                            # 15
-  "render_cli_test|*|"                                                                    # 30
   "energy_test|*|"                                                                        # 17
+  "golden_test|ShippedScenarios/Golden.RunsAreByteIdenticalWithTheSameStateHash/school|" # 14
+  "golden_test|ShippedScenarios/Golden.RunsAreByteIdenticalWithTheSameStateHash/lighthill_school|" # 14
   "swim_behaviour_test|*|"                                                                # 20
   "golden_test|-$school|0/2"                                                              # 17
   "golden_test|-$school|1/2"                                                              # 17
+  "robustness_test|*/lighthill_school|"                                                   # 9
+  "golden_test|ShippedScenarios/Golden.ScenarioMatchesItsGolden/lighthill_school|"        # 7
+  "world_test|School.*|"                                                                  # 18
+  "golden_test|ShippedScenarios/GoldenRoundOff.*/school|"                                 # 7
+  "golden_test|ShippedScenarios/GoldenRoundOff.*/lighthill_school|"                       # 7
+  "golden_test|ShippedScenarios/Golden.ScenarioMatchesItsGolden/school|"                  # 7
+  "render_cli_test|*|"                                                                    # 30
+  "robustness_test|*/school|" "robustness_test|-*school|"
+  "scenario_cli_test|-$every|"                                                            # 15
   "world_test|-School.*|"                                                                 # 8
   "init_cli_test|*|" "water_targets_test|*|" "malformed_input_test|*|" "tune_cli_test|*|"
   "tune_test|*|" "physics_test|*|"
