@@ -2,7 +2,9 @@
 find_package(benchmark REQUIRED)
 
 add_executable(fishsim_bench step_bench.cpp)
-target_link_libraries(fishsim_bench PRIVATE fish::sim benchmark::benchmark fish_warnings)
+target_link_libraries(fishsim_bench PRIVATE fish::sim fish::config benchmark::benchmark fish_warnings)
+# The implicit midpoint against Tu's scheme on cruise.yaml's fish (config/fish/tu_25cm.yaml).
+target_compile_definitions(fishsim_bench PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # The step is measured against itself in the same run, as ratios (tools/bench.sh): Tu's
 # semi-implicit step against symplectic Euler, the lighthill step against the tu step

@@ -4,8 +4,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <string>
 #include <vector>
 
+#include "fish/config/scenario.h"
 #include "fish/sim/default_fish.h"
 #include "fish/sim/sine_drive.h"
 #include "fish/sim/step.h"
@@ -38,8 +41,31 @@ struct Swimmer {
     params.water.viscosity = 1.0;
     params.water.model = water;
     drive.front_depth = 0.3;
-    // Start from a swimming, deformed body, not the rest pose.
-    for (int k = 0; k < 1000; ++k)
+    Start(1000);
+  }
+  // cruise.yaml's fish (tu_25cm.yaml), water (taylor, fins on and held at 0) and a 2 Hz swim
+  // (implicit_midpoint_test's), at time step dt_s.
+  Swimmer(const FishModel& cruise_fish, Integrator integrator, double dt_s) : model(cruise_fish) {
+    params.dt = dt_s;
+    params.integrator = integrator;
+    params.water.model = WaterModel::kTaylor;
+    params.water.viscosity = 0;
+    params.water.density = 1000;
+    params.water.added_mass_beta = 1;
+    params.water.taylor.crossflow_drag = 1.2;
+    params.water.taylor.friction_factor = 2;
+    params.fins.enabled = true;
+    params.fins.coefficient = 940;
+    drive.frequency_hz = 2.0;
+    drive.depth = 0.95;
+    drive.phase_lag_rad = 50.0 * M_PI / 180.0;
+    drive.ramp_s = 0.5;
+    drive.front_depth = 0.3;
+    Start(static_cast<int>(std::lround(2.0 / dt_s)));  // 2 s: up to speed
+  }
+  // Start from a swimming, deformed body, not the rest pose.
+  void Start(int warm_steps) {
+    for (int k = 0; k < warm_steps; ++k)
       Step(model, params, SineDriveCommand(drive, state.time), state, ws);
     start = state;
   }
@@ -111,6 +137,71 @@ void BM_LighthillOverTu(benchmark::State& bench) {
   bench.counters["lighthill_ns"] = median(lighthill_ns);
 }
 
+// cruise.yaml's fish, built once.
+const FishModel& CruiseFish() {
+  static const FishModel model = [] {
+    auto def =
+        fish::config::LoadFishFile(std::string(FISH_SOURCE_DIR) + "/config/fish/tu_25cm.yaml");
+    return BuildModel(def.value()).value();
+  }();
+  return model;
+}
+
+// Median of v.
+double Median(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+// One step of cruise.yaml's fish swimming at 2 Hz (Swimmer's cruise constructor).
+void BM_CruiseStep(benchmark::State& bench, Integrator integrator, double dt_s) {
+  Swimmer fish(CruiseFish(), integrator, dt_s);
+  for (auto _ : bench) {
+    if (!fish.Advance()) {
+      bench.SkipWithError("a step failed");
+      break;
+    }
+  }
+  bench.SetItemsProcessed(bench.iterations());
+}
+
+// The implicit midpoint's step at dt 4 ms over Tu's scheme's at its shipped 0.5 ms (issue 12),
+// on cruise.yaml's fish, water and a 2 Hz swim, in alternating blocks of kBlock steps of each as
+// in BM_LighthillOverTu; counters: the medians over the blocks of the ratio and of each step's
+// time (ns), and the midpoint's real-time factor (simulated s per wall s) from its median.
+void BM_MidpointOverTu(benchmark::State& bench) {
+  constexpr int kBlock = 2000, kPairs = 101;
+  Swimmer tu(CruiseFish(), Integrator::kSemiImplicit, 0.0005);
+  Swimmer midpoint(CruiseFish(), Integrator::kImplicitMidpoint, 0.004);
+  std::vector<double> ratio, tu_ns, midpoint_ns;
+  auto block = [&](Swimmer& fish) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < kBlock; ++k)
+      if (!fish.Advance()) bench.SkipWithError("a step failed");
+    return std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() /
+           kBlock;
+  };
+  for (auto _ : bench) {
+    for (int p = 0; p < kPairs; ++p) {
+      double a, b;
+      if (p % 2 == 0) {
+        a = block(tu);
+        b = block(midpoint);
+      } else {
+        b = block(midpoint);
+        a = block(tu);
+      }
+      tu_ns.push_back(a);
+      midpoint_ns.push_back(b);
+      ratio.push_back(b / a);
+    }
+  }
+  bench.counters["ratio"] = Median(ratio);
+  bench.counters["tu_ns"] = Median(tu_ns);
+  bench.counters["midpoint_ns"] = Median(midpoint_ns);
+  bench.counters["midpoint_realtime"] = 0.004 / (1e-9 * Median(midpoint_ns));
+}
+
 // Stage costs, on the same swimming state, to see where a step's time goes.
 struct Swimming {
   FishModel model = BuildModel(DefaultFishDef()).value();
@@ -167,6 +258,9 @@ BENCHMARK_CAPTURE(BM_Step, symplectic_lighthill, Integrator::kSymplectic, WaterM
 BENCHMARK_CAPTURE(BM_Step, semi_implicit_lighthill_block_band, Integrator::kSemiImplicit,
                   WaterModel::kLighthill, AddedMassSolver::kBlockBand);
 BENCHMARK(BM_LighthillOverTu)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CruiseStep, semi_implicit_0_5ms, Integrator::kSemiImplicit, 0.0005);
+BENCHMARK_CAPTURE(BM_CruiseStep, implicit_midpoint_4ms, Integrator::kImplicitMidpoint, 0.004);
+BENCHMARK(BM_MidpointOverTu)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -132,6 +132,15 @@ target_include_directories(implicit_midpoint_test PRIVATE ${CMAKE_CURRENT_SOURCE
 target_compile_definitions(implicit_midpoint_test PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(implicit_midpoint_test DISCOVERY_TIMEOUT 60)
 
+# The midpoint's fused assembly against its reference (an internal header of sim/src).
+add_executable(implicit_midpoint_assembly_test implicit_midpoint_assembly_test.cpp)
+target_link_libraries(implicit_midpoint_assembly_test PRIVATE fish::sim fish::config
+                                                              GTest::gtest_main fish_warnings)
+target_include_directories(implicit_midpoint_assembly_test PRIVATE ${CMAKE_SOURCE_DIR}/sim/src)
+target_compile_definitions(implicit_midpoint_assembly_test
+                           PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(implicit_midpoint_assembly_test DISCOVERY_TIMEOUT 60)
+
 # The documentation (tests/docs_check.sh, docs/testing.md): README.md at most 250 lines, every
 # relative link and anchor of the Markdown files resolves, nothing refers to a folder outside the
 # repository; and every fishsim command of a fenced sh block in README.md and docs/ still parses.

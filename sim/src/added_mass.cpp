@@ -35,9 +35,13 @@ void AddAddedMassProduct(const FishModel& model, const ReactiveScratch& s, const
 }
 
 // Term T adds scale M_T c_k c_l n n^T to block (k, l) for every pair of its nodes with k >= l
-// (the diagonal blocks' lower triangles; BlockBandLdlt::Add skips their upper entries).
+// (the diagonal blocks' lower triangles only), entry (r, c) as (C n_r) n_c with
+// C = scale M_T c_k c_l, written through the block's offset in the storage (what
+// BlockBandLdlt::Add would do entry by entry, in the same order: the same bits).
 void AddAddedMassBlocks(const FishModel& model, const ReactiveScratch& s, double scale,
                         BlockBandLdlt& system) {
+  double* storage = system.data();
+  const int step = system.stride() - 1;  // scalar row R + 1 starts step doubles after row R
   for (const AddedMassTerm& term : model.added_mass_terms) {
     const Vec3& n = s.n[term.station];
     const double mass = scale * term.factor * s.lumped[term.station];
@@ -46,8 +50,12 @@ void AddAddedMassBlocks(const FishModel& model, const ReactiveScratch& s, double
         const int k = term.nodes[a], l = term.nodes[b];
         if (l > k) continue;
         const double c = mass * term.weights[a] * term.weights[b];
-        for (int r = 0; r < 3; ++r)
-          for (int col = 0; col < 3; ++col) system.Add(k, l, r, col, c * n[r] * n[col]);
+        double* block = storage + system.Slot(3 * k, 3 * l);
+        for (int r = 0; r < 3; ++r) {
+          const double cn = c * n[r];
+          const int last = k == l ? r : 2;  // a diagonal block's lower triangle
+          for (int col = 0; col <= last; ++col) block[r * step + col] += cn * n[col];
+        }
       }
     }
   }

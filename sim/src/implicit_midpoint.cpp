@@ -1,6 +1,7 @@
 #include "implicit_midpoint.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "fish/sim/added_mass.h"
 #include "fish/sim/midpoint_unit.h"
@@ -15,9 +16,10 @@ void AddBlock(int row, int col, const Mat3& b, double sign, BlockBandLdlt& syste
     for (int c = 0; c < 3; ++c) system.Add(row, col, r, c, sign * b(r, c));
 }
 
-// The units' part of the system (MidpointUnit): each unit's G = spring_block + damper_block on
-// the Laplacian's blocks, (i,i) += G, (j,j) += G, (i,j) = (j,i) -= G, and its explicit force on
-// the right-hand side, f_i = c e r^ + G rdot on node i and -f_i on node j.
+// The units' part of the system (MidpointUnit), entry by entry: each unit's
+// G = spring_block + damper_block on the Laplacian's blocks, (i,i) += G, (j,j) += G,
+// (i,j) = (j,i) -= G, and its explicit force on the right-hand side, f_i = c e r^ + G rdot on
+// node i and -f_i on node j. The reference for AddUnitsFast.
 void AddUnits(const FishModel& model, const FishState& state, double dt, Workspace& ws,
               NodeMatrix& rhs) {
   const int num_units = model.num_units();
@@ -38,7 +40,175 @@ void AddUnits(const FishModel& model, const FishState& state, double dt, Workspa
   }
 }
 
+// One unit's block G = spring_block + damper_block (MidpointUnit), row-major in g[9], and its
+// explicit force f_i = c e r^ + G rdot (MidpointUnitBlock, from UnitGeometry's roots), with the
+// operations Eigen does in MidpointUnitTerms and AddUnits on every entry (so the same bits): the
+// damper block (gamma / 2) p p^T is Eigen's
+// ((gamma / 2) p_r) p_c, not exactly symmetric; G rdot's rows 0 and 1 sum their three products
+// left to right, row 2 adds the last two first. Scalars instead of Eigen's 3 x 3 temporaries,
+// whose stores and reloads (store-to-load forwarding stalls) cost a third of the step.
+struct UnitBlock {
+  double g[9];
+  Vec3 f;
+  double tu_stiffness;  // Tu's k = (c e + gamma edot) / |r| at t (UnitEffectiveStiffness)
+};
+
+// The square roots and divisions of a unit's terms, |r|, 1 / |r| and the dashpot's direction p
+// (the predicted midpoint's, r's own if that is degenerate), into geometry[0..4]: computed for
+// every unit in a loop of their own, whose iterations overlap, before the loop that uses them
+// (in one loop, each unit's chain of two square roots and two divisions made the loop
+// latency-bound).
+[[gnu::always_inline]] inline void UnitGeometry(const Vec3& r, const Vec3& rdot, double dt,
+                                                double* geometry) {
+  const double length = std::sqrt(r.squaredNorm());
+  const double inv_length = 1.0 / length;
+  const Vec3 r_mid = r + (0.5 * dt) * rdot;
+  const double mid2 = r_mid.squaredNorm();
+  const Vec3 p =
+      mid2 > 1e-6 * length * length ? Vec3(r_mid / std::sqrt(mid2)) : Vec3(r * inv_length);
+  geometry[0] = length;
+  geometry[1] = inv_length;
+  geometry[2] = p[0];
+  geometry[3] = p[1];
+  geometry[4] = p[2];
+}
+
+[[gnu::always_inline]] inline UnitBlock MidpointUnitBlock(const Vec3& r, const Vec3& rdot,
+                                                          const double* geometry,
+                                                          double rest_length, double stiffness,
+                                                          double damping, double geometric_floor,
+                                                          double dt) {
+  UnitBlock out;
+  const double length = geometry[0];
+  const double inv_length = geometry[1];
+  const Vec3 axis = r * inv_length;
+  const double elongation = length - rest_length;
+  const double spring = stiffness * elongation * inv_length;
+  const double elongation_rate = rdot.dot(r) * inv_length;
+  out.tu_stiffness = spring + damping * elongation_rate * inv_length;
+  const double geometric = std::max(elongation * inv_length, geometric_floor);
+  const double s = 0.25 * dt * stiffness;
+  const Vec3 p(geometry[2], geometry[3], geometry[4]);
+  const Vec3 dp = (0.5 * damping) * p;
+  double* g = out.g;
+  for (int row = 0; row < 3; ++row) {
+    for (int col = 0; col <= row; ++col) {
+      const double along = axis[row] * axis[col];
+      const double across = (row == col ? 1.0 : 0.0) - along;
+      const double h = s * (along + geometric * across);  // symmetric
+      g[3 * row + col] = h + dp[row] * p[col];
+      g[3 * col + row] = h + dp[col] * p[row];
+    }
+  }
+  out.f = Vec3(spring * r[0] + ((g[0] * rdot[0] + g[1] * rdot[1]) + g[2] * rdot[2]),
+               spring * r[1] + ((g[3] * rdot[0] + g[4] * rdot[1]) + g[5] * rdot[2]),
+               spring * r[2] + (g[6] * rdot[0] + (g[7] * rdot[1] + g[8] * rdot[2])));
+  return out;
+}
+
+// Adds the lower triangle of the block g[9] (row-major) to the diagonal block whose entry (0, 0)
+// is at d (scalar rows step doubles apart).
+inline void AddLowerTriangle(const double* g, int step, double* d) {
+  d[0] += g[0];
+  d[step] += g[3];
+  d[step + 1] += g[4];
+  d[2 * step] += g[6];
+  d[2 * step + 1] += g[7];
+  d[2 * step + 2] += g[8];
+}
+
+// Subtracts the block g[9] (row-major) from the off-diagonal block whose entry (0, 0) is at o.
+inline void SubtractBlock(const double* g, int step, double* o) {
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 3; ++col) o[row * step + col] -= g[3 * row + col];
+}
+
+// AddUnits fused with Tu's unit force at t (ComputeUnitForces' ws.stiffness and ws.unit_force,
+// for the workspace's diagnostics): the unit kernel inlined in scalars (MidpointUnitBlock), each
+// unit's geometric floor kept in the workspace while dt stays the same (two divisions fewer per
+// unit), and each 3 x 3 block written through its offset in the storage, the diagonal blocks'
+// lower triangles only, instead of 27 scalar Adds per unit.
+void AddUnitsFast(const FishModel& model, const FishState& state, double dt, Workspace& ws,
+                  NodeMatrix& rhs) {
+  BlockBandLdlt& system = ws.block_system;
+  double* a = system.data();
+  const int step = system.stride() - 1;  // scalar row R + 1 starts step doubles after row R
+  const int num_units = model.num_units();
+  if (ws.midpoint_floor_dt != dt) {
+    for (int u = 0; u < num_units; ++u) {
+      const Unit& unit = model.units[u];
+      const double m_red = ReducedMass(model.masses[unit.i], model.masses[unit.j]);
+      ws.midpoint_floor[u] = MidpointGeometricFloor(unit.stiffness, m_red, dt);
+    }
+    ws.midpoint_floor_dt = dt;
+  }
+  double* geometry = ws.midpoint_geometry.data();
+  for (int u = 0; u < num_units; ++u) {
+    const Unit& unit = model.units[u];
+    const Vec3 r = state.positions.row(unit.j) - state.positions.row(unit.i);
+    const Vec3 rdot = state.velocities.row(unit.j) - state.velocities.row(unit.i);
+    UnitGeometry(r, rdot, dt, geometry + 5 * u);
+  }
+  ws.unit_force.setZero();
+  for (int u = 0; u < num_units; ++u) {
+    const Unit& unit = model.units[u];
+    const Vec3 r = state.positions.row(unit.j) - state.positions.row(unit.i);
+    const Vec3 rdot = state.velocities.row(unit.j) - state.velocities.row(unit.i);
+    const UnitBlock t = MidpointUnitBlock(r, rdot, geometry + 5 * u, ws.rest_lengths[u],
+                                          unit.stiffness, unit.damping, ws.midpoint_floor[u], dt);
+    rhs.row(unit.i) += t.f.transpose();
+    rhs.row(unit.j) -= t.f.transpose();
+    const int hi = std::max(unit.i, unit.j), lo = std::min(unit.i, unit.j);
+    AddLowerTriangle(t.g, step, a + system.Slot(3 * unit.i, 3 * unit.i));
+    AddLowerTriangle(t.g, step, a + system.Slot(3 * unit.j, 3 * unit.j));
+    SubtractBlock(t.g, step, a + system.Slot(3 * hi, 3 * lo));
+    // Tu's Voigt force at t, k r (ComputeUnitForces).
+    ws.stiffness[u] = t.tu_stiffness;
+    const Vec3 tu_force = t.tu_stiffness * r;
+    ws.unit_force.row(unit.i) += tu_force.transpose();
+    ws.unit_force.row(unit.j) -= tu_force.transpose();
+  }
+}
+
+// The right-hand side's explicit part and the system's mass and added-mass terms, shared by
+// both assemblies.
+void AssembleMass(const FishModel& model, const FishState& state, double inv_dt,
+                  bool with_added_mass, Workspace& ws) {
+  const int n = model.num_nodes();
+  NodeMatrix& rhs = ws.next_velocities;
+  BlockBandLdlt& system = ws.block_system;
+  system.SetZero();
+  double* a = system.data();
+  const int step = system.stride() - 1;
+  for (int i = 0; i < n; ++i) {
+    const double m_over_dt = model.masses[i] * inv_dt;
+    rhs.row(i) = ws.water_force.row(i) + m_over_dt * state.velocities.row(i);
+    double* d = a + system.Slot(3 * i, 3 * i);
+    for (int c = 0; c < 3; ++c) d[c * (step + 1)] += m_over_dt;
+  }
+  if (with_added_mass) {
+    rhs += ws.reactive_force;
+    AddAddedMassProduct(model, ws.reactive, state.velocities, inv_dt, rhs);
+    AddAddedMassBlocks(model, ws.reactive, inv_dt, system);
+  }
+}
+
 }  // namespace
+
+void AssembleImplicitMidpointReference(const FishModel& model, const StepParams& params,
+                                       const FishState& state, bool with_added_mass,
+                                       Workspace& ws) {
+  const double dt = params.dt;
+  AssembleMass(model, state, 1.0 / dt, with_added_mass, ws);
+  AddUnits(model, state, dt, ws, ws.next_velocities);
+}
+
+void AssembleImplicitMidpoint(const FishModel& model, const StepParams& params,
+                              const FishState& state, bool with_added_mass, Workspace& ws) {
+  const double dt = params.dt;
+  AssembleMass(model, state, 1.0 / dt, with_added_mass, ws);
+  AddUnitsFast(model, state, dt, ws, ws.next_velocities);
+}
 
 // The implicit midpoint rule (docs/model.md section f): x' = x + dt (v + v') / 2 and
 //   (M (x) I_3 + A) (v' - v) = dt [F_units(t + dt/2) + F_water(t) + F_reactive(t)],
@@ -50,24 +220,9 @@ void AddUnits(const FishModel& model, const FishState& state, double dt, Workspa
 // 3 x 3 blocks (BlockBandLdlt) whatever params.added_mass_solver says.
 int SolveImplicitMidpoint(const FishModel& model, const StepParams& params, const FishState& state,
                           bool with_added_mass, Workspace& ws) {
-  const double dt = params.dt, inv_dt = 1.0 / dt;
-  const int n = model.num_nodes();
-  NodeMatrix& rhs = ws.next_velocities;
-  BlockBandLdlt& system = ws.block_system;
-  system.SetZero();
-  for (int i = 0; i < n; ++i) {
-    const double m_over_dt = model.masses[i] * inv_dt;
-    rhs.row(i) = ws.water_force.row(i) + m_over_dt * state.velocities.row(i);
-    for (int a = 0; a < 3; ++a) system.Add(i, i, a, a, m_over_dt);
-  }
-  if (with_added_mass) {
-    rhs += ws.reactive_force;
-    AddAddedMassProduct(model, ws.reactive, state.velocities, inv_dt, rhs);
-    AddAddedMassBlocks(model, ws.reactive, inv_dt, system);
-  }
-  AddUnits(model, state, dt, ws, rhs);
-  if (const int bad = system.Factor(); bad >= 0) return bad;
-  system.Solve(rhs);
+  AssembleImplicitMidpoint(model, params, state, with_added_mass, ws);
+  if (const int bad = ws.block_system.Factor(); bad >= 0) return bad;
+  ws.block_system.Solve(ws.next_velocities);
   return -1;
 }
 

@@ -8,11 +8,26 @@
 
 namespace fish::sim {
 
-// Solves the implicit-midpoint system for the velocities at t + dt into ws.next_velocities
-// (with_added_mass: Lighthill's added mass at t in ws.reactive and the explicit reactive force
-// in ws.reactive_force, from ComputeReactiveForces). ws.water_force must hold the water's (and
-// fins') forces at t. Returns -1 on success, else the block row (node) whose pivot block was not
-// positive definite.
+// Assembles the implicit-midpoint system into ws.block_system and its right-hand side into
+// ws.next_velocities (inputs as SolveImplicitMidpoint's), and Tu's unit forces and effective
+// stiffness at t into ws.unit_force and ws.stiffness (ComputeUnitForces' numbers, which Step
+// does not compute for this integrator). Writes each unit's 3 x 3 blocks through their offsets
+// in the storage; the same operations on every entry, in the same order, as
+// AssembleImplicitMidpointReference, so the same bits.
+void AssembleImplicitMidpoint(const FishModel& model, const StepParams& params,
+                              const FishState& state, bool with_added_mass, Workspace& ws);
+
+// The reference assembly: the units' blocks entry by entry through BlockBandLdlt::Add, from
+// MidpointUnitTerms (implicit_midpoint_assembly_test checks AssembleImplicitMidpoint against it);
+// leaves ws.unit_force and ws.stiffness alone.
+void AssembleImplicitMidpointReference(const FishModel& model, const StepParams& params,
+                                       const FishState& state, bool with_added_mass, Workspace& ws);
+
+// Solves the implicit-midpoint system (AssembleImplicitMidpoint) for the velocities at t + dt into
+// ws.next_velocities (with_added_mass: Lighthill's added mass at t in ws.reactive and the explicit
+// reactive force in ws.reactive_force, from ComputeReactiveForces). ws.water_force must hold the
+// water's (and fins') forces at t. Returns -1 on success, else the block row (node) whose pivot
+// block was not positive definite.
 int SolveImplicitMidpoint(const FishModel& model, const StepParams& params, const FishState& state,
                           bool with_added_mass, Workspace& ws);
 

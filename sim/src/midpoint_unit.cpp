@@ -28,9 +28,8 @@ MidpointUnit MidpointUnitTerms(const Vec3& r, const Vec3& rdot, double rest_leng
   const Vec3 axis = r * inv_length;
   const double elongation = length - rest_length;
   out.spring_force = (stiffness * elongation * inv_length) * r;
-  constexpr double kFloor = 0.25;
-  const double floor = -kFloor * reduced_mass / (stiffness * dt * dt);
-  const double geometric = std::max(elongation * inv_length, floor);
+  const double geometric =
+      std::max(elongation * inv_length, MidpointGeometricFloor(stiffness, reduced_mass, dt));
   const Mat3 along = axis * axis.transpose();
   out.spring_block = (0.25 * dt * stiffness) * (along + geometric * (Mat3::Identity() - along));
 

@@ -218,6 +218,8 @@ Workspace::Workspace(const FishModel& model)
       reactive(model),
       woodbury(model),
       block_system(model.num_nodes(), model.half_bandwidth, model.profile_first_column),
+      midpoint_floor(model.units.size(), 0.0),
+      midpoint_geometry(5 * model.units.size(), 0.0),
       fin_force(NodeMatrix::Zero(model.num_nodes(), 3)) {
   for (size_t u = 0; u < model.units.size(); ++u) rest_lengths[u] = model.units[u].rest_length;
 }
@@ -247,9 +249,12 @@ StepStatus Step(const FishModel& model, const StepParams& params, const MuscleCo
   }
   MuscleRestLengths(model, command, ws.rest_lengths);
 
-  // Unit forces and effective stiffness at t.
-  ComputeUnitForces(model, state.positions, state.velocities, ws.rest_lengths, ws.stiffness,
-                    ws.unit_force);
+  // Unit forces and effective stiffness at t (the implicit midpoint's assembly computes them
+  // with its own unit terms, in one pass over the units).
+  const bool midpoint = params.integrator == Integrator::kImplicitMidpoint;
+  if (!midpoint)
+    ComputeUnitForces(model, state.positions, state.velocities, ws.rest_lengths, ws.stiffness,
+                      ws.unit_force);
 
   // Water forces at t: Tu's face law, or (taylor) the reactive kernel's station frames and
   // Taylor's resistive force on the sections.
@@ -281,7 +286,6 @@ StepStatus Step(const FishModel& model, const StepParams& params, const MuscleCo
 
   // The velocities at t + dt, with the added mass when the water has the reactive force.
   const double dt = params.dt;
-  const bool midpoint = params.integrator == Integrator::kImplicitMidpoint;
   if (midpoint) {
     if (const int bad_row = SolveImplicitMidpoint(model, params, state, reactive, ws); bad_row >= 0)
       return not_positive_definite(bad_row);

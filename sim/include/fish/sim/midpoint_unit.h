@@ -22,7 +22,7 @@ struct MidpointUnit {
   /// (dt / 4) H, mass / time: the spring's Jacobian H = d f_i / d r = c [r^ r^T + g (I - r^ r^T)]
   /// (Baraff & Witkin 1998, section 5; r^ = r / |r|, g = e / |r|) on the midpoint's displacement
   /// (dt / 4) (rdot + rdot'). Symmetric. A compressed unit's g < 0 is kept down to
-  /// -m_red / (4 c dt^2) (midpoint_unit.cpp), so a block's negative part is at most
+  /// -m_red / (4 c dt^2) (MidpointGeometricFloor), so a block's negative part is at most
   /// m_red / (16 dt).
   Mat3 spring_block = Mat3::Zero();
   /// (gamma / 2) p p^T, mass / time: the dashpot gamma (p . rdot_mid) p at the midpoint, with
@@ -32,6 +32,15 @@ struct MidpointUnit {
   /// positive work).
   Mat3 damper_block = Mat3::Zero();
 };
+
+/// The floor of a unit's geometric term g = e / |r| (dimensionless, < 0): -kFloor m_red / (c dt^2)
+/// with kFloor = 1/4, for stiffness c (force / length, > 0), the reduced mass m_red of its nodes
+/// (mass, > 0) and time step dt (s, > 0). Depends on dt and the model only, so the step may keep
+/// it per unit while dt stays the same.
+inline double MidpointGeometricFloor(double stiffness, double reduced_mass, double dt) {
+  constexpr double kFloor = 0.25;
+  return -kFloor * reduced_mass / (stiffness * dt * dt);
+}
 
 /// The unit's midpoint terms (MidpointUnit) for r (length), rdot (length / s), rest length l
 /// (length, > 0), stiffness c (force / length, > 0), damping gamma (force s / length), the

@@ -118,8 +118,17 @@ struct Workspace {
   NodeMatrix reactive_force;         ///< Lighthill: explicit reactive forces at t, force units.
   /// Lighthill: per-station scratch, with each station's added mass and normal at t.
   ReactiveScratch reactive;
-  WoodburyScratch woodbury;    ///< Lighthill, AddedMassSolver::kWoodbury: the r x r solve.
-  BlockBandLdlt block_system;  ///< Lighthill, kBlockBand: the 3n x 3n system in 3 x 3 blocks.
+  WoodburyScratch woodbury;  ///< Lighthill, AddedMassSolver::kWoodbury: the r x r solve.
+  /// Lighthill, kBlockBand, and the implicit midpoint: the 3n x 3n system in 3 x 3 blocks.
+  BlockBandLdlt block_system;
+  /// Implicit midpoint: each unit's geometric floor (MidpointGeometricFloor, dimensionless) for
+  /// the time step midpoint_floor_dt, kept while dt stays the same (it depends on the model and
+  /// dt only).
+  std::vector<double> midpoint_floor;
+  double midpoint_floor_dt = 0.0;  ///< The dt of midpoint_floor, s; 0 until the first step.
+  /// Implicit midpoint, scratch: per unit |r| (length), 1 / |r| and the dashpot's unit
+  /// direction p at t, 5 doubles each.
+  std::vector<double> midpoint_geometry;
   /// Pectoral-fin forces at t, force units (zero while the fins are off). Step adds them to
   /// water_force, which then holds the faces' and the fins' hydrodynamic forces together.
   NodeMatrix fin_force;

@@ -1,0 +1,134 @@
+// The implicit midpoint's fused assembly (AssembleImplicitMidpoint, sim/src/implicit_midpoint.cpp)
+// against its entry-by-entry reference (AssembleImplicitMidpointReference): the same system and
+// right-hand side on a swimming fish's states, and the same trajectory within round-off.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "fish/config/scenario.h"
+#include "fish/sim/sine_drive.h"
+#include "fish/sim/step.h"
+#include "fish/sim/unit_force.h"
+#include "implicit_midpoint.h"
+
+namespace fish::sim {
+namespace {
+
+// cruise.yaml's fish (tu_25cm.yaml) in its water (taylor, fins on and held at 0), as
+// implicit_midpoint_test has it.
+FishModel CruiseFish() {
+  auto def = config::LoadFishFile(std::string(FISH_SOURCE_DIR) + "/config/fish/tu_25cm.yaml");
+  EXPECT_TRUE(def.ok()) << (def.ok() ? "" : def.error().message);
+  return BuildModel(def.value()).value();
+}
+
+StepParams CruiseParams(double dt) {
+  StepParams p;
+  p.dt = dt;
+  p.integrator = Integrator::kImplicitMidpoint;
+  p.water.model = WaterModel::kTaylor;
+  p.water.viscosity = 0;
+  p.water.density = 1000;
+  p.water.added_mass_beta = 1;
+  p.water.taylor.crossflow_drag = 1.2;
+  p.water.taylor.friction_factor = 2;
+  p.fins.enabled = true;
+  p.fins.coefficient = 940;
+  return p;
+}
+
+SineDrive CruiseDrive() {
+  SineDrive d;
+  d.frequency_hz = 2.0;
+  d.depth = 0.95;
+  d.phase_lag_rad = 50.0 * M_PI / 180.0;
+  d.ramp_s = 0.5;
+  d.front_depth = 0.3;
+  return d;
+}
+
+// Largest |a - b| over the largest |b| (0 when a = b).
+double RelativeDifference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  const double difference = (a - b).cwiseAbs().maxCoeff();
+  return difference == 0 ? 0.0 : difference / b.cwiseAbs().maxCoeff();
+}
+
+// On the states of 1.5 s of a cruise from rest at dt 4 ms (every 25th step), with and without the
+// added mass: the fused assembly's system and right-hand side equal the reference's within
+// round-off (measured: equal to the bit), and its Tu unit forces and stiffness equal
+// ComputeUnitForces'.
+TEST(ImplicitMidpointAssembly, FusedAssemblyMatchesTheReference) {
+  const FishModel m = CruiseFish();
+  const StepParams p = CruiseParams(0.004);
+  const SineDrive d = CruiseDrive();
+  Workspace ws(m);
+  FishState state = RestState(m);
+  double worst_system = 0, worst_rhs = 0;
+  for (int k = 0; k < 375; ++k) {
+    const FishState before = state;
+    ASSERT_TRUE(Step(m, p, SineDriveCommand(d, state.time), state, ws).ok()) << k;
+    if (k % 25 != 0) continue;
+    // ws holds the step's forces at t (before): assemble both ways from them.
+    for (bool added_mass : {true, false}) {
+      Workspace fast = ws, ref = ws;
+      AssembleImplicitMidpoint(m, p, before, added_mass, fast);
+      AssembleImplicitMidpointReference(m, p, before, added_mass, ref);
+      const double system =
+          RelativeDifference(fast.block_system.ToDense(), ref.block_system.ToDense());
+      const double rhs = RelativeDifference(fast.next_velocities, ref.next_velocities);
+      EXPECT_LT(system, 1e-14) << k;
+      EXPECT_LT(rhs, 1e-14) << k;
+      worst_system = std::max(worst_system, system);
+      worst_rhs = std::max(worst_rhs, rhs);
+      // Tu's unit forces and stiffness at t, as ComputeUnitForces has them.
+      std::vector<double> stiffness(m.units.size());
+      NodeMatrix unit_force = NodeMatrix::Zero(m.num_nodes(), 3);
+      ComputeUnitForces(m, before.positions, before.velocities, fast.rest_lengths, stiffness,
+                        unit_force);
+      EXPECT_EQ(fast.stiffness, stiffness) << k;
+      EXPECT_EQ(fast.unit_force, unit_force) << k;
+    }
+  }
+  std::printf("fused against reference assembly: system %.3g, right-hand side %.3g\n", worst_system,
+              worst_rhs);
+}
+
+// 2 s of the cruise from rest at dt 4 ms stepped by Step (the fused assembly) and by the
+// reference assembly (Step for the forces at t, then AssembleImplicitMidpointReference, the
+// block LDL^T and x' = x + dt (v + v') / 2): every node's position and velocity agree within
+// 1e-12 of the largest.
+TEST(ImplicitMidpointAssembly, TrajectoryMatchesTheReferenceAssembly) {
+  const FishModel m = CruiseFish();
+  const StepParams p = CruiseParams(0.004);
+  const SineDrive d = CruiseDrive();
+  Workspace ws(m), ws_ref(m);
+  FishState fast = RestState(m), ref = RestState(m);
+  for (int k = 0; k < 500; ++k) {
+    const MuscleCommand command = SineDriveCommand(d, fast.time);
+    ASSERT_TRUE(Step(m, p, command, fast, ws).ok()) << k;
+    // The reference: the forces at t from Step on a copy, the rest by hand.
+    FishState scratch = ref;
+    ASSERT_TRUE(Step(m, p, SineDriveCommand(d, ref.time), scratch, ws_ref).ok()) << k;
+    AssembleImplicitMidpointReference(m, p, ref, true, ws_ref);
+    ASSERT_LT(ws_ref.block_system.Factor(), 0) << k;
+    ws_ref.block_system.Solve(ws_ref.next_velocities);
+    ref.positions += (0.5 * p.dt) * (ref.velocities + ws_ref.next_velocities);
+    ref.velocities = ws_ref.next_velocities;
+    ref.time = scratch.time;
+    ref.step = scratch.step;
+    ref.activation = scratch.activation;
+  }
+  const double x = RelativeDifference(fast.positions, ref.positions);
+  const double v = RelativeDifference(fast.velocities, ref.velocities);
+  std::printf("after 2 s: positions %.3g, velocities %.3g of the largest apart\n", x, v);
+  EXPECT_LT(x, 1e-12);
+  EXPECT_LT(v, 1e-12);
+}
+
+}  // namespace
+}  // namespace fish::sim
