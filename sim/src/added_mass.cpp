@@ -50,12 +50,20 @@ void AddAddedMassBlocks(const FishModel& model, const ReactiveScratch& s, double
         const int k = term.nodes[a], l = term.nodes[b];
         if (l > k) continue;
         const double c = mass * term.weights[a] * term.weights[b];
-        double* block = storage + system.Slot(3 * k, 3 * l);
-        for (int r = 0; r < 3; ++r) {
-          const double cn = c * n[r];
-          const int last = k == l ? r : 2;  // a diagonal block's lower triangle
-          for (int col = 0; col <= last; ++col) block[r * step + col] += cn * n[col];
-        }
+        double* b0 = storage + system.Slot(3 * k, 3 * l);
+        double* b1 = b0 + step;
+        double* b2 = b1 + step;
+        const double cn0 = c * n[0], cn1 = c * n[1], cn2 = c * n[2];
+        b0[0] += cn0 * n[0];
+        b1[0] += cn1 * n[0];
+        b1[1] += cn1 * n[1];
+        b2[0] += cn2 * n[0];
+        b2[1] += cn2 * n[1];
+        b2[2] += cn2 * n[2];
+        if (k == l) continue;  // a diagonal block's lower triangle only
+        b0[1] += cn0 * n[1];
+        b0[2] += cn0 * n[2];
+        b1[2] += cn1 * n[2];
       }
     }
   }
