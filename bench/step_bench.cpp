@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "alternating.h"
 #include "dense_tu_peer.h"
+#include "fish/config/scenario.h"
 #include "fish/sim/default_fish.h"
 #include "fish/sim/sine_drive.h"
 #include "fish/sim/step.h"
@@ -40,8 +42,31 @@ struct Swimmer {
     params.water.viscosity = 1.0;
     params.water.model = water;
     drive.front_depth = 0.3;
-    // Start from a swimming, deformed body, not the rest pose.
-    for (int k = 0; k < 1000; ++k)
+    Start(1000);
+  }
+  // cruise.yaml's fish (tu_25cm.yaml), water (taylor, fins on and held at 0) and a 2 Hz swim
+  // (implicit_midpoint_test's), at time step dt_s.
+  Swimmer(const FishModel& cruise_fish, Integrator integrator, double dt_s) : model(cruise_fish) {
+    params.dt = dt_s;
+    params.integrator = integrator;
+    params.water.model = WaterModel::kTaylor;
+    params.water.viscosity = 0;
+    params.water.density = 1000;
+    params.water.added_mass_beta = 1;
+    params.water.taylor.crossflow_drag = 1.2;
+    params.water.taylor.friction_factor = 2;
+    params.fins.enabled = true;
+    params.fins.coefficient = 940;
+    drive.frequency_hz = 2.0;
+    drive.depth = 0.95;
+    drive.phase_lag_rad = 50.0 * M_PI / 180.0;
+    drive.ramp_s = 0.5;
+    drive.front_depth = 0.3;
+    Start(static_cast<int>(std::lround(2.0 / dt_s)));  // 2 s: up to speed
+  }
+  // Start from a swimming, deformed body, not the rest pose.
+  void Start(int warm_steps) {
+    for (int k = 0; k < warm_steps; ++k)
       Step(model, params, SineDriveCommand(drive, state.time), state, ws);
     start = state;
   }
@@ -118,6 +143,48 @@ void BM_PeerOverFishsim(benchmark::State& bench) {
   bench.counters["peer_ns"] = t.b_ns;
 }
 
+// cruise.yaml's fish, built once.
+const FishModel& CruiseFish() {
+  static const FishModel model = [] {
+    auto def =
+        fish::config::LoadFishFile(std::string(FISH_SOURCE_DIR) + "/config/fish/tu_25cm.yaml");
+    return BuildModel(def.value()).value();
+  }();
+  return model;
+}
+
+// One step of cruise.yaml's fish swimming at 2 Hz (Swimmer's cruise constructor).
+void BM_CruiseStep(benchmark::State& bench, Integrator integrator, double dt_s) {
+  Swimmer fish(CruiseFish(), integrator, dt_s);
+  for (auto _ : bench) {
+    if (!fish.Advance()) {
+      bench.SkipWithError("a step failed");
+      break;
+    }
+  }
+  bench.SetItemsProcessed(bench.iterations());
+}
+
+// The implicit midpoint's step at dt 4 ms over Tu's scheme's at its shipped 0.5 ms (issue 12),
+// on cruise.yaml's fish, water and a 2 Hz swim, in alternating blocks of steps of each as
+// in BM_LighthillOverTu (2000 steps, 101 pairs); counters: the medians over the blocks of the ratio
+// and of each step's time (ns), and the midpoint's real-time factor (simulated s per wall s) from
+// its median.
+void BM_MidpointOverTu(benchmark::State& bench) {
+  Swimmer tu(CruiseFish(), Integrator::kSemiImplicit, 0.0005);
+  Swimmer midpoint(CruiseFish(), Integrator::kImplicitMidpoint, 0.004);
+  bool failed = false;
+  fish::bench::PairedTimes t;
+  for (auto _ : bench)
+    t = fish::bench::TimeAlternating(
+        2000, 101, [&] { failed |= !tu.Advance(); }, [&] { failed |= !midpoint.Advance(); });
+  if (failed) bench.SkipWithError("a step failed");
+  bench.counters["ratio"] = t.ratio;
+  bench.counters["tu_ns"] = t.a_ns;
+  bench.counters["midpoint_ns"] = t.b_ns;
+  bench.counters["midpoint_realtime"] = 0.004 / (1e-9 * t.b_ns);
+}
+
 // Stage costs, on the same swimming state, to see where a step's time goes.
 struct Swimming {
   FishModel model = BuildModel(DefaultFishDef()).value();
@@ -175,6 +242,9 @@ BENCHMARK_CAPTURE(BM_Step, semi_implicit_lighthill_block_band, Integrator::kSemi
                   WaterModel::kLighthill, AddedMassSolver::kBlockBand);
 BENCHMARK(BM_LighthillOverTu)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PeerOverFishsim)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CruiseStep, semi_implicit_0_5ms, Integrator::kSemiImplicit, 0.0005);
+BENCHMARK_CAPTURE(BM_CruiseStep, implicit_midpoint_4ms, Integrator::kImplicitMidpoint, 0.004);
+BENCHMARK(BM_MidpointOverTu)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
