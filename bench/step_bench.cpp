@@ -44,19 +44,14 @@ struct Swimmer {
     drive.front_depth = 0.3;
     Start(1000);
   }
-  // cruise.yaml's fish (tu_25cm.yaml), water (taylor, fins on and held at 0) and a 2 Hz swim
+  // cruise.yaml's fish (tu_25cm.yaml), water and fins (held at 0) and a 2 Hz swim
   // (implicit_midpoint_test's), at time step dt_s.
-  Swimmer(const FishModel& cruise_fish, Integrator integrator, double dt_s) : model(cruise_fish) {
+  Swimmer(const fish::config::ScenarioDef& cruise, Integrator integrator, double dt_s)
+      : model(BuildModel(cruise.fish).value()) {
     params.dt = dt_s;
     params.integrator = integrator;
-    params.water.model = WaterModel::kTaylor;
-    params.water.viscosity = 0;
-    params.water.density = 1000;
-    params.water.added_mass_beta = 1;
-    params.water.taylor.crossflow_drag = 1.2;
-    params.water.taylor.friction_factor = 2;
-    params.fins.enabled = true;
-    params.fins.coefficient = 940;
+    params.water = cruise.water;
+    params.fins = cruise.fins;
     drive.frequency_hz = 2.0;
     drive.depth = 0.95;
     drive.phase_lag_rad = 50.0 * M_PI / 180.0;
@@ -143,19 +138,17 @@ void BM_PeerOverFishsim(benchmark::State& bench) {
   bench.counters["peer_ns"] = t.b_ns;
 }
 
-// cruise.yaml's fish, built once.
-const FishModel& CruiseFish() {
-  static const FishModel model = [] {
-    auto def =
-        fish::config::LoadFishFile(std::string(FISH_SOURCE_DIR) + "/config/fish/tu_25cm.yaml");
-    return BuildModel(def.value()).value();
-  }();
-  return model;
+// cruise.yaml as loaded (its fish, water and fins), once.
+const fish::config::ScenarioDef& CruiseScenario() {
+  static const fish::config::ScenarioDef sc =
+      fish::config::LoadScenarioFile(std::string(FISH_SOURCE_DIR) + "/config/scenarios/cruise.yaml")
+          .value();
+  return sc;
 }
 
 // One step of cruise.yaml's fish swimming at 2 Hz (Swimmer's cruise constructor).
 void BM_CruiseStep(benchmark::State& bench, Integrator integrator, double dt_s) {
-  Swimmer fish(CruiseFish(), integrator, dt_s);
+  Swimmer fish(CruiseScenario(), integrator, dt_s);
   for (auto _ : bench) {
     if (!fish.Advance()) {
       bench.SkipWithError("a step failed");
@@ -171,8 +164,8 @@ void BM_CruiseStep(benchmark::State& bench, Integrator integrator, double dt_s) 
 // and of each step's time (ns), and the midpoint's real-time factor (simulated s per wall s) from
 // its median.
 void BM_MidpointOverTu(benchmark::State& bench) {
-  Swimmer tu(CruiseFish(), Integrator::kSemiImplicit, 0.0005);
-  Swimmer midpoint(CruiseFish(), Integrator::kImplicitMidpoint, 0.004);
+  Swimmer tu(CruiseScenario(), Integrator::kSemiImplicit, 0.0005);
+  Swimmer midpoint(CruiseScenario(), Integrator::kImplicitMidpoint, 0.004);
   bool failed = false;
   fish::bench::PairedTimes t;
   for (auto _ : bench)

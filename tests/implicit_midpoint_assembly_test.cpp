@@ -19,26 +19,23 @@
 namespace fish::sim {
 namespace {
 
-// cruise.yaml's fish (tu_25cm.yaml) in its water (taylor, fins on and held at 0), as
-// implicit_midpoint_test has it.
-FishModel CruiseFish() {
-  auto def = config::LoadFishFile(std::string(FISH_SOURCE_DIR) + "/config/fish/tu_25cm.yaml");
-  EXPECT_TRUE(def.ok()) << (def.ok() ? "" : def.error().message);
-  return BuildModel(def.value()).value();
+// cruise.yaml as loaded: its fish (tu_25cm.yaml), water and fins (held at 0).
+config::ScenarioDef Cruise() {
+  auto sc =
+      config::LoadScenarioFile(std::string(FISH_SOURCE_DIR) + "/config/scenarios/cruise.yaml");
+  EXPECT_TRUE(sc.ok()) << (sc.ok() ? "" : sc.error().message);
+  return sc.value();
 }
 
+FishModel CruiseFish() { return BuildModel(Cruise().fish).value(); }
+
 StepParams CruiseParams(double dt) {
+  const config::ScenarioDef sc = Cruise();
   StepParams p;
   p.dt = dt;
   p.integrator = Integrator::kImplicitMidpoint;
-  p.water.model = WaterModel::kTaylor;
-  p.water.viscosity = 0;
-  p.water.density = 1000;
-  p.water.added_mass_beta = 1;
-  p.water.taylor.crossflow_drag = 1.2;
-  p.water.taylor.friction_factor = 2;
-  p.fins.enabled = true;
-  p.fins.coefficient = 940;
+  p.water = sc.water;
+  p.fins = sc.fins;
   return p;
 }
 

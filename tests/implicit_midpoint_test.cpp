@@ -65,7 +65,9 @@ TEST(MidpointUnit, NameParsesAndIsListed) {
   for (const std::string& name : names) EXPECT_EQ(IntegratorName(*ParseIntegrator(name)), name);
 }
 
-// cruise.yaml's fish (tu_25cm.yaml) in its water (taylor, fins on and held at 0).
+// cruise.yaml's fish (tu_25cm.yaml) in Taylor's water with cruise.yaml's coefficients but the
+// default, laminar friction law (cruise.yaml's is turbulent), fins on and held at 0: the
+// accuracy figures of docs/results.md (the implicit midpoint's second order) were measured so.
 FishModel CruiseFish() {
   auto def = config::LoadFishFile(std::string(FISH_SOURCE_DIR) + "/config/fish/tu_25cm.yaml");
   EXPECT_TRUE(def.ok()) << (def.ok() ? "" : def.error().message);
