@@ -68,6 +68,28 @@ TEST(MotorController, SwimSidesAreInAntiphaseAndTheBackLags) {
     EXPECT_NEAR(back_left[k + quarter], mid_left[k], 1e-2);
 }
 
+// Sampled at the step's midpoint (the implicit midpoint's command, CommandSampleFraction 0.5) the
+// swim wave is the one at t + dt/2, and at its start (Tu's scheme) the one at t; the rhythm's
+// phase advances by whole steps either way, so both runs keep the same phase.
+TEST(MotorController, SampledAtTheMidpointTheSwimWaveIsHalfAStepOn) {
+  ControllerParams p;
+  const std::vector<ScheduleEntry> plan{{0.0, Action::kSwim, 1.0, Side::kLeft, 0}};
+  MotorController start(p, plan), midpoint(p, plan);
+  const double dt = 0.004;
+  const double f = p.swim_map.back().frequency_hz;  // speed 1: the map's top point, depth 1
+  for (int k = 0; k < 1500; ++k) {
+    const double t = k * dt;
+    const MuscleCommand a = start.Update(t, dt, 0.0, 0.0, 0.0);
+    const MuscleCommand b = midpoint.Update(t, dt, 0.0, 0.0, 0.5);
+    EXPECT_EQ(start.state().phase, midpoint.state().phase);
+    if (t < 2) continue;  // past the slew-limited start
+    const double wave_at_t = 0.5 * (1.0 + std::sin(2.0 * std::numbers::pi * f * t));
+    const double wave_at_mid = 0.5 * (1.0 + std::sin(2.0 * std::numbers::pi * f * (t + 0.5 * dt)));
+    ASSERT_NEAR(a.at(1, Side::kLeft), wave_at_t, 1e-9) << t;
+    ASSERT_NEAR(b.at(1, Side::kLeft), wave_at_mid, 1e-9) << t;
+  }
+}
+
 // The front segment (heading hold and turns) is always mirrored; the swim rhythm of the other
 // segments is not (both fish start their beat on the left), so they are compared while turning.
 TEST(MotorController, MirroredTurnsGiveMirroredCommands) {

@@ -96,8 +96,8 @@ TEST(ImplicitMidpointAssembly, FusedAssemblyMatchesTheReference) {
 }
 
 // 2 s of the cruise from rest at dt 4 ms stepped by Step (the fused assembly) and by the
-// reference assembly (Step for the forces at t, then AssembleImplicitMidpointReference, the
-// block LDL^T and x' = x + dt (v + v') / 2): every node's position and velocity agree within
+// reference assembly (the forces at t, AssembleImplicitMidpointReference, the block LDL^T, the
+// second pass and x' = x + dt (v + v') / 2): every node's position and velocity agree within
 // 1e-12 of the largest.
 TEST(ImplicitMidpointAssembly, TrajectoryMatchesTheReferenceAssembly) {
   const FishModel m = CruiseFish();
@@ -108,12 +108,16 @@ TEST(ImplicitMidpointAssembly, TrajectoryMatchesTheReferenceAssembly) {
   for (int k = 0; k < 500; ++k) {
     const MuscleCommand command = SineDriveCommand(d, fast.time);
     ASSERT_TRUE(Step(m, p, command, fast, ws).ok()) << k;
-    // The reference: the forces at t from Step on a copy, the rest by hand.
+    // The reference: the rest lengths from Step on a copy, the forces at t again (Step leaves
+    // the second pass's), the rest by hand.
     FishState scratch = ref;
     ASSERT_TRUE(Step(m, p, SineDriveCommand(d, ref.time), scratch, ws_ref).ok()) << k;
+    ComputeExplicitForces(m, p, FinCommand{}, ref.positions, ref.velocities, ws_ref.reactive,
+                          ws_ref.water_force, ws_ref.reactive_force, ws_ref.fin_force);
     AssembleImplicitMidpointReference(m, p, ref, true, ws_ref);
     ASSERT_LT(ws_ref.block_system.Factor(), 0) << k;
     ws_ref.block_system.Solve(ws_ref.next_velocities);
+    MidpointForcePass(m, p, FinCommand{}, ref, true, ws_ref);
     ref.positions += (0.5 * p.dt) * (ref.velocities + ws_ref.next_velocities);
     ref.velocities = ws_ref.next_velocities;
     ref.time = scratch.time;

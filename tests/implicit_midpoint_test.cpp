@@ -109,7 +109,8 @@ SwimEnd Swim(const FishModel& m, const StepParams& p, double seconds) {
   SwimEnd end{RestState(m), Vec3::Zero(), ""};
   const long steps = std::lround(seconds / p.dt);
   for (long k = 0; k < steps; ++k) {
-    const StepStatus st = Step(m, p, SineDriveCommand(d, end.state.time), end.state, ws);
+    const double at = end.state.time + CommandSampleFraction(p.integrator) * p.dt;
+    const StepStatus st = Step(m, p, SineDriveCommand(d, at), end.state, ws);
     if (!st.ok()) {
       end.failure = st.Describe(m);
       break;
@@ -121,7 +122,8 @@ SwimEnd Swim(const FishModel& m, const StepParams& p, double seconds) {
 
 // 2 s of a 2 Hz cruise from rest (0.67 BL swum): the implicit midpoint at dt 2 ms ends with its
 // centre of mass within 0.2 % of the distance swum and every node within 0.5 % of the body
-// length of Tu's scheme at 62.5 us (measured: 0.04 % and 0.09 %; Tu's scheme at 0.5 ms: 0.01 %).
+// length of Tu's scheme at 62.5 us (measured: 0.025 % and 0.019 %; Tu's scheme at 0.5 ms:
+// 0.011 % and 0.009 %).
 TEST(ImplicitMidpoint, TwoMillisecondCruiseMatchesTheSmallStepReference) {
   const FishModel m = CruiseFish();
   const double seconds = 2.0;
@@ -147,6 +149,31 @@ TEST(ImplicitMidpoint, TwoMillisecondCruiseMatchesTheSmallStepReference) {
       }
     }
   }
+}
+
+// The scheme is nearly second order (the units, the body's frames and faces for the water and
+// fins, the reactive force and the added mass at the midpoint, the command at t + dt/2; only the
+// drag's velocities at t): against itself at dt / 16 the worst node's error after 2 s of the
+// cruise from rest grows by at least 2.5x when dt doubles from 1 to 2 ms (4x for a second-order
+// scheme, 2x for a first-order one; measured 2.9x, and 4.2x with the drag's velocities at the
+// midpoint too), and at 2 ms it is below 3e-4 body lengths (measured 1.9e-4; about 9e-4 with
+// the water, the fins and the command at t).
+TEST(ImplicitMidpoint, ErrorIsNearlySecondOrderInTheStep) {
+  const FishModel m = CruiseFish();
+  const double seconds = 2.0;
+  const SwimEnd ref = Swim(m, CruiseParams(Integrator::kImplicitMidpoint, 0.000125), seconds);
+  ASSERT_TRUE(ref.failure.empty()) << ref.failure;
+  double error[2];
+  for (int k = 0; k < 2; ++k) {
+    const double dt = k == 0 ? 0.001 : 0.002;
+    const SwimEnd end = Swim(m, CruiseParams(Integrator::kImplicitMidpoint, dt), seconds);
+    ASSERT_TRUE(end.failure.empty()) << end.failure;
+    error[k] =
+        (end.state.positions - ref.state.positions).rowwise().norm().maxCoeff() / m.body_length;
+    std::printf("dt %.4g: worst node %.3g BL\n", dt, error[k]);
+  }
+  EXPECT_GT(error[1], 2.5 * error[0]);
+  EXPECT_LT(error[1], 3e-4);
 }
 
 }  // namespace

@@ -161,7 +161,8 @@ void MotorController::Preempt(double t) {
   r.settling = false;
 }
 
-MuscleCommand MotorController::Update(double t, double dt, double yaw_rad, double speed_bl_per_s) {
+MuscleCommand MotorController::Update(double t, double dt, double yaw_rad, double speed_bl_per_s,
+                                      double sample_at) {
   if (!s_.started) {
     s_.filtered_yaw = s_.prev_yaw = yaw_rad;
     s_.filtered_speed = speed_bl_per_s;
@@ -212,26 +213,34 @@ MuscleCommand MotorController::Update(double t, double dt, double yaw_rad, doubl
   switch (s_.action) {
     case Action::kSwim: {
       const SwimMapPoint drive = SwimDrive(DriveCommand());
-      Oscillate(target, 1, drive.depth, s_.phase);
-      Oscillate(target, 2, drive.depth, s_.phase - drive.phase_lag_deg * kDegToRad);
+      const double advance = 2.0 * std::numbers::pi * drive.frequency_hz * dt;
+      const double phase = s_.phase + sample_at * advance;  // the wave where it is sampled
+      Oscillate(target, 1, drive.depth, phase);
+      Oscillate(target, 2, drive.depth, phase - drive.phase_lag_deg * kDegToRad);
       // Heading hold: bend the front segment toward the heading it should have.
       const double error_deg = (s_.heading_ref - s_.filtered_yaw) / kDegToRad;
       Bend(target, 0,
            std::clamp(params_.heading_gain_per_deg * error_deg, -params_.heading_max,
                       params_.heading_max));
-      s_.phase += 2.0 * std::numbers::pi * drive.frequency_hz * dt;
+      s_.phase += advance;
       break;
     }
     case Action::kTurn: {
       // A one-sided swimming wave toward the turn, as deep as the angle still to turn asks.
       const double remaining_deg = s_.turn_sign * (s_.turn_target - yaw_rad) / kDegToRad;
-      const double since_s = t - s_.turns.back().start_s;
+      const double since_s = t + sample_at * dt - s_.turns.back().start_s;
       const double onset =
           params_.turn_ramp_s > 0 ? std::min(1.0, since_s / params_.turn_ramp_s) : 1.0;
       const double depth =
           onset * std::clamp(params_.turn_gain_per_deg * remaining_deg, 0.0, params_.turn_depth);
       const Side near = s_.turn_sign > 0 ? Side::kLeft : Side::kRight;
-      const double theta[kNumMuscleSegments] = {s_.turn_phase, s_.turn_phase, s_.turn_phase - lag};
+      // The speed hold speeds the turn's rhythm as it speeds the swim's: by the ratio of the
+      // swim map's frequencies at the held and the plain command.
+      const double plain = SwimDrive(s_.speed).frequency_hz;
+      const double hold = plain > 0 ? SwimDrive(DriveCommand()).frequency_hz / plain : 1.0;
+      const double advance = 2.0 * std::numbers::pi * params_.turn_frequency_hz * hold * dt;
+      const double wave = s_.turn_phase + sample_at * advance;
+      const double theta[kNumMuscleSegments] = {wave, wave, wave - lag};
       for (int seg = 0; seg < kNumMuscleSegments; ++seg)
         target.at(seg, near) = 0.5 * depth * (1.0 + std::sin(theta[seg]));
       // The held bend: front and middle hold, the tail beats around a bias toward the turn.
@@ -249,19 +258,17 @@ MuscleCommand MotorController::Update(double t, double dt, double yaw_rad, doubl
       } else if (params_.turn_tail_bias > 0) {
         target.at(2, near) = std::min(1.0, depth * params_.turn_tail_bias + target.at(2, near));
       }
-      // The speed hold speeds the turn's rhythm as it speeds the swim's: by the ratio of the
-      // swim map's frequencies at the held and the plain command.
-      const double plain = SwimDrive(s_.speed).frequency_hz;
-      const double hold = plain > 0 ? SwimDrive(DriveCommand()).frequency_hz / plain : 1.0;
-      s_.turn_phase += 2.0 * std::numbers::pi * params_.turn_frequency_hz * hold * dt;
+      s_.turn_phase += advance;
       break;
     }
     case Action::kGlide:
       break;  // everything relaxes
     case Action::kCycle: {
       // The learned cycle at its phase now, open loop; the phase runs on modulo one cycle.
-      target = CycleCommand(params_.cycle, s_.cycle_phase);
-      s_.cycle_phase += params_.cycle.frequency_hz * dt;
+      const double advance = params_.cycle.frequency_hz * dt;
+      const double at = s_.cycle_phase + sample_at * advance;
+      target = CycleCommand(params_.cycle, at - std::floor(at));
+      s_.cycle_phase += advance;
       s_.cycle_phase -= std::floor(s_.cycle_phase);
       break;
     }

@@ -126,6 +126,10 @@ void AddedMassTerms(const FishModel& model, const StepParams& params, const Fish
                     const Workspace& ws, EnergyScratch& s, StepEnergy& e) {
   s.product.setZero();
   AddAddedMassProduct(model, ws.reactive, s.velocity_change, 1.0, s.product);
+  // The implicit midpoint's added mass at t + dt/2: A(t) (v' - v) less the right-hand side's
+  // change dt (A(t) - A(t + dt/2)) (v1' - v) / dt (Workspace::midpoint_added_mass_force).
+  if (params.integrator == Integrator::kImplicitMidpoint)
+    s.product -= params.dt * ws.midpoint_added_mass_force;
   e.added_mass = -s.product.cwiseProduct(s.mean_velocity).sum();
   ThrustTerms(model, params, ws, s, e);
   // Reuse velocity_change for v - U (its last use is above).

@@ -5,6 +5,10 @@
 
 #include "fish/sim/added_mass.h"
 #include "fish/sim/midpoint_unit.h"
+#include "fish/sim/pectoral_fin.h"
+#include "fish/sim/reactive_force.h"
+#include "fish/sim/resistive_force.h"
+#include "fish/sim/water_force.h"
 
 namespace fish::sim {
 namespace {
@@ -211,18 +215,74 @@ void AssembleImplicitMidpoint(const FishModel& model, const StepParams& params,
 }
 
 // The implicit midpoint rule (docs/model.md section f): x' = x + dt (v + v') / 2 and
-//   (M (x) I_3 + A) (v' - v) = dt [F_units(t + dt/2) + F_water(t) + F_reactive(t)],
+//   (M (x) I_3 + A) (v' - v) = dt [F_units(t + dt/2) + F_water + F_reactive],
 // the units' midpoint force linearised in v' (one Newton step from t; MidpointUnit), the water's
-// forces taken at t as in Tu's scheme, A Lighthill's added mass at t. Divided by dt:
+// forces first taken at t as in Tu's scheme, A Lighthill's added mass at t. Divided by dt:
 //   (M/dt (x) I_3 + A/dt + L_G) v' = F_water + F_reactive + sum_units f_units(t; rdot)
 //                                     + (M/dt (x) I_3 + A/dt) v,
 // L_G the Laplacian of the units' 3 x 3 blocks G: one symmetric positive-definite solve in
 // 3 x 3 blocks (BlockBandLdlt) whatever params.added_mass_solver says.
-int SolveImplicitMidpoint(const FishModel& model, const StepParams& params, const FishState& state,
-                          bool with_added_mass, Workspace& ws) {
+// The explicit forces again with the body at the step's midpoint, the second pass that takes the
+// error of their position dependence to second order: the first solve's v' predicts the
+// midpoint, v_m = (v + v')/2 and x_m = x + (dt/2) v_m, and there Lighthill's reactive force and
+// added mass (at x_m, v_m) and the drag-type forces, the water's resistive or face forces and the
+// fins' (on the stations' frames and faces at x_m, with the velocities of t), replace those at
+// t on the right-hand side. The added mass enters as the right-hand side's
+// (A(t) - A(t + dt/2)) (v' - v) / dt, the system keeping A(t), so the solve is
+// (M + A(t + dt/2)) (v'' - v) = dt F up to O(dt^3) a step. The drag's velocities stay at t: at
+// v_m it is Heun's predictor-corrector on a stiff drag, and a perturbed passive fish tears at
+// 4 ms (docs/results.md). The system is linear in v', so this adds (system)^-1 [change of the
+// right-hand side] to v': one more solve with the same factor. The workspace's force buffers end
+// up holding the forces the step applied (midpoint_added_mass_force the added mass's change;
+// ws.reactive keeps A(t)).
+void MidpointForcePass(const FishModel& model, const StepParams& params, const FinCommand& fins,
+                       const FishState& state, bool with_added_mass, Workspace& ws) {
+  const WaterParams& water = params.water;
+  ws.midpoint_velocities = 0.5 * (state.velocities + ws.next_velocities);
+  ws.midpoint_positions = state.positions + (0.5 * params.dt) * ws.midpoint_velocities;
+  const NodeMatrix& x = ws.midpoint_positions;
+  if (water.model == WaterModel::kTaylor) {
+    ComputeReactiveForces(model, x, ws.midpoint_velocities, water, ws.midpoint_reactive,
+                          ws.midpoint_reactive_force);
+    ComputeResistiveForces(model, state.velocities, water, ws.midpoint_reactive,
+                           ws.midpoint_water_force);
+  } else {
+    ComputeWaterForces(model, x, state.velocities, water, ws.midpoint_water_force);
+    if (with_added_mass)
+      ComputeReactiveForces(model, x, ws.midpoint_velocities, water, ws.midpoint_reactive,
+                            ws.midpoint_reactive_force);
+  }
+  if (params.fins.enabled) {
+    ComputeFinForces(model, x, state.velocities, water.current, params.fins, fins,
+                     ws.midpoint_fin_force);
+    ws.midpoint_water_force += ws.midpoint_fin_force;
+  }
+  // The right-hand side's change, into the buffer of x_m (no longer needed).
+  NodeMatrix& change = ws.midpoint_positions;
+  change = ws.midpoint_water_force - ws.water_force;
+  if (with_added_mass) {
+    change += ws.midpoint_reactive_force - ws.reactive_force;
+    NodeMatrix& dv = ws.midpoint_velocities;
+    dv = ws.next_velocities - state.velocities;
+    NodeMatrix& added = ws.midpoint_added_mass_force;
+    added.setZero();
+    AddAddedMassProduct(model, ws.reactive, dv, 1.0 / params.dt, added);
+    AddAddedMassProduct(model, ws.midpoint_reactive, dv, -1.0 / params.dt, added);
+    change += added;
+  }
+  ws.block_system.Solve(change);
+  ws.next_velocities += change;
+  ws.water_force.swap(ws.midpoint_water_force);
+  ws.reactive_force.swap(ws.midpoint_reactive_force);
+  ws.fin_force.swap(ws.midpoint_fin_force);
+}
+
+int SolveImplicitMidpoint(const FishModel& model, const StepParams& params, const FinCommand& fins,
+                          const FishState& state, bool with_added_mass, Workspace& ws) {
   AssembleImplicitMidpoint(model, params, state, with_added_mass, ws);
   if (const int bad = ws.block_system.Factor(); bad >= 0) return bad;
   ws.block_system.Solve(ws.next_velocities);
+  MidpointForcePass(model, params, fins, state, with_added_mass, ws);
   return -1;
 }
 

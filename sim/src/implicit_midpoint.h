@@ -23,12 +23,21 @@ void AssembleImplicitMidpoint(const FishModel& model, const StepParams& params,
 void AssembleImplicitMidpointReference(const FishModel& model, const StepParams& params,
                                        const FishState& state, bool with_added_mass, Workspace& ws);
 
+// The implicit midpoint's second pass (after the first solve left v' in ws.next_velocities): the
+// explicit forces with the body at the predicted midpoint replace those at t (docs/model.md
+// section f), one more solve with the same factor. Leaves the forces applied in ws.water_force,
+// ws.fin_force and ws.reactive_force, the added mass's change in ws.midpoint_added_mass_force.
+void MidpointForcePass(const FishModel& model, const StepParams& params, const FinCommand& fins,
+                       const FishState& state, bool with_added_mass, Workspace& ws);
+
 // Solves the implicit-midpoint system (AssembleImplicitMidpoint) for the velocities at t + dt into
 // ws.next_velocities (with_added_mass: Lighthill's added mass at t in ws.reactive and the explicit
 // reactive force in ws.reactive_force, from ComputeReactiveForces). ws.water_force must hold the
-// water's (and fins') forces at t. Returns -1 on success, else the block row (node) whose pivot
-// block was not positive definite.
-int SolveImplicitMidpoint(const FishModel& model, const StepParams& params, const FishState& state,
-                          bool with_added_mass, Workspace& ws);
+// water's (and fins') forces at t; a second pass takes them, the reactive force and the added
+// mass at the predicted t + dt/2 (fins at the angles `fins`), and leaves those forces in
+// ws.water_force, ws.fin_force and ws.reactive_force. Returns -1 on success, else the block row
+// (node) whose pivot block was not positive definite.
+int SolveImplicitMidpoint(const FishModel& model, const StepParams& params, const FinCommand& fins,
+                          const FishState& state, bool with_added_mass, Workspace& ws);
 
 }  // namespace fish::sim

@@ -157,6 +157,26 @@ StepStatus CheckCandidate(const FishModel& model, const StretchLimits& limits,
 
 }  // namespace
 
+void ComputeExplicitForces(const FishModel& model, const StepParams& params, const FinCommand& fins,
+                           const NodeMatrix& positions, const NodeMatrix& velocities,
+                           ReactiveScratch& reactive, NodeMatrix& water_force,
+                           NodeMatrix& reactive_force, NodeMatrix& fin_force) {
+  if (params.water.model == WaterModel::kTaylor) {
+    ComputeReactiveForces(model, positions, velocities, params.water, reactive, reactive_force);
+    ComputeResistiveForces(model, velocities, params.water, reactive, water_force);
+  } else {
+    ComputeWaterForces(model, positions, velocities, params.water, water_force);
+    if (HasReactiveForce(params.water.model))
+      ComputeReactiveForces(model, positions, velocities, params.water, reactive, reactive_force);
+  }
+  // Pectoral-fin forces (docs/model.md section g), counted with the water forces.
+  if (params.fins.enabled) {
+    ComputeFinForces(model, positions, velocities, params.water.current, params.fins, fins,
+                     fin_force);
+    water_force += fin_force;
+  }
+}
+
 // Every integrator, in the order IntegratorNames lists them.
 constexpr Integrator kIntegrators[] = {Integrator::kSemiImplicit, Integrator::kSymplectic,
                                        Integrator::kImplicitMidpoint};
@@ -177,6 +197,10 @@ std::vector<std::string> IntegratorNames() {
   std::vector<std::string> names;
   for (Integrator i : kIntegrators) names.emplace_back(IntegratorName(i));
   return names;
+}
+
+double CommandSampleFraction(Integrator integrator) {
+  return integrator == Integrator::kImplicitMidpoint ? 0.5 : 0.0;
 }
 
 std::optional<Integrator> ParseIntegrator(std::string_view name) {
@@ -220,7 +244,14 @@ Workspace::Workspace(const FishModel& model)
       block_system(model.num_nodes(), model.half_bandwidth, model.profile_first_column),
       midpoint_floor(model.units.size(), 0.0),
       midpoint_geometry(5 * model.units.size(), 0.0),
-      fin_force(NodeMatrix::Zero(model.num_nodes(), 3)) {
+      fin_force(NodeMatrix::Zero(model.num_nodes(), 3)),
+      midpoint_positions(NodeMatrix::Zero(model.num_nodes(), 3)),
+      midpoint_velocities(NodeMatrix::Zero(model.num_nodes(), 3)),
+      midpoint_reactive(model),
+      midpoint_water_force(NodeMatrix::Zero(model.num_nodes(), 3)),
+      midpoint_reactive_force(NodeMatrix::Zero(model.num_nodes(), 3)),
+      midpoint_fin_force(NodeMatrix::Zero(model.num_nodes(), 3)),
+      midpoint_added_mass_force(NodeMatrix::Zero(model.num_nodes(), 3)) {
   for (size_t u = 0; u < model.units.size(); ++u) rest_lengths[u] = model.units[u].rest_length;
 }
 
@@ -257,25 +288,10 @@ StepStatus Step(const FishModel& model, const StepParams& params, const MuscleCo
                       ws.unit_force);
 
   // Water forces at t: Tu's face law, or (taylor) the reactive kernel's station frames and
-  // Taylor's resistive force on the sections.
+  // Taylor's resistive force on the sections; the pectoral fins' counted with them.
   const bool reactive = HasReactiveForce(params.water.model);
-  if (params.water.model == WaterModel::kTaylor) {
-    ComputeReactiveForces(model, state.positions, state.velocities, params.water, ws.reactive,
-                          ws.reactive_force);
-    ComputeResistiveForces(model, state.velocities, params.water, ws.reactive, ws.water_force);
-  } else {
-    ComputeWaterForces(model, state.positions, state.velocities, params.water, ws.water_force);
-    if (reactive)
-      ComputeReactiveForces(model, state.positions, state.velocities, params.water, ws.reactive,
-                            ws.reactive_force);
-  }
-
-  // Pectoral-fin forces at t (docs/model.md section g), counted with the water forces.
-  if (params.fins.enabled) {
-    ComputeFinForces(model, state.positions, state.velocities, params.water.current, params.fins,
-                     fins, ws.fin_force);
-    ws.water_force += ws.fin_force;
-  }
+  ComputeExplicitForces(model, params, fins, state.positions, state.velocities, ws.reactive,
+                        ws.water_force, ws.reactive_force, ws.fin_force);
 
   // A factorisation that met a non-positive pivot fails the step at that node (row).
   auto not_positive_definite = [&status](int row) {
@@ -287,7 +303,8 @@ StepStatus Step(const FishModel& model, const StepParams& params, const MuscleCo
   // The velocities at t + dt, with the added mass when the water has the reactive force.
   const double dt = params.dt;
   if (midpoint) {
-    if (const int bad_row = SolveImplicitMidpoint(model, params, state, reactive, ws); bad_row >= 0)
+    if (const int bad_row = SolveImplicitMidpoint(model, params, fins, state, reactive, ws);
+        bad_row >= 0)
       return not_positive_definite(bad_row);
   } else if (reactive) {
     if (const int bad_row = SolveLighthill(model, params, state, ws); bad_row != -1)

@@ -32,8 +32,10 @@ SwimSummary RunDemoSwim(const fish::sim::FishModel& model, const fish::sim::Step
   const auto start = std::chrono::steady_clock::now();
   out.complete = true;
   for (std::int64_t k = 0; k < total; ++k) {
+    // The drive where the integrator takes it (the implicit midpoint: at t + dt/2).
+    const double at = state.time + fish::sim::CommandSampleFraction(params.integrator) * params.dt;
     const fish::sim::StepStatus st =
-        fish::sim::Step(model, params, fish::sim::SineDriveCommand(drive, state.time), state, ws);
+        fish::sim::Step(model, params, fish::sim::SineDriveCommand(drive, at), state, ws);
     if (!st.ok()) {
       out.complete = false;
       out.failure = st.Describe(model);

@@ -118,7 +118,8 @@ sim::StepStatus Swimmer::Advance(const sim::StepParams& params) {
   const double speed = controller_.params().speed_hold_gain > 0
                            ? ForwardSpeed(*model_, state_, params.water.current)
                            : 0.0;
-  const sim::MuscleCommand planned = controller_.Update(state_.time, params.dt, yaw_, speed);
+  const sim::MuscleCommand planned = controller_.Update(
+      state_.time, params.dt, yaw_, speed, sim::CommandSampleFraction(params.integrator));
   const sim::MuscleCommand cmd = activations_ ? *activations_ : planned;
   TallyTurnBeats();
   const sim::Action action = controller_.action();

@@ -239,7 +239,13 @@ class MotorController {
 
   /// The command for the step starting at t (s), of length dt (s), for a fish heading yaw_rad
   /// and swimming forward at speed_bl_per_s (body lengths / s; read only by the speed hold).
-  MuscleCommand Update(double t, double dt, double yaw_rad, double speed_bl_per_s);
+  /// sample_at (in [0, 1)) is where in the step the rhythms (swim and turn waves, the learned
+  /// cycle, a turn's onset) are read, as a fraction of dt: 0 at its start, for Tu's scheme;
+  /// 0.5 at its midpoint, for the implicit midpoint (CommandSampleFraction), which is then
+  /// second order in the command too. Their phases still advance by whole steps, so a run's
+  /// rhythm does not depend on it.
+  MuscleCommand Update(double t, double dt, double yaw_rad, double speed_bl_per_s,
+                       double sample_at = 0.0);
 
   /// The fin angles for the step starting in this state: BalanceFins on the state's body-frame
   /// pitch, roll and their rates (BodyFrameAngularVelocity). Holds no state of its own, so it

@@ -32,9 +32,12 @@ enum class Integrator {
   kSymplectic,
   /// The implicit midpoint rule, second order in the units (docs/model.md section f): x' = x +
   /// dt (v + v') / 2 and (M + A)(v' - v) = dt F, the units' force at t + dt/2 linearised in v'
-  /// with its full 3 x 3 Jacobian (one Newton step; midpoint_unit.h), the water's forces, the
-  /// added mass and the command at t (so first order overall: docs/results.md);
-  /// one symmetric solve banded in 3 x 3 blocks (BlockBandLdlt).
+  /// with its full 3 x 3 Jacobian (one Newton step; midpoint_unit.h); then the explicit forces
+  /// again with the body at the midpoint the first solve predicts (the reactive force and the
+  /// added mass there, the drag's faces and frames there at the velocities of t; a second solve
+  /// with the same factor), and the command at t + dt/2 (CommandSampleFraction): second order
+  /// but for the drag's velocity dependence (docs/results.md); symmetric solves banded in 3 x 3
+  /// blocks (BlockBandLdlt).
   kImplicitMidpoint,
 };
 /// "semi-implicit", "symplectic" or "implicit-midpoint".
@@ -43,6 +46,9 @@ const char* IntegratorName(Integrator integrator);
 std::vector<std::string> IntegratorNames();
 /// Parses an IntegratorName; nullopt for anything else.
 std::optional<Integrator> ParseIntegrator(std::string_view name);
+/// Where in a step the integrator takes the muscle command, as a fraction of dt: 0.5 for the
+/// implicit midpoint (its command is the one at t + dt/2), 0 for the others (at t).
+double CommandSampleFraction(Integrator integrator);
 
 /// Limits on unit lengths, as ratios of the current length to the natural rest length. A step
 /// that leaves any unit outside them has failed (the body is tearing or collapsing).
@@ -111,11 +117,12 @@ struct Workspace {
   std::vector<double> rest_lengths;  ///< Current rest length of each unit, length units.
   std::vector<double> stiffness;     ///< Effective stiffness k of each unit at t.
   NodeMatrix unit_force;             ///< Viscoelastic unit forces at t, force units.
-  NodeMatrix water_force;            ///< Hydrodynamic face forces at t, force units.
-  NodeMatrix next_velocities;        ///< Right-hand side, then the solved velocities at t + dt.
-  NodeMatrix next_positions;         ///< Positions at t + dt.
-  BandLdlt system;                   ///< The semi-implicit system matrix (band storage).
-  NodeMatrix reactive_force;         ///< Lighthill: explicit reactive forces at t, force units.
+  NodeMatrix
+      water_force;  ///< Hydrodynamic face forces at t (implicit midpoint: as applied), force units.
+  NodeMatrix next_velocities;  ///< Right-hand side, then the solved velocities at t + dt.
+  NodeMatrix next_positions;   ///< Positions at t + dt.
+  BandLdlt system;             ///< The semi-implicit system matrix (band storage).
+  NodeMatrix reactive_force;   ///< Lighthill: explicit reactive forces at t (midpoint: as applied).
   /// Lighthill: per-station scratch, with each station's added mass and normal at t.
   ReactiveScratch reactive;
   WoodburyScratch woodbury;  ///< Lighthill, AddedMassSolver::kWoodbury: the r x r solve.
@@ -132,7 +139,28 @@ struct Workspace {
   /// Pectoral-fin forces at t, force units (zero while the fins are off). Step adds them to
   /// water_force, which then holds the faces' and the fins' hydrodynamic forces together.
   NodeMatrix fin_force;
+  /// Implicit midpoint, the forces' second pass (scratch): the predicted midpoint's positions
+  /// and velocities, the reactive kernel's stations there, and the water's, fins' and reactive
+  /// forces there, force units (after the step: those at t).
+  NodeMatrix midpoint_positions, midpoint_velocities;
+  ReactiveScratch midpoint_reactive;
+  NodeMatrix midpoint_water_force, midpoint_reactive_force, midpoint_fin_force;
+  /// Implicit midpoint with the added mass: the right-hand side's (A(t) - A(t + dt/2)) (v' - v)
+  /// / dt that takes the added mass to the midpoint, force units (the energy audit counts its
+  /// work with the added mass's).
+  NodeMatrix midpoint_added_mass_force;
 };
+
+/// The explicit forces on the nodes in state (positions, velocities): the water's (Tu's face law,
+/// or under taylor Taylor's resistive force on the reactive kernel's sections) and, when
+/// params.fins.enabled, the pectoral fins' at the angles `fins` into water_force (fin_force holds
+/// the fins' part), and, when the water has it, Lighthill's explicit reactive force into
+/// reactive_force with the stations' frames and added mass in `reactive`. Force units; allocates
+/// nothing. Step takes them at t (the implicit midpoint's second pass takes them again).
+void ComputeExplicitForces(const FishModel& model, const StepParams& params, const FinCommand& fins,
+                           const NodeMatrix& positions, const NodeMatrix& velocities,
+                           ReactiveScratch& reactive, NodeMatrix& water_force,
+                           NodeMatrix& reactive_force, NodeMatrix& fin_force);
 
 /// Advances state by params.dt under the given muscle command. On success the state holds the
 /// new time, step, positions, velocities and activation; on failure it is unchanged and the
