@@ -7,7 +7,11 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "fish/config/scenario.h"
 #include "fish/world/run.h"
@@ -31,16 +35,26 @@ std::string Slurp(const fs::path& p) {
   return ss.str();
 }
 
-// Runs a shipped scenario as the goldens were made (tools/update_goldens.sh: every 50th step;
-// the 100-fish school every 2000th, 1 s, with its trajectory on); returns the folder written.
+// The overrides a golden was made with, from its provenance (tools/update_goldens.sh samples a
+// scenario at a fixed interval of simulated time: a row every 0.1 s, a C-start's every 0.01 s, a
+// school's every 1 s with its trajectory on).
+std::vector<std::string> GoldenOverrides(const std::string& name) {
+  std::ifstream in(kRoot + "/tests/golden/" + name + ".provenance.json");
+  const nlohmann::json p = nlohmann::json::parse(in, nullptr, false);
+  std::vector<std::string> sets;
+  if (!p.is_discarded() && p.contains("overrides") && p.at("overrides").is_array())
+    for (const auto& s : p.at("overrides")) sets.push_back(s.get<std::string>());
+  EXPECT_FALSE(sets.empty()) << name << ".provenance.json has no overrides";
+  return sets;
+}
+
+// Runs a shipped scenario as its golden was made (GoldenOverrides, then `sets`); returns the
+// folder written.
 fs::path RunGoldenScenario(const std::string& name, std::vector<std::string> sets,
                            const std::string& tag) {
-  if (name == "school" || name == "lighthill_school") {
-    sets.push_back("output.every=2000");
-    sets.push_back("output.trajectory=true");
-  } else {
-    sets.push_back("output.every=50");
-  }
+  std::vector<std::string> all = GoldenOverrides(name);
+  all.insert(all.end(), sets.begin(), sets.end());
+  sets = std::move(all);
   auto sc = fish::config::LoadScenarioFile(kRoot + "/config/scenarios/" + name + ".yaml", sets);
   EXPECT_TRUE(sc.ok()) << (sc.ok() ? "" : sc.error().message);
   fish::world::RunOptions opt;

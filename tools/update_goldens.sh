@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Regenerates tests/golden/: every shipped scenario run with output.every=50, plus its provenance.
+# Regenerates tests/golden/: every shipped scenario run with a row every 0.1 s (a C-start's every
+# 0.01 s, a school's every 1 s), plus its provenance.
 # Legitimate only for an intended change of the physics or of the outputs, stated in the commit
 # message (see tests/golden/README.md). Usage: tools/update_goldens.sh [NAME...] (default: every
 # scenario; NAME is a scenario's file name without .yaml, e.g. lighthill_cruise).
@@ -15,10 +16,16 @@ scenarios=(config/scenarios/*.yaml)
 for sc in "${scenarios[@]}"; do
   [ -f "$sc" ] || { echo "update_goldens.sh: no scenario $sc" >&2; exit 2; }
   name=$(basename "$sc" .yaml)
-  # The overrides golden_test uses: every 50th step; the 100-fish school every 2000th (1 s),
-  # with its trajectory on (auto leaves it off above 8 fish).
-  sets=(output.every=50)
-  [[ "$name" = *school ]] && sets=(output.every=2000 output.trajectory=true)
+  # A row every 0.1 s of simulated time (every 50th step of Tu's 2 ms), the 2 s C-start's every
+  # 0.01 s, the 100-fish school's every 1 s with its trajectory on (auto leaves it off above 8
+  # fish); the provenance records the overrides and golden_test runs with them.
+  step=$($fishsim info "$sc" | sed -n 's/^dt: *\([0-9.e+-]*\) s$/\1/p')
+  interval=0.1
+  [[ "$name" = *cstart ]] && interval=0.01
+  [[ "$name" = *school ]] && interval=1
+  every=$(awk -v i="$interval" -v dt="$step" 'BEGIN { printf "%d", i / dt + 0.5 }')
+  sets=(output.every=$every)
+  [[ "$name" = *school ]] && sets+=(output.trajectory=true)
   args=()
   for s in "${sets[@]}"; do args+=(--set "$s"); done
   $fishsim run "$sc" --out "$tmp/$name" --quiet "${args[@]}" > "$tmp/$name.summary.json"

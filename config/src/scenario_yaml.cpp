@@ -60,10 +60,12 @@ void CheckCalibration(const YAML::Node& water_node, ScenarioDef& sc) {
                           sim::WaterModelName(sc.water.model) +
                           " water, where its gait is not the documented one");
   }
-  if (sc.simulation.dt_s > cal.dt_s)
+  const bool midpoint = sc.simulation.integrator == sim::Integrator::kImplicitMidpoint;
+  if (const double largest = cal.LargestDt(midpoint); sc.simulation.dt_s > largest)
     sc.warnings.push_back(
-        "fish '" + sc.fish.name + "' was calibrated at dt <= " + internal::Num(cal.dt_s) +
-        " s; this scenario steps it at " + internal::Num(sc.simulation.dt_s) + " s");
+        "fish '" + sc.fish.name + "' was calibrated at dt <= " + internal::Num(largest) + " s (" +
+        sim::IntegratorName(sc.simulation.integrator) + "); this scenario steps it at " +
+        internal::Num(sc.simulation.dt_s) + " s");
 }
 
 // Taylor's resistive water (water.model: taylor): its keys are refused under the other models,

@@ -53,9 +53,13 @@ std::string FailureHint(const World& world, int fish, sim::FailureKind kind) {
   os.precision(6);
   const double dt = sc.simulation.dt_s;
   os << "hint: this run's dt is " << dt << " s";
-  if (def->calibration)
-    os << "; its fish file states it stable up to dt = " << def->calibration->dt_s << " s ("
-       << def->calibration->water_model << " water, calibration.dt)";
+  if (def->calibration) {
+    const bool midpoint = sc.simulation.integrator == sim::Integrator::kImplicitMidpoint;
+    os << "; its fish file states it stable up to dt = " << def->calibration->LargestDt(midpoint)
+       << " s (" << def->calibration->water_model << " water, "
+       << sim::IntegratorName(sc.simulation.integrator) << ", calibration."
+       << (midpoint && def->calibration->midpoint_dt_s > 0 ? "midpoint_dt" : "dt") << ")";
+  }
   os << "; try --set simulation.dt=" << dt / 4 << ", or measure the stable dt range of this body "
      << "with `fishsim stable-dt" << (file.empty() ? "" : " --fish " + file) << "`";
   return os.str();

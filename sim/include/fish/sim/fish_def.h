@@ -72,7 +72,16 @@ using RingDef = std::array<int, 4>;
 /// or at a larger step gives a warning (the scenario loader's), not silently wrong physics.
 struct FishCalibration {
   std::string water_model;  ///< "tu", "lighthill" or "taylor" (a WaterModelName).
-  double dt_s = 0.0;        ///< Largest time step it was checked at, s; > 0.
+  /// Largest time step it was checked at with Tu's scheme (and symplectic Euler), s; > 0.
+  double dt_s = 0.0;
+  /// Largest time step it was checked at with the implicit midpoint, s; 0 (not stated) stands
+  /// for dt_s.
+  double midpoint_dt_s = 0.0;
+  /// The largest checked step for an integrator: midpoint_dt_s (when stated) for the implicit
+  /// midpoint, dt_s for the others, s.
+  double LargestDt(bool implicit_midpoint) const {
+    return implicit_midpoint && midpoint_dt_s > 0 ? midpoint_dt_s : dt_s;
+  }
 };
 
 /// The whole body definition. The default is the docs/model.md section m fish (DefaultFishDef()).
