@@ -10,7 +10,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(fish_tune
   src/space.cpp
   src/search.cpp
-  src/search_cmaes.cpp
+  src/cmaes_module.cpp
   src/search_nlopt.cpp
   src/objective.cpp
   src/effort_meter.cpp
@@ -25,7 +25,31 @@ add_library(fish_tune
 add_library(fish::tune ALIAS fish_tune)
 target_include_directories(fish_tune PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(fish_tune PUBLIC fish::world fish::config nlohmann_json::nlohmann_json
-                                PRIVATE Pagmo::pagmo NLopt::nlopt TBB::tbb fish_warnings)
+                                PRIVATE NLopt::nlopt TBB::tbb ${CMAKE_DL_LIBS} fish_warnings)
+
+# pagmo's CMA-ES in a module of its own, loaded by fish::tune when a search first needs it
+# (src/cmaes_module.h): linking libpagmo costs every process about 50 ms at start. Built into
+# BUILD/lib/fishsim and installed into PREFIX/lib/fishsim, where the program (PREFIX/bin) and the
+# Python module (PREFIX/lib/python3/dist-packages) look first. It links nothing of fish::tune
+# (-z defs checks that every symbol it uses is its own or pagmo's, libstdc++'s, libc's).
+add_library(fish_tune_cmaes MODULE src/search_cmaes.cpp)
+target_include_directories(fish_tune_cmaes PRIVATE
+  $<TARGET_PROPERTY:fish_tune,INTERFACE_INCLUDE_DIRECTORIES>
+  $<TARGET_PROPERTY:fish_config,INTERFACE_INCLUDE_DIRECTORIES>
+  $<TARGET_PROPERTY:fish_sim,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(fish_tune_cmaes PRIVATE Pagmo::pagmo Eigen3::Eigen fish_warnings)
+target_link_options(fish_tune_cmaes PRIVATE LINKER:-z,defs)
+set_target_properties(fish_tune_cmaes PROPERTIES
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/fishsim)
+add_dependencies(fish_tune fish_tune_cmaes)
+include(GNUInstallDirs)
+target_compile_definitions(fish_tune PRIVATE
+  FISH_TUNE_CMAES_BUILD_PATH="$<TARGET_FILE:fish_tune_cmaes>"
+  FISH_TUNE_CMAES_INSTALL_PATH="${CMAKE_INSTALL_PREFIX}/lib/fishsim/$<TARGET_FILE_NAME:fish_tune_cmaes>")
+if(FISH_INSTALL)
+  install(TARGETS fish_tune_cmaes LIBRARY DESTINATION lib/fishsim)
+endif()
 
 option(FISH_WITH_MPI "Spread tuning trials and sweep runs over MPI ranks when MPI is found" ON)
 if(FISH_WITH_MPI)

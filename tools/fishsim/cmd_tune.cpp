@@ -129,7 +129,14 @@ int Tune(const TuneArgs& a) {
   if (!a.quiet && ranks.root()) opt.progress = ProgressLine;
   std::signal(SIGINT, OnTuneSignal);
   std::signal(SIGTERM, OnTuneSignal);
-  fish::tune::TuneResult r = fish::tune::Tune(def.value(), opt);
+  fish::tune::TuneResult r;
+  try {
+    r = fish::tune::Tune(def.value(), opt);
+  } catch (const std::exception& e) {
+    // Not the input's fault: an installation without the CMA-ES module (cmaes_module.h).
+    std::cerr << "fishsim tune: " << e.what() << "\n";
+    return 1;
+  }
   if (ranks.size() > 1)
     r.threads = ranks.size() * (a.threads > 0 ? a.threads : fish::world::HardwareThreads());
   if (!ranks.root()) return r.search.stopped ? 130 : kExitOk;

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "cmaes_module.h"
 #include "search_internal.h"
 
 namespace fish::tune {
@@ -31,7 +32,8 @@ SearchResult Search(const BatchObjective& f, const SearchOptions& o) {
   if (o.x0.empty()) throw std::invalid_argument("Search: x0 is empty");
   internal::Tracker t(f, o);
   if (o.method == config::TuneMethod::kCmaes)
-    internal::SearchCmaes(t);
+    internal::LoadSearchCmaes()(
+        t, o.population > 0 ? o.population : DefaultPopulation(static_cast<int>(o.x0.size())));
   else
     internal::SearchNlopt(t);
   t.result().stopped = t.stop_requested();

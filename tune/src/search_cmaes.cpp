@@ -9,6 +9,11 @@
 // bit for bit. Samples may leave the box (force_bounds would clip them and, as pagmo's source
 // says, spoil the covariance update); the objective is evaluated at their reflection into the
 // box, so the problem the search sees is defined everywhere and its optimum is the box's.
+//
+// This file is the module libfish_tune_cmaes.so, which fish::tune loads when a CMA-ES search
+// starts (cmaes_module.cpp): loading libpagmo runs its static initialisers, which copy its
+// benchmark problems' tables (about 15 MB) and cost every process that links it about 50 ms.
+// The module calls into fish::tune only through the Tracker's virtual call and inline code.
 
 #include <map>
 #include <memory>
@@ -105,9 +110,9 @@ bool RunOnce(Tracker& t, int lam, unsigned seed, bool with_x0, std::mt19937_64& 
 
 }  // namespace
 
-void SearchCmaes(Tracker& t) {
+void SearchCmaes(Tracker& t, int population) {
   const SearchOptions& o = t.options();
-  int lam = o.population > 0 ? o.population : DefaultPopulation(static_cast<int>(o.x0.size()));
+  int lam = population;
   std::mt19937_64 rng(o.seed);
   for (int run = 0;; ++run) {
     const unsigned seed = static_cast<unsigned>(rng());
@@ -120,3 +125,9 @@ void SearchCmaes(Tracker& t) {
 }
 
 }  // namespace fish::tune::internal
+
+// The module's one entry (cmaes_module.h): SearchCmaes under a name dlsym can find.
+extern "C" __attribute__((visibility("default"))) void FishTuneSearchCmaes(
+    fish::tune::internal::Tracker& t, int population) {
+  fish::tune::internal::SearchCmaes(t, population);
+}

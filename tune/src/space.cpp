@@ -35,10 +35,4 @@ std::vector<std::string> Overrides(const std::vector<config::TuneParamDef>& para
   return out;
 }
 
-double Reflect(double x) {
-  if (!std::isfinite(x)) return 0.5;
-  double r = std::fmod(std::fabs(x), 2.0);  // period 2, symmetric about 0
-  return r > 1.0 ? 2.0 - r : r;
-}
-
 }  // namespace fish::tune

@@ -3,6 +3,7 @@
 /// The search space: each tuned value as a coordinate of the unit box [0, 1]^n, so that every
 /// optimizer sees parameters of equal scale (CMA-ES's sigma0 is a fraction of each range).
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,12 @@ std::vector<std::string> Overrides(const std::vector<config::TuneParamDef>& para
                                    const std::vector<double>& values);
 
 /// x folded into [0, 1] by reflection at both ends (a triangle wave of period 2): the bound
-/// handling of the CMA-ES search, whose samples may leave the box.
-double Reflect(double x);
+/// handling of the CMA-ES search, whose samples may leave the box. Inline: the CMA-ES module,
+/// loaded at run time, calls it and links nothing of fish::tune (tune/src/cmaes_module.h).
+inline double Reflect(double x) {
+  if (!std::isfinite(x)) return 0.5;
+  double r = std::fmod(std::fabs(x), 2.0);  // period 2, symmetric about 0
+  return r > 1.0 ? 2.0 - r : r;
+}
 
 }  // namespace fish::tune
