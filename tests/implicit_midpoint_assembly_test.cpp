@@ -1,6 +1,8 @@
 // The implicit midpoint's fused assembly (AssembleImplicitMidpoint, sim/src/implicit_midpoint.cpp)
 // against its entry-by-entry reference (AssembleImplicitMidpointReference): the same system and
-// right-hand side on a swimming fish's states, and the same trajectory within round-off.
+// right-hand side on a swimming fish's states, and the same trajectory within round-off. And the
+// energy account's unit works from the step's workspace (sim/src/energy.cpp) against their
+// recomputation by MidpointUnitTerms: the same bits.
 
 #include <gtest/gtest.h>
 
@@ -10,7 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "energy_internal.h"
 #include "fish/config/scenario.h"
+#include "fish/sim/energy.h"
 #include "fish/sim/sine_drive.h"
 #include "fish/sim/step.h"
 #include "fish/sim/unit_force.h"
@@ -125,6 +129,51 @@ TEST(ImplicitMidpointAssembly, TrajectoryMatchesTheReferenceAssembly) {
   std::printf("after 2 s: positions %.3g, velocities %.3g of the largest apart\n", x, v);
   EXPECT_LT(x, 1e-12);
   EXPECT_LT(v, 1e-12);
+}
+
+// Every figure of two step accounts, bit for bit (EXPECT_EQ on doubles: no tolerance).
+void ExpectSameAccount(const StepEnergy& a, const StepEnergy& b, int step) {
+  const double StepEnergy::*fields[] = {
+      &StepEnergy::spring,       &StepEnergy::damping,        &StepEnergy::resistive,
+      &StepEnergy::fins,         &StepEnergy::reactive,       &StepEnergy::added_mass,
+      &StepEnergy::thrust,       &StepEnergy::undulation,     &StepEnergy::muscle,
+      &StepEnergy::integrator,   &StepEnergy::kinetic_change, &StepEnergy::elastic_change,
+      &StepEnergy::residual,     &StepEnergy::kinetic,        &StepEnergy::elastic,
+      &StepEnergy::water_kinetic};
+  for (size_t k = 0; k < std::size(fields); ++k)
+    EXPECT_EQ(a.*fields[k], b.*fields[k]) << "step " << step << ", field " << k;
+}
+
+// 2 s of the cruise from rest at dt 4 ms and 1 s at 1 ms (each dt's geometric floors): every
+// step's account from the step's workspace (AccountStepEnergy, MidpointWork::kFromStep) equals
+// the one that recomputes every unit's terms (kRecomputed) in every figure, to the bit. Also the
+// figures that do not depend on the units (the water's, the kinetic energy), which must come out
+// the same as long as both read the same states and workspace.
+TEST(ImplicitMidpointAssembly, EnergyAccountFromTheStepMatchesTheRecomputedOne) {
+  const FishModel m = CruiseFish();
+  const SineDrive d = CruiseDrive();
+  for (const auto& [dt, steps] : {std::pair{0.004, 500}, std::pair{0.001, 1000}}) {
+    const StepParams p = CruiseParams(dt);
+    Workspace ws(m);
+    EnergyScratch scratch(m);
+    FishState state = RestState(m);
+    double worst_residual = 0;
+    int working = 0;  // steps whose units did work (all but the first, from rest)
+    for (int k = 0; k < steps; ++k) {
+      const FishState before = state;
+      ASSERT_TRUE(Step(m, p, SineDriveCommand(d, state.time), state, ws).ok()) << k;
+      const StepEnergy fast =
+          AccountStepEnergy(m, p, before, state, ws, scratch, MidpointWork::kFromStep);
+      const StepEnergy ref =
+          AccountStepEnergy(m, p, before, state, ws, scratch, MidpointWork::kRecomputed);
+      ExpectSameAccount(fast, ref, k);
+      if (fast.spring != 0.0 && fast.damping != 0.0) ++working;
+      worst_residual = std::max(worst_residual, std::abs(fast.residual));
+    }
+    EXPECT_EQ(working, steps - 1);
+    std::printf("dt %g s: %d step accounts the same to the bit (largest residual %.3g)\n", dt,
+                steps, worst_residual);
+  }
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 #include "fish/sim/energy.h"
 
+#include <algorithm>
 #include <cmath>
 
+#include "energy_internal.h"
 #include "fish/sim/added_mass.h"
 #include "fish/sim/midpoint_unit.h"
 #include "fish/sim/muscle.h"
@@ -63,30 +65,82 @@ UnitWork MidpointUnitWork(const FishModel& model, const StepParams& params, cons
   return {-dt * spring.dot(rdot_mean), -dt * damper.dot(rdot_mean)};
 }
 
+// MidpointUnitWork from what the step kept: |r|, 1 / |r| and the dashpot's direction p of each
+// unit at t (Workspace::midpoint_geometry, geometry[0..4]) and its geometric floor
+// (Workspace::midpoint_floor), so without MidpointUnitTerms' two square roots and five
+// divisions; the blocks and their products on rdot_mean in scalars (MidpointUnitTerms' Eigen
+// 3 x 3 temporaries cost more than the arithmetic). The same operations on the same values as
+// MidpointUnitWork, in Eigen's order, so the same bits (implicit_midpoint_assembly_test): the
+// spring block s (a_r a_c + g ((r == c) - a_r a_c)) with a = r / |r|, the damper block
+// ((gamma / 2) p_r) p_c, and each block times rdot_mean summed left to right in rows 0 and 1 and
+// the last two first in row 2 (Eigen's packets of two rows, then one scalar row).
+UnitWork FastMidpointUnitWork(const Vec3& r, const Vec3& rdot_mean, const double* geometry,
+                              double rest_length, const Unit& unit, double geometric_floor,
+                              double dt) {
+  const double length = geometry[0];
+  const double inv_length = geometry[1];
+  const Vec3 axis = r * inv_length;
+  const double elongation = length - rest_length;
+  const Vec3 spring_force = (unit.stiffness * elongation * inv_length) * r;
+  const double geometric = std::max(elongation * inv_length, geometric_floor);
+  const double s = 0.25 * dt * unit.stiffness;
+  const double dg = 0.5 * unit.damping;
+  const double p[3] = {geometry[2], geometry[3], geometry[4]};
+  const double m[3] = {rdot_mean[0], rdot_mean[1], rdot_mean[2]};
+  double spring_block[9], damper_block[9];
+  for (int row = 0; row < 3; ++row) {
+    for (int col = 0; col < 3; ++col) {
+      const double along = axis[row] * axis[col];
+      spring_block[3 * row + col] = s * (along + geometric * ((row == col ? 1.0 : 0.0) - along));
+      damper_block[3 * row + col] = (dg * p[row]) * p[col];
+    }
+  }
+  // b m for a row-major 3 x 3 block b, in Eigen's order (above).
+  auto times_mean = [&m](const double* b) {
+    return Vec3((b[0] * m[0] + b[1] * m[1]) + b[2] * m[2],
+                (b[3] * m[0] + b[4] * m[1]) + b[5] * m[2],
+                b[6] * m[0] + (b[7] * m[1] + b[8] * m[2]));
+  };
+  const Vec3 spring = spring_force + 2.0 * times_mean(spring_block);
+  const Vec3 damper = 2.0 * times_mean(damper_block);
+  return {-dt * spring.dot(rdot_mean), -dt * damper.dot(rdot_mean)};
+}
+
 // The units (docs/model.md section c), each as Step applied it (EulerUnitWork,
 // MidpointUnitWork). Against the spring energy 1/2 c (|r| - l0)^2, per unit:
 //   muscle        1/2 c (e_mid^2 - e_old^2),  e_old = |r| - l0_old, e_mid = |r| - l0_new,
 //   elastic       1/2 c (e_new^2 - e_old^2),  e_new = |r'| - l0_new,
 //   integrator    W_spring + 1/2 c (e_new^2 - e_mid^2),
 // each difference of squares written as (a - b)(a + b).
+// unit_work: how the units' works are computed (AccountStepEnergy's fast path or the reference).
 void UnitTerms(const FishModel& model, const StepParams& params, const FishState& before,
-               const FishState& after, const Workspace& ws, const EnergyScratch& s, StepEnergy& e) {
+               const FishState& after, const Workspace& ws, const EnergyScratch& s,
+               MidpointWork unit_work, StepEnergy& e) {
   const bool midpoint = params.integrator == Integrator::kImplicitMidpoint;
+  const bool fast = midpoint && unit_work == MidpointWork::kFromStep;
+  if (fast) FISH_ASSERT(ws.midpoint_floor_dt == params.dt);
   const int num_units = model.num_units();
   for (int u = 0; u < num_units; ++u) {
     const Unit& unit = model.units[u];
     const Vec3 r = before.positions.row(unit.j) - before.positions.row(unit.i);
-    const Vec3 rdot = before.velocities.row(unit.j) - before.velocities.row(unit.i);
-    const Vec3 rdot_new = after.velocities.row(unit.j) - after.velocities.row(unit.i);
     const Vec3 rdot_mean = s.mean_velocity.row(unit.j) - s.mean_velocity.row(unit.i);
-    const UnitWork w =
-        midpoint ? MidpointUnitWork(model, params, r, rdot, rdot_mean, ws.rest_lengths[u], unit)
-                 : EulerUnitWork(params, r, rdot, rdot_new, rdot_mean, ws.rest_lengths[u], unit);
+    const double* geometry = ws.midpoint_geometry.data() + 5 * u;
+    UnitWork w;
+    if (fast) {
+      w = FastMidpointUnitWork(r, rdot_mean, geometry, ws.rest_lengths[u], unit,
+                               ws.midpoint_floor[u], params.dt);
+    } else {
+      const Vec3 rdot = before.velocities.row(unit.j) - before.velocities.row(unit.i);
+      const Vec3 rdot_new = after.velocities.row(unit.j) - after.velocities.row(unit.i);
+      w = midpoint ? MidpointUnitWork(model, params, r, rdot, rdot_mean, ws.rest_lengths[u], unit)
+                   : EulerUnitWork(params, r, rdot, rdot_new, rdot_mean, ws.rest_lengths[u], unit);
+    }
     e.spring += w.spring;
     e.damping += w.damper;
 
     const double c = unit.stiffness;
-    const double length = std::sqrt(r.squaredNorm());
+    // |r| as the step computed it (UnitGeometry: the same operations, so the same bits).
+    const double length = fast ? geometry[0] : std::sqrt(r.squaredNorm());
     const Vec3 r_new = after.positions.row(unit.j) - after.positions.row(unit.i);
     const double e_old = length - s.old_rest_lengths[u];
     const double e_mid = length - ws.rest_lengths[u];
@@ -148,6 +202,12 @@ EnergyScratch::EnergyScratch(const FishModel& model)
 StepEnergy AccountStepEnergy(const FishModel& model, const StepParams& params,
                              const FishState& before, const FishState& after, const Workspace& ws,
                              EnergyScratch& s) {
+  return AccountStepEnergy(model, params, before, after, ws, s, MidpointWork::kFromStep);
+}
+
+StepEnergy AccountStepEnergy(const FishModel& model, const StepParams& params,
+                             const FishState& before, const FishState& after, const Workspace& ws,
+                             EnergyScratch& s, MidpointWork unit_work) {
   FISH_ASSERT(before.velocities.rows() == model.num_nodes());
   FISH_ASSERT(after.velocities.rows() == model.num_nodes());
   const double dt = params.dt;
@@ -158,7 +218,7 @@ StepEnergy AccountStepEnergy(const FishModel& model, const StepParams& params,
   MuscleRestLengths(model, before.activation, s.old_rest_lengths);
 
   KineticTerms(model, before, s, e);
-  UnitTerms(model, params, before, after, ws, s, e);
+  UnitTerms(model, params, before, after, ws, s, unit_work, e);
   // Step adds the fins' force into water_force: the faces' work is the difference.
   const double water = NodeWork(ws.water_force, s.mean_velocity, dt);
   e.fins = params.fins.enabled ? NodeWork(ws.fin_force, s.mean_velocity, dt) : 0.0;

@@ -91,7 +91,10 @@ struct EnergyScratch {
 /// The energy account of the step that took `before` to `after` (Step succeeded on them with
 /// these params and this workspace, which still holds that step's buffers). Call it right after
 /// Step; it reads the workspace and both states and changes nothing but scratch. Allocates
-/// nothing. It re-evaluates every unit's spring and dashpot, about the work of ComputeUnitForces.
+/// nothing. It re-evaluates every unit's spring and dashpot, about the work of ComputeUnitForces;
+/// for the implicit midpoint from the step's own |r|, 1 / |r|, dashpot directions and geometric
+/// floors in the workspace (Workspace::midpoint_geometry, midpoint_floor), which must therefore
+/// be that step's.
 StepEnergy AccountStepEnergy(const FishModel& model, const StepParams& params,
                              const FishState& before, const FishState& after, const Workspace& ws,
                              EnergyScratch& scratch);
