@@ -22,11 +22,14 @@ double NodeWork(const NodeMatrix& force, const NodeMatrix& mean_velocity, double
 void KineticTerms(const FishModel& model, const FishState& before, const EnergyScratch& s,
                   StepEnergy& e) {
   const int n = model.num_nodes();
+  double kinetic = e.kinetic, kinetic_change = e.kinetic_change;  // locals, as in UnitTerms
   for (int i = 0; i < n; ++i) {
     const double m = model.masses[i];
-    e.kinetic += 0.5 * m * before.velocities.row(i).squaredNorm();
-    e.kinetic_change += m * s.velocity_change.row(i).dot(s.mean_velocity.row(i));
+    kinetic += 0.5 * m * before.velocities.row(i).squaredNorm();
+    kinetic_change += m * s.velocity_change.row(i).dot(s.mean_velocity.row(i));
   }
+  e.kinetic = kinetic;
+  e.kinetic_change = kinetic_change;
 }
 
 // One unit's work over the step, W = -dt f_i . (vbar_j - vbar_i) with f_i the force on node i
@@ -119,6 +122,10 @@ void UnitTerms(const FishModel& model, const StepParams& params, const FishState
   const bool midpoint = params.integrator == Integrator::kImplicitMidpoint;
   const bool fast = midpoint && unit_work == MidpointWork::kFromStep;
   if (fast) FISH_ASSERT(ws.midpoint_floor_dt == params.dt);
+  // The sums in locals, not through e (which might alias the inputs, so that every += would be
+  // a store and a reload): the same additions in the same order.
+  double spring = e.spring, damping = e.damping, elastic = e.elastic, muscle = e.muscle;
+  double elastic_change = e.elastic_change, integrator = e.integrator;
   const int num_units = model.num_units();
   for (int u = 0; u < num_units; ++u) {
     const Unit& unit = model.units[u];
@@ -135,8 +142,8 @@ void UnitTerms(const FishModel& model, const StepParams& params, const FishState
       w = midpoint ? MidpointUnitWork(model, params, r, rdot, rdot_mean, ws.rest_lengths[u], unit)
                    : EulerUnitWork(params, r, rdot, rdot_new, rdot_mean, ws.rest_lengths[u], unit);
     }
-    e.spring += w.spring;
-    e.damping += w.damper;
+    spring += w.spring;
+    damping += w.damper;
 
     const double c = unit.stiffness;
     // |r| as the step computed it (UnitGeometry: the same operations, so the same bits).
@@ -145,11 +152,17 @@ void UnitTerms(const FishModel& model, const StepParams& params, const FishState
     const double e_old = length - s.old_rest_lengths[u];
     const double e_mid = length - ws.rest_lengths[u];
     const double e_new = std::sqrt(r_new.squaredNorm()) - ws.rest_lengths[u];
-    e.elastic += 0.5 * c * e_old * e_old;
-    e.muscle += 0.5 * c * (e_mid - e_old) * (e_mid + e_old);
-    e.elastic_change += 0.5 * c * (e_new - e_old) * (e_new + e_old);
-    e.integrator += w.spring + 0.5 * c * (e_new - e_mid) * (e_new + e_mid);
+    elastic += 0.5 * c * e_old * e_old;
+    muscle += 0.5 * c * (e_mid - e_old) * (e_mid + e_old);
+    elastic_change += 0.5 * c * (e_new - e_old) * (e_new + e_old);
+    integrator += w.spring + 0.5 * c * (e_new - e_mid) * (e_new + e_mid);
   }
+  e.spring = spring;
+  e.damping = damping;
+  e.elastic = elastic;
+  e.muscle = muscle;
+  e.elastic_change = elastic_change;
+  e.integrator = integrator;
 }
 
 // The reactive water's whole force F_i = F_reactive,i - (A (v' - v))_i / dt split into its
