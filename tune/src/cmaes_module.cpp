@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 
+#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 #include <system_error>
@@ -13,11 +14,13 @@ namespace fs = std::filesystem;
 
 constexpr const char* kModuleName = "libfish_tune_cmaes.so";
 
-// The folder of the object (program or shared object) that holds this code, or empty.
+// The folder of the object that holds this code (the Python module, or the program), or empty.
+// For the program dladdr names it as argv[0]: without a '/' it was found on PATH and names no
+// file here (ProgramFolder covers it).
 fs::path ObjectFolder() {
   Dl_info info{};
   if (dladdr(reinterpret_cast<void*>(&CmaesModuleCandidates), &info) == 0 || !info.dli_fname ||
-      !*info.dli_fname)
+      !std::strchr(info.dli_fname, '/'))
     return {};
   std::error_code ec;
   const fs::path p = fs::canonical(info.dli_fname, ec);
@@ -63,7 +66,7 @@ std::vector<std::string> CmaesModuleCandidates() {
       if (f == s) return;
     files.push_back(s);
   };
-  for (const fs::path& dir : {ProgramFolder(), ObjectFolder()}) {
+  for (const fs::path& dir : {ObjectFolder(), ProgramFolder()}) {
     if (dir.empty()) continue;
     add(dir / ".." / "lib" / "fishsim" / kModuleName);  // PREFIX/bin
     add(dir / ".." / ".." / "fishsim" / kModuleName);   // PREFIX/lib/python3/dist-packages

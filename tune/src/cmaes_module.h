@@ -17,8 +17,8 @@ namespace fish::tune::internal {
 /// The module's entry, SearchCmaes(t, population) of search_cmaes.cpp.
 using SearchCmaesFn = void (*)(Tracker& t, int population);
 
-/// The files tried for the module, in order: beside the running program or the object holding
-/// fish::tune (PREFIX/bin/fishsim and PREFIX/lib/python3/dist-packages/fishsim*.so find
+/// The files tried for the module, in order: beside the object holding fish::tune, then beside
+/// the running program (PREFIX/lib/python3/dist-packages/fishsim*.so and PREFIX/bin/fishsim find
 /// PREFIX/lib/fishsim/libfish_tune_cmaes.so), the configured installation, the build tree.
 std::vector<std::string> CmaesModuleCandidates();
 
