@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
+#include <cstring>
 #include <random>
+#include <vector>
 
 #include "test_fish.h"
 
@@ -103,6 +106,81 @@ TEST(BandLdlt, ToDenseIsSymmetricAndKeepsTheBand) {
       if (std::abs(i - j) > 2) {
         EXPECT_EQ(d(i, j), 0.0);
       }
+}
+
+// The multi-column solve as it was written before the left-looking one (right-looking: each
+// pivot's row updates the rows below it in memory, then the diagonal, then each row updates the
+// rows above it): the order of operations the left-looking solve must keep, bit for bit.
+void ReferenceSolve(const BandLdlt& a, const std::vector<int>& first, double* b, int cols,
+                    const int* leading_chunks) {
+  const int n = a.size(), w = a.half_bandwidth(), chunks = cols / 4;
+  const double* l = a.band();
+  for (int k = 0; k < n; ++k) {
+    const int count = leading_chunks != nullptr ? leading_chunks[k] : chunks;
+    for (int i = k + 1; i <= std::min(n - 1, k + w); ++i) {
+      if (first[i] > k) continue;
+      for (int c = 0; c < 4 * count; ++c) b[cols * i + c] -= l[a.Slot(i, k)] * b[cols * k + c];
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    const double inv = 1.0 / l[a.Slot(i, i)];
+    for (int c = 0; c < cols; ++c) b[cols * i + c] *= inv;
+  }
+  for (int i = n - 1; i >= 0; --i)
+    for (int k = first[i]; k < i; ++k)
+      for (int c = 0; c < cols; ++c) b[cols * k + c] -= l[a.Slot(i, k)] * b[cols * i + c];
+}
+
+// Solve(double*, cols, leading_chunks) gives the reference's bits (the step's hashes rest on it)
+// on random skylines, for 1 to 5 chunks of columns, with and without leading_chunks, and solves
+// the system (against Eigen's dense LDL^T).
+TEST(BandLdlt, MultiColumnSolveKeepsTheReferenceBits) {
+  std::mt19937_64 rng(29);
+  const int n = 23, w = 7;
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 40; ++trial) {
+    std::vector<int> first(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i)
+      first[i] = std::uniform_int_distribution<int>(std::max(0, i - w), i)(rng);
+    BandLdlt a(n, w, first);
+    FillRandomSpd(a, rng);
+    for (int i = 0; i < n; ++i)
+      for (int j = std::max(0, i - w); j < first[i]; ++j) a.band()[a.Slot(i, j)] = 0.0;
+    for (int i = 0; i < n; ++i) {
+      double off = 0;
+      for (int j = 0; j < n; ++j)
+        if (j != i) off += std::abs(a.ToDense()(i, j));
+      a.band()[a.Slot(i, i)] = off + 1.0;
+    }
+    const Eigen::MatrixXd dense = a.ToDense();
+    ASSERT_EQ(a.Factor(), -1);
+    const int chunks = 1 + trial % 5, cols = 4 * chunks;
+    // Chunk q is zero above row start[q] (start non-decreasing, chunk 0 full): leading[k] counts
+    // the chunks that may be nonzero in rows 0..k.
+    std::vector<int> start(static_cast<size_t>(chunks), 0), leading(static_cast<size_t>(n));
+    for (int q = 1; q < chunks; ++q)
+      start[q] = std::uniform_int_distribution<int>(start[q - 1], n - 1)(rng);
+    for (int k = 0; k < n; ++k)
+      leading[k] = static_cast<int>(
+          std::count_if(start.begin(), start.end(), [k](int s) { return s <= k; }));
+    std::vector<double> b(static_cast<size_t>(n * cols));
+    for (int i = 0; i < n; ++i)
+      for (int c = 0; c < cols; ++c) b[cols * i + c] = i >= start[c / 4] ? u(rng) : 0.0;
+    const bool with_leading = trial % 2 == 0;
+    const int* lead = with_leading ? leading.data() : nullptr;
+    std::vector<double> fast = b, reference = b;
+    a.Solve(fast.data(), cols, lead);
+    ReferenceSolve(a, first, reference.data(), cols, lead);
+    for (size_t e = 0; e < b.size(); ++e)
+      ASSERT_EQ(std::memcmp(&fast[e], &reference[e], sizeof(double)), 0)
+          << "trial " << trial << " entry " << e << ": " << fast[e] << " vs " << reference[e];
+    const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>
+        x(fast.data(), n, cols), rhs(b.data(), n, cols);
+    const Eigen::MatrixXd expected = dense.ldlt().solve(Eigen::MatrixXd(rhs));
+    EXPECT_LT((Eigen::MatrixXd(x) - expected).cwiseAbs().maxCoeff(),
+              1e-12 * expected.cwiseAbs().maxCoeff())
+        << "trial " << trial;
+  }
 }
 
 TEST(BandLdlt, ReportsTheFirstNonPositivePivot) {

@@ -161,12 +161,17 @@ FISH_TARGET_CLONES_AVX2 bool WoodburyCorrect(const FishModel& model, const React
   // nodes.
   for (int a = 0; a < r; ++a) {
     const AddedMassTerm& ta = terms[a];
-    for (int c = 0; c < stride; ++c) sum[c] = 0.0;
-    for (size_t q = 0; q < ta.nodes.size(); ++q) {
-      const double cq = ta.weights[q];
-      const double* __restrict zq = z + ta.nodes[q] * stride;
-      for (int c = 0; c < stride; c += 4)
-        for (int k = 0; k < 4; ++k) sum[c + k] += cq * zq[c + k];
+    // Only columns 0 .. 3 + a are read: chunk by chunk, each chunk's sum in a register.
+    const int used = (3 + a) / 4 + 1;
+    const int num_nodes = static_cast<int>(ta.nodes.size());
+    for (int c = 0; c < 4 * used; c += 4) {
+      double acc[4] = {0.0, 0.0, 0.0, 0.0};
+      for (int q = 0; q < num_nodes; ++q) {
+        const double cq = ta.weights[q];
+        const double* __restrict zq = z + ta.nodes[q] * stride + c;
+        for (int k = 0; k < 4; ++k) acc[k] += cq * zq[k];
+      }
+      for (int k = 0; k < 4; ++k) sum[c + k] = acc[k];
     }
     const Vec3& na = s.n[ta.station];
     proj[a] = weight[a] * (na[0] * sum[0] + na[1] * sum[1] + na[2] * sum[2]);

@@ -123,6 +123,53 @@ template <int Width>
   }
 }
 
+// The same solve as SolveRows<0> for right-hand sides of exactly Chunks chunks of 4 columns,
+// left-looking: each row's (forward) or each unknown's (back) sum is kept in registers and
+// stored once, where SolveRows<0> loads, updates and stores the rows it touches at every pivot.
+// Every entry meets the same subtractions in the same order (forward: x_i -= L(i,k) x_k for k
+// ascending, chunks at or past leading_chunks[k] skipped; back: x_k = D_k^-1 y_k, then x_k -=
+// L(i,k) x_i for i descending), without contraction: the same bits as SolveRows<0>.
+template <int Chunks>
+[[gnu::always_inline]] inline void SolveRowsLeftLooking(int n, int w, const double* a,
+                                                        const double* inverse_diagonal,
+                                                        const int* first_column, double* b,
+                                                        const int* leading_chunks) {
+  constexpr int kWidth = 4 * Chunks;
+  // Forward substitution, row by row: y_i = b_i - sum_k L(i,k) y_k.
+  for (int i = 0; i < n; ++i) {
+    double acc[kWidth];
+    double* __restrict bi = b + kWidth * i;
+    for (int c = 0; c < kWidth; ++c) acc[c] = bi[c];
+    const double* row_i = a + i * (w + 1) + w - i;  // row_i[k] is entry (i, k)
+    for (int k = first_column[i]; k < i; ++k) {
+      const double l = row_i[k];
+      const double* __restrict bk = b + kWidth * k;
+      const int count = leading_chunks != nullptr ? leading_chunks[k] : Chunks;
+      for (int q = 0; q < Chunks; ++q) {
+        if (q >= count) break;
+        for (int c = 0; c < 4; ++c) acc[4 * q + c] -= l * bk[4 * q + c];
+      }
+    }
+    for (int c = 0; c < kWidth; ++c) bi[c] = acc[c];
+  }
+  // Diagonal and back substitution, unknown by unknown from the last: x_k = D_k^-1 y_k -
+  // sum_i L(i,k) x_i over the rows i > k whose profile reaches column k.
+  for (int k = n - 1; k >= 0; --k) {
+    double acc[kWidth];
+    double* __restrict bk = b + kWidth * k;
+    const double inv = inverse_diagonal[k];
+    for (int c = 0; c < kWidth; ++c) acc[c] = bk[c] * inv;
+    const int last = std::min(n - 1, k + w);
+    for (int i = last; i > k; --i) {
+      if (first_column[i] > k) continue;
+      const double l = a[i * (w + 1) + (k - i + w)];
+      const double* __restrict bi = b + kWidth * i;
+      for (int c = 0; c < kWidth; ++c) acc[c] -= l * bi[c];
+    }
+    for (int c = 0; c < kWidth; ++c) bk[c] = acc[c];
+  }
+}
+
 }  // namespace
 
 void BandLdlt::Solve(NodeMatrix& rhs) const {
@@ -136,6 +183,22 @@ void BandLdlt::Solve(NodeMatrix& rhs) const {
 FISH_TARGET_CLONES_AVX2 void BandLdlt::Solve(double* rhs, int cols,
                                              const int* leading_chunks) const {
   FISH_ASSERT(cols >= 0 && cols % 4 == 0);
+  // Up to 16 columns (the Woodbury solve's 3 + 13 for the section m fish) in registers.
+  const double* a = band_.data();
+  const double* inv = inverse_diagonal_.data();
+  const int* first = first_column_.data();
+  switch (cols / 4) {
+    case 1:
+      return SolveRowsLeftLooking<1>(n_, w_, a, inv, first, rhs, leading_chunks);
+    case 2:
+      return SolveRowsLeftLooking<2>(n_, w_, a, inv, first, rhs, leading_chunks);
+    case 3:
+      return SolveRowsLeftLooking<3>(n_, w_, a, inv, first, rhs, leading_chunks);
+    case 4:
+      return SolveRowsLeftLooking<4>(n_, w_, a, inv, first, rhs, leading_chunks);
+    default:
+      break;
+  }
   SolveRows<0>(n_, w_, band_.data(), inverse_diagonal_.data(), first_column_.data(), rhs, cols / 4,
                leading_chunks);
 }
