@@ -9,8 +9,9 @@
 # The other shipped scenarios start from this file (base: cruise.yaml). The same swim in
 # Lighthill's water alone: lighthill_cruise.yaml; in Tu's original model: tu_cruise.yaml.
 fish: ../fish/tu_25cm.yaml
-# dt 0.5 ms: every gait figure within 0.4 % of dt 62.5 us; 0.65 ms diverges (docs/results.md).
-simulation: {dt: 0.0005, duration: 20, integrator: semi-implicit}
+# The implicit midpoint at dt 4 ms: every gait figure within 0.5 % of Tu's scheme at 62.5 us, 4 x
+# less wall time than Tu's at its 0.5 ms (docs/results.md, The implicit-midpoint integrator).
+simulation: {dt: 0.004, duration: 20, integrator: implicit-midpoint}
 water:
   model: taylor
   density: 1000              # kg/m^3, fresh water (the fish is neutrally buoyant)
@@ -47,4 +48,4 @@ schedule:
   - {at: 0, action: swim, speed: 0.6}
 # Fin law coefficient k = pi rho U at about the cruise speed, 0.3 m/s (pectoral_fin.h).
 fins: {enabled: true, coefficient: 940}
-output: {every: 20}
+output: {every: 5}

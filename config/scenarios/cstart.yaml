@@ -6,9 +6,10 @@
 # of 30-180 degrees on a radius under 0.3 body lengths. The fin rays of tu_25cm.yaml keep the
 # tail fin right side out. The 120 ms stroke is twice a real fish's 40-60 ms: shorter strokes at
 # full activation fold the peduncle or the back segment (docs/water.md). Fish, water and fins of
-# cruise.yaml; dt 0.125 ms for the fast stroke.
+# cruise.yaml; the implicit midpoint at dt 0.5 ms for the fast stroke (heading, distance and
+# final speed within 0.4 % of Tu's scheme at 62.5 us; at 2 ms 2.3 %: docs/results.md).
 base: cruise.yaml
-simulation: {dt: 0.000125, duration: 2}
+simulation: {dt: 0.0005, duration: 2}
 controller:
   cstart_stage1_s: 0.09
   cstart_stage2_s: 0.03
@@ -18,4 +19,4 @@ schedule:
   - {at: 0, action: glide}
   - {at: 0.5, action: c_start, direction: left}
 fins: {enabled: true, coefficient: 940}
-output: {every: 8}
+output: {every: 2}

@@ -1,10 +1,10 @@
 # Cruise under Lighthill's reactive water (issue 6): swim at speed 0.6 (1.86 Hz) for 20 s,
-# holding the heading. Fish time scale 80, dt 0.25 ms (0.5 ms runs, 1 ms diverges; 0.0625 ms
-# gives the same gait to three digits), Tu's face law at mu 0.02 as the resistive part, added mass
+# holding the heading. Fish time scale 80, the implicit midpoint at dt 4 ms (every gait figure
+# within 0.4 % of Tu's scheme at 62.5 us; Tu's scheme runs to 0.75 ms: docs/results.md), Tu's face law at mu 0.02 as the resistive part, added mass
 # beta 0.5 at neutral density. Swim map: commands 0.3-1.0 beat the tail at 1-3 Hz, depth 1 to 0.9
 # (docs/decisions.md).
 fish: ../fish/tu_lighthill.yaml
-simulation: {dt: 0.00025, duration: 20, integrator: semi-implicit}
+simulation: {dt: 0.004, duration: 20, integrator: implicit-midpoint}
 water: {model: lighthill, viscosity: 0.02, added_mass_beta: 0.5, density: 0, current: [0, 0, 0]}
 controller:
   phase_lag_deg: 110
@@ -12,4 +12,4 @@ controller:
 schedule:
   - {at: 0, action: swim, speed: 0.6}
 fins: {enabled: true}
-output: {every: 40}
+output: {every: 5}

@@ -2,7 +2,7 @@
 # every muscle and coast for 10 s (the pectoral fins keep balancing). Same fish, water and swim
 # map as lighthill_cruise.yaml; Tu's model: tu_glide.yaml.
 fish: ../fish/tu_lighthill.yaml
-simulation: {dt: 0.00025, duration: 20, integrator: semi-implicit}
+simulation: {dt: 0.004, duration: 20, integrator: implicit-midpoint}
 water: {model: lighthill, viscosity: 0.02, added_mass_beta: 0.5, density: 0, current: [0, 0, 0]}
 controller:
   phase_lag_deg: 110
@@ -11,4 +11,4 @@ schedule:
   - {at: 0, action: swim, speed: 0.6}
   - {at: 10, action: glide}
 fins: {enabled: true}
-output: {every: 40}
+output: {every: 5}

@@ -4,11 +4,11 @@
 # units long) so that no two fish overlap; headings spread +-20 degrees about +x and each fish's
 # speed command by +-0.1. The fish do not interact through the water (or in any other way): each
 # is an independent body in one world. Same water, fins, controller and swim as lighthill_cruise.yaml, at
-# dt 0.5 ms (lighthill_cruise.yaml's note: 0.5 ms runs) and every 20th step written. 5 s, as
+# its dt (the implicit midpoint, 4 ms) and every 5th step written. 5 s, as
 # school.yaml: its golden runs three times in the tests, under the sanitizers too (10 s until
 # 2026-12-18: 800 s of the sanitizer suites' item time).
 fish: ../fish/tu_lighthill.yaml
-simulation: {dt: 0.0005, duration: 5, integrator: semi-implicit}
+simulation: {dt: 0.004, duration: 5, integrator: implicit-midpoint}
 water: {model: lighthill, viscosity: 0.02, added_mass_beta: 0.5, density: 0, current: [0, 0, 0]}
 controller:
   phase_lag_deg: 110
@@ -25,4 +25,4 @@ school:
   heading_spread_deg: 20
   speed_spread: 0.1
   seed: 1
-output: {every: 20}
+output: {every: 5}

@@ -7,7 +7,7 @@
 # raised 1e-6 body lengths grew into a pitch mode that folded the body (docs/gait.md, Lighthill
 # turns). Same fish, water and swim map as lighthill_cruise.yaml.
 fish: ../fish/tu_lighthill.yaml
-simulation: {dt: 0.00025, duration: 18, integrator: semi-implicit}
+simulation: {dt: 0.004, duration: 18, integrator: implicit-midpoint}
 water: {model: lighthill, viscosity: 0.02, added_mass_beta: 0.5, density: 0, current: [0, 0, 0]}
 controller:
   phase_lag_deg: 110
@@ -21,4 +21,4 @@ schedule:
   - {at: 0, action: swim, speed: 0.6}
   - {at: 8, action: turn, direction: left, angle: 180}
 fins: {enabled: true}
-output: {every: 40}
+output: {every: 5}

@@ -3,7 +3,7 @@
 # heading held before it, so the fish ends near its start heading. The lighthill turn controller
 # of lighthill_turn_left.yaml (docs/gait.md, Lighthill turns).
 fish: ../fish/tu_lighthill.yaml
-simulation: {dt: 0.00025, duration: 18, integrator: semi-implicit}
+simulation: {dt: 0.004, duration: 18, integrator: implicit-midpoint}
 water: {model: lighthill, viscosity: 0.02, added_mass_beta: 0.5, density: 0, current: [0, 0, 0]}
 controller:
   phase_lag_deg: 110
@@ -20,4 +20,4 @@ schedule:
   - {at: 12, action: turn, direction: left, angle: 45}
   - {at: 15, action: turn, direction: right, angle: 45}
 fins: {enabled: true}
-output: {every: 40}
+output: {every: 5}

@@ -16,11 +16,11 @@ const char* const kHeadTop =
 # `base: OTHER.yaml` and keep only the keys that differ.
 fish: fish/tu_25cm.yaml
 simulation:
-  dt: 0.0005                # time step, s (0.6 ms still runs this fish; 0.65 ms diverges)
+  dt: 0.004                 # time step, s (Tu's semi-implicit scheme needs 0.5 ms)
 )";  // then the duration line (Make)
 
 const char* const kHeadRest =
-    R"(  integrator: semi-implicit # Tu's scheme; or symplectic, implicit-midpoint
+    R"(  integrator: implicit-midpoint # second order, stable at large dt; or Tu's semi-implicit
 water:
   model: taylor             # taylor (reactive added mass + drag and friction), lighthill, tu
   density: 1000             # kg/m^3, fresh water
@@ -84,7 +84,7 @@ school:
 )";
 
 const char* const kOutput = R"(output:
-  every: 20                 # write every 20th step to trajectory.csv (every 10 ms here)
+  every: 5                  # write every 5th step to trajectory.csv (every 20 ms here)
   nodes: false              # also write every node's position
 )";
 
