@@ -47,8 +47,8 @@ step "examples/embed against the installed package"
 cmake -S "$src/examples/embed" -B "$scratch/embed-installed" -DCMAKE_PREFIX_PATH="$prefix" \
   -DCMAKE_BUILD_TYPE=Release > "$scratch/embed-installed.log" || { cat "$scratch/embed-installed.log"; fail "configure"; }
 cmake --build "$scratch/embed-installed" > "$scratch/embed-installed-build.log" || { cat "$scratch/embed-installed-build.log"; fail "build"; }
-out=$("$scratch/embed-installed/embed" "$scratch/short.yaml" 100)
-grep -q '^t = 0.0250 s, fish 0 of 1, 23 nodes' <<< "$out" || fail "embed printed: $out"
+out=$("$scratch/embed-installed/embed" "$scratch/short.yaml" 25)
+grep -q '^t = 0.1000 s, fish 0 of 1, 23 nodes' <<< "$out" || fail "embed printed: $out"
 grep -q '"state_hash"' <<< "$out" || fail "embed printed no summary: $out"
 
 step "the installed fishsim finds its own share/fishsim"
@@ -102,7 +102,7 @@ done
 cmake -S "$src/examples/embed" -B "$scratch/embed-sub" -DFISHSIM_SOURCE_DIR="$src" \
   -DCMAKE_BUILD_TYPE=Release --no-warn-unused-cli "${disabled[@]}" > "$scratch/embed-sub.log" || { cat "$scratch/embed-sub.log"; fail "configure"; }
 cmake --build "$scratch/embed-sub" -j"$(nproc)" > "$scratch/embed-sub-build.log" || { tail -30 "$scratch/embed-sub-build.log"; fail "build"; }
-out2=$("$scratch/embed-sub/embed" "$scratch/short.yaml" 100)
+out2=$("$scratch/embed-sub/embed" "$scratch/short.yaml" 25)
 [ "$(grep state_hash <<< "$out")" = "$(grep state_hash <<< "$out2")" ] ||
   fail "the two builds of embed differ: $(grep state_hash <<< "$out") / $(grep state_hash <<< "$out2")"
 

@@ -36,6 +36,7 @@ fish::config::ScenarioDef Load(const std::string& name) {
 struct Trace {
   bool complete = false;
   double body_length = 0;
+  double sample_dt = 0.01;  // s between samples
   std::vector<double> t;
   std::vector<fish::sim::Vec3> com;
   std::vector<double> tail_offset_bl;  // the tail's offset from the body's axis
@@ -57,11 +58,13 @@ struct Trace {
     return beats;
   }
 
+  // The sample nearest time s (s >= 0).
+  size_t Index(double s) const {
+    return std::min(t.size() - 1, static_cast<size_t>(std::lround(s / sample_dt)));
+  }
   // Mean horizontal speed over [a, b], body lengths / s.
   double Speed(double a, double b) const {
-    const auto at = [&](double s) {
-      return std::min(t.size() - 1, static_cast<size_t>(std::lround(s / 0.01)));
-    };
+    const auto at = [&](double s) { return Index(s); };
     const fish::sim::Vec3 d = com[at(b)] - com[at(a)];
     return std::hypot(d.x(), d.z()) / (t[at(b)] - t[at(a)]) / body_length;
   }
@@ -72,9 +75,12 @@ Trace RunTrace(const fish::config::ScenarioDef& sc) {
   EXPECT_TRUE(world.ok());
   fish::world::World& w = world.value();
   const double dt = w.params().dt;
-  const auto every = static_cast<std::int64_t>(std::lround(0.01 / dt));
+  // A sample every 10 ms where the step divides it, else every step.
+  auto every = std::max<std::int64_t>(1, std::llround(0.01 / dt));
+  if (std::abs(static_cast<double>(every) * dt - 0.01) > 1e-12) every = 1;
   const auto steps = static_cast<std::int64_t>(std::llround(sc.simulation.duration_s / dt));
   Trace tr;
+  tr.sample_dt = static_cast<double>(every) * dt;
   tr.body_length = w.fish(0).model().body_length;
   double prev_yaw = 0;  // radians, the last sample's yaw
   for (std::int64_t k = 0; k <= steps; ++k) {
@@ -163,14 +169,17 @@ TEST(TaylorWater, RoutineTurnIsNotASprint) {
       hi = std::max(hi, u / before);
     }
     // The summary's figures measure the same, over a window ending at every 10 ms bin instead
-    // of every 0.1 s here: as wide a range or a little wider, within 0.01.
+    // of every 0.1 s here: as wide a range or a little wider, within 0.01. With 4 ms steps a bin
+    // closes at the first step past its end, so the summary's windows sit up to a step (4 ms)
+    // from these: the speed before within 1e-4 of it (measured 1e-5), the range's ends within
+    // 0.002 (measured 0.0009).
     const auto& t = tr.summary["turns"][0];
     ASSERT_TRUE(t["speed_ratio_max"].is_number()) << name;
-    EXPECT_NEAR(t["speed_before_bl_per_s"].get<double>(), before, 1e-9) << name;
+    EXPECT_NEAR(t["speed_before_bl_per_s"].get<double>(), before, 1e-4 * before) << name;
     const double max = t["speed_ratio_max"], min = t["speed_ratio_min"];
-    EXPECT_GE(max, hi - 1e-9) << name;
+    EXPECT_GE(max, hi - 0.002) << name;
     EXPECT_LE(max, hi + 0.01) << name;
-    EXPECT_LE(min, lo + 1e-9) << name;
+    EXPECT_LE(min, lo + 0.002) << name;
     EXPECT_GE(min, lo - 0.01) << name;
     EXPECT_LE(max, 1.1) << name;
     EXPECT_GE(min, 0.5) << name;
@@ -200,7 +209,7 @@ TEST(TaylorWater, CStartTurnsThirtyToOneEightyDegreesNearsPeakSpeedWithinTwoTent
   EXPECT_LE(at, 0.2) << "peak " << peak << " BL/s";
   // Circumradius of the centre of mass at 0, 0.1 and 0.2 s after the start, in the horizontal.
   const auto p = [&](double s) {
-    const fish::sim::Vec3& c = tr.com[static_cast<size_t>(std::lround(s / 0.01))];
+    const fish::sim::Vec3& c = tr.com[tr.Index(s)];
     return std::array<double, 2>{c.x(), c.z()};
   };
   const auto a = p(t0), b = p(t0 + 0.1), c = p(t0 + 0.2);
@@ -211,7 +220,7 @@ TEST(TaylorWater, CStartTurnsThirtyToOneEightyDegreesNearsPeakSpeedWithinTwoTent
   ASSERT_GT(area2, 0);
   const double radius = dist(a, b) * dist(b, c) * dist(a, c) / (2 * area2) / tr.body_length;
   EXPECT_LT(radius, 0.3);
-  const size_t start = static_cast<size_t>(std::lround(t0 / 0.01));
+  const size_t start = tr.Index(t0);
   double coast = 0;
   int n = 0;
   for (size_t k = 0; k < tr.t.size(); ++k)

@@ -258,7 +258,7 @@ TEST(World, ResumingInTheMiddleOfACStartKeepsItsFastFibres) {
   // their fast fibres: the resumed run must know that, or the step's muscle work (from the
   // previous command's rest lengths) and everything after it differ.
   ExpectResumeFromCheckpointMatches(Load("cstart.yaml", {"simulation.duration=1"}), 0.55,
-                                    "ckpt_000000004400.txt");
+                                    "ckpt_000000001100.txt");  // 0.55 s at 0.5 ms
 }
 
 TEST(World, ResumingInTheMiddleOfALearnedCycleIsBitIdentical) {
@@ -345,7 +345,12 @@ TEST(World, WrittenTimesAreStepTimesDt) {
   const fs::path dir = TempDir("times");
   RunOptions opt;
   opt.out_dir = dir.string();
-  const RunOutcome r = RunScenario(Load("lighthill_cruise.yaml", {"simulation.duration=1"}), opt).value();
+  const RunOutcome r =
+      RunScenario(Load("lighthill_cruise.yaml",
+                       {"simulation.duration=1", "simulation.integrator=semi-implicit",
+                        "simulation.dt=0.00025", "output.every=40"}),
+                  opt)
+          .value();
   ASSERT_EQ(r.exit_code, 0);
   const auto rows = CsvColumns(dir / "trajectory.csv", {"t"});
   ASSERT_EQ(rows.size(), 101u);  // every 40th step of 4000, and the start
@@ -361,10 +366,11 @@ TEST(World, TheHeadingColumnIsTheYawWithoutTheBeatsSway) {
   const fs::path dir = TempDir("heading");
   RunOptions opt;
   opt.out_dir = dir.string();
-  ASSERT_EQ(RunScenario(Load("lighthill_cruise.yaml", {"simulation.duration=8", "output.every=4"}), opt)
-                .value()
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      RunScenario(Load("lighthill_cruise.yaml", {"simulation.duration=8", "output.every=1"}), opt)
+          .value()
+          .exit_code,
+      0);
   double yaw_lo = 1e9, yaw_hi = -1e9, head_lo = 1e9, head_hi = -1e9, yaw_sum = 0, head_sum = 0;
   int n = 0;
   for (const auto& r : CsvColumns(dir / "trajectory.csv", {"t", "yaw_deg", "heading_deg"})) {
@@ -377,7 +383,7 @@ TEST(World, TheHeadingColumnIsTheYawWithoutTheBeatsSway) {
     head_sum += r[2];
     ++n;
   }
-  ASSERT_GT(n, 3000);
+  ASSERT_GT(n, 900);                // every 4 ms step
   EXPECT_GT(yaw_hi - yaw_lo, 2.0);  // the head sways with every beat
   EXPECT_LT(head_hi - head_lo, 0.2 * (yaw_hi - yaw_lo));
   EXPECT_NEAR(head_sum / n, yaw_sum / n, 0.1 * (yaw_hi - yaw_lo));
@@ -389,8 +395,8 @@ TEST(World, TheHeadingColumnIsTheYawWithoutTheBeatsSway) {
 namespace fish::world {
 namespace {
 
-// config/scenarios/lighthill_school.yaml: 100 fish laid out without overlap, each cruising on its own
-// speed command, the same bits on one thread and on two.
+// config/scenarios/lighthill_school.yaml: 100 fish laid out without overlap, each cruising on its
+// own speed command, the same bits on one thread and on two.
 TEST(School, TheShippedSchoolCruisesFishByFish) {
   const config::ScenarioDef sc = Load("lighthill_school.yaml", {"simulation.duration=3"});
   const auto layout = config::LayOutSwimmers(sc);

@@ -51,14 +51,14 @@ def test_overrides_are_the_command_lines_set():
 def test_a_dict_scenario_runs_as_its_file_does():
     d = {
         "fish": FISH,
-        "simulation": {"dt": 0.00025, "duration": 0.5, "integrator": "semi-implicit"},
+        "simulation": {"dt": 0.004, "duration": 0.5, "integrator": "implicit-midpoint"},
         "water": {"model": "lighthill", "viscosity": 0.02, "added_mass_beta": 0.5,
                   "density": 0, "current": [0, 0, 0]},
         "controller": {"phase_lag_deg": 110,
                        "swim_map": [[0, 0.8, 0], [0.3, 1.0, 1], [1, 3.0, 0.9]]},
         "schedule": [{"at": 0, "action": "swim", "speed": 0.6}],
         "fins": {"enabled": True},
-        "output": {"every": 40},
+        "output": {"every": 5},
     }
     assert fishsim.run(d).summary["state_hash"] == fishsim.run(CRUISE, SHORT).summary["state_hash"]
 
@@ -93,8 +93,8 @@ def test_node_positions_and_velocities_are_views_updated_by_step():
     assert p.shape == (23, 3) and v.shape == (23, 3)
     assert not p.flags.writeable and not p.flags.owndata
     before = p.copy()
-    w.step(400)
-    assert w.steps == 400 and w.time == pytest.approx(0.1)
+    w.step(25)
+    assert w.steps == 25 and w.time == pytest.approx(0.1)
     assert not np.array_equal(p, before)  # the same array, moved by step
     assert np.shares_memory(p, w.positions(0))
     assert np.abs(v).max() > 0
@@ -160,7 +160,7 @@ def test_raw_activations_replace_the_controllers_command():
 
 
 def test_a_diverging_step_raises_simulation_error():
-    w = fishsim.World(CRUISE, {"simulation.dt": 0.004})
+    w = fishsim.World(CRUISE, {"simulation.integrator": "semi-implicit", "simulation.dt": 0.004})
     with pytest.raises(fishsim.SimulationError, match=r"^fish 0: step \d+ \(t = "):
         w.step(20000)
 
