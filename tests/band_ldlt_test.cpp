@@ -54,24 +54,31 @@ TEST(BandLdlt, MatchesDenseSolveForEveryBandwidth) {
   ExpectSolvesLikeDense(1, 0, 7);
 }
 
+// A random skyline inside a band of half-width w, and a random symmetric positive-definite matrix
+// that respects it (diagonally dominant); the profile (each row's first column) into first.
+BandLdlt RandomSkylineSpd(int n, int w, std::mt19937_64& rng, std::vector<int>& first) {
+  first.assign(static_cast<size_t>(n), 0);
+  for (int i = 0; i < n; ++i)
+    first[i] = std::uniform_int_distribution<int>(std::max(0, i - w), i)(rng);
+  BandLdlt a(n, w, first);
+  FillRandomSpd(a, rng);
+  for (int i = 0; i < n; ++i)
+    for (int j = std::max(0, i - w); j < first[i]; ++j) a.band()[a.Slot(i, j)] = 0.0;
+  for (int i = 0; i < n; ++i) {
+    double off = 0;
+    for (int j = 0; j < n; ++j)
+      if (j != i) off += std::abs(a.ToDense()(i, j));
+    a.band()[a.Slot(i, i)] = off + 1.0;
+  }
+  return a;
+}
+
 TEST(BandLdlt, SkylineProfileMatchesDenseSolve) {
   std::mt19937_64 rng(11);
   const int n = 23, w = 7;
   for (int trial = 0; trial < 50; ++trial) {
-    // A random skyline inside the band, and a random SPD matrix that respects it.
-    std::vector<int> first(static_cast<size_t>(n));
-    for (int i = 0; i < n; ++i)
-      first[i] = std::uniform_int_distribution<int>(std::max(0, i - w), i)(rng);
-    BandLdlt a(n, w, first);
-    FillRandomSpd(a, rng);
-    for (int i = 0; i < n; ++i)
-      for (int j = std::max(0, i - w); j < first[i]; ++j) a.band()[a.Slot(i, j)] = 0.0;
-    for (int i = 0; i < n; ++i) {
-      double off = 0;
-      for (int j = 0; j < n; ++j)
-        if (j != i) off += std::abs(a.ToDense()(i, j));
-      a.band()[a.Slot(i, i)] = off + 1.0;
-    }
+    std::vector<int> first;
+    BandLdlt a = RandomSkylineSpd(n, w, rng, first);
     const Eigen::MatrixXd dense = a.ToDense();
     NodeMatrix b = NodeMatrix::Random(n, 3);
     const Eigen::MatrixXd expected = dense.ldlt().solve(Eigen::MatrixXd(b));
@@ -139,19 +146,8 @@ TEST(BandLdlt, MultiColumnSolveKeepsTheReferenceBits) {
   const int n = 23, w = 7;
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int trial = 0; trial < 40; ++trial) {
-    std::vector<int> first(static_cast<size_t>(n));
-    for (int i = 0; i < n; ++i)
-      first[i] = std::uniform_int_distribution<int>(std::max(0, i - w), i)(rng);
-    BandLdlt a(n, w, first);
-    FillRandomSpd(a, rng);
-    for (int i = 0; i < n; ++i)
-      for (int j = std::max(0, i - w); j < first[i]; ++j) a.band()[a.Slot(i, j)] = 0.0;
-    for (int i = 0; i < n; ++i) {
-      double off = 0;
-      for (int j = 0; j < n; ++j)
-        if (j != i) off += std::abs(a.ToDense()(i, j));
-      a.band()[a.Slot(i, i)] = off + 1.0;
-    }
+    std::vector<int> first;
+    BandLdlt a = RandomSkylineSpd(n, w, rng, first);
     const Eigen::MatrixXd dense = a.ToDense();
     ASSERT_EQ(a.Factor(), -1);
     const int chunks = 1 + trial % 5, cols = 4 * chunks;
