@@ -38,7 +38,11 @@ target_include_directories(fish_tune_cmaes PRIVATE
   $<TARGET_PROPERTY:fish_config,INTERFACE_INCLUDE_DIRECTORIES>
   $<TARGET_PROPERTY:fish_sim,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(fish_tune_cmaes PRIVATE Pagmo::pagmo Eigen3::Eigen fish_warnings)
-target_link_options(fish_tune_cmaes PRIVATE LINKER:-z,defs)
+# Every symbol resolved at link time, but under the sanitizers or the fuzzer's coverage, whose
+# runtime the program that loads the module brings (a shared object leaves it undefined).
+if(NOT FISH_SANITIZE AND NOT FISH_BUILD_FUZZ)
+  target_link_options(fish_tune_cmaes PRIVATE LINKER:-z,defs)
+endif()
 set_target_properties(fish_tune_cmaes PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/fishsim)
