@@ -43,6 +43,11 @@ target_link_libraries(fish_tune_cmaes PRIVATE Pagmo::pagmo Eigen3::Eigen fish_wa
 if(NOT FISH_SANITIZE AND NOT FISH_BUILD_FUZZ)
   target_link_options(fish_tune_cmaes PRIVATE LINKER:-z,defs)
 endif()
+# UBSan's vptr check would need the typeinfo of fish::tune's classes, which live in the program
+# (not exported): the module goes without that one check.
+if(FISH_SANITIZE MATCHES "undefined|vptr")
+  target_compile_options(fish_tune_cmaes PRIVATE -fno-sanitize=vptr)
+endif()
 set_target_properties(fish_tune_cmaes PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/fishsim)
