@@ -116,8 +116,9 @@ TEST(ImplicitMidpointAssembly, TrajectoryMatchesTheReferenceAssembly) {
     // the second pass's), the rest by hand.
     FishState scratch = ref;
     ASSERT_TRUE(Step(m, p, SineDriveCommand(d, ref.time), scratch, ws_ref).ok()) << k;
-    ComputeExplicitForces(m, p, FinCommand{}, ref.positions, ref.velocities, ws_ref.reactive,
-                          ws_ref.water_force, ws_ref.reactive_force, ws_ref.fin_force);
+    ComputeExplicitForces(m, p, FinCommand{}, ref.positions, ref.velocities, ref.velocities,
+                          ws_ref.reactive, ws_ref.water_force, ws_ref.reactive_force,
+                          ws_ref.fin_force);
     AssembleImplicitMidpointReference(m, p, ref, true, ws_ref);
     ASSERT_LT(ws_ref.block_system.Factor(), 0) << k;
     ws_ref.block_system.Solve(ws_ref.next_velocities);

@@ -6,12 +6,13 @@
 
 #include "fish/sim/band_ldlt.h"
 #include "fish/sim/result.h"
+#include "target_clones.h"
 
 namespace fish::sim {
 namespace {
 
 // Inverse of a symmetric 3 x 3 block; false unless it is positive definite (leading minors > 0).
-bool InverseSpd(const double* m, double* inv) {
+[[gnu::always_inline]] inline bool InverseSpd(const double* m, double* inv) {
   const double a = m[0], b = m[1], c = m[2], d = m[4], e = m[5], f = m[8];
   const double minor2 = a * d - b * b;
   const double c00 = d * f - e * e, c01 = c * e - b * f, c02 = b * e - c * d;
@@ -32,17 +33,18 @@ using ConstPair = Eigen::Map<const Eigen::Array2d>;
 
 // Three scalar rows of a block row in the Schur update, two columns at a time (count even):
 // t_r[m] -= l[3r] wt_0[m] + l[3r+1] wt_1[m] + l[3r+2] wt_2[m], in that order.
-void SchurRows(int count, const double* l, const double* __restrict wt0,
-               const double* __restrict wt1, const double* __restrict wt2, double* __restrict t0,
-               double* __restrict t1, double* __restrict t2) {
+[[gnu::always_inline]] inline void SchurRows(int count, const double* l,
+                                             const double* __restrict wt0,
+                                             const double* __restrict wt1,
+                                             const double* __restrict wt2, double* __restrict t0,
+                                             double* __restrict t1, double* __restrict t2) {
   const double l00 = l[0], l01 = l[1], l02 = l[2], l10 = l[3], l11 = l[4], l12 = l[5];
   const double l20 = l[6], l21 = l[7], l22 = l[8];
-  for (int m = 0; m < count; m += 2) {
-    const Eigen::Array2d w0 = ConstPair(wt0 + m), w1 = ConstPair(wt1 + m), w2 = ConstPair(wt2 + m);
-    Pair(t0 + m) -= l00 * w0 + l01 * w1 + l02 * w2;
-    Pair(t1 + m) -= l10 * w0 + l11 * w1 + l12 * w2;
-    Pair(t2 + m) -= l20 * w0 + l21 * w1 + l22 * w2;
-  }
+  // Plain loops the compiler vectorises to the width the clone allows (Factor's avx2 clone:
+  // four doubles), elementwise, so the same bits whatever the width.
+  for (int m = 0; m < count; ++m) t0[m] -= l00 * wt0[m] + l01 * wt1[m] + l02 * wt2[m];
+  for (int m = 0; m < count; ++m) t1[m] -= l10 * wt0[m] + l11 * wt1[m] + l12 * wt2[m];
+  for (int m = 0; m < count; ++m) t2[m] -= l20 * wt0[m] + l21 * wt1[m] + l22 * wt2[m];
 }
 
 std::vector<int> FullBandProfile(int n, int w) {
@@ -123,7 +125,7 @@ Eigen::MatrixXd BlockBandLdlt::ToDense() const {
 // k < j <= i <= k + w, W the blocks of column k before scaling. In scalar rows that is, for each
 // row R below the pivot block, A(R, C) -= sum_q L(R, 3k+q) W(C, 3k+q) over the contiguous columns
 // 3k+3 <= C <= R (only the lower triangle of diagonal blocks): independent updates, no chains.
-int BlockBandLdlt::Factor() {
+FISH_TARGET_CLONES_AVX2 int BlockBandLdlt::Factor() {
   double* __restrict a = storage_.data();
   const int step = stride_ - 1;             // row R's entry (R, C) is at a[(R + 1) * step + C]
   double* __restrict wt0 = column_.data();  // wt_q[C - 3k - 3] = W(C, 3k + q)
@@ -190,7 +192,7 @@ int BlockBandLdlt::Factor() {
   return -1;
 }
 
-void BlockBandLdlt::Solve(NodeMatrix& rhs) const {
+FISH_TARGET_CLONES_AVX2 void BlockBandLdlt::Solve(NodeMatrix& rhs) const {
   FISH_ASSERT(rhs.rows() == n_);
   const double* a = storage_.data();
   const int step = stride_ - 1;  // row R's entry (R, C) is at a[(R + 1) * step + C]

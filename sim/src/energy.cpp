@@ -69,7 +69,7 @@ UnitWork MidpointUnitWork(const FishModel& model, const StepParams& params, cons
 }
 
 // MidpointUnitWork from what the step kept: |r|, 1 / |r| and the dashpot's direction p of each
-// unit at t (Workspace::midpoint_geometry, geometry[0..4]) and its geometric floor
+// unit at t (Workspace::midpoint_geometry's planes, in geometry[0..4]) and its geometric floor
 // (Workspace::midpoint_floor), so without MidpointUnitTerms' two square roots and five
 // divisions; the blocks and their products on rdot_mean in scalars (MidpointUnitTerms' Eigen
 // 3 x 3 temporaries cost more than the arithmetic). The same operations on the same values as
@@ -131,7 +131,9 @@ void UnitTerms(const FishModel& model, const StepParams& params, const FishState
     const Unit& unit = model.units[u];
     const Vec3 r = before.positions.row(unit.j) - before.positions.row(unit.i);
     const Vec3 rdot_mean = s.mean_velocity.row(unit.j) - s.mean_velocity.row(unit.i);
-    const double* geometry = ws.midpoint_geometry.data() + 5 * u;
+    const double* planes = ws.midpoint_geometry.data();
+    const double geometry[5] = {planes[u], planes[num_units + u], planes[2 * num_units + u],
+                                planes[3 * num_units + u], planes[4 * num_units + u]};
     UnitWork w;
     if (fast) {
       w = FastMidpointUnitWork(r, rdot_mean, geometry, ws.rest_lengths[u], unit,
@@ -146,7 +148,7 @@ void UnitTerms(const FishModel& model, const StepParams& params, const FishState
     damping += w.damper;
 
     const double c = unit.stiffness;
-    // |r| as the step computed it (UnitGeometry: the same operations, so the same bits).
+    // |r| as the step computed it (UnitGeometries: the same operations, so the same bits).
     const double length = fast ? geometry[0] : std::sqrt(r.squaredNorm());
     const Vec3 r_new = after.positions.row(unit.j) - after.positions.row(unit.i);
     const double e_old = length - s.old_rest_lengths[u];

@@ -58,23 +58,21 @@ struct UnitBlock {
 };
 
 // The square roots and divisions of a unit's terms, |r|, 1 / |r| and the dashpot's direction p
-// (the predicted midpoint's, r's own if that is degenerate), into geometry[0..4]: computed for
-// every unit in a loop of their own, whose iterations overlap, before the loop that uses them
-// (in one loop, each unit's chain of two square roots and two divisions made the loop
-// latency-bound).
-[[gnu::always_inline]] inline void UnitGeometry(const Vec3& r, const Vec3& rdot, double dt,
-                                                double* geometry) {
+// (the predicted midpoint's, r's own if that is degenerate), into unit u of the five planes of
+// num_units doubles (Workspace::midpoint_geometry): computed for every unit in a loop of their
+// own, whose iterations overlap, before the loop that uses them (in one loop, each unit's chain
+// of two square roots and two divisions made the loop latency-bound).
+[[gnu::always_inline]] inline void UnitGeometry(const Vec3& r, const Vec3& rdot, double dt, int u,
+                                                int num_units, double* planes) {
   const double length = std::sqrt(r.squaredNorm());
   const double inv_length = 1.0 / length;
   const Vec3 r_mid = r + (0.5 * dt) * rdot;
   const double mid2 = r_mid.squaredNorm();
   const Vec3 p =
       mid2 > 1e-6 * length * length ? Vec3(r_mid / std::sqrt(mid2)) : Vec3(r * inv_length);
-  geometry[0] = length;
-  geometry[1] = inv_length;
-  geometry[2] = p[0];
-  geometry[3] = p[1];
-  geometry[4] = p[2];
+  planes[u] = length;
+  planes[num_units + u] = inv_length;
+  for (int c = 0; c < 3; ++c) planes[(2 + c) * num_units + u] = p[c];
 }
 
 [[gnu::always_inline]] inline UnitBlock MidpointUnitBlock(const Vec3& r, const Vec3& rdot,
@@ -146,31 +144,39 @@ void AddUnitsFast(const FishModel& model, const FishState& state, double dt, Wor
     }
     ws.midpoint_floor_dt = dt;
   }
-  double* geometry = ws.midpoint_geometry.data();
+  const double* planes = ws.midpoint_geometry.data();
   for (int u = 0; u < num_units; ++u) {
     const Unit& unit = model.units[u];
     const Vec3 r = state.positions.row(unit.j) - state.positions.row(unit.i);
     const Vec3 rdot = state.velocities.row(unit.j) - state.velocities.row(unit.i);
-    UnitGeometry(r, rdot, dt, geometry + 5 * u);
+    UnitGeometry(r, rdot, dt, u, num_units, ws.midpoint_geometry.data());
   }
   ws.unit_force.setZero();
   for (int u = 0; u < num_units; ++u) {
     const Unit& unit = model.units[u];
     const Vec3 r = state.positions.row(unit.j) - state.positions.row(unit.i);
     const Vec3 rdot = state.velocities.row(unit.j) - state.velocities.row(unit.i);
-    const UnitBlock t = MidpointUnitBlock(r, rdot, geometry + 5 * u, ws.rest_lengths[u],
-                                          unit.stiffness, unit.damping, ws.midpoint_floor[u], dt);
-    rhs.row(unit.i) += t.f.transpose();
-    rhs.row(unit.j) -= t.f.transpose();
+    const double geometry[5] = {planes[u], planes[num_units + u], planes[2 * num_units + u],
+                                planes[3 * num_units + u], planes[4 * num_units + u]};
+    const UnitBlock t = MidpointUnitBlock(r, rdot, geometry, ws.rest_lengths[u], unit.stiffness,
+                                          unit.damping, ws.midpoint_floor[u], dt);
+    // Entry by entry: f is built in scalars, and a two-wide load of it would wait for both
+    // stores (a store-forwarding stall that cost a fifth of this function).
+    for (int c = 0; c < 3; ++c) {
+      rhs(unit.i, c) += t.f[c];
+      rhs(unit.j, c) -= t.f[c];
+    }
     const int hi = std::max(unit.i, unit.j), lo = std::min(unit.i, unit.j);
     AddLowerTriangle(t.g, step, a + system.Slot(3 * unit.i, 3 * unit.i));
     AddLowerTriangle(t.g, step, a + system.Slot(3 * unit.j, 3 * unit.j));
     SubtractBlock(t.g, step, a + system.Slot(3 * hi, 3 * lo));
     // Tu's Voigt force at t, k r (ComputeUnitForces).
     ws.stiffness[u] = t.tu_stiffness;
-    const Vec3 tu_force = t.tu_stiffness * r;
-    ws.unit_force.row(unit.i) += tu_force.transpose();
-    ws.unit_force.row(unit.j) -= tu_force.transpose();
+    for (int c = 0; c < 3; ++c) {
+      const double tu_force = t.tu_stiffness * r[c];
+      ws.unit_force(unit.i, c) += tu_force;
+      ws.unit_force(unit.j, c) -= tu_force;
+    }
   }
 }
 
@@ -237,26 +243,11 @@ void AssembleImplicitMidpoint(const FishModel& model, const StepParams& params,
 // ws.reactive keeps A(t)).
 void MidpointForcePass(const FishModel& model, const StepParams& params, const FinCommand& fins,
                        const FishState& state, bool with_added_mass, Workspace& ws) {
-  const WaterParams& water = params.water;
   ws.midpoint_velocities = 0.5 * (state.velocities + ws.next_velocities);
   ws.midpoint_positions = state.positions + (0.5 * params.dt) * ws.midpoint_velocities;
-  const NodeMatrix& x = ws.midpoint_positions;
-  if (water.model == WaterModel::kTaylor) {
-    ComputeReactiveForces(model, x, ws.midpoint_velocities, water, ws.midpoint_reactive,
-                          ws.midpoint_reactive_force);
-    ComputeResistiveForces(model, state.velocities, water, ws.midpoint_reactive,
-                           ws.midpoint_water_force);
-  } else {
-    ComputeWaterForces(model, x, state.velocities, water, ws.midpoint_water_force);
-    if (with_added_mass)
-      ComputeReactiveForces(model, x, ws.midpoint_velocities, water, ws.midpoint_reactive,
-                            ws.midpoint_reactive_force);
-  }
-  if (params.fins.enabled) {
-    ComputeFinForces(model, x, state.velocities, water.current, params.fins, fins,
-                     ws.midpoint_fin_force);
-    ws.midpoint_water_force += ws.midpoint_fin_force;
-  }
+  ComputeExplicitForces(model, params, fins, ws.midpoint_positions, ws.midpoint_velocities,
+                        state.velocities, ws.midpoint_reactive, ws.midpoint_water_force,
+                        ws.midpoint_reactive_force, ws.midpoint_fin_force);
   // The right-hand side's change, into the buffer of x_m (no longer needed).
   NodeMatrix& change = ws.midpoint_positions;
   change = ws.midpoint_water_force - ws.water_force;

@@ -159,19 +159,20 @@ StepStatus CheckCandidate(const FishModel& model, const StretchLimits& limits,
 
 void ComputeExplicitForces(const FishModel& model, const StepParams& params, const FinCommand& fins,
                            const NodeMatrix& positions, const NodeMatrix& velocities,
-                           ReactiveScratch& reactive, NodeMatrix& water_force,
-                           NodeMatrix& reactive_force, NodeMatrix& fin_force) {
+                           const NodeMatrix& drag_velocities, ReactiveScratch& reactive,
+                           NodeMatrix& water_force, NodeMatrix& reactive_force,
+                           NodeMatrix& fin_force) {
   if (params.water.model == WaterModel::kTaylor) {
     ComputeReactiveForces(model, positions, velocities, params.water, reactive, reactive_force);
-    ComputeResistiveForces(model, velocities, params.water, reactive, water_force);
+    ComputeResistiveForces(model, drag_velocities, params.water, reactive, water_force);
   } else {
-    ComputeWaterForces(model, positions, velocities, params.water, water_force);
+    ComputeWaterForces(model, positions, drag_velocities, params.water, water_force);
     if (HasReactiveForce(params.water.model))
       ComputeReactiveForces(model, positions, velocities, params.water, reactive, reactive_force);
   }
   // Pectoral-fin forces (docs/model.md section g), counted with the water forces.
   if (params.fins.enabled) {
-    ComputeFinForces(model, positions, velocities, params.water.current, params.fins, fins,
+    ComputeFinForces(model, positions, drag_velocities, params.water.current, params.fins, fins,
                      fin_force);
     water_force += fin_force;
   }
@@ -290,8 +291,8 @@ StepStatus Step(const FishModel& model, const StepParams& params, const MuscleCo
   // Water forces at t: Tu's face law, or (taylor) the reactive kernel's station frames and
   // Taylor's resistive force on the sections; the pectoral fins' counted with them.
   const bool reactive = HasReactiveForce(params.water.model);
-  ComputeExplicitForces(model, params, fins, state.positions, state.velocities, ws.reactive,
-                        ws.water_force, ws.reactive_force, ws.fin_force);
+  ComputeExplicitForces(model, params, fins, state.positions, state.velocities, state.velocities,
+                        ws.reactive, ws.water_force, ws.reactive_force, ws.fin_force);
 
   // A factorisation that met a non-positive pivot fails the step at that node (row).
   auto not_positive_definite = [&status](int row) {

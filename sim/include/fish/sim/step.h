@@ -133,8 +133,8 @@ struct Workspace {
   /// dt only).
   std::vector<double> midpoint_floor;
   double midpoint_floor_dt = 0.0;  ///< The dt of midpoint_floor, s; 0 until the first step.
-  /// Implicit midpoint, scratch: per unit |r| (length), 1 / |r| and the dashpot's unit
-  /// direction p at t, 5 doubles each.
+  /// Implicit midpoint, scratch: each unit's |r| (length), 1 / |r| and the dashpot's unit
+  /// direction p at t, in five planes of num_units doubles (|r|, 1 / |r|, p_x, p_y, p_z).
   std::vector<double> midpoint_geometry;
   /// Pectoral-fin forces at t, force units (zero while the fins are off). Step adds them to
   /// water_force, which then holds the faces' and the fins' hydrodynamic forces together.
@@ -151,16 +151,19 @@ struct Workspace {
   NodeMatrix midpoint_added_mass_force;
 };
 
-/// The explicit forces on the nodes in state (positions, velocities): the water's (Tu's face law,
-/// or under taylor Taylor's resistive force on the reactive kernel's sections) and, when
-/// params.fins.enabled, the pectoral fins' at the angles `fins` into water_force (fin_force holds
-/// the fins' part), and, when the water has it, Lighthill's explicit reactive force into
-/// reactive_force with the stations' frames and added mass in `reactive`. Force units; allocates
-/// nothing. Step takes them at t (the implicit midpoint's second pass takes them again).
+/// The explicit forces on the nodes at `positions`: the water's (Tu's face law, or under taylor
+/// Taylor's resistive force on the reactive kernel's sections) and, when params.fins.enabled, the
+/// pectoral fins' at the angles `fins` into water_force (fin_force holds the fins' part), both at
+/// drag_velocities, and, when the water has it, Lighthill's explicit reactive force at
+/// `velocities` into reactive_force with the stations' frames and added mass in `reactive`. Force
+/// units; allocates nothing. Step takes them at t (both velocities those of t); the implicit
+/// midpoint's second pass takes them at the predicted midpoint, its velocities for the reactive
+/// force and those of t for the drag.
 void ComputeExplicitForces(const FishModel& model, const StepParams& params, const FinCommand& fins,
                            const NodeMatrix& positions, const NodeMatrix& velocities,
-                           ReactiveScratch& reactive, NodeMatrix& water_force,
-                           NodeMatrix& reactive_force, NodeMatrix& fin_force);
+                           const NodeMatrix& drag_velocities, ReactiveScratch& reactive,
+                           NodeMatrix& water_force, NodeMatrix& reactive_force,
+                           NodeMatrix& fin_force);
 
 /// Advances state by params.dt under the given muscle command. On success the state holds the
 /// new time, step, positions, velocities and activation; on failure it is unchanged and the
