@@ -1,8 +1,11 @@
-// The world library: one world step of N fish (1, 100, 10,000) on 1 and 2 threads, against the
+// The world library: one world step of N fish (1, 100, 10,000) on 1 and 2 threads (for the shipped
+// default also 5 steps a call, World::Step(5): each fish its 5 in a row, as a run writing every
+// 5th step does), against the
 // bare sim::Step of the same fish in the same run (so the ratio is the world's overhead:
 // controller, fins, heading and the streaming meters). Fish of config/scenarios/tu_cruise.yaml
 // (Tu's water, dt 2 ms), lighthill_cruise.yaml (Lighthill's, dt 0.25 ms) and cruise.yaml (the
-// shipped default: Taylor's water, the 25 cm fish, dt 0.5 ms), swimming when measured.
+// shipped default: Taylor's water, the 25 cm fish, the implicit midpoint at dt 4 ms), swimming
+// when measured.
 // Run: build/release/bench/fishsim_world_bench (docs/world.md, Speed).
 
 #include <benchmark/benchmark.h>
@@ -42,40 +45,42 @@ double HeapBytes() {
   return static_cast<double>(m.uordblks + m.hblkhd);
 }
 
-// args: fish, threads.
+// args: fish, threads, steps a call (World::Step(steps)).
 void BM_World(benchmark::State& state, const char* scenario) {
   const int n = static_cast<int>(state.range(0));
+  const int steps = static_cast<int>(state.range(2));
   const double heap0 = HeapBytes();
   World w = MakeWorld(scenario, n);
   const double heap1 = HeapBytes();
   w.SetThreads(static_cast<int>(state.range(1)));
   for (auto _ : state) {
-    const auto st = w.Step();
+    const auto st = w.Step(steps);
     benchmark::DoNotOptimize(st);
     if (!st.ok()) state.SkipWithError("a fish failed");
   }
-  const double fish_steps = static_cast<double>(state.iterations()) * n;
+  const double world_steps = static_cast<double>(state.iterations()) * steps;
+  const double fish_steps = world_steps * n;
   state.counters["fish_steps_per_s"] = benchmark::Counter(fish_steps, benchmark::Counter::kIsRate);
   state.counters["ns_per_fish_step"] = benchmark::Counter(
       fish_steps * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.counters["realtime_factor"] = benchmark::Counter(
-      static_cast<double>(state.iterations()) * w.params().dt, benchmark::Counter::kIsRate);
+  state.counters["realtime_factor"] =
+      benchmark::Counter(world_steps * w.params().dt, benchmark::Counter::kIsRate);
   // The heap the world holds, per fish (the shared model counted once).
   state.counters["bytes_per_fish"] = (heap1 - heap0) / n;
 }
 BENCHMARK_CAPTURE(BM_World, tu, "tu_cruise.yaml")
-    ->ArgsProduct({{1, 100, 10000}, {1, 2}})
-    ->ArgNames({"fish", "threads"})
+    ->ArgsProduct({{1, 100, 10000}, {1, 2}, {1}})
+    ->ArgNames({"fish", "threads", "steps"})
     ->Unit(benchmark::kMicrosecond)
     ->UseRealTime();
 BENCHMARK_CAPTURE(BM_World, lighthill, "lighthill_cruise.yaml")
-    ->ArgsProduct({{1, 100, 10000}, {1, 2}})
-    ->ArgNames({"fish", "threads"})
+    ->ArgsProduct({{1, 100, 10000}, {1, 2}, {1}})
+    ->ArgNames({"fish", "threads", "steps"})
     ->Unit(benchmark::kMicrosecond)
     ->UseRealTime();
 BENCHMARK_CAPTURE(BM_World, taylor, "cruise.yaml")
-    ->ArgsProduct({{1, 100, 10000}, {1, 2}})
-    ->ArgNames({"fish", "threads"})
+    ->ArgsProduct({{1, 100, 10000}, {1, 2}, {1, 5}})
+    ->ArgNames({"fish", "threads", "steps"})
     ->Unit(benchmark::kMicrosecond)
     ->UseRealTime();
 

@@ -84,15 +84,20 @@ TEST(Cli, BenchJsonHasItsKeys) {
             "/config/scenarios/tu_cruise.yaml --fish 3 --threads 2 --seconds 0.05 --json"}) {
     const Output r = Exec(args);
     ASSERT_EQ(r.status, 0) << r.out;
-    for (const char* k : {"\"fish\"", "\"threads\"", "\"integrator\"", "\"water_model\"", "\"dt\"",
-                          "\"steps_per_s\"", "\"fish_steps_per_s\"", "\"ns_per_fish_step\"",
-                          "\"realtime_factor\"", "\"peak_rss_kb\"", "\"bytes_per_fish\""})
+    for (const char* k :
+         {"\"fish\"", "\"threads\"", "\"integrator\"", "\"water_model\"", "\"dt\"",
+          "\"steps_per_s\"", "\"fish_steps_per_s\"", "\"ns_per_fish_step\"", "\"realtime_factor\"",
+          "\"peak_rss_kb\"", "\"bytes_per_fish\"", "\"batch\""})
       EXPECT_NE(r.out.find(k), std::string::npos) << k << " in " << r.out;
   }
+  // The batch: the scenario's output.every (tu_cruise.yaml writes every 10th step), or as told.
+  const Output told = Exec("bench --json --seconds 0.05 --batch 3");
+  EXPECT_NE(told.out.find("\"batch\": 3,"), std::string::npos) << told.out;
   const Output three = Exec("bench " + std::string(FISH_SOURCE_DIR) +
                             "/config/scenarios/tu_cruise.yaml --fish 3 --threads 2 --seconds 0.05 "
                             "--json");
   EXPECT_NE(three.out.find("\"fish\": 3"), std::string::npos) << three.out;
+  EXPECT_NE(three.out.find("\"batch\": 10,"), std::string::npos) << three.out;
   EXPECT_NE(three.out.find("\"threads\": 2"), std::string::npos) << three.out;
   EXPECT_EQ(Exec("bench /nowhere.yaml").status, 2);
   EXPECT_EQ(Exec("bench --fish 0").status, 2);

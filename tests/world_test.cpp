@@ -98,6 +98,44 @@ TEST(World, ManyFishAreBitIdenticalWhateverTheThreadCount) {
   EXPECT_EQ(WorldStateHash(worlds[0]), WorldStateHash(worlds[3]));
 }
 
+TEST(World, StepsInARowAreTheSameBitsAsOneAtATime) {
+  // World::Step(k) takes each fish's k steps in a row: the fish end where k world steps of one
+  // leave them, whatever the batches and the thread count.
+  const config::ScenarioDef sc = Swimmers(Load("cruise.yaml"), 6);
+  World one = Make(sc), batched = Make(sc);
+  batched.SetThreads(2);
+  for (int k = 0; k < 100; ++k) ASSERT_TRUE(one.Step().ok());
+  for (int steps : {1, 7, 64, 28}) ASSERT_TRUE(batched.Step(steps).ok());
+  EXPECT_EQ(batched.step(), 100);
+  for (int i = 0; i < one.size(); ++i)
+    EXPECT_TRUE(SameState(one.fish(i).state(), batched.fish(i).state())) << "fish " << i;
+  EXPECT_EQ(WorldStateHash(one), WorldStateHash(batched));
+}
+
+TEST(World, InABatchEachFishStopsAtItsFailureAndTheEarliestIsNamed) {
+  // A time step far past the stable limit tears the fish, each at its own step. One world step
+  // at a time, the first failure is the lowest-numbered fish of the first world step that has
+  // one; in one batch of 200 steps the same fish and step are named, and that fish is left as
+  // it was, while a fish that has not failed goes on to the batch's end.
+  config::ScenarioDef sc = Swimmers(Load("tu_cruise.yaml"), 4);
+  sc.simulation.dt_s = 0.05;
+  World one = Make(sc), batched = Make(sc);
+  WorldStepStatus first;
+  for (int k = 0; k < 200 && first.ok(); ++k) first = one.Step();
+  ASSERT_FALSE(first.ok()) << "no fish failed at dt 0.05 s";
+  const WorldStepStatus st = batched.Step(200);
+  ASSERT_FALSE(st.ok());
+  EXPECT_EQ(st.fish, first.fish);
+  EXPECT_EQ(st.status.step, first.status.step);
+  EXPECT_EQ(st.status.kind, first.status.kind);
+  EXPECT_TRUE(SameState(batched.fish(st.fish).state(), one.fish(first.fish).state()));
+  for (int i = 0; i < batched.size(); ++i) {
+    const std::int64_t taken = batched.fish(i).state().step;
+    EXPECT_GE(taken, first.status.step) << "fish " << i << " stopped before the first failure";
+    EXPECT_LE(taken, 200) << "fish " << i;
+  }
+}
+
 TEST(World, AFishsResultDoesNotDependOnItsPlaceInTheWorld) {
   // The same swimmers in reverse order: fish i of one world is fish n-1-i of the other.
   const config::ScenarioDef sc = Swimmers(Load("tu_zigzag.yaml"), 9);

@@ -6,6 +6,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <memory>
 #include <optional>
 #include <string>
@@ -79,7 +80,10 @@ void Step(PyWorld& w, long n) {
   fw::WorldStepStatus st;
   {
     py::gil_scoped_release release;
-    for (long k = 0; k < n && st.ok(); ++k) st = w.world.Step();
+    // Each fish takes its steps in a row (World::Step(steps)), in chunks that fit an int.
+    constexpr long kChunk = 1L << 20;
+    for (long k = 0; k < n && st.ok(); k += kChunk)
+      st = w.world.Step(static_cast<int>(std::min(kChunk, n - k)));
   }
   if (!st.ok())
     RaiseSimulationError("fish " + std::to_string(st.fish) + ": " +
@@ -130,7 +134,10 @@ void BindWorld(py::module_& m) {
       .def("step", &Step, py::arg("n") = 1,
            "Advances every fish by n steps of dt, the GIL released (Python threads may step "
            "other worlds meanwhile). Raises SimulationError, naming the fish, step, time and "
-           "node or unit, when a fish's step fails; the world stays at the failed step.")
+           "node or unit, when a fish's step fails (the earliest failure; of the fish failing at "
+           "that step, the lowest-numbered): that fish stays at its failed step, the others "
+           "take all n steps or stop at their own failure. Each fish takes its n steps in a "
+           "row, with the same bits as n calls of step().")
       .def(
           "positions",
           [](py::object self, int fish) {

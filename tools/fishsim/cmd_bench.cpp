@@ -26,8 +26,12 @@ struct BenchArgs {
   int threads = 0;
   std::string integrator;
   double seconds = 3.0;
+  int batch = 0;  // 0: the scenario's output.every, at most kMaxBatch
   bool json = false;
 };
+
+// The largest default batch: what `fishsim run` steps at most between looks at the fish.
+constexpr int kMaxBatch = 64;
 
 // The built-in fish (docs/model.md section m) swimming in Tu's water at dt 0.01 s with the built-in
 // swim's drive (0.25 Hz, full depth): the setting of bench/step_bench.cpp.
@@ -85,17 +89,19 @@ int Run(const BenchArgs& a) {
   // Warm up (the fish start to swim, the threads start), then step for about --seconds.
   for (int k = 0; k < 20; ++k)
     if (!world.Step().ok()) return kExitDiverged;
+  const int batch =
+      a.batch > 0 ? a.batch : static_cast<int>(std::min<std::int64_t>(sc.output.every, kMaxBatch));
   std::int64_t steps = 0;
   const auto t0 = std::chrono::steady_clock::now();
   double wall = 0;
   do {
-    const auto st = world.Step();
+    const auto st = world.Step(batch);
     if (!st.ok()) {
       std::cerr << "fishsim bench: fish " << st.fish
                 << " diverged: " << st.status.Describe(world.fish(st.fish).model()) << "\n";
       return kExitDiverged;
     }
-    ++steps;
+    steps += batch;
     wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   } while (wall < a.seconds || steps < 10);
   const double fish_steps = static_cast<double>(steps) * world.size();
@@ -107,6 +113,7 @@ int Run(const BenchArgs& a) {
   j["integrator"] = fish::sim::IntegratorName(world.params().integrator);
   j["water_model"] = fish::sim::WaterModelName(world.params().water.model);
   j["dt"] = world.params().dt;
+  j["batch"] = batch;
   j["steps"] = steps;
   j["wall_s"] = wall;
   j["steps_per_s"] = static_cast<double>(steps) / wall;
@@ -119,13 +126,13 @@ int Run(const BenchArgs& a) {
     std::cout << j.dump(2) << "\n";
   } else {
     std::printf(
-        "%s\n%d fish, %d threads, %s, %s water, dt %g s: %.0f world steps/s, %.0f fish-steps/s "
-        "(%.0f ns each), %.3g x real time; peak RSS %ld kB, %.1f kB per fish\n",
+        "%s\n%d fish, %d threads, %s, %s water, dt %g s, %d steps a batch: %.0f world steps/s, "
+        "%.0f fish-steps/s (%.0f ns each), %.3g x real time; peak RSS %ld kB, %.1f kB per fish\n",
         j["scenario"].get<std::string>().c_str(), world.size(), world.threads(),
         j["integrator"].get<std::string>().c_str(), j["water_model"].get<std::string>().c_str(),
-        world.params().dt, j["steps_per_s"].get<double>(), j["fish_steps_per_s"].get<double>(),
-        j["ns_per_fish_step"].get<double>(), j["realtime_factor"].get<double>(),
-        j["peak_rss_kb"].get<long>(), bytes_per_fish / 1024);
+        world.params().dt, batch, j["steps_per_s"].get<double>(),
+        j["fish_steps_per_s"].get<double>(), j["ns_per_fish_step"].get<double>(),
+        j["realtime_factor"].get<double>(), j["peak_rss_kb"].get<long>(), bytes_per_fish / 1024);
   }
   return kExitOk;
 }
@@ -161,8 +168,14 @@ void RegisterBench(CLI::App& app, int* exit_code) {
          "wall-clock seconds to measure for (after 20 steps of warm-up; at least 10 steps)")
       ->check(CLI::Range(0.0, 3600.0))
       ->capture_default_str();
+  cmd->add_option("--batch", a->batch,
+                  "steps each fish takes in a row per world step call (World::Step(K): its data "
+                  "stays in the caches), as fishsim run does between rows of output")
+      ->check(CLI::Range(1, 100000))
+      ->default_str("the scenario's output.every, at most 64 (10 for the built-in fish)");
   cmd->add_flag("--json", a->json,
-                "print JSON: scenario, fish, threads, integrator, water_model, dt, steps, wall_s, "
+                "print JSON: scenario, fish, threads, integrator, water_model, dt, batch, steps, "
+                "wall_s, "
                 "steps_per_s, fish_steps_per_s, ns_per_fish_step, realtime_factor, peak_rss_kb, "
                 "bytes_per_fish");
   cmd->callback([a, exit_code] { *exit_code = Run(*a); });

@@ -112,12 +112,26 @@ RunOutcome Run(World& world, const RunOptions& opt) {
   sim::FailureKind failure_kind = sim::FailureKind::kNone;
   // The first row: the state now (a resumed run's only if the uninterrupted run wrote it).
   if (rows && world.step() % every == 0) writer.Rows(world);
-  for (std::int64_t k = world.step(); k < total; ++k) {
+  // Steps in batches that end where the loop looks at the fish (a row, a checkpoint, progress;
+  // at most kMaxBatch, so that a stop is seen soon): World::Step(steps) keeps each fish in the
+  // caches across its steps, with the same bits as one step at a time.
+  constexpr std::int64_t kMaxBatch = 64;
+  auto batch_from = [&](std::int64_t k) {
+    std::int64_t next = std::min(total, k + kMaxBatch);
+    auto until = [&next, k](std::int64_t period) {
+      if (period > 0) next = std::min(next, (k / period + 1) * period);
+    };
+    if (rows) until(every);
+    if (files) until(checkpoint_steps);
+    if (opt.progress) until(64);
+    return static_cast<int>(next - k);
+  };
+  for (std::int64_t k = world.step(); k < total; k = world.step()) {
     if (opt.stop && opt.stop->load(std::memory_order_relaxed)) {
       info.interrupted = true;
       break;
     }
-    const WorldStepStatus st = world.Step();
+    const WorldStepStatus st = world.Step(batch_from(k));
     if (!st.ok()) {
       info.failed_fish = st.fish;
       failure_kind = st.status.kind;

@@ -66,6 +66,7 @@ sim::Result<World> World::Create(const config::ScenarioDef& scenario) {
                          w.params_.dt);
   }
   w.status_.resize(w.fish_.size());
+  w.failed_at_.resize(w.fish_.size());
   return w;
 }
 
@@ -74,10 +75,24 @@ void World::SetThreads(int n) {
   pool_ = threads_ > 1 ? std::make_shared<ThreadPool>(threads_) : nullptr;
 }
 
-WorldStepStatus World::Step() {
+WorldStepStatus World::Step() { return Step(1); }
+
+WorldStepStatus World::Step(int steps) {
+  FISH_ASSERT(steps >= 1);
   const size_t n = fish_.size();
-  auto advance = [this](size_t begin, size_t end) {
-    for (size_t i = begin; i < end; ++i) status_[i] = fish_[i].Advance(params_);
+  // Each fish takes its steps in a row, so its state and workspace stay in the core's caches;
+  // a fish stops at its first failure (failed_at_ counts the steps it took before it).
+  auto advance = [this, steps](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) {
+      failed_at_[i] = -1;
+      for (int k = 0; k < steps; ++k) {
+        status_[i] = fish_[i].Advance(params_);
+        if (!status_[i].ok()) {
+          failed_at_[i] = k;
+          break;
+        }
+      }
+    }
   };
   if (!pool_ || n <= kChunk) {
     advance(0, n);
@@ -90,13 +105,14 @@ WorldStepStatus World::Step() {
           tbb::simple_partitioner());
     });
   }
-  // The first failure in index order.
+  // The failure at the earliest step; of those, the lowest-numbered fish's.
   WorldStepStatus out;
+  int earliest = steps;
   for (size_t i = 0; i < n; ++i)
-    if (!status_[i].ok()) {
+    if (failed_at_[i] >= 0 && failed_at_[i] < earliest) {
+      earliest = failed_at_[i];
       out.fish = static_cast<int>(i);
       out.status = status_[i];
-      break;
     }
   return out;
 }

@@ -46,6 +46,14 @@ class World {
   /// its time: the run should stop there. time() and step() are fish 0's clock, so after a
   /// failure they may be one step past the failed fish's.
   WorldStepStatus Step();
+  /// Advances every fish by `steps` dt (>= 1), each fish its steps in a row: its state and
+  /// workspace stay in the core's caches across them, so a fish-step in a world of thousands
+  /// costs about what it costs alone (docs/world.md, Speed). Each fish's result is the same bits
+  /// as `steps` calls of Step(). A fish stops at its first failure and keeps its state there;
+  /// the others take all their steps. The status names the failure at the earliest step, and of
+  /// the fish failing there the lowest-numbered. Callers step between the points where they look
+  /// at the fish (rows of output, checkpoints: Run in run.h does).
+  WorldStepStatus Step(int steps);
 
   /// How many threads Step uses (>= 1; default 1).
   int threads() const { return threads_; }
@@ -76,6 +84,7 @@ class World {
   sim::StepParams params_;
   std::vector<Swimmer> fish_;
   std::vector<sim::StepStatus> status_;  // per fish, the last step's
+  std::vector<int> failed_at_;  // per fish, the step of the last Step(steps) it failed at, or -1
   int threads_ = 1;
   std::shared_ptr<struct ThreadPool> pool_;  // the oneTBB arena of threads_ (null for 1)
 };
