@@ -90,9 +90,14 @@ TEST(Cli, BenchJsonHasItsKeys) {
           "\"peak_rss_kb\"", "\"bytes_per_fish\"", "\"batch\""})
       EXPECT_NE(r.out.find(k), std::string::npos) << k << " in " << r.out;
   }
-  // The batch: the scenario's output.every (tu_cruise.yaml writes every 10th step), or as told.
+  // The batch: as fishsim run, the scenario's output.every while it writes trajectory.csv
+  // (tu_cruise.yaml: every 10th step; with 3 fish, below), 64 when it does not (9 fish, auto);
+  // or as told.
   const Output told = Exec("bench --json --seconds 0.05 --batch 3");
   EXPECT_NE(told.out.find("\"batch\": 3,"), std::string::npos) << told.out;
+  const Output nine = Exec("bench " + std::string(FISH_SOURCE_DIR) +
+                           "/config/scenarios/tu_cruise.yaml --fish 9 --seconds 0.05 --json");
+  EXPECT_NE(nine.out.find("\"batch\": 64,"), std::string::npos) << nine.out;
   const Output three = Exec("bench " + std::string(FISH_SOURCE_DIR) +
                             "/config/scenarios/tu_cruise.yaml --fish 3 --threads 2 --seconds 0.05 "
                             "--json");

@@ -12,6 +12,7 @@
 
 #include "fish/config/scenario.h"
 #include "fish/sim/default_fish.h"
+#include "fish/world/run.h"
 #include "fish/world/world.h"
 #include "fishsim/cli_options.h"
 #include "fishsim/commands.h"
@@ -26,12 +27,9 @@ struct BenchArgs {
   int threads = 0;
   std::string integrator;
   double seconds = 3.0;
-  int batch = 0;  // 0: the scenario's output.every, at most kMaxBatch
+  int batch = 0;  // 0: as fishsim run (fish::world::StepsInARow)
   bool json = false;
 };
-
-// The largest default batch: what `fishsim run` steps at most between looks at the fish.
-constexpr int kMaxBatch = 64;
 
 // The built-in fish (docs/model.md section m) swimming in Tu's water at dt 0.01 s with the built-in
 // swim's drive (0.25 Hz, full depth): the setting of bench/step_bench.cpp.
@@ -89,8 +87,7 @@ int Run(const BenchArgs& a) {
   // Warm up (the fish start to swim, the threads start), then step for about --seconds.
   for (int k = 0; k < 20; ++k)
     if (!world.Step().ok()) return kExitDiverged;
-  const int batch =
-      a.batch > 0 ? a.batch : static_cast<int>(std::min<std::int64_t>(sc.output.every, kMaxBatch));
+  const int batch = a.batch > 0 ? a.batch : fish::world::StepsInARow(world);
   std::int64_t steps = 0;
   const auto t0 = std::chrono::steady_clock::now();
   double wall = 0;
@@ -170,9 +167,11 @@ void RegisterBench(CLI::App& app, int* exit_code) {
       ->capture_default_str();
   cmd->add_option("--batch", a->batch,
                   "steps each fish takes in a row per world step call (World::Step(K): its data "
-                  "stays in the caches), as fishsim run does between rows of output")
+                  "stays in the caches), as fishsim run takes them between its looks at the fish")
       ->check(CLI::Range(1, 100000))
-      ->default_str("the scenario's output.every, at most 64 (10 for the built-in fish)");
+      ->default_str(
+          "as fishsim run: the scenario's output.every when it writes trajectory.csv (at most "
+          "64; 10 for the built-in fish), else 64 (output.trajectory auto and more than 8 fish)");
   cmd->add_flag("--json", a->json,
                 "print JSON: scenario, fish, threads, integrator, water_model, dt, batch, steps, "
                 "wall_s, "

@@ -77,6 +77,11 @@ bool WritesTrajectory(const World& world) {
   return world.size() <= config::kAutoTrajectoryFish;
 }
 
+int StepsInARow(const World& world) {
+  return WritesTrajectory(world) ? std::min(world.scenario().output.every, kMaxStepsInARow)
+                                 : kMaxStepsInARow;
+}
+
 RunOutcome Run(World& world, const RunOptions& opt) {
   const config::ScenarioDef& sc = world.scenario();
   world.SetThreads(opt.threads);
@@ -113,11 +118,10 @@ RunOutcome Run(World& world, const RunOptions& opt) {
   // The first row: the state now (a resumed run's only if the uninterrupted run wrote it).
   if (rows && world.step() % every == 0) writer.Rows(world);
   // Steps in batches that end where the loop looks at the fish (a row, a checkpoint, progress;
-  // at most kMaxBatch, so that a stop is seen soon): World::Step(steps) keeps each fish in the
-  // caches across its steps, with the same bits as one step at a time.
-  constexpr std::int64_t kMaxBatch = 64;
+  // at most kMaxStepsInARow, so that a stop is seen soon): World::Step(steps) keeps each fish in
+  // the caches across its steps, with the same bits as one step at a time.
   auto batch_from = [&](std::int64_t k) {
-    std::int64_t next = std::min(total, k + kMaxBatch);
+    std::int64_t next = std::min<std::int64_t>(total, k + kMaxStepsInARow);
     auto until = [&next, k](std::int64_t period) {
       if (period > 0) next = std::min(next, (k / period + 1) * period);
     };

@@ -64,4 +64,14 @@ std::string FailureHint(const World& world, int fish, sim::FailureKind kind);
 /// config::kAutoTrajectoryFish fish).
 bool WritesTrajectory(const World& world);
 
+/// The most steps Run lets each fish take in a row (World::Step(steps)) before it looks at the
+/// fish again: a row of trajectory.csv, a checkpoint, a progress report or a stop request come
+/// sooner when due.
+inline constexpr int kMaxStepsInARow = 64;
+
+/// The steps in a row a run of this world takes when only its rows stop it: output.every (at most
+/// kMaxStepsInARow) when it writes trajectory.csv, else kMaxStepsInARow. fishsim bench's default
+/// batch.
+int StepsInARow(const World& world);
+
 }  // namespace fish::world
