@@ -18,6 +18,7 @@ scratch=$(mktemp -d "${TMPDIR:-/tmp}/fishsim-deb.XXXXXX")
 trap 'rm -rf "$scratch"' EXIT
 step() { echo "deb_check: $*"; }
 fail() { echo "deb_check: FAILED: $*" >&2; exit 1; }
+source "$(dirname "$0")/installed_tree_checks.sh"
 
 step "cpack -G DEB"
 (cd "$scratch" && cpack -G DEB --config "$build/CPackConfig.cmake" -B "$scratch/pkg" \
@@ -92,31 +93,14 @@ mkdir "$scratch/empty"
   --set simulation.duration=0.2 --out s --quiet > /dev/null) ||
   fail "the packaged fishsim could not run scenarios/sprint.yaml (base: cruise.yaml) from its share/fishsim"
 
-# CMA-ES runs in the module /usr/lib/fishsim/libfish_tune_cmaes.so, loaded when a search starts
-# (tune/src/cmaes_module.h): found beside the unpacked program.
-cat > "$scratch/tune.yaml" <<YAML
-scenario: $root/usr/share/fishsim/scenarios/lighthill_cruise.yaml
-set: [simulation.duration=0.2]
-parameters:
-  - {path: controller.phase_lag_deg, min: 90, max: 130}
-objective:
-  - {maximize: mean_speed_bl_per_s}
-optimizer: {method: cmaes, population: 5}
-budget: 5
-YAML
+# The search's CMA-ES module is found beside the unpacked program (installed_tree_checks.sh).
+write_tune_file "$root/usr/share/fishsim/scenarios" "$scratch/tune.yaml"
 "$root/usr/bin/fishsim" tune "$scratch/tune.yaml" --out "$scratch/tuned" --threads 1 --quiet \
   > /dev/null || fail "the packaged fishsim tune (CMA-ES) did not run"
 
 if [ -n "$python" ]; then
   step "unpacked: the Python module"
-  PYTHONPATH=$root/usr/lib/python3/dist-packages "$python" - "$root" "$scratch/tune.yaml" <<'PY' || fail "python"
-import sys, fishsim
-root = sys.argv[1]
-assert fishsim.__file__.startswith(root), fishsim.__file__
-r = fishsim.run(root + "/usr/share/fishsim/scenarios/lighthill_cruise.yaml", {"simulation.duration": 0.2})
-assert r.complete and len(r.trajectory["t"]) > 10
-t = fishsim.tune(sys.argv[2], threads=1)
-assert t["report"]["evaluations"] == 5, t["report"]
-PY
+  check_python_module "$python" "$root/usr/lib/python3/dist-packages" "$root" \
+    "$root/usr/share/fishsim/scenarios" "$scratch/tune.yaml"
 fi
 step "ok"

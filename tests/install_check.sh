@@ -20,6 +20,7 @@ prefix=$scratch/prefix
 python=${3:-}
 step() { echo "install_check: $*"; }
 fail() { echo "install_check: FAILED: $*" >&2; exit 1; }
+source "$(dirname "$0")/installed_tree_checks.sh"
 
 step "cmake --install into $prefix"
 cmake --install "$build" --prefix "$prefix" > "$scratch/install.log"
@@ -65,33 +66,16 @@ YAML
   "$prefix/bin/fishsim" run turn.yaml --set simulation.duration=0.2 --out t --quiet > /dev/null) ||
   fail "fishsim init's scenario did not run with the installed program"
 
-# CMA-ES runs in the module PREFIX/lib/fishsim/libfish_tune_cmaes.so, loaded when a search
-# starts (tune/src/cmaes_module.h): the installed program must find it.
-cat > "$scratch/user/tune.yaml" <<YAML
-scenario: $prefix/share/fishsim/scenarios/lighthill_cruise.yaml
-set: [simulation.duration=0.2]
-parameters:
-  - {path: controller.phase_lag_deg, min: 90, max: 130}
-objective:
-  - {maximize: mean_speed_bl_per_s}
-optimizer: {method: cmaes, population: 5}
-budget: 5
-YAML
+# The search's CMA-ES module: the installed program must find it (installed_tree_checks.sh).
+write_tune_file "$prefix/share/fishsim/scenarios" "$scratch/user/tune.yaml"
 [ -f "$prefix/lib/fishsim/libfish_tune_cmaes.so" ] || fail "missing lib/fishsim/libfish_tune_cmaes.so"
 "$prefix/bin/fishsim" tune "$scratch/user/tune.yaml" --out "$scratch/user/tuned" --threads 1 \
   --quiet > /dev/null || fail "the installed fishsim tune (CMA-ES) did not run"
 
 if [ -n "$python" ]; then
   step "the installed Python module"
-  PYTHONPATH=$prefix/lib/python3/dist-packages "$python" - "$prefix" "$scratch/user/tune.yaml" <<'PY' || fail "python"
-import sys, fishsim
-prefix = sys.argv[1]
-assert fishsim.__file__.startswith(prefix), fishsim.__file__
-r = fishsim.run(prefix + "/share/fishsim/scenarios/lighthill_cruise.yaml", {"simulation.duration": 0.2})
-assert r.complete and len(r.trajectory["t"]) > 10
-t = fishsim.tune(sys.argv[2], threads=1)
-assert t["report"]["evaluations"] == 5, t["report"]
-PY
+  check_python_module "$python" "$prefix/lib/python3/dist-packages" "$prefix" \
+    "$prefix/share/fishsim/scenarios" "$scratch/user/tune.yaml"
 fi
 
 step "examples/embed with add_subdirectory, no GUI packages"
