@@ -8,6 +8,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
@@ -56,6 +57,9 @@ World Make(const config::ScenarioDef& sc) {
   EXPECT_TRUE(w.ok()) << (w.ok() ? "" : w.error().message);
   return std::move(w).value();
 }
+
+// A time step far past tu_cruise.yaml's stable one, s (the batch failure test).
+constexpr double kBatchTestDt = 0.02;
 
 bool SameState(const sim::FishState& a, const sim::FishState& b) {
   return a.time == b.time && a.step == b.step && a.positions == b.positions &&
@@ -113,27 +117,52 @@ TEST(World, StepsInARowAreTheSameBitsAsOneAtATime) {
 }
 
 TEST(World, InABatchEachFishStopsAtItsFailureAndTheEarliestIsNamed) {
-  // A time step far past the stable limit tears the fish, each at its own step. One world step
-  // at a time, the first failure is the lowest-numbered fish of the first world step that has
-  // one; in one batch of 200 steps the same fish and step are named, and that fish is left as
-  // it was, while a fish that has not failed goes on to the batch's end.
-  config::ScenarioDef sc = Swimmers(Load("tu_cruise.yaml"), 4);
-  sc.simulation.dt_s = 0.05;
-  World one = Make(sc), batched = Make(sc);
-  WorldStepStatus first;
-  for (int k = 0; k < 200 && first.ok(); ++k) first = one.Step();
-  ASSERT_FALSE(first.ok()) << "no fish failed at dt 0.05 s";
-  const WorldStepStatus st = batched.Step(200);
-  ASSERT_FALSE(st.ok());
-  EXPECT_EQ(st.fish, first.fish);
-  EXPECT_EQ(st.status.step, first.status.step);
-  EXPECT_EQ(st.status.kind, first.status.kind);
-  EXPECT_TRUE(SameState(batched.fish(st.fish).state(), one.fish(first.fish).state()));
-  for (int i = 0; i < batched.size(); ++i) {
-    const std::int64_t taken = batched.fish(i).state().step;
-    EXPECT_GE(taken, first.status.step) << "fish " << i << " stopped before the first failure";
-    EXPECT_LE(taken, 200) << "fish " << i;
+  // At a time step ten times tu_cruise.yaml's most of these swimmers tear, each at its own
+  // step; the slow one at the origin swims on. Each fish stepped alone, one step at a time,
+  // gives its failed step (or none) and its last state. In one world batch each fish ends where
+  // it ended alone (before its failed step, or at the batch's end), and the status names the
+  // failure at the earliest step, of the fish failing there the lowest-numbered: here not fish
+  // 0, which fails later.
+  config::ScenarioDef sc = Load("tu_cruise.yaml");
+  sc.simulation.dt_s = kBatchTestDt;
+  const std::pair<double, double> z_and_delta[] = {{40, 0.0}, {80, -0.3}, {0, -0.7}, {120, -0.5}};
+  for (const auto& [z, delta] : z_and_delta) {
+    config::SwimmerDef s;
+    s.position = sim::Vec3(0, 0, z);
+    s.speed_delta = delta;
+    sc.swimmers.push_back(s);
   }
+  constexpr int kSteps = 400;
+  std::vector<sim::FishState> alone;
+  std::vector<std::int64_t> failed_step;
+  for (const config::SwimmerDef& s : sc.swimmers) {
+    config::ScenarioDef one = sc;
+    one.swimmers = {s};
+    World w = Make(one);
+    WorldStepStatus st;
+    for (int k = 0; k < kSteps && st.ok(); ++k) st = w.Step();
+    failed_step.push_back(st.ok() ? -1 : st.status.step);
+    alone.push_back(w.fish(0).state());
+    std::printf(
+        "fish %zu alone: %s\n", alone.size() - 1,
+        st.ok() ? "no failure" : ("fails at step " + std::to_string(st.status.step)).c_str());
+  }
+  int first = -1;
+  for (int i = 0; i < 4; ++i)
+    if (failed_step[i] >= 0 && (first < 0 || failed_step[i] < failed_step[first])) first = i;
+  ASSERT_GT(first, 0) << "the setup must have a fish other than fish 0 fail first";
+  ASSERT_TRUE(std::any_of(failed_step.begin(), failed_step.end(), [&](std::int64_t f) {
+    return f != failed_step[first];
+  })) << "the setup must have the fish fail at different steps";
+
+  World batched = Make(sc);
+  batched.SetThreads(2);
+  const WorldStepStatus st = batched.Step(kSteps);
+  ASSERT_FALSE(st.ok());
+  EXPECT_EQ(st.fish, first);
+  EXPECT_EQ(st.status.step, failed_step[first]);
+  for (int i = 0; i < 4; ++i)
+    EXPECT_TRUE(SameState(batched.fish(i).state(), alone[static_cast<size_t>(i)])) << "fish " << i;
 }
 
 TEST(World, AFishsResultDoesNotDependOnItsPlaceInTheWorld) {
@@ -323,7 +352,8 @@ TEST(World, ACheckpointOfAnotherWorldIsRefused) {
 }
 
 TEST(World, ADivergingFishStopsTheRunAndIsNamed) {
-  // Fish 1 is torn by a time step far past the stable limit; the world stops at that step.
+  // Fish 1 is torn by a time step far past the stable limit; the run stops after the batch of
+  // steps that tore it and names it.
   config::ScenarioDef sc = Swimmers(Load("tu_cruise.yaml"), 2);
   sc.simulation.dt_s = 0.2;
   RunOptions opt;

@@ -136,8 +136,9 @@ void BindWorld(py::module_& m) {
            "other worlds meanwhile). Raises SimulationError, naming the fish, step, time and "
            "node or unit, when a fish's step fails (the earliest failure; of the fish failing at "
            "that step, the lowest-numbered): that fish stays at its failed step, the others "
-           "take all n steps or stop at their own failure. Each fish takes its n steps in a "
-           "row, with the same bits as n calls of step().")
+           "take their steps to the end of the batch (n, or 2^20 at a time) or stop at their "
+           "own failure. Each fish takes its steps in a row, with the same bits as n calls of "
+           "step().")
       .def(
           "positions",
           [](py::object self, int fish) {

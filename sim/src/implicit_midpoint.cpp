@@ -243,6 +243,8 @@ void AssembleImplicitMidpoint(const FishModel& model, const StepParams& params,
 // ws.reactive keeps A(t)).
 void MidpointForcePass(const FishModel& model, const StepParams& params, const FinCommand& fins,
                        const FishState& state, bool with_added_mass, Workspace& ws) {
+  // ComputeExplicitForces takes the reactive force exactly when the water has it.
+  FISH_ASSERT(with_added_mass == HasReactiveForce(params.water.model));
   ws.midpoint_velocities = 0.5 * (state.velocities + ws.next_velocities);
   ws.midpoint_positions = state.positions + (0.5 * params.dt) * ws.midpoint_velocities;
   ComputeExplicitForces(model, params, fins, ws.midpoint_positions, ws.midpoint_velocities,

@@ -170,8 +170,9 @@ void RegisterBench(CLI::App& app, int* exit_code) {
                   "stays in the caches), as fishsim run takes them between its looks at the fish")
       ->check(CLI::Range(1, 100000))
       ->default_str(
-          "as fishsim run: the scenario's output.every when it writes trajectory.csv (at most "
-          "64; 10 for the built-in fish), else 64 (output.trajectory auto and more than 8 fish)");
+          "as fishsim run: the scenario's output.every while it writes trajectory.csv (10 for "
+          "the built-in fish), else 64 (output.trajectory auto and more than 8 fish), and at "
+          "most 65536 / fish above 1024 fish");
   cmd->add_flag("--json", a->json,
                 "print JSON: scenario, fish, threads, integrator, water_model, dt, batch, steps, "
                 "wall_s, "

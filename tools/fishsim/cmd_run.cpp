@@ -17,7 +17,7 @@
 namespace fishsim {
 namespace {
 
-// SIGINT / SIGTERM: the run stops at the next step boundary and writes what it has.
+// SIGINT / SIGTERM: the run stops at the end of its batch of steps and writes what it has.
 std::atomic<bool> g_stop{false};
 std::atomic<int> g_signal{0};
 static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free,
@@ -149,8 +149,9 @@ void RegisterRun(CLI::App& app, int* exit_code) {
       "through the world library and write DIR/trajectory.csv (auto: up to 8 fish) and\n"
       "DIR/summary.json; the summary is also printed (without per_fish above 8 fish). Exit 0\n"
       "done, 2 bad input (nothing is written), 3 the simulation diverged (the rows so far are\n"
-      "kept, complete: false), 130 / 143 stopped by SIGINT / SIGTERM at a step boundary (rows,\n"
-      "summary with interrupted: true, and a checkpoint to --resume from).");
+      "kept, complete: false), 130 / 143 stopped by SIGINT / SIGTERM at the end of a batch of\n"
+      "steps (at most 64, and 65536 fish-steps of work; rows, summary with interrupted:\n"
+      "true, and a checkpoint to --resume from).");
   auto a = std::make_shared<RunArgs>();
   cmd->add_option("SCENARIO", a->scenario, "scenario file (.yaml)")->required();
   cmd->add_option("--out", a->options.out_dir, "output folder (created)")->capture_default_str();

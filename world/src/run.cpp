@@ -1,5 +1,6 @@
 #include "fish/world/run.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -77,9 +78,13 @@ bool WritesTrajectory(const World& world) {
   return world.size() <= config::kAutoTrajectoryFish;
 }
 
+int MaxStepsInARow(const World& world) {
+  return std::clamp(kMaxFishStepsInARow / std::max(1, world.size()), 1, kMaxStepsInARow);
+}
+
 int StepsInARow(const World& world) {
-  return WritesTrajectory(world) ? std::min(world.scenario().output.every, kMaxStepsInARow)
-                                 : kMaxStepsInARow;
+  const int most = MaxStepsInARow(world);
+  return WritesTrajectory(world) ? std::min(world.scenario().output.every, most) : most;
 }
 
 RunOutcome Run(World& world, const RunOptions& opt) {
@@ -118,10 +123,11 @@ RunOutcome Run(World& world, const RunOptions& opt) {
   // The first row: the state now (a resumed run's only if the uninterrupted run wrote it).
   if (rows && world.step() % every == 0) writer.Rows(world);
   // Steps in batches that end where the loop looks at the fish (a row, a checkpoint, progress;
-  // at most kMaxStepsInARow, so that a stop is seen soon): World::Step(steps) keeps each fish in
+  // at most MaxStepsInARow, so that a stop is seen soon): World::Step(steps) keeps each fish in
   // the caches across its steps, with the same bits as one step at a time.
+  const std::int64_t most = MaxStepsInARow(world);
   auto batch_from = [&](std::int64_t k) {
-    std::int64_t next = std::min<std::int64_t>(total, k + kMaxStepsInARow);
+    std::int64_t next = std::min(total, k + most);
     auto until = [&next, k](std::int64_t period) {
       if (period > 0) next = std::min(next, (k / period + 1) * period);
     };

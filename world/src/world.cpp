@@ -66,7 +66,6 @@ sim::Result<World> World::Create(const config::ScenarioDef& scenario) {
                          w.params_.dt);
   }
   w.status_.resize(w.fish_.size());
-  w.failed_at_.resize(w.fish_.size());
   return w;
 }
 
@@ -81,18 +80,11 @@ WorldStepStatus World::Step(int steps) {
   FISH_ASSERT(steps >= 1);
   const size_t n = fish_.size();
   // Each fish takes its steps in a row, so its state and workspace stay in the core's caches;
-  // a fish stops at its first failure (failed_at_ counts the steps it took before it).
+  // a fish stops at its first failure, which its status_ then holds.
   auto advance = [this, steps](size_t begin, size_t end) {
-    for (size_t i = begin; i < end; ++i) {
-      failed_at_[i] = -1;
-      for (int k = 0; k < steps; ++k) {
-        status_[i] = fish_[i].Advance(params_);
-        if (!status_[i].ok()) {
-          failed_at_[i] = k;
-          break;
-        }
-      }
-    }
+    for (size_t i = begin; i < end; ++i)
+      for (int k = 0; k < steps; ++k)
+        if (!(status_[i] = fish_[i].Advance(params_)).ok()) break;
   };
   if (!pool_ || n <= kChunk) {
     advance(0, n);
@@ -105,12 +97,11 @@ WorldStepStatus World::Step(int steps) {
           tbb::simple_partitioner());
     });
   }
-  // The failure at the earliest step; of those, the lowest-numbered fish's.
+  // The failure at the earliest step (by the failed step's index, which holds even for fish
+  // that entered the batch out of step); of those, the lowest-numbered fish's.
   WorldStepStatus out;
-  int earliest = steps;
   for (size_t i = 0; i < n; ++i)
-    if (failed_at_[i] >= 0 && failed_at_[i] < earliest) {
-      earliest = failed_at_[i];
+    if (!status_[i].ok() && (out.ok() || status_[i].step < out.status.step)) {
       out.fish = static_cast<int>(i);
       out.status = status_[i];
     }

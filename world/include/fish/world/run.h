@@ -28,9 +28,9 @@ struct RunOptions {
   /// Called about every 64 steps and after the last, with the world and the fraction done in
   /// [0, 1] (for progress lines); may be empty.
   std::function<void(const World&, double)> progress;
-  /// When set and it turns true, the run stops at the next step boundary: the rows so far are
-  /// kept, a checkpoint of that step is written (with files), and the summary says complete:
-  /// false, interrupted: true.
+  /// When set and it turns true, the run stops at the end of the batch of steps in progress
+  /// (MaxStepsInARow): the rows so far are kept, a checkpoint of that step is written (with
+  /// files), and the summary says complete: false, interrupted: true.
   const std::atomic<bool>* stop = nullptr;
 };
 
@@ -65,12 +65,16 @@ std::string FailureHint(const World& world, int fish, sim::FailureKind kind);
 bool WritesTrajectory(const World& world);
 
 /// The most steps Run lets each fish take in a row (World::Step(steps)) before it looks at the
-/// fish again: a row of trajectory.csv, a checkpoint, a progress report or a stop request come
-/// sooner when due.
+/// fish again: kMaxStepsInARow, and in worlds of more than 1024 fish kMaxFishStepsInARow / fish
+/// (at least 1), so that a stop request is seen within that many fish-steps of work (about half
+/// a second for cruise.yaml's fish on one core). A row of trajectory.csv, a checkpoint or a
+/// progress report due sooner ends a batch sooner.
 inline constexpr int kMaxStepsInARow = 64;
+inline constexpr int kMaxFishStepsInARow = 65536;  ///< See kMaxStepsInARow.
+int MaxStepsInARow(const World& world);
 
 /// The steps in a row a run of this world takes when only its rows stop it: output.every (at most
-/// kMaxStepsInARow) when it writes trajectory.csv, else kMaxStepsInARow. fishsim bench's default
+/// MaxStepsInARow) when it writes trajectory.csv, else MaxStepsInARow. fishsim bench's default
 /// batch.
 int StepsInARow(const World& world);
 

@@ -20,7 +20,9 @@ namespace fish::world {
 
 /// The outcome of a world step.
 struct WorldStepStatus {
-  int fish = -1;           ///< The lowest-numbered fish whose step failed; -1 when all went.
+  /// The fish whose step failed, -1 when all went: of the failures the one at the earliest step,
+  /// of the fish failing there the lowest-numbered.
+  int fish = -1;
   sim::StepStatus status;  ///< That fish's failure.
   /// True when every fish stepped.
   bool ok() const { return fish < 0; }
@@ -39,20 +41,19 @@ class World {
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
-  /// Advances every fish by one dt. With threads() > 1 the fish are stepped in parallel
-  /// (oneTBB, fixed chunks by index); the result does not depend on it. When a fish fails, the
-  /// others have still taken the step, the failed fish keeps its state (its controller has
-  /// moved on), and the status names the lowest-numbered failed fish, with the failed step and
-  /// its time: the run should stop there. time() and step() are fish 0's clock, so after a
-  /// failure they may be one step past the failed fish's.
+  /// Advances every fish by one dt: Step(1).
   WorldStepStatus Step();
   /// Advances every fish by `steps` dt (>= 1), each fish its steps in a row: its state and
   /// workspace stay in the core's caches across them, so a fish-step in a world of thousands
   /// costs about what it costs alone (docs/world.md, Speed). Each fish's result is the same bits
-  /// as `steps` calls of Step(). A fish stops at its first failure and keeps its state there;
-  /// the others take all their steps. The status names the failure at the earliest step, and of
-  /// the fish failing there the lowest-numbered. Callers step between the points where they look
-  /// at the fish (rows of output, checkpoints: Run in run.h does).
+  /// as `steps` calls of Step(). With threads() > 1 the fish are stepped in parallel (oneTBB,
+  /// fixed chunks by index); the result does not depend on it. A fish that fails keeps its state
+  /// from before the failed step (its controller has moved on) and takes no more steps; the
+  /// others take all theirs, so after a failure they may be up to steps - 1 steps past it (one
+  /// step a call: none). The status names the failure at the earliest step, of the fish failing
+  /// there the lowest-numbered, with the failed step and its time: a run should stop there.
+  /// time() and step() are fish 0's clock. Callers step between the points where they look at
+  /// the fish (rows of output, checkpoints: Run in run.h does).
   WorldStepStatus Step(int steps);
 
   /// How many threads Step uses (>= 1; default 1).
@@ -84,7 +85,6 @@ class World {
   sim::StepParams params_;
   std::vector<Swimmer> fish_;
   std::vector<sim::StepStatus> status_;  // per fish, the last step's
-  std::vector<int> failed_at_;  // per fish, the step of the last Step(steps) it failed at, or -1
   int threads_ = 1;
   std::shared_ptr<struct ThreadPool> pool_;  // the oneTBB arena of threads_ (null for 1)
 };
