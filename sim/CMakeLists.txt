@@ -22,6 +22,7 @@ add_library(fish_sim
   src/step.cpp
   src/step_failure.cpp
   src/unit_force.cpp
+  src/unit_geometry.cpp
   src/water_force.cpp
 )
 add_library(fish::sim ALIAS fish_sim)

@@ -132,6 +132,10 @@ target_include_directories(implicit_midpoint_test PRIVATE ${CMAKE_CURRENT_SOURCE
 target_compile_definitions(implicit_midpoint_test PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(implicit_midpoint_test DISCOVERY_TIMEOUT 60)
 
+# The midpoint's unit geometry, its AVX2 path against its reference (an internal header).
+fish_test(unit_geometry_test)
+target_include_directories(unit_geometry_test PRIVATE ${CMAKE_SOURCE_DIR}/sim/src)
+
 # The midpoint's fused assembly against its reference (an internal header of sim/src).
 add_executable(implicit_midpoint_assembly_test implicit_midpoint_assembly_test.cpp)
 target_link_libraries(implicit_midpoint_assembly_test PRIVATE fish::sim fish::config

@@ -42,9 +42,12 @@ using ConstPair = Eigen::Map<const Eigen::Array2d>;
   const double l20 = l[6], l21 = l[7], l22 = l[8];
   // Plain loops the compiler vectorises to the width the clone allows (Factor's avx2 clone:
   // four doubles), elementwise, so the same bits whatever the width.
-  for (int m = 0; m < count; ++m) t0[m] -= l00 * wt0[m] + l01 * wt1[m] + l02 * wt2[m];
-  for (int m = 0; m < count; ++m) t1[m] -= l10 * wt0[m] + l11 * wt1[m] + l12 * wt2[m];
-  for (int m = 0; m < count; ++m) t2[m] -= l20 * wt0[m] + l21 * wt1[m] + l22 * wt2[m];
+  for (int m = 0; m < count; ++m) {
+    const double w0 = wt0[m], w1 = wt1[m], w2 = wt2[m];
+    t0[m] -= l00 * w0 + l01 * w1 + l02 * w2;
+    t1[m] -= l10 * w0 + l11 * w1 + l12 * w2;
+    t2[m] -= l20 * w0 + l21 * w1 + l22 * w2;
+  }
 }
 
 std::vector<int> FullBandProfile(int n, int w) {
@@ -143,21 +146,19 @@ FISH_TARGET_CLONES_AVX2 int BlockBandLdlt::Factor() {
         inv2(inv_k[6], inv_k[7]);
     const double i02 = inv_k[2], i12 = inv_k[5], i22 = inv_k[8];
     const int last = last_row_[k];
-    // Block row by block row: W(i,k) (zero outside the envelope), L(i,k) = W(i,k) D_k^-1, then
-    // the update of block row i, which needs W(j,k) for k < j <= i only.
+    // First every block row's W(i,k) (zero outside the envelope) and L(i,k) = W(i,k) D_k^-1,
+    // then the updates of the block rows, row i's needing W(j,k) for k < j <= i only. Apart, so
+    // that the updates' vector loads of W do not wait on the scalar stores that wrote it just
+    // before (store-to-load forwarding cannot serve a load that spans several stores). No update
+    // of column k touches column k, so the order changes no value.
     for (int i = k + 1; i <= last; ++i) {
       const int m0 = 3 * (i - k - 1);
       if (first_column_[i] > k) {
         for (int q = 0; q < 3; ++q) wt0[m0 + q] = wt1[m0 + q] = wt2[m0 + q] = 0.0;
         continue;
       }
-      double* p0 = a + (3 * i + 1) * step + pivot;  // (3i + r, 3k ..) at p_r[0 ..]
-      double* p1 = p0 + step;
-      double* p2 = p1 + step;
-      double l[9];
-      double* rows[3] = {p0, p1, p2};
-      for (int r = 0; r < 3; ++r) {
-        double* p = rows[r];
+      double* p = a + (3 * i + 1) * step + pivot;  // (3i + r, 3k ..) at p[r step ..]
+      for (int r = 0; r < 3; ++r, p += step) {
         const double w0 = p[0], w1 = p[1], w2 = p[2];
         wt0[m0 + r] = w0;
         wt1[m0 + r] = w1;
@@ -165,10 +166,15 @@ FISH_TARGET_CLONES_AVX2 int BlockBandLdlt::Factor() {
         // L(r, 0..1) as a pair, L(r, 2) alone; each w0 inv(0,q) + w1 inv(1,q) + w2 inv(2,q).
         Pair{p} = w0 * inv0 + w1 * inv1 + w2 * inv2;
         p[2] = w0 * i02 + w1 * i12 + w2 * i22;
-        l[3 * r] = p[0];
-        l[3 * r + 1] = p[1];
-        l[3 * r + 2] = p[2];
       }
+    }
+    for (int i = k + 1; i <= last; ++i) {
+      if (first_column_[i] > k) continue;
+      const int m0 = 3 * (i - k - 1);
+      double* p0 = a + (3 * i + 1) * step + pivot;  // (3i + r, 3k ..) at p_r[0 ..]
+      double* p1 = p0 + step;
+      double* p2 = p1 + step;
+      const double l[9] = {p0[0], p0[1], p0[2], p1[0], p1[1], p1[2], p2[0], p2[1], p2[2]};
       // Columns 3k+3 .. 3i-1 (the blocks between), and column 3i too when that makes the count
       // even (it is in every row's lower triangle); then the rest of the diagonal block.
       double* t0 = p0 + 3;

@@ -9,6 +9,7 @@
 #include "fish/sim/reactive_force.h"
 #include "fish/sim/resistive_force.h"
 #include "fish/sim/water_force.h"
+#include "unit_geometry.h"
 
 namespace fish::sim {
 namespace {
@@ -45,7 +46,7 @@ void AddUnits(const FishModel& model, const FishState& state, double dt, Workspa
 }
 
 // One unit's block G = spring_block + damper_block (MidpointUnit), row-major in g[9], and its
-// explicit force f_i = c e r^ + G rdot (MidpointUnitBlock, from UnitGeometry's roots), with the
+// explicit force f_i = c e r^ + G rdot (MidpointUnitBlock, from UnitGeometries' roots), with the
 // operations Eigen does in MidpointUnitTerms and AddUnits on every entry (so the same bits): the
 // damper block (gamma / 2) p p^T is Eigen's
 // ((gamma / 2) p_r) p_c, not exactly symmetric; G rdot's rows 0 and 1 sum their three products
@@ -56,24 +57,6 @@ struct UnitBlock {
   Vec3 f;
   double tu_stiffness;  // Tu's k = (c e + gamma edot) / |r| at t (UnitEffectiveStiffness)
 };
-
-// The square roots and divisions of a unit's terms, |r|, 1 / |r| and the dashpot's direction p
-// (the predicted midpoint's, r's own if that is degenerate), into unit u of the five planes of
-// num_units doubles (Workspace::midpoint_geometry): computed for every unit in a loop of their
-// own, whose iterations overlap, before the loop that uses them (in one loop, each unit's chain
-// of two square roots and two divisions made the loop latency-bound).
-[[gnu::always_inline]] inline void UnitGeometry(const Vec3& r, const Vec3& rdot, double dt, int u,
-                                                int num_units, double* planes) {
-  const double length = std::sqrt(r.squaredNorm());
-  const double inv_length = 1.0 / length;
-  const Vec3 r_mid = r + (0.5 * dt) * rdot;
-  const double mid2 = r_mid.squaredNorm();
-  const Vec3 p =
-      mid2 > 1e-6 * length * length ? Vec3(r_mid / std::sqrt(mid2)) : Vec3(r * inv_length);
-  planes[u] = length;
-  planes[num_units + u] = inv_length;
-  for (int c = 0; c < 3; ++c) planes[(2 + c) * num_units + u] = p[c];
-}
 
 [[gnu::always_inline]] inline UnitBlock MidpointUnitBlock(const Vec3& r, const Vec3& rdot,
                                                           const double* geometry,
@@ -144,13 +127,11 @@ void AddUnitsFast(const FishModel& model, const FishState& state, double dt, Wor
     }
     ws.midpoint_floor_dt = dt;
   }
+  // The square roots and divisions of every unit first (unit_geometry.h), in a loop of their
+  // own: in the loop below each unit's chain of two roots and four divisions made it
+  // latency-bound.
+  UnitGeometries(model, state, dt, ws.midpoint_geometry.data());
   const double* planes = ws.midpoint_geometry.data();
-  for (int u = 0; u < num_units; ++u) {
-    const Unit& unit = model.units[u];
-    const Vec3 r = state.positions.row(unit.j) - state.positions.row(unit.i);
-    const Vec3 rdot = state.velocities.row(unit.j) - state.velocities.row(unit.i);
-    UnitGeometry(r, rdot, dt, u, num_units, ws.midpoint_geometry.data());
-  }
   ws.unit_force.setZero();
   for (int u = 0; u < num_units; ++u) {
     const Unit& unit = model.units[u];

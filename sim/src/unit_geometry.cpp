@@ -1,0 +1,111 @@
+#include "unit_geometry.h"
+
+#include <algorithm>
+#include <cmath>
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#define FISH_UNIT_GEOMETRY_AVX2 1
+#endif
+
+namespace fish::sim {
+namespace {
+
+#ifdef FISH_UNIT_GEOMETRY_AVX2
+// (x x + y y) + z z, lane by lane (Eigen's squaredNorm of a Vector3d, in its order).
+__attribute__((target("avx2"))) inline __m256d SquareSum(__m256d x, __m256d y, __m256d z) {
+  return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(x, x), _mm256_mul_pd(y, y)),
+                       _mm256_mul_pd(z, z));
+}
+
+// UnitGeometriesReference four units at a time: r and rdot gathered by scalar subtractions, then
+// the reference's operations lane by lane (sums of squares as (x x + y y) + z z, the threshold as
+// (1e-6 |r|) |r|, both of p's candidates and a blend). The scalar loop is bound by the divider:
+// four divisions and two square roots a unit, each of which AVX2 does for four units at once.
+__attribute__((target("avx2"))) void UnitGeometriesAvx2(const FishModel& model,
+                                                        const FishState& state, double dt,
+                                                        double* planes) {
+  const int n = model.num_units();
+  const __m256d half_dt = _mm256_set1_pd(0.5 * dt), one = _mm256_set1_pd(1.0);
+  const __m256d tiny = _mm256_set1_pd(1e-6);
+  for (int u0 = 0; u0 < n; u0 += 4) {
+    const int count = std::min(4, n - u0);
+    // The lanes' r and rdot in registers (a vector load of values just stored one by one would
+    // wait for store-to-load forwarding); lanes past the last unit: r = (1, 0, 0) at rest.
+    double r[3][4], rdot[3][4];
+    for (int b = 0; b < 4; ++b) {
+      if (b < count) {
+        const Unit& unit = model.units[static_cast<size_t>(u0 + b)];
+        for (int c = 0; c < 3; ++c) {
+          r[c][b] = state.positions(unit.j, c) - state.positions(unit.i, c);
+          rdot[c][b] = state.velocities(unit.j, c) - state.velocities(unit.i, c);
+        }
+      } else {
+        for (int c = 0; c < 3; ++c) r[c][b] = rdot[c][b] = 0.0;
+        r[0][b] = 1.0;
+      }
+    }
+    __m256d x[3], mid[3];
+    for (int c = 0; c < 3; ++c) {
+      x[c] = _mm256_set_pd(r[c][3], r[c][2], r[c][1], r[c][0]);
+      const __m256d v = _mm256_set_pd(rdot[c][3], rdot[c][2], rdot[c][1], rdot[c][0]);
+      mid[c] = _mm256_add_pd(x[c], _mm256_mul_pd(half_dt, v));
+    }
+    const __m256d length = _mm256_sqrt_pd(SquareSum(x[0], x[1], x[2]));
+    const __m256d inv = _mm256_div_pd(one, length);
+    const __m256d mid2 = SquareSum(mid[0], mid[1], mid[2]);
+    const __m256d use_mid =
+        _mm256_cmp_pd(mid2, _mm256_mul_pd(_mm256_mul_pd(tiny, length), length), _CMP_GT_OQ);
+    const __m256d mid_length = _mm256_sqrt_pd(mid2);
+    const __m256d out[5] = {
+        length, inv,
+        _mm256_blendv_pd(_mm256_mul_pd(x[0], inv), _mm256_div_pd(mid[0], mid_length), use_mid),
+        _mm256_blendv_pd(_mm256_mul_pd(x[1], inv), _mm256_div_pd(mid[1], mid_length), use_mid),
+        _mm256_blendv_pd(_mm256_mul_pd(x[2], inv), _mm256_div_pd(mid[2], mid_length), use_mid)};
+    if (count == 4) {
+      for (int k = 0; k < 5; ++k) _mm256_storeu_pd(planes + k * n + u0, out[k]);
+    } else {
+      alignas(32) double lanes[4];
+      for (int k = 0; k < 5; ++k) {
+        _mm256_store_pd(lanes, out[k]);
+        for (int b = 0; b < count; ++b) planes[k * n + u0 + b] = lanes[b];
+      }
+    }
+  }
+}
+#endif
+
+}  // namespace
+
+// The scalar reference: one unit at a time, in Eigen.
+void UnitGeometriesReference(const FishModel& model, const FishState& state, double dt,
+                             double* planes) {
+  const int n = model.num_units();
+  for (int u = 0; u < n; ++u) {
+    const Unit& unit = model.units[static_cast<size_t>(u)];
+    const Vec3 r = state.positions.row(unit.j) - state.positions.row(unit.i);
+    const Vec3 rdot = state.velocities.row(unit.j) - state.velocities.row(unit.i);
+    const double length = std::sqrt(r.squaredNorm());
+    const double inv_length = 1.0 / length;
+    const Vec3 r_mid = r + (0.5 * dt) * rdot;
+    const double mid2 = r_mid.squaredNorm();
+    const Vec3 p =
+        mid2 > 1e-6 * length * length ? Vec3(r_mid / std::sqrt(mid2)) : Vec3(r * inv_length);
+    planes[u] = length;
+    planes[n + u] = inv_length;
+    for (int c = 0; c < 3; ++c) planes[(2 + c) * n + u] = p[c];
+  }
+}
+
+void UnitGeometries(const FishModel& model, const FishState& state, double dt, double* planes) {
+#ifdef FISH_UNIT_GEOMETRY_AVX2
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2) {
+    UnitGeometriesAvx2(model, state, dt, planes);
+    return;
+  }
+#endif
+  UnitGeometriesReference(model, state, dt, planes);
+}
+
+}  // namespace fish::sim

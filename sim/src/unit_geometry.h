@@ -1,0 +1,23 @@
+#pragma once
+// The implicit midpoint's square roots and divisions of every unit (Workspace::midpoint_geometry;
+// docs/model.md section f), in a scalar reference and, on x86-64 processors with AVX2, four units
+// at a time. Internal to fish::sim.
+
+#include "fish/sim/model.h"
+#include "fish/sim/state.h"
+
+namespace fish::sim {
+
+// Every unit's |r| (length), 1 / |r| and the dashpot's unit direction p at the state (r = x_j -
+// x_i, rdot = v_j - v_i; p is the predicted midpoint r_p = r + (dt / 2) rdot over |r_p|, or r / |r|
+// when |r_p|^2 <= 1e-6 |r|^2), into five planes of num_units doubles: |r|, 1 / |r|, p_x, p_y, p_z.
+// Four units to an AVX2 register when the processor has it, else UnitGeometriesReference: the
+// same bits either way (IEEE square roots and divisions are exact to the bit, and every lane does
+// the scalar code's operations in its order).
+void UnitGeometries(const FishModel& model, const FishState& state, double dt, double* planes);
+
+// The scalar reference of UnitGeometries (unit_geometry_test checks the two agree bit for bit).
+void UnitGeometriesReference(const FishModel& model, const FishState& state, double dt,
+                             double* planes);
+
+}  // namespace fish::sim
