@@ -36,7 +36,11 @@ FinCommand BalanceFins(const BalanceParams& g, double pitch, double roll, double
 }
 
 FinCommand MotorController::Fins(const FishModel& model, const FishState& state) const {
-  const BodyFrame frame = ComputeBodyFrame(model, state);
+  return Fins(model, state, ComputeBodyFrame(model, state));
+}
+
+FinCommand MotorController::Fins(const FishModel& model, const FishState& state,
+                                 const BodyFrame& frame) const {
   const Attitude a = ComputeAttitude(frame);
   const Vec3 omega = BodyFrameAngularVelocity(model, state, frame);
   // Nose-up pitch is a rotation about +right, right-side-down roll one about +forward.

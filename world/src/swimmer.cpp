@@ -77,8 +77,7 @@ double Yaw(const sim::FishModel& model, const sim::FishState& state) {
 // The forward speed of a state through the water, body lengths / s: the centre of mass's
 // velocity relative to the current, along the body frame's forward axis.
 double ForwardSpeed(const sim::FishModel& model, const sim::FishState& state,
-                    const sim::Vec3& current) {
-  const sim::BodyFrame frame = sim::ComputeBodyFrame(model, state);
+                    const sim::BodyFrame& frame, const sim::Vec3& current) {
   return (sim::CenterOfMassVelocity(model, state) - current).dot(frame.forward) / model.body_length;
 }
 
@@ -109,14 +108,14 @@ Swimmer::Swimmer(std::shared_ptr<const sim::FishModel> model,
       tail_beats_(kMinHysteresisBl * model_->body_length),
       heading_lo_(yaw0_),
       heading_hi_(yaw0_) {
-  tail_beats_.Observe(
-      state_.time, sim::TailLateralOffset(*model_, state_, sim::ComputeBodyFrame(*model_, state_)));
+  frame_ = sim::ComputeBodyFrame(*model_, state_);
+  tail_beats_.Observe(state_.time, sim::TailLateralOffset(*model_, state_, frame_));
 }
 
 sim::StepStatus Swimmer::Advance(const sim::StepParams& params) {
-  // Only the speed hold reads the speed; without it the frame is not worth computing.
+  // Only the speed hold reads the speed (on the frame kept with the state).
   const double speed = controller_.params().speed_hold_gain > 0
-                           ? ForwardSpeed(*model_, state_, params.water.current)
+                           ? ForwardSpeed(*model_, state_, frame_, params.water.current)
                            : 0.0;
   const sim::MuscleCommand planned = controller_.Update(
       state_.time, params.dt, yaw_, speed, sim::CommandSampleFraction(params.integrator));
@@ -127,7 +126,7 @@ sim::StepStatus Swimmer::Advance(const sim::StepParams& params) {
   last_command_ = cmd;
   // The balance controller sets the pectoral fins from the attitude at the start of the step.
   const sim::FinCommand fins =
-      params.fins.enabled ? controller_.Fins(*model_, state_) : sim::FinCommand{};
+      params.fins.enabled ? controller_.Fins(*model_, state_, frame_) : sim::FinCommand{};
   if (energy_audit_) before_ = state_;
   const sim::StepStatus st = sim::Step(*model_, params, cmd, fins, state_, ws_);
   if (!st.ok()) return st;
@@ -136,7 +135,8 @@ sim::StepStatus Swimmer::Advance(const sim::StepParams& params) {
     AddStepEnergy(sim::AccountStepEnergy(*model_, params, before_, state_, ws_, energy_scratch_),
                   energy_);
   // Heading, unwrapped across the +-pi cut.
-  const sim::BodyFrame frame = sim::ComputeBodyFrame(*model_, state_);
+  frame_ = sim::ComputeBodyFrame(*model_, state_);
+  const sim::BodyFrame& frame = frame_;
   const double y = sim::ComputeAttitude(frame).yaw;
   yaw_ += sim::AngleStep(yaw_prev_, y);
   yaw_prev_ = y;
@@ -308,6 +308,7 @@ bool Swimmer::Restore(const Snapshot& s) {
   start_com_ = m.start_com;
   energy_ = m.energy;
   state_ = s.state;
+  frame_ = sim::ComputeBodyFrame(*model_, state_);
   controller_.Restore(s.controller);
   yaw_prev_ = s.yaw_prev;
   yaw_ = s.yaw;

@@ -251,6 +251,8 @@ class MotorController {
   /// pitch, roll and their rates (BodyFrameAngularVelocity). Holds no state of its own, so it
   /// may be called in any action (section g: balance in every state).
   FinCommand Fins(const FishModel& model, const FishState& state) const;
+  /// The same with the state's body frame already computed (ComputeBodyFrame(model, state)).
+  FinCommand Fins(const FishModel& model, const FishState& state, const BodyFrame& frame) const;
 
   /// The action in progress (swim before the first entry).
   Action action() const { return s_.action; }

@@ -144,6 +144,8 @@ class Swimmer {
   double dt_;
   sim::MotorController controller_;
   sim::FishState state_;
+  // state_'s body frame, kept with it (the next step's speed hold and fins read it).
+  sim::BodyFrame frame_;
   sim::Workspace ws_;
   sim::FishState before_;  // the state before the step, for its energy account
   sim::EnergyScratch energy_scratch_;
