@@ -122,7 +122,7 @@ TEST(ImplicitMidpointAssembly, TrajectoryMatchesTheReferenceAssembly) {
     AssembleImplicitMidpointReference(m, p, ref, true, ws_ref);
     ASSERT_LT(ws_ref.block_system.Factor(), 0) << k;
     ws_ref.block_system.Solve(ws_ref.next_velocities);
-    MidpointForcePass(m, p, FinCommand{}, ref, true, ws_ref);
+    MidpointForcePass(m, p, FinCommand{}, ref, ws_ref);
     ref.positions += (0.5 * p.dt) * (ref.velocities + ws_ref.next_velocities);
     ref.velocities = ws_ref.next_velocities;
     ref.time = scratch.time;

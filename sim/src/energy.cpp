@@ -8,6 +8,7 @@
 #include "fish/sim/midpoint_unit.h"
 #include "fish/sim/muscle.h"
 #include "fish/sim/unit_force.h"
+#include "unit_geometry.h"
 
 namespace fish::sim {
 namespace {
@@ -132,8 +133,8 @@ void UnitTerms(const FishModel& model, const StepParams& params, const FishState
     const Vec3 r = before.positions.row(unit.j) - before.positions.row(unit.i);
     const Vec3 rdot_mean = s.mean_velocity.row(unit.j) - s.mean_velocity.row(unit.i);
     const double* planes = ws.midpoint_geometry.data();
-    const double geometry[5] = {planes[u], planes[num_units + u], planes[2 * num_units + u],
-                                planes[3 * num_units + u], planes[4 * num_units + u]};
+    double geometry[5];
+    UnitGeometryOf(planes, num_units, u, geometry);
     UnitWork w;
     if (fast) {
       w = FastMidpointUnitWork(r, rdot_mean, geometry, ws.rest_lengths[u], unit,

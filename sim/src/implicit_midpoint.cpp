@@ -137,8 +137,8 @@ void AddUnitsFast(const FishModel& model, const FishState& state, double dt, Wor
     const Unit& unit = model.units[u];
     const Vec3 r = state.positions.row(unit.j) - state.positions.row(unit.i);
     const Vec3 rdot = state.velocities.row(unit.j) - state.velocities.row(unit.i);
-    const double geometry[5] = {planes[u], planes[num_units + u], planes[2 * num_units + u],
-                                planes[3 * num_units + u], planes[4 * num_units + u]};
+    double geometry[5];
+    UnitGeometryOf(planes, num_units, u, geometry);
     const UnitBlock t = MidpointUnitBlock(r, rdot, geometry, ws.rest_lengths[u], unit.stiffness,
                                           unit.damping, ws.midpoint_floor[u], dt);
     // Entry by entry: f is built in scalars, and a two-wide load of it would wait for both
@@ -223,9 +223,10 @@ void AssembleImplicitMidpoint(const FishModel& model, const StepParams& params,
 // up holding the forces the step applied (midpoint_added_mass_force the added mass's change;
 // ws.reactive keeps A(t)).
 void MidpointForcePass(const FishModel& model, const StepParams& params, const FinCommand& fins,
-                       const FishState& state, bool with_added_mass, Workspace& ws) {
-  // ComputeExplicitForces takes the reactive force exactly when the water has it.
-  FISH_ASSERT(with_added_mass == HasReactiveForce(params.water.model));
+                       const FishState& state, Workspace& ws) {
+  // The added mass comes with the reactive force, which ComputeExplicitForces takes when the
+  // water has it.
+  const bool with_added_mass = HasReactiveForce(params.water.model);
   ws.midpoint_velocities = 0.5 * (state.velocities + ws.next_velocities);
   ws.midpoint_positions = state.positions + (0.5 * params.dt) * ws.midpoint_velocities;
   ComputeExplicitForces(model, params, fins, ws.midpoint_positions, ws.midpoint_velocities,
@@ -256,7 +257,7 @@ int SolveImplicitMidpoint(const FishModel& model, const StepParams& params, cons
   AssembleImplicitMidpoint(model, params, state, with_added_mass, ws);
   if (const int bad = ws.block_system.Factor(); bad >= 0) return bad;
   ws.block_system.Solve(ws.next_velocities);
-  MidpointForcePass(model, params, fins, state, with_added_mass, ws);
+  MidpointForcePass(model, params, fins, state, ws);
   return -1;
 }
 

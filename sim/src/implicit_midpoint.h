@@ -26,9 +26,10 @@ void AssembleImplicitMidpointReference(const FishModel& model, const StepParams&
 // The implicit midpoint's second pass (after the first solve left v' in ws.next_velocities): the
 // explicit forces with the body at the predicted midpoint replace those at t (docs/model.md
 // section f), one more solve with the same factor. Leaves the forces applied in ws.water_force,
-// ws.fin_force and ws.reactive_force, the added mass's change in ws.midpoint_added_mass_force.
+// ws.fin_force and ws.reactive_force, the added mass's change (when the water has the reactive
+// force) in ws.midpoint_added_mass_force.
 void MidpointForcePass(const FishModel& model, const StepParams& params, const FinCommand& fins,
-                       const FishState& state, bool with_added_mass, Workspace& ws);
+                       const FishState& state, Workspace& ws);
 
 // Solves the implicit-midpoint system (AssembleImplicitMidpoint) for the velocities at t + dt into
 // ws.next_velocities (with_added_mass: Lighthill's added mass at t in ws.reactive and the explicit

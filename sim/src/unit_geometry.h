@@ -16,6 +16,11 @@ namespace fish::sim {
 // the scalar code's operations in its order).
 void UnitGeometries(const FishModel& model, const FishState& state, double dt, double* planes);
 
+// Unit u's five values from the planes of num_units doubles, into geometry[0..4].
+inline void UnitGeometryOf(const double* planes, int num_units, int u, double* geometry) {
+  for (int k = 0; k < 5; ++k) geometry[k] = planes[k * num_units + u];
+}
+
 // The scalar reference of UnitGeometries (unit_geometry_test checks the two agree bit for bit).
 void UnitGeometriesReference(const FishModel& model, const FishState& state, double dt,
                              double* planes);

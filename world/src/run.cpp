@@ -125,6 +125,7 @@ RunOutcome Run(World& world, const RunOptions& opt) {
   // Steps in batches that end where the loop looks at the fish (a row, a checkpoint, progress;
   // at most MaxStepsInARow, so that a stop is seen soon): World::Step(steps) keeps each fish in
   // the caches across its steps, with the same bits as one step at a time.
+  constexpr std::int64_t kProgressEvery = 64;  // steps between progress reports
   const std::int64_t most = MaxStepsInARow(world);
   auto batch_from = [&](std::int64_t k) {
     std::int64_t next = std::min(total, k + most);
@@ -133,7 +134,7 @@ RunOutcome Run(World& world, const RunOptions& opt) {
     };
     if (rows) until(every);
     if (files) until(checkpoint_steps);
-    if (opt.progress) until(64);
+    if (opt.progress) until(kProgressEvery);
     return static_cast<int>(next - k);
   };
   for (std::int64_t k = world.step(); k < total; k = world.step()) {
@@ -153,7 +154,7 @@ RunOutcome Run(World& world, const RunOptions& opt) {
     if (rows && step % every == 0) writer.Rows(world);
     if (files && checkpoint_steps > 0 && step % checkpoint_steps == 0 && step < total)
       WriteCheckpoint(dir / "checkpoints", world, fingerprint);
-    if (opt.progress && (step % 64 == 0 || step == total))
+    if (opt.progress && (step % kProgressEvery == 0 || step == total))
       opt.progress(world, static_cast<double>(step) / static_cast<double>(total));
   }
   // Interrupted: a checkpoint of the step reached, so --resume can continue from it.

@@ -92,6 +92,7 @@ Swimmer::Swimmer(std::shared_ptr<const sim::FishModel> model,
       dt_(dt),
       controller_(params_, schedule_),
       state_(std::move(initial)),
+      frame_(sim::ComputeBodyFrame(*model_, state_)),
       ws_(*model_),
       before_(state_),
       energy_scratch_(*model_),
@@ -103,12 +104,10 @@ Swimmer::Swimmer(std::shared_ptr<const sim::FishModel> model,
       wave_stations_(FindWaveStations(*model_, wave_ids_)),
       beats_(kMinHysteresisBl * model_->body_length, wave_stations_),
       radius_(0.5 * model_->body_length, start_com_),
-      recent_(dt, Sample(*model_, state_, false, yaw_, sim::ComputeBodyFrame(*model_, state_),
-                         energy_)),
+      recent_(dt, Sample(*model_, state_, false, yaw_, frame_, energy_)),
       tail_beats_(kMinHysteresisBl * model_->body_length),
       heading_lo_(yaw0_),
       heading_hi_(yaw0_) {
-  frame_ = sim::ComputeBodyFrame(*model_, state_);
   tail_beats_.Observe(state_.time, sim::TailLateralOffset(*model_, state_, frame_));
 }
 
