@@ -119,8 +119,10 @@ TEST(World, StepsInARowAreTheSameBitsAsOneAtATime) {
 TEST(World, InABatchEachFishStopsAtItsFailureAndTheEarliestIsNamed) {
   // At a time step ten times tu_cruise.yaml's most of these swimmers tear, each at its own
   // step; the slow one at the origin swims on. Each fish stepped alone, one step at a time,
-  // gives its failed step (or none) and its last state. In one world batch each fish ends where
-  // it ended alone (before its failed step, or at the batch's end), and the status names the
+  // gives its failed step (or none), its last state and its last command. In one world batch
+  // each fish ends where it ended alone (before its failed step, or at the batch's end; a failed
+  // fish tries no step after its failure, so its controller stops where it stopped alone), and
+  // the status names the
   // failure at the earliest step, of the fish failing there the lowest-numbered: here not fish
   // 0, which fails later.
   config::ScenarioDef sc = Load("tu_cruise.yaml");
@@ -134,6 +136,7 @@ TEST(World, InABatchEachFishStopsAtItsFailureAndTheEarliestIsNamed) {
   }
   constexpr int kSteps = 400;
   std::vector<sim::FishState> alone;
+  std::vector<sim::MuscleCommand> alone_command;
   std::vector<std::int64_t> failed_step;
   for (const config::SwimmerDef& s : sc.swimmers) {
     config::ScenarioDef one = sc;
@@ -143,6 +146,7 @@ TEST(World, InABatchEachFishStopsAtItsFailureAndTheEarliestIsNamed) {
     for (int k = 0; k < kSteps && st.ok(); ++k) st = w.Step();
     failed_step.push_back(st.ok() ? -1 : st.status.step);
     alone.push_back(w.fish(0).state());
+    alone_command.push_back(w.fish(0).last_command());
     std::printf(
         "fish %zu alone: %s\n", alone.size() - 1,
         st.ok() ? "no failure" : ("fails at step " + std::to_string(st.status.step)).c_str());
@@ -161,8 +165,11 @@ TEST(World, InABatchEachFishStopsAtItsFailureAndTheEarliestIsNamed) {
   ASSERT_FALSE(st.ok());
   EXPECT_EQ(st.fish, first);
   EXPECT_EQ(st.status.step, failed_step[first]);
-  for (int i = 0; i < 4; ++i)
+  for (int i = 0; i < 4; ++i) {
     EXPECT_TRUE(SameState(batched.fish(i).state(), alone[static_cast<size_t>(i)])) << "fish " << i;
+    EXPECT_EQ(batched.fish(i).last_command(), alone_command[static_cast<size_t>(i)])
+        << "fish " << i;
+  }
 }
 
 TEST(World, AFishsResultDoesNotDependOnItsPlaceInTheWorld) {
@@ -334,6 +341,27 @@ TEST(World, ResumingInTheMiddleOfALearnedCycleIsBitIdentical) {
   std::vector<std::string> sets = testing::LearnedCycleSets();
   sets.push_back("simulation.duration=5");
   ExpectResumeFromCheckpointMatches(Load("tu_cruise.yaml", sets), 2.5, "ckpt_000000001250.txt");
+}
+
+TEST(World, CheckpointsComeAtTheirOwnStepsWhateverTheBatches) {
+  // A checkpoint every 7 steps while rows come every 10: the run's batches end at both, so a
+  // checkpoint is written at every multiple of 7 before the end (71 of them in 500 steps).
+  const config::ScenarioDef sc = Load("tu_cruise.yaml", {"simulation.duration=1"});
+  ASSERT_EQ(sc.output.every, 10);
+  const fs::path dir = TempDir("every7");
+  fs::remove_all(dir);
+  RunOptions opt;
+  opt.out_dir = dir.string();
+  opt.checkpoint_every_s = 7 * sc.simulation.dt_s;
+  ASSERT_EQ(RunScenario(sc, opt).value().exit_code, 0);
+  int count = 0;
+  for (const auto& e : fs::directory_iterator(dir / "checkpoints")) {
+    (void)e;
+    ++count;
+  }
+  EXPECT_EQ(count, 71);
+  EXPECT_TRUE(fs::exists(dir / "checkpoints" / "ckpt_000000000007.txt"));
+  EXPECT_TRUE(fs::exists(dir / "checkpoints" / "ckpt_000000000497.txt"));
 }
 
 TEST(World, ACheckpointOfAnotherWorldIsRefused) {
