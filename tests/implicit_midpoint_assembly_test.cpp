@@ -17,7 +17,6 @@
 #include "fish/sim/energy.h"
 #include "fish/sim/sine_drive.h"
 #include "fish/sim/step.h"
-#include "fish/sim/unit_force.h"
 #include "implicit_midpoint.h"
 
 namespace fish::sim {
@@ -61,8 +60,7 @@ double RelativeDifference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 
 // On the states of 1.5 s of a cruise from rest at dt 4 ms (every 25th step), with and without the
 // added mass: the fused assembly's system and right-hand side equal the reference's within
-// round-off (measured: equal to the bit), and its Tu unit forces and stiffness equal
-// ComputeUnitForces'.
+// round-off (measured: equal to the bit).
 TEST(ImplicitMidpointAssembly, FusedAssemblyMatchesTheReference) {
   const FishModel m = CruiseFish();
   const StepParams p = CruiseParams(0.004);
@@ -86,13 +84,6 @@ TEST(ImplicitMidpointAssembly, FusedAssemblyMatchesTheReference) {
       EXPECT_LT(rhs, 1e-14) << k;
       worst_system = std::max(worst_system, system);
       worst_rhs = std::max(worst_rhs, rhs);
-      // Tu's unit forces and stiffness at t, as ComputeUnitForces has them.
-      std::vector<double> stiffness(m.units.size());
-      NodeMatrix unit_force = NodeMatrix::Zero(m.num_nodes(), 3);
-      ComputeUnitForces(m, before.positions, before.velocities, fast.rest_lengths, stiffness,
-                        unit_force);
-      EXPECT_EQ(fast.stiffness, stiffness) << k;
-      EXPECT_EQ(fast.unit_force, unit_force) << k;
     }
   }
   std::printf("fused against reference assembly: system %.3g, right-hand side %.3g\n", worst_system,

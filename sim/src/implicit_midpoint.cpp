@@ -55,7 +55,6 @@ void AddUnits(const FishModel& model, const FishState& state, double dt, Workspa
 struct UnitBlock {
   double g[9];
   Vec3 f;
-  double tu_stiffness;  // Tu's k = (c e + gamma edot) / |r| at t (UnitEffectiveStiffness)
 };
 
 [[gnu::always_inline]] inline UnitBlock MidpointUnitBlock(const Vec3& r, const Vec3& rdot,
@@ -69,8 +68,6 @@ struct UnitBlock {
   const Vec3 axis = r * inv_length;
   const double elongation = length - rest_length;
   const double spring = stiffness * elongation * inv_length;
-  const double elongation_rate = rdot.dot(r) * inv_length;
-  out.tu_stiffness = spring + damping * elongation_rate * inv_length;
   const double geometric = std::max(elongation * inv_length, geometric_floor);
   const double s = 0.25 * dt * stiffness;
   const Vec3 p(geometry[2], geometry[3], geometry[4]);
@@ -108,11 +105,11 @@ inline void SubtractBlock(const double* g, int step, double* o) {
     for (int col = 0; col < 3; ++col) o[row * step + col] -= g[3 * row + col];
 }
 
-// AddUnits fused with Tu's unit force at t (ComputeUnitForces' ws.stiffness and ws.unit_force,
-// for the workspace's diagnostics): the unit kernel inlined in scalars (MidpointUnitBlock), each
-// unit's geometric floor kept in the workspace while dt stays the same (two divisions fewer per
-// unit), and each 3 x 3 block written through its offset in the storage, the diagonal blocks'
-// lower triangles only, instead of 27 scalar Adds per unit.
+// AddUnits with the unit kernel inlined in scalars (MidpointUnitBlock), each unit's geometric
+// floor kept in the workspace while dt stays the same (two divisions fewer per unit), and each
+// 3 x 3 block written through its offset in the storage, the diagonal blocks' lower triangles
+// only, instead of 27 scalar Adds per unit. Tu's forces at t (ws.unit_force, ws.stiffness) are
+// not computed: nothing of this scheme reads them, and they were 3.5 % of the step.
 void AddUnitsFast(const FishModel& model, const FishState& state, double dt, Workspace& ws,
                   NodeMatrix& rhs) {
   BlockBandLdlt& system = ws.block_system;
@@ -132,7 +129,6 @@ void AddUnitsFast(const FishModel& model, const FishState& state, double dt, Wor
   // latency-bound.
   UnitGeometries(model, state, dt, ws.midpoint_geometry.data());
   const double* planes = ws.midpoint_geometry.data();
-  ws.unit_force.setZero();
   for (int u = 0; u < num_units; ++u) {
     const Unit& unit = model.units[u];
     const Vec3 r = state.positions.row(unit.j) - state.positions.row(unit.i);
@@ -151,13 +147,6 @@ void AddUnitsFast(const FishModel& model, const FishState& state, double dt, Wor
     AddLowerTriangle(t.g, step, a + system.Slot(3 * unit.i, 3 * unit.i));
     AddLowerTriangle(t.g, step, a + system.Slot(3 * unit.j, 3 * unit.j));
     SubtractBlock(t.g, step, a + system.Slot(3 * hi, 3 * lo));
-    // Tu's Voigt force at t, k r (ComputeUnitForces).
-    ws.stiffness[u] = t.tu_stiffness;
-    for (int c = 0; c < 3; ++c) {
-      const double tu_force = t.tu_stiffness * r[c];
-      ws.unit_force(unit.i, c) += tu_force;
-      ws.unit_force(unit.j, c) -= tu_force;
-    }
   }
 }
 

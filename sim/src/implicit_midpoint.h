@@ -9,17 +9,15 @@
 namespace fish::sim {
 
 // Assembles the implicit-midpoint system into ws.block_system and its right-hand side into
-// ws.next_velocities (inputs as SolveImplicitMidpoint's), and Tu's unit forces and effective
-// stiffness at t into ws.unit_force and ws.stiffness (ComputeUnitForces' numbers, which Step
-// does not compute for this integrator). Writes each unit's 3 x 3 blocks through their offsets
-// in the storage; the same operations on every entry, in the same order, as
-// AssembleImplicitMidpointReference, so the same bits.
+// ws.next_velocities (inputs as SolveImplicitMidpoint's). Writes each unit's 3 x 3 blocks
+// through their offsets in the storage; the same operations on every entry, in the same order,
+// as AssembleImplicitMidpointReference, so the same bits. Leaves ws.unit_force and ws.stiffness
+// (Tu's scheme's) alone.
 void AssembleImplicitMidpoint(const FishModel& model, const StepParams& params,
                               const FishState& state, bool with_added_mass, Workspace& ws);
 
 // The reference assembly: the units' blocks entry by entry through BlockBandLdlt::Add, from
-// MidpointUnitTerms (implicit_midpoint_assembly_test checks AssembleImplicitMidpoint against it);
-// leaves ws.unit_force and ws.stiffness alone.
+// MidpointUnitTerms (implicit_midpoint_assembly_test checks AssembleImplicitMidpoint against it).
 void AssembleImplicitMidpointReference(const FishModel& model, const StepParams& params,
                                        const FishState& state, bool with_added_mass, Workspace& ws);
 

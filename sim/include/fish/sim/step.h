@@ -115,8 +115,12 @@ struct Workspace {
   explicit Workspace(const FishModel& model);
 
   std::vector<double> rest_lengths;  ///< Current rest length of each unit, length units.
-  std::vector<double> stiffness;     ///< Effective stiffness k of each unit at t.
-  NodeMatrix unit_force;             ///< Viscoelastic unit forces at t, force units.
+  /// Tu's scheme and symplectic Euler: the effective stiffness k of each unit at t, force units
+  /// per length unit (the implicit midpoint leaves it alone).
+  std::vector<double> stiffness;
+  /// Tu's scheme and symplectic Euler: the viscoelastic unit forces at t, force units (the
+  /// implicit midpoint leaves them alone: its units' forces are in its system's right-hand side).
+  NodeMatrix unit_force;
   NodeMatrix
       water_force;  ///< Hydrodynamic face forces at t (implicit midpoint: as applied), force units.
   NodeMatrix next_velocities;  ///< Right-hand side, then the solved velocities at t + dt.
