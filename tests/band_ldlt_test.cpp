@@ -179,6 +179,30 @@ TEST(BandLdlt, MultiColumnSolveKeepsTheReferenceBits) {
   }
 }
 
+// Solve(NodeMatrix&), the x, y, z columns of Tu's step, gives the reference's bits too: each
+// column meets the same operations as in a four-column solve (the fourth column zero).
+TEST(BandLdlt, ThreeColumnSolveKeepsTheReferenceBits) {
+  std::mt19937_64 rng(31);
+  const int n = 23, w = 7;
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<int> first;
+    BandLdlt a = RandomSkylineSpd(n, w, rng, first);
+    ASSERT_EQ(a.Factor(), -1);
+    NodeMatrix fast(n, 3);
+    std::vector<double> reference(static_cast<size_t>(4 * n), 0.0);
+    for (int i = 0; i < n; ++i)
+      for (int c = 0; c < 3; ++c) fast(i, c) = reference[4 * i + c] = u(rng);
+    a.Solve(fast);
+    ReferenceSolve(a, first, reference.data(), 4, nullptr);
+    for (int i = 0; i < n; ++i)
+      for (int c = 0; c < 3; ++c)
+        ASSERT_EQ(std::memcmp(&fast(i, c), &reference[4 * i + c], sizeof(double)), 0)
+            << "trial " << trial << " row " << i << " column " << c << ": " << fast(i, c) << " vs "
+            << reference[4 * i + c];
+  }
+}
+
 TEST(BandLdlt, ReportsTheFirstNonPositivePivot) {
   BandLdlt a(4, 1);
   a.SetZero();

@@ -82,19 +82,17 @@ int BandLdlt::Factor() {
 namespace {
 
 // Forward substitution, diagonal and back substitution for right-hand sides stored row-major,
-// `width` doubles a row: Width > 0 fixes the width at compile time (the x, y, z columns of
-// every step); Width == 0 takes `chunks` chunks of 4 columns a row, so that the inner loops are
-// fixed-length and vectorise. leading_chunks (Width == 0, may be null): at pivot k the forward
-// substitution updates only the first leading_chunks[k] chunks (the others are still zero in
-// rows 0..k, so L^-1 leaves them zero there).
-template <int Width>
+// `chunks` chunks of 4 columns a row, so that the inner loops are fixed-length and vectorise
+// (wider right-hand sides than SolveRowsLeftLooking keeps in registers). leading_chunks (may be
+// null): at pivot k the forward substitution updates only the first leading_chunks[k] chunks
+// (the others are still zero in rows 0..k, so L^-1 leaves them zero there).
 [[gnu::always_inline]] inline void SolveRows(int n, int w, const double* a,
                                              const double* inverse_diagonal,
                                              const int* first_column, double* b, int chunks,
                                              const int* leading_chunks) {
-  constexpr int kChunk = Width > 0 ? Width : 4;
-  const int width = Width > 0 ? Width : 4 * chunks;
-  const int all = Width > 0 ? 1 : chunks;
+  constexpr int kChunk = 4;
+  const int width = 4 * chunks;
+  const int all = chunks;
   auto slot = [w](int row, int col) { return row * (w + 1) + (col - row + w); };
   // dst -= l src over the first `count` chunks of one row of the right-hand sides.
   auto axpy = [](int count, double l, const double* __restrict src, double* __restrict dst) {
@@ -123,18 +121,20 @@ template <int Width>
   }
 }
 
-// The same solve as SolveRows<0> for right-hand sides of exactly Chunks chunks of 4 columns,
-// left-looking: each row's (forward) or each unknown's (back) sum is kept in registers and
-// stored once, where SolveRows<0> loads, updates and stores the rows it touches at every pivot.
-// Every entry meets the same subtractions in the same order (forward: x_i -= L(i,k) x_k for k
-// ascending, chunks at or past leading_chunks[k] skipped; back: x_k = D_k^-1 y_k, then x_k -=
-// L(i,k) x_i for i descending), without contraction: the same bits as SolveRows<0>.
-template <int Chunks>
+// The same solve as SolveRows for right-hand sides of exactly Chunks chunks of Chunk columns (4,
+// or one chunk of 3 for the x, y, z of Tu's step), left-looking: each row's (forward) or each
+// unknown's (back) sum is kept in registers and stored once, where SolveRows loads, updates and
+// stores the rows it touches at every pivot (a chain through memory, each update waiting for the
+// last one's store: Tu's step's factorisation and solve took 18 % longer that way). Every entry
+// meets the same subtractions in the same order (forward: x_i -= L(i,k) x_k for k ascending, chunks
+// at or past leading_chunks[k] skipped; back: x_k = D_k^-1 y_k, then x_k -= L(i,k) x_i for i
+// descending), without contraction: the same bits as SolveRows.
+template <int Chunks, int Chunk = 4>
 [[gnu::always_inline]] inline void SolveRowsLeftLooking(int n, int w, const double* a,
                                                         const double* inverse_diagonal,
                                                         const int* first_column, double* b,
                                                         const int* leading_chunks) {
-  constexpr int kWidth = 4 * Chunks;
+  constexpr int kWidth = Chunk * Chunks;
   // Forward substitution, row by row: y_i = b_i - sum_k L(i,k) y_k.
   for (int i = 0; i < n; ++i) {
     double acc[kWidth];
@@ -147,7 +147,7 @@ template <int Chunks>
       const int count = leading_chunks != nullptr ? leading_chunks[k] : Chunks;
       for (int q = 0; q < Chunks; ++q) {
         if (q >= count) break;
-        for (int c = 0; c < 4; ++c) acc[4 * q + c] -= l * bk[4 * q + c];
+        for (int c = 0; c < Chunk; ++c) acc[Chunk * q + c] -= l * bk[Chunk * q + c];
       }
     }
     for (int c = 0; c < kWidth; ++c) bi[c] = acc[c];
@@ -174,8 +174,8 @@ template <int Chunks>
 
 void BandLdlt::Solve(NodeMatrix& rhs) const {
   FISH_ASSERT(rhs.rows() == n_);
-  SolveRows<3>(n_, w_, band_.data(), inverse_diagonal_.data(), first_column_.data(), rhs.data(), 1,
-               nullptr);
+  SolveRowsLeftLooking<1, 3>(n_, w_, band_.data(), inverse_diagonal_.data(), first_column_.data(),
+                             rhs.data(), nullptr);
 }
 
 // Compiled for AVX2 and for the baseline, chosen at run time: the same elementwise IEEE
@@ -199,8 +199,8 @@ FISH_TARGET_CLONES_AVX2 void BandLdlt::Solve(double* rhs, int cols,
     default:
       break;
   }
-  SolveRows<0>(n_, w_, band_.data(), inverse_diagonal_.data(), first_column_.data(), rhs, cols / 4,
-               leading_chunks);
+  SolveRows(n_, w_, band_.data(), inverse_diagonal_.data(), first_column_.data(), rhs, cols / 4,
+            leading_chunks);
 }
 
 }  // namespace fish::sim
