@@ -1,8 +1,14 @@
-// Tu's face force against hand-computed numbers (sim/src/water_force.cpp).
+// Tu's face force against hand-computed numbers (sim/src/water_force.cpp), and the mean's
+// DivideByCount (fish/sim/types.h) against the division it replaces.
 
 #include "fish/sim/water_force.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
 
 #include "fish/sim/face_geometry.h"
 #include "fish/sim/state.h"
@@ -84,6 +90,33 @@ TEST(WaterForce, UsesVelocityRelativeToTheCurrent) {
   EXPECT_LT(f_moving.cwiseAbs().maxCoeff(), 1e-30);
   // A fish at rest in a current is pushed along it.
   EXPECT_GT(f_still.colwise().sum().dot(water.current.transpose()), 0);
+}
+
+// DivideByCount is v / count to the bit for every count (the power-of-two ones multiply), on
+// random values over the whole exponent range, subnormals, zeros of both signs, infinities.
+TEST(DivideByCount, IsTheDivisionToTheBit) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> mantissa(-1.0, 1.0);
+  std::uniform_int_distribution<int> exponent(-1074, 1023);
+  std::vector<double> values = {0.0,
+                                -0.0,
+                                std::numeric_limits<double>::denorm_min(),
+                                -std::numeric_limits<double>::denorm_min(),
+                                std::numeric_limits<double>::min(),
+                                std::numeric_limits<double>::max(),
+                                std::numeric_limits<double>::infinity(),
+                                -std::numeric_limits<double>::infinity()};
+  for (int k = 0; k < 3000; ++k) values.push_back(std::ldexp(mantissa(rng), exponent(rng)));
+  for (int count = 1; count <= 9; ++count) {
+    for (size_t k = 0; k + 2 < values.size(); k += 3) {
+      const Vec3 v(values[k], values[k + 1], values[k + 2]);
+      const Vec3 fast = DivideByCount(v, count);
+      const Vec3 divided = v / static_cast<double>(count);
+      for (int c = 0; c < 3; ++c)
+        ASSERT_EQ(std::memcmp(&fast[c], &divided[c], sizeof(double)), 0)
+            << v[c] << " / " << count << ": " << fast[c] << " against " << divided[c];
+    }
+  }
 }
 
 }  // namespace

@@ -69,7 +69,7 @@ Vec3 RingPlaneNormal(const NodeMatrix& x, const RingDef& ring) {
 Vec3 StationCentroid(const NodeMatrix& x, const BackboneStation& station) {
   Vec3 sum = Vec3::Zero();
   for (int k : station.nodes) sum += x.row(k).transpose();
-  return sum / static_cast<double>(station.nodes.size());
+  return DivideByCount(sum, static_cast<int>(station.nodes.size()));
 }
 
 const char* UnitClassName(UnitClass c) {

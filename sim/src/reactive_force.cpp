@@ -134,7 +134,7 @@ void ComputeReactiveForces(const FishModel& model, const NodeMatrix& x, const No
     const Vec3 behind = j > 0 ? 0.5 * (s.q[j - 1] + s.q[j]) : s.q[j];
     f += ahead - behind;
     const std::vector<int>& nodes = model.stations[j].nodes;
-    const Vec3 fk = f / static_cast<double>(nodes.size());
+    const Vec3 fk = DivideByCount(f, static_cast<int>(nodes.size()));
     for (int k : nodes) force.row(k) += fk.transpose();
   }
 }

@@ -51,7 +51,7 @@ void ComputeWaterForces(const FishModel& model, const NodeMatrix& positions,
     const Vec3 relative_velocity = FaceMean(velocities, face) - water.current;
     const Vec3 f = FaceWaterForce(area_vector, relative_velocity, water.viscosity);
     // Share among the distinct corners.
-    const Vec3 share = f / static_cast<double>(face.num_corners);
+    const Vec3 share = DivideByCount(f, face.num_corners);
     for (int k = 0; k < face.num_corners; ++k)
       water_force.row(face.corners[k]) += share.transpose();
   }

@@ -21,7 +21,7 @@ inline Vec3 FaceAreaVector(const NodeMatrix& positions, const Face& face) {
 inline Vec3 FaceMean(const NodeMatrix& values, const Face& face) {
   Vec3 sum = values.row(face.corners[0]).transpose();
   for (int k = 1; k < face.num_corners; ++k) sum += values.row(face.corners[k]).transpose();
-  return sum / static_cast<double>(face.num_corners);
+  return DivideByCount(sum, face.num_corners);
 }
 
 }  // namespace fish::sim
