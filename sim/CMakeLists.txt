@@ -8,6 +8,7 @@ add_library(fish_sim
   src/cycle_fourier.cpp
   src/default_fish.cpp
   src/energy.cpp
+  src/energy_unit_terms.cpp
   src/gait.cpp
   src/implicit_midpoint.cpp
   src/metrics.cpp

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "energy_internal.h"
+#include "energy_unit_terms.h"
 #include "fish/sim/added_mass.h"
 #include "fish/sim/midpoint_unit.h"
 #include "fish/sim/muscle.h"
@@ -78,6 +79,7 @@ UnitWork MidpointUnitWork(const FishModel& model, const StepParams& params, cons
 // spring block s (a_r a_c + g ((r == c) - a_r a_c)) with a = r / |r|, the damper block
 // ((gamma / 2) p_r) p_c, and each block times rdot_mean summed left to right in rows 0 and 1 and
 // the last two first in row 2 (Eigen's packets of two rows, then one scalar row).
+// energy_unit_terms.cpp does the same four units at a time.
 UnitWork FastMidpointUnitWork(const Vec3& r, const Vec3& rdot_mean, const double* geometry,
                               double rest_length, const Unit& unit, double geometric_floor,
                               double dt) {
@@ -116,19 +118,35 @@ UnitWork FastMidpointUnitWork(const Vec3& r, const Vec3& rdot_mean, const double
 //   elastic       1/2 c (e_new^2 - e_old^2),  e_new = |r'| - l0_new,
 //   integrator    W_spring + 1/2 c (e_new^2 - e_mid^2),
 // each difference of squares written as (a - b)(a + b).
-// unit_work: how the units' works are computed (AccountStepEnergy's fast path or the reference).
+// unit_work: how the units' works are computed (AccountStepEnergy's fast path, four units at a
+// time where the processor has AVX2, or the reference).
 void UnitTerms(const FishModel& model, const StepParams& params, const FishState& before,
-               const FishState& after, const Workspace& ws, const EnergyScratch& s,
+               const FishState& after, const Workspace& ws, EnergyScratch& s,
                MidpointWork unit_work, StepEnergy& e) {
   const bool midpoint = params.integrator == Integrator::kImplicitMidpoint;
   const bool fast = midpoint && unit_work == MidpointWork::kFromStep;
   if (fast) FISH_ASSERT(ws.midpoint_floor_dt == params.dt);
+  const int num_units = model.num_units();
+  // The fast path's terms four units at a time first, where the processor can (the same bits).
+  double* terms = s.unit_terms.data();
+  const int vectorised =
+      fast ? MidpointUnitTermsAvx2(model, params.dt, before.positions, after.positions,
+                                   s.mean_velocity, s.old_rest_lengths, ws, terms)
+           : 0;
   // The sums in locals, not through e (which might alias the inputs, so that every += would be
   // a store and a reload): the same additions in the same order.
   double spring = e.spring, damping = e.damping, elastic = e.elastic, muscle = e.muscle;
   double elastic_change = e.elastic_change, integrator = e.integrator;
-  const int num_units = model.num_units();
   for (int u = 0; u < num_units; ++u) {
+    if (u < vectorised) {
+      spring += terms[kSpringWork * num_units + u];
+      damping += terms[kDamperWork * num_units + u];
+      elastic += terms[kElastic * num_units + u];
+      muscle += terms[kMuscle * num_units + u];
+      elastic_change += terms[kElasticChange * num_units + u];
+      integrator += terms[kIntegrator * num_units + u];
+      continue;
+    }
     const Unit& unit = model.units[u];
     const Vec3 r = before.positions.row(unit.j) - before.positions.row(unit.i);
     const Vec3 rdot_mean = s.mean_velocity.row(unit.j) - s.mean_velocity.row(unit.i);
@@ -215,7 +233,8 @@ EnergyScratch::EnergyScratch(const FishModel& model)
     : old_rest_lengths(model.units.size()),
       mean_velocity(NodeMatrix::Zero(model.num_nodes(), 3)),
       velocity_change(NodeMatrix::Zero(model.num_nodes(), 3)),
-      product(NodeMatrix::Zero(model.num_nodes(), 3)) {
+      product(NodeMatrix::Zero(model.num_nodes(), 3)),
+      unit_terms(static_cast<size_t>(kUnitTermPlanes) * model.units.size(), 0.0) {
   for (size_t u = 0; u < model.units.size(); ++u) old_rest_lengths[u] = model.units[u].rest_length;
 }
 
