@@ -166,16 +166,20 @@ add_executable(sweep_test sweep_test.cpp)
 target_link_libraries(sweep_test PRIVATE fish::tune GTest::gtest_main fish_warnings)
 target_compile_definitions(sweep_test PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(sweep_test DISCOVERY_TIMEOUT 60)
-# The program and the Python module do not link libpagmo, whose static initialisers cost every
-# start about 50 ms (tune/src/cmaes_module.h): a CMA-ES search loads it with its own module.
+# The program and the Python module link neither libpagmo, whose static initialisers cost every
+# start about 50 ms (tune/src/cmaes_module.h), nor Open MPI's libmpi, whose libraries cost about
+# 3 ms (tune/src/mpi_module.h): a CMA-ES search and a process an MPI launcher started load them
+# with their own modules.
 set(fish_no_pagmo $<TARGET_FILE:fishsim>)
 if(TARGET fishsim_python)
   list(APPEND fish_no_pagmo $<TARGET_FILE:fishsim_python>)
 endif()
-add_test(NAME links_no_pagmo COMMAND ${FISH_BASH} -c
-  "for f in \"$@\"; do d=$(readelf -d \"$f\") && grep -q NEEDED <<< \"$d\" || exit 1; \
-   if grep libpagmo <<< \"$d\"; then echo \"$f links libpagmo\"; exit 1; fi; done" _
-  ${fish_no_pagmo})
+foreach(lib pagmo mpi)
+  add_test(NAME links_no_${lib} COMMAND ${FISH_BASH} -c
+    "for f in \"$@\"; do d=$(readelf -d \"$f\") && grep -q NEEDED <<< \"$d\" || exit 1; \
+     if grep lib${lib} <<< \"$d\"; then echo \"$f links lib${lib}\"; exit 1; fi; done" _
+    ${fish_no_pagmo})
+endforeach()
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(tune_cli_test tune_cli_test.cpp)
 target_link_libraries(tune_cli_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main fish_warnings)

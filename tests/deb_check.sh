@@ -73,6 +73,13 @@ if [ -n "$python" ]; then
   grep -qE '^/usr/lib/python3/dist-packages/fishsim.*\.so$' "$scratch/files.txt" ||
     fail "the package lacks the Python module under /usr/lib/python3/dist-packages"
 fi
+# The modules: CMA-ES always, MPI when the build has it.
+grep -qxF /usr/lib/fishsim/libfish_tune_cmaes.so "$scratch/files.txt" ||
+  fail "the package lacks /usr/lib/fishsim/libfish_tune_cmaes.so"
+if [ -f "$build/lib/fishsim/libfish_tune_mpi.so" ]; then
+  grep -qxF /usr/lib/fishsim/libfish_tune_mpi.so "$scratch/files.txt" ||
+    fail "the package lacks /usr/lib/fishsim/libfish_tune_mpi.so"
+fi
 outside=$(grep -vE '^/$|^/usr(/|$)' "$scratch/files.txt" || true)
 [ -z "$outside" ] || fail "files outside /usr: $outside"
 

@@ -11,6 +11,7 @@ add_library(fish_tune
   src/space.cpp
   src/search.cpp
   src/cmaes_module.cpp
+  src/module_loader.cpp
   src/search_nlopt.cpp
   src/objective.cpp
   src/effort_meter.cpp
@@ -65,8 +66,25 @@ if(FISH_WITH_MPI)
   find_package(MPI COMPONENTS CXX)
 endif()
 if(MPI_CXX_FOUND)
-  target_link_libraries(fish_tune PRIVATE MPI::MPI_CXX)
-  target_compile_definitions(fish_tune PRIVATE FISH_HAVE_MPI=1)
+  # MPI's calls in a module of their own (src/mpi_module.h), loaded only by a process that an
+  # MPI launcher started: linking Open MPI costs every process about 3 ms at start. Built and
+  # installed beside the CMA-ES module; it links nothing of fish::tune.
+  add_library(fish_tune_mpi MODULE src/mpi_entry.cpp)
+  target_link_libraries(fish_tune_mpi PRIVATE MPI::MPI_CXX fish_warnings)
+  if(NOT FISH_SANITIZE AND NOT FISH_BUILD_FUZZ)
+    target_link_options(fish_tune_mpi PRIVATE LINKER:-z,defs)
+  endif()
+  set_target_properties(fish_tune_mpi PROPERTIES
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/fishsim)
+  add_dependencies(fish_tune fish_tune_mpi)
+  target_sources(fish_tune PRIVATE src/mpi_module.cpp)
+  target_compile_definitions(fish_tune PRIVATE FISH_HAVE_MPI=1
+    FISH_TUNE_MPI_BUILD_PATH="$<TARGET_FILE:fish_tune_mpi>"
+    FISH_TUNE_MPI_INSTALL_PATH="${CMAKE_INSTALL_PREFIX}/lib/fishsim/$<TARGET_FILE_NAME:fish_tune_mpi>")
+  if(FISH_INSTALL)
+    install(TARGETS fish_tune_mpi LIBRARY DESTINATION lib/fishsim)
+  endif()
   # For the tests (tests/CMakeLists.txt: tune_mpi).
   set(FISH_MPIEXEC "${MPIEXEC_EXECUTABLE}" PARENT_SCOPE)
   message(STATUS "fish::tune: MPI found (${MPI_CXX_LIBRARIES}); tune and sweep run under mpirun")

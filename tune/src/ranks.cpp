@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #ifdef FISH_HAVE_MPI
-#include <mpi.h>
+#include "mpi_module.h"
 #endif
 
 namespace fish::tune {
@@ -23,7 +23,7 @@ int LauncherSize() {
 #ifdef FISH_HAVE_MPI
 // Throws on an MPI error (MPI's default handler aborts first; this is for the record).
 void Mpi(int rc, const char* what) {
-  if (rc != MPI_SUCCESS) throw std::runtime_error(std::string("MPI error in ") + what);
+  if (rc != 0) throw std::runtime_error(std::string("MPI error in ") + what);  // MPI_SUCCESS
 }
 #endif
 
@@ -42,26 +42,30 @@ Ranks::Ranks() {
   launched_ = launched_size_ > 0;
 #ifdef FISH_HAVE_MPI
   if (!launched_) return;
-  int initialized = 0;
-  MPI_Initialized(&initialized);
-  if (!initialized) {
-    // Only the main thread calls MPI; the trials' worker threads never do.
-    int provided = 0;
-    Mpi(MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided), "MPI_Init_thread");
-    started_ = true;
+  const internal::MpiFunctions* mpi = nullptr;
+  try {
+    mpi = &internal::LoadMpiModule();
+  } catch (const std::runtime_error& e) {
+    load_error_ = e.what();  // Check() reports it
+    return;
   }
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
-  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  // Only the main thread calls MPI; the trials' worker threads never do.
+  int started = 0;
+  Mpi(mpi->join(&rank_, &size_, &started), "MPI_Init_thread");
+  started_ = started != 0;
 #endif
 }
 
 Ranks::~Ranks() {
 #ifdef FISH_HAVE_MPI
-  if (started_) MPI_Finalize();
+  if (started_) internal::LoadMpiModule().finalize();
 #endif
 }
 
 sim::Result<bool> Ranks::Check() const {
+  if (!load_error_.empty() && launched_size_ > 1)
+    return sim::Error{"fishsim was started by an MPI launcher on " +
+                      std::to_string(launched_size_) + " processes but " + load_error_};
   if (!MpiBuilt() && launched_size_ > 1)
     return sim::Error{
         "fishsim was built without MPI (no OpenMPI found by CMake), so under mpirun "
@@ -100,9 +104,9 @@ std::vector<std::string> Ranks::Spread(
     offset_of[static_cast<size_t>(r)] =
         offset_of[static_cast<size_t>(r - 1)] + count_of[static_cast<size_t>(r - 1)];
   std::vector<long long> lengths(n);
-  Mpi(MPI_Allgatherv(my_lengths.data(), static_cast<int>(my_lengths.size()), MPI_LONG_LONG,
-                     lengths.data(), count_of.data(), offset_of.data(), MPI_LONG_LONG,
-                     MPI_COMM_WORLD),
+  const internal::MpiFunctions& mpi = internal::LoadMpiModule();
+  Mpi(mpi.allgather_long_longs(my_lengths.data(), static_cast<int>(my_lengths.size()),
+                               lengths.data(), count_of.data(), offset_of.data()),
       "MPI_Allgatherv (lengths)");
   // The bytes, rank by rank.
   std::vector<int> bytes_of(static_cast<size_t>(size_), 0), bytes_at(static_cast<size_t>(size_));
@@ -114,8 +118,8 @@ std::vector<std::string> Ranks::Spread(
     bytes_at[static_cast<size_t>(r)] =
         bytes_at[static_cast<size_t>(r - 1)] + bytes_of[static_cast<size_t>(r - 1)];
   std::string all(static_cast<size_t>(bytes_at.back() + bytes_of.back()), '\0');
-  Mpi(MPI_Allgatherv(my_bytes.data(), static_cast<int>(my_bytes.size()), MPI_CHAR, all.data(),
-                     bytes_of.data(), bytes_at.data(), MPI_CHAR, MPI_COMM_WORLD),
+  Mpi(mpi.allgather_bytes(my_bytes.data(), static_cast<int>(my_bytes.size()), all.data(),
+                          bytes_of.data(), bytes_at.data()),
       "MPI_Allgatherv (bytes)");
   // Back into job order.
   std::vector<std::string> out(n);
@@ -139,7 +143,7 @@ bool Ranks::AnyOf(bool flag) const {
 #ifdef FISH_HAVE_MPI
   if (size_ > 1) {
     int mine = flag ? 1 : 0, any = 0;
-    Mpi(MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD), "MPI_Allreduce");
+    Mpi(internal::LoadMpiModule().max_int(mine, &any), "MPI_Allreduce");
     return any != 0;
   }
 #endif

@@ -16,7 +16,8 @@
 
 namespace fish::tune {
 
-/// Whether this build has MPI (OpenMPI found at configure time).
+/// Whether this build has MPI (OpenMPI found at configure time; its calls live in the module
+/// lib/fishsim/libfish_tune_mpi.so, loaded only by a process an MPI launcher started).
 bool MpiBuilt();
 
 /// The ranks of this process's job. At most one alive at a time (it starts and ends MPI).
@@ -36,8 +37,8 @@ class Ranks {
   int size() const { return size_; }
   /// Rank 0: the only one that prints and writes.
   bool root() const { return rank_ == 0; }
-  /// An error when launched by mpirun on several ranks but built without MPI (each process
-  /// would run the whole job alone); ok otherwise.
+  /// An error when launched by mpirun on several ranks but built without MPI or unable to load
+  /// its MPI module (each process would run the whole job alone); ok otherwise.
   sim::Result<bool> Check() const;
 
   /// Runs jobs 0..n-1 spread over the ranks (job k on rank k mod size()): run(mine) returns
@@ -53,9 +54,10 @@ class Ranks {
  private:
   int rank_ = 0;
   int size_ = 1;
-  bool started_ = false;   // MPI_Init was called here
-  bool launched_ = false;  // the environment names an MPI launcher
-  int launched_size_ = 1;  // its world size
+  bool started_ = false;    // MPI_Init was called here
+  bool launched_ = false;   // the environment names an MPI launcher
+  int launched_size_ = 1;   // its world size
+  std::string load_error_;  // why the MPI module did not load (launched, MPI built)
 };
 
 /// A TuneOptions::run_batch that spreads each batch over the ranks, `threads` threads each.
