@@ -214,14 +214,18 @@ endif()
 add_test(NAME install_package COMMAND ${FISH_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/install_check.sh
                                       ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}
                                       $<$<TARGET_EXISTS:fishsim_python>:${Python3_EXECUTABLE}>)
-set_tests_properties(install_package PROPERTIES TIMEOUT 900)
+# FISH_MPI_MODULE: 1 when the build makes the MPI module (tune/CMakeLists.txt), which the
+# installed tree and the package must then hold.
+set_tests_properties(install_package PROPERTIES TIMEOUT 900
+                     ENVIRONMENT FISH_MPI_MODULE=$<TARGET_EXISTS:fish_tune_mpi>)
 
 # The Debian package: cpack -G DEB, its control fields and files, apt-get --simulate, and the
 # unpacked program and module run (tests/deb_check.sh).
 add_test(NAME deb_package COMMAND ${FISH_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/deb_check.sh
                                   ${CMAKE_BINARY_DIR}
                                   $<$<TARGET_EXISTS:fishsim_python>:${Python3_EXECUTABLE}>)
-set_tests_properties(deb_package PROPERTIES TIMEOUT 600)
+set_tests_properties(deb_package PROPERTIES TIMEOUT 600
+                     ENVIRONMENT FISH_MPI_MODULE=$<TARGET_EXISTS:fish_tune_mpi>)
 
 # fishsim init: every kind's scenario runs as it is.
 add_executable(init_cli_test init_cli_test.cpp)

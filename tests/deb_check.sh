@@ -76,7 +76,7 @@ fi
 # The modules: CMA-ES always, MPI when the build has it.
 grep -qxF /usr/lib/fishsim/libfish_tune_cmaes.so "$scratch/files.txt" ||
   fail "the package lacks /usr/lib/fishsim/libfish_tune_cmaes.so"
-if [ -f "$build/lib/fishsim/libfish_tune_mpi.so" ]; then
+if [ "${FISH_MPI_MODULE:-0}" = 1 ]; then  # from CTest: the build makes the MPI module
   grep -qxF /usr/lib/fishsim/libfish_tune_mpi.so "$scratch/files.txt" ||
     fail "the package lacks /usr/lib/fishsim/libfish_tune_mpi.so"
 fi

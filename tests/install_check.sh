@@ -69,8 +69,8 @@ YAML
 # The search's CMA-ES module: the installed program must find it (installed_tree_checks.sh).
 write_tune_file "$prefix/share/fishsim/scenarios" "$scratch/user/tune.yaml"
 [ -f "$prefix/lib/fishsim/libfish_tune_cmaes.so" ] || fail "missing lib/fishsim/libfish_tune_cmaes.so"
-# The MPI module, when the build has it (a tree built with MPI must install it beside CMA-ES's).
-if [ -f "$build/lib/fishsim/libfish_tune_mpi.so" ]; then
+# The MPI module, when the build makes it (FISH_MPI_MODULE=1, from CTest): beside CMA-ES's.
+if [ "${FISH_MPI_MODULE:-0}" = 1 ]; then
   [ -f "$prefix/lib/fishsim/libfish_tune_mpi.so" ] || fail "missing lib/fishsim/libfish_tune_mpi.so"
 fi
 "$prefix/bin/fishsim" tune "$scratch/user/tune.yaml" --out "$scratch/user/tuned" --threads 1 \

@@ -121,30 +121,33 @@ UnitWork FastMidpointUnitWork(const Vec3& r, const Vec3& rdot_mean, const double
 // unit_work: how the units' works are computed (AccountStepEnergy's fast path, four units at a
 // time where the processor has AVX2, or the reference).
 void UnitTerms(const FishModel& model, const StepParams& params, const FishState& before,
-               const FishState& after, const Workspace& ws, EnergyScratch& s,
+               const FishState& after, const Workspace& ws, const EnergyScratch& s,
                MidpointWork unit_work, StepEnergy& e) {
   const bool midpoint = params.integrator == Integrator::kImplicitMidpoint;
   const bool fast = midpoint && unit_work == MidpointWork::kFromStep;
   if (fast) FISH_ASSERT(ws.midpoint_floor_dt == params.dt);
   const int num_units = model.num_units();
-  // The fast path's terms four units at a time first, where the processor can (the same bits).
-  double* terms = s.unit_terms.data();
-  const int vectorised =
-      fast ? MidpointUnitTermsAvx2(model, params.dt, before.positions, after.positions,
-                                   s.mean_velocity, s.old_rest_lengths, ws, terms)
-           : 0;
+  // The fast path's terms four units at a time where the processor can (the same bits), each
+  // four then added in unit order like the others.
+  const bool four = fast && HasFourUnitTerms();
   // The sums in locals, not through e (which might alias the inputs, so that every += would be
   // a store and a reload): the same additions in the same order.
   double spring = e.spring, damping = e.damping, elastic = e.elastic, muscle = e.muscle;
   double elastic_change = e.elastic_change, integrator = e.integrator;
-  for (int u = 0; u < num_units; ++u) {
-    if (u < vectorised) {
-      spring += terms[kSpringWork * num_units + u];
-      damping += terms[kDamperWork * num_units + u];
-      elastic += terms[kElastic * num_units + u];
-      muscle += terms[kMuscle * num_units + u];
-      elastic_change += terms[kElasticChange * num_units + u];
-      integrator += terms[kIntegrator * num_units + u];
+  for (int u = 0; u < num_units;) {
+    if (four && u + 4 <= num_units) {
+      double t[4 * kUnitTermPlanes];
+      FourUnitTermsAvx2(model, params.dt, u, before.positions, after.positions, s.mean_velocity,
+                        s.old_rest_lengths, ws, t);
+      for (int b = 0; b < 4; ++b) {
+        spring += t[4 * kSpringWork + b];
+        damping += t[4 * kDamperWork + b];
+        elastic += t[4 * kElastic + b];
+        muscle += t[4 * kMuscle + b];
+        elastic_change += t[4 * kElasticChange + b];
+        integrator += t[4 * kIntegrator + b];
+      }
+      u += 4;
       continue;
     }
     const Unit& unit = model.units[u];
@@ -177,6 +180,7 @@ void UnitTerms(const FishModel& model, const StepParams& params, const FishState
     muscle += 0.5 * c * (e_mid - e_old) * (e_mid + e_old);
     elastic_change += 0.5 * c * (e_new - e_old) * (e_new + e_old);
     integrator += w.spring + 0.5 * c * (e_new - e_mid) * (e_new + e_mid);
+    ++u;
   }
   e.spring = spring;
   e.damping = damping;
@@ -233,8 +237,7 @@ EnergyScratch::EnergyScratch(const FishModel& model)
     : old_rest_lengths(model.units.size()),
       mean_velocity(NodeMatrix::Zero(model.num_nodes(), 3)),
       velocity_change(NodeMatrix::Zero(model.num_nodes(), 3)),
-      product(NodeMatrix::Zero(model.num_nodes(), 3)),
-      unit_terms(static_cast<size_t>(kUnitTermPlanes) * model.units.size(), 0.0) {
+      product(NodeMatrix::Zero(model.num_nodes(), 3)) {
   for (size_t u = 0; u < model.units.size(); ++u) old_rest_lengths[u] = model.units[u].rest_length;
 }
 

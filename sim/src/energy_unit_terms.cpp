@@ -1,5 +1,7 @@
 #include "energy_unit_terms.h"
 
+#include "fish/sim/result.h"
+
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #include <immintrin.h>
 #define FISH_ENERGY_UNIT_TERMS_AVX2 1
@@ -43,13 +45,15 @@ __attribute__((target("avx2"))) inline __m256d Dot(const __m256d* a, const __m25
   return Add(Add(Mul(a[0], b[0]), Mul(a[1], b[1])), Mul(a[2], b[2]));
 }
 
-// Units u0 .. u0 + 3: energy.cpp's FastMidpointUnitWork and UnitTerms' four energy terms.
-__attribute__((target("avx2"))) void FourUnits(const FishModel& model, double dt, int u0,
-                                               const NodeMatrix& positions,
-                                               const NodeMatrix& new_positions,
-                                               const NodeMatrix& mean_velocity,
-                                               const std::vector<double>& old_rest_lengths,
-                                               const Workspace& ws, double* planes) {
+}  // namespace
+
+// energy.cpp's FastMidpointUnitWork and UnitTerms' four energy terms, lane by lane.
+__attribute__((target("avx2"))) void FourUnitTermsAvx2(const FishModel& model, double dt, int u0,
+                                                       const NodeMatrix& positions,
+                                                       const NodeMatrix& new_positions,
+                                                       const NodeMatrix& mean_velocity,
+                                                       const std::vector<double>& old_rest_lengths,
+                                                       const Workspace& ws, double* terms) {
   const int n = model.num_units();
   const Unit* g = model.units.data() + u0;
   __m256d r[3], m[3], r_new[3];
@@ -112,28 +116,24 @@ __attribute__((target("avx2"))) void FourUnits(const FishModel& model, double dt
       Mul(Mul(half_c, Sub(e_mid, e_old)), Add(e_mid, e_old)),
       Mul(Mul(half_c, Sub(e_new, e_old)), Add(e_new, e_old)),
       Add(spring_work, Mul(Mul(half_c, Sub(e_new, e_mid)), Add(e_new, e_mid)))};
-  for (int k = 0; k < kUnitTermPlanes; ++k) _mm256_storeu_pd(planes + k * n + u0, out[k]);
+  for (int k = 0; k < kUnitTermPlanes; ++k) _mm256_storeu_pd(terms + 4 * k, out[k]);
 }
-
-}  // namespace
 #endif
 
-int MidpointUnitTermsAvx2(const FishModel& model, double dt, const NodeMatrix& positions,
-                          const NodeMatrix& new_positions, const NodeMatrix& mean_velocity,
-                          const std::vector<double>& old_rest_lengths, const Workspace& ws,
-                          double* planes) {
+bool HasFourUnitTerms() {
 #ifdef FISH_ENERGY_UNIT_TERMS_AVX2
   static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (!avx2) return 0;
-  const int whole = model.num_units() / 4 * 4;
-  for (int u0 = 0; u0 < whole; u0 += 4)
-    FourUnits(model, dt, u0, positions, new_positions, mean_velocity, old_rest_lengths, ws, planes);
-  return whole;
+  return avx2;
 #else
-  (void)model, (void)dt, (void)positions, (void)new_positions, (void)mean_velocity;
-  (void)old_rest_lengths, (void)ws, (void)planes;
-  return 0;
+  return false;
 #endif
 }
+
+#ifndef FISH_ENERGY_UNIT_TERMS_AVX2
+void FourUnitTermsAvx2(const FishModel&, double, int, const NodeMatrix&, const NodeMatrix&,
+                       const NodeMatrix&, const std::vector<double>&, const Workspace&, double*) {
+  FISH_ASSERT(false);  // only where HasFourUnitTerms()
+}
+#endif
 
 }  // namespace fish::sim

@@ -281,8 +281,8 @@ StepStatus Step(const FishModel& model, const StepParams& params, const MuscleCo
   }
   MuscleRestLengths(model, command, ws.rest_lengths);
 
-  // Unit forces and effective stiffness at t (the implicit midpoint's assembly computes them
-  // with its own unit terms, in one pass over the units).
+  // Tu's unit forces and effective stiffness at t (the implicit midpoint's assembly has its own
+  // unit terms and needs neither).
   const bool midpoint = params.integrator == Integrator::kImplicitMidpoint;
   if (!midpoint)
     ComputeUnitForces(model, state.positions, state.velocities, ws.rest_lengths, ws.stiffness,

@@ -11,12 +11,13 @@
 namespace fish::tune {
 namespace {
 
-// The world size an MPI launcher put in the environment (0: not launched by one).
+// The world size an MPI launcher put in the environment (0: not launched by one; -1: launched,
+// the size not given, as under srun with only PMIX_RANK).
 int LauncherSize() {
   for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMIX_SIZE", "PMI_SIZE"})
     if (const char* v = std::getenv(name)) return std::max(1, std::atoi(v));
   for (const char* name : {"PMIX_RANK", "PMI_RANK"})
-    if (std::getenv(name)) return 1;
+    if (std::getenv(name)) return -1;
   return 0;
 }
 
@@ -38,8 +39,10 @@ bool MpiBuilt() {
 }
 
 Ranks::Ranks() {
-  launched_size_ = LauncherSize();
-  launched_ = launched_size_ > 0;
+  const int launcher = LauncherSize();
+  launched_ = launcher != 0;
+  size_known_ = launcher > 0;
+  launched_size_ = std::max(1, launcher);
 #ifdef FISH_HAVE_MPI
   if (!launched_) return;
   const internal::MpiFunctions* mpi = nullptr;
@@ -51,8 +54,9 @@ Ranks::Ranks() {
   }
   // Only the main thread calls MPI; the trials' worker threads never do.
   int started = 0;
-  Mpi(mpi->join(&rank_, &size_, &started), "MPI_Init_thread");
-  started_ = started != 0;
+  const int rc = mpi->join(&rank_, &size_, &started);
+  started_ = started != 0;  // before the check: an MPI started here is finalised here
+  Mpi(rc, "MPI_Init_thread");
 #endif
 }
 
@@ -63,9 +67,11 @@ Ranks::~Ranks() {
 }
 
 sim::Result<bool> Ranks::Check() const {
-  if (!load_error_.empty() && launched_size_ > 1)
-    return sim::Error{"fishsim was started by an MPI launcher on " +
-                      std::to_string(launched_size_) + " processes but " + load_error_};
+  // Unless the launcher said there is one process, each would run the whole job alone.
+  if (!load_error_.empty() && (launched_size_ > 1 || !size_known_))
+    return sim::Error{"fishsim was started by an MPI launcher" +
+                      (size_known_ ? " on " + std::to_string(launched_size_) + " processes" : "") +
+                      " but " + load_error_};
   if (!MpiBuilt() && launched_size_ > 1)
     return sim::Error{
         "fishsim was built without MPI (no OpenMPI found by CMake), so under mpirun "

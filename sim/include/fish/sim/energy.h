@@ -86,9 +86,6 @@ struct EnergyScratch {
   NodeMatrix mean_velocity;              ///< vbar = (v + v') / 2, length / s.
   NodeMatrix velocity_change;            ///< v' - v, length / s.
   NodeMatrix product;                    ///< A (v' - v) or A (v - U), mass x length / s.
-  /// The implicit midpoint's per-unit terms, six planes of num_units (works and energies, mass
-  /// x length^2 / s^2), computed four units at a time before they are added up in unit order.
-  std::vector<double> unit_terms;
 };
 
 /// The energy account of the step that took `before` to `after` (Step succeeded on them with

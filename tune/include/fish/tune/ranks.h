@@ -37,8 +37,9 @@ class Ranks {
   int size() const { return size_; }
   /// Rank 0: the only one that prints and writes.
   bool root() const { return rank_ == 0; }
-  /// An error when launched by mpirun on several ranks but built without MPI or unable to load
-  /// its MPI module (each process would run the whole job alone); ok otherwise.
+  /// An error when launched by mpirun on several ranks but built without MPI, or by a launcher
+  /// (on several ranks, or not saying how many) with an MPI module that did not load: each
+  /// process would run the whole job alone. Ok otherwise.
   sim::Result<bool> Check() const;
 
   /// Runs jobs 0..n-1 spread over the ranks (job k on rank k mod size()): run(mine) returns
@@ -54,10 +55,11 @@ class Ranks {
  private:
   int rank_ = 0;
   int size_ = 1;
-  bool started_ = false;    // MPI_Init was called here
-  bool launched_ = false;   // the environment names an MPI launcher
-  int launched_size_ = 1;   // its world size
-  std::string load_error_;  // why the MPI module did not load (launched, MPI built)
+  bool started_ = false;     // MPI_Init was called here
+  bool launched_ = false;    // the environment names an MPI launcher
+  int launched_size_ = 1;    // its world size (1 when it did not say)
+  bool size_known_ = false;  // the launcher said its world size
+  std::string load_error_;   // why the MPI module did not load (launched, MPI built)
 };
 
 /// A TuneOptions::run_batch that spreads each batch over the ranks, `threads` threads each.
