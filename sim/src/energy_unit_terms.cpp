@@ -1,15 +1,11 @@
 #include "energy_unit_terms.h"
 
+#include "avx2.h"
 #include "fish/sim/result.h"
-
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#include <immintrin.h>
-#define FISH_ENERGY_UNIT_TERMS_AVX2 1
-#endif
 
 namespace fish::sim {
 
-#ifdef FISH_ENERGY_UNIT_TERMS_AVX2
+#ifdef FISH_AVX2
 namespace {
 
 // Lane b of the result is v(units[u0 + b].j) - v(units[u0 + b].i), component c; the lanes are
@@ -40,9 +36,9 @@ __attribute__((target("avx2"))) inline void TimesMean(const __m256d* b, const __
   out[2] = Add(Mul(b[6], m[0]), Add(Mul(b[7], m[1]), Mul(b[8], m[2])));
 }
 
-// (a . b) as Eigen sums a Vector3d's products: (a0 b0 + a1 b1) + a2 b2.
+// (a . b) as Eigen sums a Vector3d's products (avx2.h).
 __attribute__((target("avx2"))) inline __m256d Dot(const __m256d* a, const __m256d* b) {
-  return Add(Add(Mul(a[0], b[0]), Mul(a[1], b[1])), Mul(a[2], b[2]));
+  return Dot3(a[0], a[1], a[2], b[0], b[1], b[2]);
 }
 
 }  // namespace
@@ -120,16 +116,9 @@ __attribute__((target("avx2"))) void FourUnitTermsAvx2(const FishModel& model, d
 }
 #endif
 
-bool HasFourUnitTerms() {
-#ifdef FISH_ENERGY_UNIT_TERMS_AVX2
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  return avx2;
-#else
-  return false;
-#endif
-}
+bool HasFourUnitTerms() { return ProcessorHasAvx2(); }
 
-#ifndef FISH_ENERGY_UNIT_TERMS_AVX2
+#ifndef FISH_AVX2
 void FourUnitTermsAvx2(const FishModel&, double, int, const NodeMatrix&, const NodeMatrix&,
                        const NodeMatrix&, const std::vector<double>&, const Workspace&, double*) {
   FISH_ASSERT(false);  // only where HasFourUnitTerms()

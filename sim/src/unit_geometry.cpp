@@ -3,19 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#include <immintrin.h>
-#define FISH_UNIT_GEOMETRY_AVX2 1
-#endif
+#include "avx2.h"
 
 namespace fish::sim {
 namespace {
 
-#ifdef FISH_UNIT_GEOMETRY_AVX2
+#ifdef FISH_AVX2
 // (x x + y y) + z z, lane by lane (Eigen's squaredNorm of a Vector3d, in its order).
 __attribute__((target("avx2"))) inline __m256d SquareSum(__m256d x, __m256d y, __m256d z) {
-  return _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(x, x), _mm256_mul_pd(y, y)),
-                       _mm256_mul_pd(z, z));
+  return Dot3(x, y, z, x, y, z);
 }
 
 // UnitGeometriesReference four units at a time: r and rdot gathered by scalar subtractions, then
@@ -98,9 +94,8 @@ void UnitGeometriesReference(const FishModel& model, const FishState& state, dou
 }
 
 void UnitGeometries(const FishModel& model, const FishState& state, double dt, double* planes) {
-#ifdef FISH_UNIT_GEOMETRY_AVX2
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (avx2) {
+#ifdef FISH_AVX2
+  if (ProcessorHasAvx2()) {
     UnitGeometriesAvx2(model, state, dt, planes);
     return;
   }
