@@ -180,6 +180,12 @@ foreach(lib pagmo mpi)
      if grep lib${lib} <<< \"$d\"; then echo \"$f links lib${lib}\"; exit 1; fi; done" _
     ${fish_no_pagmo})
 endforeach()
+# Nor does the program link the GL, EGL or GLFW libraries (about 2 ms a start): render and view
+# load them with the display module (tools/fishsim/display_commands.h).
+add_test(NAME links_no_gl COMMAND ${FISH_BASH} -c
+  "d=$(readelf -d \"$1\") && grep -q NEEDED <<< \"$d\" || exit 1; \
+   if grep -E 'lib(GL|EGL|OpenGL|GLX|glfw|imgui)' <<< \"$d\"; then echo \"$1 links GL\"; exit 1; fi" _
+  $<TARGET_FILE:fishsim>)
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(tune_cli_test tune_cli_test.cpp)
 target_link_libraries(tune_cli_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main fish_warnings)

@@ -76,6 +76,8 @@ fi
 # The modules: CMA-ES always, MPI when the build has it.
 grep -qxF /usr/lib/fishsim/libfish_tune_cmaes.so "$scratch/files.txt" ||
   fail "the package lacks /usr/lib/fishsim/libfish_tune_cmaes.so"
+grep -qxF /usr/lib/fishsim/libfishsim_display.so "$scratch/files.txt" ||
+  fail "the package lacks /usr/lib/fishsim/libfishsim_display.so"
 if [ "${FISH_MPI_MODULE:-0}" = 1 ]; then  # from CTest: the build makes the MPI module
   grep -qxF /usr/lib/fishsim/libfish_tune_mpi.so "$scratch/files.txt" ||
     fail "the package lacks /usr/lib/fishsim/libfish_tune_mpi.so"
@@ -99,6 +101,11 @@ mkdir "$scratch/empty"
 (cd "$scratch/empty" && "$root/usr/bin/fishsim" run scenarios/sprint.yaml \
   --set simulation.duration=0.2 --out s --quiet > /dev/null) ||
   fail "the packaged fishsim could not run scenarios/sprint.yaml (base: cruise.yaml) from its share/fishsim"
+
+# render's display module is found beside the unpacked program.
+"$root/usr/bin/fishsim" render "$root/usr/share/fishsim/scenarios/lighthill_cruise.yaml" \
+  --set simulation.duration=0.2 --plot "$scratch/path.png" --size 320x240 --quiet > /dev/null &&
+  [ -s "$scratch/path.png" ] || fail "the packaged fishsim render (the display module) did not run"
 
 # The search's CMA-ES module is found beside the unpacked program (installed_tree_checks.sh).
 write_tune_file "$root/usr/share/fishsim/scenarios" "$scratch/tune.yaml"

@@ -69,6 +69,11 @@ YAML
 # The search's CMA-ES module: the installed program must find it (installed_tree_checks.sh).
 write_tune_file "$prefix/share/fishsim/scenarios" "$scratch/user/tune.yaml"
 [ -f "$prefix/lib/fishsim/libfish_tune_cmaes.so" ] || fail "missing lib/fishsim/libfish_tune_cmaes.so"
+# render and view's display module (tools/fishsim/display_commands.h): the installed program runs it.
+[ -f "$prefix/lib/fishsim/libfishsim_display.so" ] || fail "missing lib/fishsim/libfishsim_display.so"
+"$prefix/bin/fishsim" render "$scratch/user/mine.yaml" --plot "$scratch/user/path.png" --size 320x240 \
+  --quiet > /dev/null && [ -s "$scratch/user/path.png" ] ||
+  fail "the installed fishsim render (the display module) did not run"
 # The MPI module, when the build makes it (FISH_MPI_MODULE=1, from CTest): beside CMA-ES's.
 if [ "${FISH_MPI_MODULE:-0}" = 1 ]; then
   [ -f "$prefix/lib/fishsim/libfish_tune_mpi.so" ] || fail "missing lib/fishsim/libfish_tune_mpi.so"

@@ -1,4 +1,5 @@
-# The fishsim command-line program: the only place where config, render and GLFW meet.
+# The fishsim command-line program and its display module: the only place where config, render
+# and GLFW meet.
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
@@ -15,7 +16,12 @@ add_library(fishsim_scene STATIC
 )
 target_include_directories(fishsim_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fishsim_scene PUBLIC fish::sim fish::config fish::world fish::render_gl
-                                           CLI11::CLI11 PRIVATE fish_warnings)
+                                           fishsim_plot CLI11::CLI11 PRIVATE fish_warnings)
+
+# Line charts and plot drawing into CPU images (tune, sweep, render's --plot). No GL.
+add_library(fishsim_plot STATIC fishsim/plot_draw.cpp fishsim/line_chart.cpp)
+target_include_directories(fishsim_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fishsim_plot PUBLIC fish::render_surface PRIVATE fish_warnings)
 
 add_executable(fishsim
   fishsim/main.cpp
@@ -30,22 +36,46 @@ add_executable(fishsim
   fishsim/cmd_sweep.cpp
   fishsim/cmd_compare.cpp
   fishsim/csv_compare.cpp
-  fishsim/video_writer.cpp
-  fishsim/plot_draw.cpp
-  fishsim/line_chart.cpp
-  fishsim/trajectory_plot.cpp
-  fishsim/cmd_render.cpp
-  fishsim/cmd_view.cpp
+  fishsim/cmd_display.cpp
   fishsim/cmd_init.cpp
   fishsim/cmd_fourier.cpp
   fishsim/scenario_templates.cpp
 )
 target_include_directories(fishsim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(fishsim PRIVATE fishsim_scene fish::sim fish::config fish::world fish::tune fish::render_gl CLI11::CLI11 nlohmann_json::nlohmann_json fish_warnings)
+target_link_libraries(fishsim PRIVATE fishsim_plot fish::sim fish::config fish::world fish::tune
+                                      CLI11::CLI11 nlohmann_json::nlohmann_json fish_warnings)
+# fish::tune's module lookup (ModuleCandidates, LoadModuleEntry) finds the display module too.
+target_include_directories(fishsim PRIVATE ${PROJECT_SOURCE_DIR}/tune/src)
 
+# render and view, with the GL, EGL, GLFW and Dear ImGui libraries, in a module of their own that
+# the program loads when one of them runs (fishsim/display_commands.h): linked into the program,
+# those libraries cost every start about 2 ms. Built into BUILD/lib/fishsim and installed into
+# PREFIX/lib/fishsim beside fish::tune's modules, where the program looks first.
+add_library(fishsim_display MODULE
+  fishsim/display_entry.cpp
+  fishsim/cmd_render.cpp
+  fishsim/cmd_view.cpp
+  fishsim/video_writer.cpp
+  fishsim/trajectory_plot.cpp
+)
+target_include_directories(fishsim_display PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The viewer: GLFW (only here) and Dear ImGui with its GLFW and OpenGL 3 backends.
 find_package(glfw3 3.3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL GLX)
-target_link_libraries(fishsim PRIVATE glfw PkgConfig::IMGUI OpenGL::GLX ${CMAKE_DL_LIBS})
+target_link_libraries(fishsim_display PRIVATE fishsim_scene fishsim_plot fish::render_gl glfw
+                                              PkgConfig::IMGUI OpenGL::GLX CLI11::CLI11 fish_warnings)
+# Every symbol resolved at link time, but under the sanitizers or the fuzzer's coverage, whose
+# runtime the program that loads the module brings.
+if(NOT FISH_SANITIZE AND NOT FISH_BUILD_FUZZ)
+  target_link_options(fishsim_display PRIVATE LINKER:-z,defs)
+endif()
+set_target_properties(fishsim_display PROPERTIES
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/fishsim)
+add_dependencies(fishsim fishsim_display)
+include(GNUInstallDirs)
+target_compile_definitions(fishsim PRIVATE
+  FISHSIM_DISPLAY_BUILD_PATH="$<TARGET_FILE:fishsim_display>"
+  FISHSIM_DISPLAY_INSTALL_PATH="${CMAKE_INSTALL_PREFIX}/lib/fishsim/$<TARGET_FILE_NAME:fishsim_display>")

@@ -13,6 +13,7 @@
 #include "fish/render/gl/egl_context.h"
 #include "fishsim/cli_options.h"
 #include "fishsim/commands.h"
+#include "fishsim/display_commands.h"
 #include "fishsim/display_options.h"
 #include "fishsim/fish_painter.h"
 #include "fishsim/live_sim.h"
@@ -286,14 +287,7 @@ int Run(RenderArgs& a) {
 }  // namespace
 
 void RegisterRender(CLI::App& app, int* exit_code) {
-  auto* cmd = app.add_subcommand(
-      "render",
-      "draw a scenario headless (no display or GPU needed: Mesa's EGL surfaceless platform):\n"
-      "a PNG of one moment (--png, at --time), an MP4 video (--video, frames at --fps piped to\n"
-      "ffmpeg) and/or a top-view plot of the path (--plot). The camera keeps the centre of mass\n"
-      "in the middle; with several fish every fish is drawn, the views frame the whole school\n"
-      "(follow follows fish 0) and the plot shows every path. Exit 0 done, 2 bad input (nothing\n"
-      "is written), 3 the simulation diverged.");
+  auto* cmd = app.add_subcommand("render", kRenderDescription);
   auto a = std::make_shared<RenderArgs>();
   cmd->add_option("SCENARIO", a->scenario, "scenario file (.yaml)")->required();
   cmd->add_option("--set", a->sets, "override a scenario value, KEY.PATH=VALUE (as in run)")

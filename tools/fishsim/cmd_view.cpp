@@ -23,6 +23,7 @@
 #include "fish/render/gl/renderer.h"
 #include "fishsim/cli_options.h"
 #include "fishsim/commands.h"
+#include "fishsim/display_commands.h"
 #include "fishsim/display_options.h"
 #include "fishsim/fish_painter.h"
 #include "fishsim/live_sim.h"
@@ -559,17 +560,7 @@ int Run(ViewArgs& a) {
 }  // namespace
 
 void RegisterView(CLI::App& app, int* exit_code) {
-  auto* cmd = app.add_subcommand(
-      "view",
-      "play a scenario in a window in real time (the scenario's fixed dt), steering the fish\n"
-      "with the keys: left/right turn by the panel's angle, up/down swim speed, space pause,\n"
-      ". one step, W wireframe, F fins, T texture, N nodes and units, C camera follows, R\n"
-      "reset, S save, Esc quit; drag to orbit, wheel to zoom. The panel shows speed, heading and "
-      "the\n"
-      "muscle activations and edits the controller; its save button writes a scenario that\n"
-      "fishsim run accepts. With several fish every fish is drawn, the camera orbits the whole\n"
-      "school (C follows fish 0) and the keys, buttons and sliders steer fish 0; the panel shows\n"
-      "the fish count. Needs a display (or xvfb-run).");
+  auto* cmd = app.add_subcommand("view", kViewDescription);
   auto a = std::make_shared<ViewArgs>();
   cmd->add_option("SCENARIO", a->scenario, "scenario file (.yaml)")->required();
   cmd->add_option("--set", a->sets, "override a scenario value, KEY.PATH=VALUE (as in run)")

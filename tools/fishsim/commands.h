@@ -25,8 +25,12 @@ void RegisterStableDt(CLI::App& app, int* exit_code);
 void RegisterRun(CLI::App& app, int* exit_code);
 void RegisterGaitTable(CLI::App& app, int* exit_code);
 void RegisterCompare(CLI::App& app, int* exit_code);
+/// The display module's render and view (cmd_render.cpp, cmd_view.cpp; display_commands.h).
 void RegisterRender(CLI::App& app, int* exit_code);
 void RegisterView(CLI::App& app, int* exit_code);
+/// The program's render and view: names and descriptions, run by the display module
+/// (cmd_display.cpp).
+void RegisterDisplayCommands(CLI::App& app, int* exit_code);
 void RegisterBench(CLI::App& app, int* exit_code);
 void RegisterTune(CLI::App& app, int* exit_code);
 void RegisterSweep(CLI::App& app, int* exit_code);

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <string>
 
+#include "fishsim/app_main.h"
 #include "fishsim/commands.h"
 #include "fishsim/version.h"
 
@@ -25,25 +26,11 @@ int main(int argc, char** argv) {
   fishsim::RegisterRun(app, &exit_code);
   fishsim::RegisterGaitTable(app, &exit_code);
   fishsim::RegisterCompare(app, &exit_code);
-  fishsim::RegisterRender(app, &exit_code);
-  fishsim::RegisterView(app, &exit_code);
+  fishsim::RegisterDisplayCommands(app, &exit_code);
   fishsim::RegisterBench(app, &exit_code);
   fishsim::RegisterTune(app, &exit_code);
   fishsim::RegisterSweep(app, &exit_code);
   fishsim::RegisterInit(app, &exit_code);
   fishsim::RegisterFourier(app, &exit_code);
-  // A usage error is one line naming the subcommand, as every other refusal is.
-  app.failure_message([](const CLI::App* a, const CLI::Error& e) {
-    std::string who = "fishsim";
-    for (const CLI::App* sub : a->get_subcommands()) who += " " + sub->get_name();
-    return who + ": " + e.what() + " (see " + who + " --help)\n";
-  });
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    // CLI11 returns 0 for --help/--version; usage errors are bad input (2).
-    return rc == 0 ? 0 : fishsim::kExitBadInput;
-  }
-  return exit_code;
+  return fishsim::ParseAndRun(app, argc, argv, &exit_code);
 }

@@ -1,0 +1,29 @@
+// The display module's entry (display_commands.h): fishsim render and fishsim view with their
+// full options, parsed here as the program parses its other subcommands.
+
+#include <CLI/CLI.hpp>
+
+#include "fishsim/app_main.h"
+#include "fishsim/commands.h"
+#include "fishsim/display_commands.h"
+
+namespace {
+
+// argv is the program's own: its name, then "render" or "view" and that subcommand's arguments.
+int DisplayMain(int argc, const char* const* argv) {
+  CLI::App app{"fishsim's display commands"};
+  app.require_subcommand(1);
+  int exit_code = fishsim::kExitOk;
+  fishsim::RegisterRender(app, &exit_code);
+  fishsim::RegisterView(app, &exit_code);
+  return fishsim::ParseAndRun(app, argc, argv, &exit_code);
+}
+
+}  // namespace
+
+// Checked against the program's type, so a change of either side does not build.
+extern "C" [[gnu::visibility("default")]] int FishsimDisplayMain(int argc,
+                                                                 const char* const* argv) {
+  static_assert(std::is_same_v<decltype(&DisplayMain), fishsim::DisplayMainFn>);
+  return DisplayMain(argc, argv);
+}
