@@ -30,3 +30,7 @@ if(FISH_BUILD_PYTHON)
     set(CMAKE_POSITION_INDEPENDENT_CODE ON)
   endif()
 endif()
+# So is the program's display module (tools/fishsim/display_commands.h).
+if(FISH_BUILD_TOOLS)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()

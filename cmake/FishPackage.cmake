@@ -1,6 +1,6 @@
 # cpack -G DEB: a Debian package of everything cmake --install puts in place, under /usr
-# (docs/install.md, The Debian package). The program's and the Python module's shared-library
-# dependencies are found by dpkg-shlibdeps; the headers' and the CMake package's (needed only to
+# (docs/install.md, The Debian package). The shared-library dependencies of the program, its
+# modules (lib/fishsim) and the Python module are found by dpkg-shlibdeps; the headers' and the CMake package's (needed only to
 # build against the libraries) are recommended.
 set(CPACK_PACKAGE_NAME fishsim)
 set(CPACK_PACKAGE_VENDOR "fishsim")

@@ -4,13 +4,15 @@
 #                                           without it, the package has no module to check)
 # 1. cpack -G DEB in BUILD_DIR makes fishsim_VERSION_ARCH.deb (in a scratch folder).
 # 2. Its control fields: the package's name, version, architecture, and dependencies on the
-#    shared libraries the program links (found by dpkg-shlibdeps) and on ffmpeg (and numpy).
+#    shared libraries the program and its modules link (found by dpkg-shlibdeps: GLFW, EGL and
+#    OpenGL come from the display module) and on ffmpeg (and numpy).
 # 3. Its dependencies are satisfiable here: `apt-get install --simulate ./fishsim_*.deb`.
 # 4. Its files: the program, the shipped scenarios and fish, headers, libraries, the CMake
 #    package and the Python module, all under /usr, and no file outside /usr.
 # 5. Unpacked into a scratch root (dpkg -x), the program runs the shipped lighthill_cruise.yaml as the
 #    issue's user would run /usr/share/fishsim/scenarios/lighthill_cruise.yaml, finds the shipped fish from
-#    an empty folder through its own share/fishsim, and the module imports and runs.
+#    an empty folder through its own share/fishsim, render (the display module) and a CMA-ES
+#    tune run, and the module imports and runs.
 set -euo pipefail
 build=$(cd "${1:?usage: deb_check.sh BUILD_DIR [PYTHON]}" && pwd)
 python=${2:-}
@@ -73,7 +75,7 @@ if [ -n "$python" ]; then
   grep -qE '^/usr/lib/python3/dist-packages/fishsim.*\.so$' "$scratch/files.txt" ||
     fail "the package lacks the Python module under /usr/lib/python3/dist-packages"
 fi
-# The modules: CMA-ES always, MPI when the build has it.
+# The modules: CMA-ES and display always, MPI when the build has it.
 grep -qxF /usr/lib/fishsim/libfish_tune_cmaes.so "$scratch/files.txt" ||
   fail "the package lacks /usr/lib/fishsim/libfish_tune_cmaes.so"
 grep -qxF /usr/lib/fishsim/libfishsim_display.so "$scratch/files.txt" ||

@@ -6,7 +6,8 @@
 #    CMake package and Python module are where docs/install.md says.
 # 2. examples/embed built against it with find_package(fishsim), run on an installed scenario.
 # 3. The installed fishsim finds fish files in its own share/fishsim (a file only there), and
-#    `fishsim init` writes a scenario that the installed program runs from an empty folder.
+#    `fishsim init` writes a scenario that the installed program runs from an empty folder; the
+#    installed program runs render (the display module) and a CMA-ES tune (its module).
 # 4. The installed Python module imports and runs an installed scenario.
 # 5. examples/embed built with add_subdirectory of the source tree, with every package but
 #    Eigen, yaml-cpp, oneTBB and nlohmann-json disabled (a program that wants the simulation needs

@@ -86,6 +86,36 @@ TEST_F(RenderCli, PngHeadlessShowsTheFishInTheMiddle) {
   EXPECT_FALSE(fs::exists(P("f.png.tmp")));
 }
 
+// render and view run in the display module (tools/fishsim/display_commands.h): every argument
+// reaches it as typed, `--` and a scenario after it included; `--help` lists render's own
+// options, and `fishsim --help` still lists both commands.
+TEST_F(RenderCli, TheDisplayModuleTakesEveryArgumentAsTyped) {
+  const ExecResult r = Run("render --size=64x48 --png " + P("f.png") + " --quiet -- " + kCruise +
+                           " --set simulation.duration=0.1");
+  EXPECT_NE(r.status, 0) << "after --, --set is a positional";
+  const ExecResult ok = Run("render --size=64x48 --png " + P("f.png") +
+                            " --set simulation.duration=0.1 --quiet -- " + kCruise);
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  auto im = render::LoadImage(P("f.png"));
+  ASSERT_TRUE(im.ok());
+  EXPECT_EQ(im.value().width, 64);
+  EXPECT_EQ(im.value().height, 48);
+  const ExecResult dashes = Run("render -- " + kCruise);  // the module's own refusal
+  EXPECT_EQ(dashes.status, 2);
+  EXPECT_NE(dashes.err.find("nothing to write"), std::string::npos) << dashes.err;
+  const ExecResult help = Run("render --help");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_NE(help.out.find("--png"), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("--tessellation"), std::string::npos) << help.out;
+  const ExecResult top = Run("--help");
+  EXPECT_NE(top.out.find("render"), std::string::npos);
+  EXPECT_NE(top.out.find("view"), std::string::npos);
+  const ExecResult bad = Run("view --no-such-option " + kCruise);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("fishsim view: "), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("(see fishsim view --help)"), std::string::npos) << bad.err;
+}
+
 TEST_F(RenderCli, PngMatchesTheGoldenImage) {
   // tests/golden/render/cruise_side_t5.png: regenerate with tools/update_goldens.sh
   // (docs/testing.md).

@@ -16,7 +16,7 @@ add_library(fishsim_scene STATIC
 )
 target_include_directories(fishsim_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fishsim_scene PUBLIC fish::sim fish::config fish::world fish::render_gl
-                                           fishsim_plot CLI11::CLI11 PRIVATE fish_warnings)
+                                           CLI11::CLI11 PRIVATE fish_warnings)
 
 # Line charts and plot drawing into CPU images (tune, sweep, render's --plot). No GL.
 add_library(fishsim_plot STATIC fishsim/plot_draw.cpp fishsim/line_chart.cpp)
@@ -67,15 +67,16 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL GLX)
 target_link_libraries(fishsim_display PRIVATE fishsim_scene fishsim_plot fish::render_gl glfw
                                               PkgConfig::IMGUI OpenGL::GLX CLI11::CLI11 fish_warnings)
 # Every symbol resolved at link time, but under the sanitizers or the fuzzer's coverage, whose
-# runtime the program that loads the module brings.
+# runtime the program that loads the module brings. Only the entry is exported: the static
+# libraries' symbols stay inside (--exclude-libs).
 if(NOT FISH_SANITIZE AND NOT FISH_BUILD_FUZZ)
   target_link_options(fishsim_display PRIVATE LINKER:-z,defs)
 endif()
+target_link_options(fishsim_display PRIVATE LINKER:--exclude-libs,ALL)
 set_target_properties(fishsim_display PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/fishsim)
 add_dependencies(fishsim fishsim_display)
-include(GNUInstallDirs)
-target_compile_definitions(fishsim PRIVATE
+set_property(SOURCE fishsim/cmd_display.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   FISHSIM_DISPLAY_BUILD_PATH="$<TARGET_FILE:fishsim_display>"
   FISHSIM_DISPLAY_INSTALL_PATH="${CMAKE_INSTALL_PREFIX}/lib/fishsim/$<TARGET_FILE_NAME:fishsim_display>")

@@ -31,6 +31,11 @@ void RegisterView(CLI::App& app, int* exit_code);
 /// The program's render and view: names and descriptions, run by the display module
 /// (cmd_display.cpp).
 void RegisterDisplayCommands(CLI::App& app, int* exit_code);
+/// Whether `fishsim NAME ...` is one of the display module's commands (render, view).
+bool IsDisplayCommand(const char* name);
+/// Runs `argv[0] render|view ARGS...` in the display module, loaded on first use, and returns
+/// the exit status (kExitBadInput, with one message naming the files tried, if it cannot load).
+int RunDisplayCommand(int argc, const char* const* argv);
 void RegisterBench(CLI::App& app, int* exit_code);
 void RegisterTune(CLI::App& app, int* exit_code);
 void RegisterSweep(CLI::App& app, int* exit_code);

@@ -8,7 +8,7 @@
 
 namespace fishsim {
 
-/// The descriptions of `fishsim --help`'s render and view lines and of their own --help.
+/// render's description, in `fishsim --help` and `fishsim render --help`.
 inline constexpr const char* kRenderDescription =
     "draw a scenario headless (no display or GPU needed: Mesa's EGL surfaceless platform):\n"
     "a PNG of one moment (--png, at --time), an MP4 video (--video, frames at --fps piped to\n"
@@ -16,6 +16,7 @@ inline constexpr const char* kRenderDescription =
     "in the middle; with several fish every fish is drawn, the views frame the whole school\n"
     "(follow follows fish 0) and the plot shows every path. Exit 0 done, 2 bad input (nothing\n"
     "is written), 3 the simulation diverged.";
+/// view's description, in `fishsim --help` and `fishsim view --help`.
 inline constexpr const char* kViewDescription =
     "play a scenario in a window in real time (the scenario's fixed dt), steering the fish\n"
     "with the keys: left/right turn by the panel's angle, up/down swim speed, space pause,\n"

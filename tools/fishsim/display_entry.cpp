@@ -2,6 +2,7 @@
 // full options, parsed here as the program parses its other subcommands.
 
 #include <CLI/CLI.hpp>
+#include <type_traits>
 
 #include "fishsim/app_main.h"
 #include "fishsim/commands.h"
@@ -21,9 +22,9 @@ int DisplayMain(int argc, const char* const* argv) {
 
 }  // namespace
 
-// Checked against the program's type, so a change of either side does not build.
 extern "C" [[gnu::visibility("default")]] int FishsimDisplayMain(int argc,
                                                                  const char* const* argv) {
-  static_assert(std::is_same_v<decltype(&DisplayMain), fishsim::DisplayMainFn>);
   return DisplayMain(argc, argv);
 }
+// The entry has the type the program calls it through (display_commands.h).
+static_assert(std::is_same_v<decltype(&FishsimDisplayMain), fishsim::DisplayMainFn>);

@@ -1,14 +1,14 @@
 // fishsim: a simulator of a swimming fish after Tu & Terzopoulos (1994).
 
 #include <CLI/CLI.hpp>
-#include <cstdio>
-#include <string>
 
 #include "fishsim/app_main.h"
 #include "fishsim/commands.h"
 #include "fishsim/version.h"
 
 int main(int argc, char** argv) {
+  // render and view parse their own arguments, in the display module (display_commands.h).
+  if (argc > 1 && fishsim::IsDisplayCommand(argv[1])) return fishsim::RunDisplayCommand(argc, argv);
   CLI::App app{
       "fishsim " FISHSIM_VERSION
       ": the Tu & Terzopoulos biomechanical fish (23 nodes, 91 spring-damper units, 12 muscles)\n"

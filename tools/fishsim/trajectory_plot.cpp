@@ -1,13 +1,13 @@
 #include "fishsim/trajectory_plot.h"
 
-#include "fishsim/plot_draw.h"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
+
+#include "fishsim/plot_draw.h"
 
 namespace fishsim {
 namespace {

@@ -1,7 +1,8 @@
 #pragma once
 // fish::tune's modules (shared objects loaded with dlopen when first needed, so that a process
 // that does not use them does not pay for loading their libraries at start): where they are
-// looked for and how their entry is found. Internal to fish::tune.
+// looked for and how their entry is found. Internal to the project: fish::tune's modules and
+// the program's display module (tools/fishsim/cmd_display.cpp) use it; not installed.
 
 #include <string>
 #include <vector>
