@@ -199,9 +199,12 @@ TEST_F(RenderCli, ASignalFinishesAShorterValidVideo) {
       _exit(126);
     }
     ASSERT_GT(pid, 0);
-    // Signalled once the progress line shows a few frames (at most 60 s).
-    for (int k = 0; k < 600 && Slurp(err).find("frame 6/") == std::string::npos; ++k)
-      usleep(100000);
+    // Signalled once the progress line shows the first frame (at most 60 s): as early as a
+    // user's Ctrl-C can be, while ffmpeg may still be starting (through a shell and setsid(1)
+    // it could then die of the signal itself; the sanitizer run's preloaded Mesa driver, which
+    // slows every exec, made that 10 runs in 10).
+    for (int k = 0; k < 6000 && Slurp(err).find("frame 1/") == std::string::npos; ++k)
+      usleep(10000);
     ASSERT_EQ(kill(sig == SIGINT ? -pid : pid, sig), 0);
     int status = 0;
     ASSERT_EQ(waitpid(pid, &status, 0), pid);
@@ -215,7 +218,7 @@ TEST_F(RenderCli, ASignalFinishesAShorterValidVideo) {
         video + " > " + P("probe.txt");
     ASSERT_EQ(std::system(probe.c_str()), 0);
     const int frames = std::stoi(Slurp(P("probe.txt")));
-    EXPECT_GE(frames, 6);
+    EXPECT_GE(frames, 1);
     EXPECT_LT(frames, 30001);
     EXPECT_NE(Slurp(err).find("interrupted after " + std::to_string(frames) + " of 30001 frames"),
               std::string::npos)

@@ -3,6 +3,8 @@
 // GL reads them, piped to `ffmpeg -f rawvideo ... -vf vflip -c:v libx264`. The video is written to
 // FILE.tmp and renamed into place only when ffmpeg finished cleanly, so no torn file is left.
 
+#include <sys/types.h>
+
 #include <cstdint>
 #include <cstdio>
 #include <string>
@@ -30,7 +32,13 @@ class VideoWriter {
   void Abort();
 
  private:
+  /// Ends the stream and waits for ffmpeg; its wait status, or -1.
+  int Close();
+  /// Waits for ffmpeg; its wait status, or -1 if there is none.
+  int Wait();
+
   std::FILE* pipe_ = nullptr;
+  pid_t pid_ = -1;
   std::string path_, tmp_;
   size_t frame_bytes_ = 0;
 };
