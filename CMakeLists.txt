@@ -26,6 +26,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 include(cmake/FishOptions.cmake)
+include(cmake/FishModule.cmake)
 
 # Sanitizers for every target, e.g. -DFISH_SANITIZE=address,undefined (tools/test.sh's build/asan
 # and the asan preset). Any report is fatal: UBSan does not recover (docs/testing.md).

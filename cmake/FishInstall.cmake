@@ -35,8 +35,6 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/config/fish ${PROJECT_SOURCE_DIR}/config
         DESTINATION ${CMAKE_INSTALL_DATADIR}/fishsim)
 if(FISH_BUILD_TOOLS)
   install(TARGETS fishsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-  # render and view (tools/fishsim/display_commands.h), beside fish::tune's modules.
-  install(TARGETS fishsim_display LIBRARY DESTINATION lib/fishsim)
 endif()
 
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/fishsimConfig.cmake.in

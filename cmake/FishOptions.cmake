@@ -25,12 +25,10 @@ if(FISH_BUILD_PYTHON)
   if(NOT Python3_FOUND OR NOT pybind11_FOUND)
     message(STATUS "fishsim: pybind11 or Python 3 not found, the Python module is not built")
     set(FISH_BUILD_PYTHON OFF)
-  else()
-    # The module is a shared object holding the static libraries.
-    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
   endif()
 endif()
-# So is the program's display module (tools/fishsim/display_commands.h).
-if(FISH_BUILD_TOOLS)
+# The Python module and the program's display module (tools/fishsim/display_commands.h) are
+# shared objects holding the static libraries.
+if(FISH_BUILD_PYTHON OR FISH_BUILD_TOOLS)
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 endif()

@@ -1,7 +1,7 @@
 # cpack -G DEB: a Debian package of everything cmake --install puts in place, under /usr
 # (docs/install.md, The Debian package). The shared-library dependencies of the program, its
-# modules (lib/fishsim) and the Python module are found by dpkg-shlibdeps; the headers' and the CMake package's (needed only to
-# build against the libraries) are recommended.
+# modules (lib/fishsim) and the Python module are found by dpkg-shlibdeps; the headers' and the
+# CMake package's (needed only to build against the libraries) are recommended.
 set(CPACK_PACKAGE_NAME fishsim)
 set(CPACK_PACKAGE_VENDOR "fishsim")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY

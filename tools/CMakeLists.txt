@@ -49,9 +49,9 @@ target_include_directories(fishsim PRIVATE ${PROJECT_SOURCE_DIR}/tune/src)
 
 # render and view, with the GL, EGL, GLFW and Dear ImGui libraries, in a module of their own that
 # the program loads when one of them runs (fishsim/display_commands.h): linked into the program,
-# those libraries cost every start about 2 ms. Built into BUILD/lib/fishsim and installed into
-# PREFIX/lib/fishsim beside fish::tune's modules, where the program looks first.
-add_library(fishsim_display MODULE
+# those libraries cost every start about 2 ms. Built and installed beside fish::tune's modules
+# (cmake/FishModule.cmake).
+fish_add_module(fishsim_display
   fishsim/display_entry.cpp
   fishsim/cmd_render.cpp
   fishsim/cmd_view.cpp
@@ -66,17 +66,6 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL GLX)
 target_link_libraries(fishsim_display PRIVATE fishsim_scene fishsim_plot fish::render_gl glfw
                                               PkgConfig::IMGUI OpenGL::GLX CLI11::CLI11 fish_warnings)
-# Every symbol resolved at link time, but under the sanitizers or the fuzzer's coverage, whose
-# runtime the program that loads the module brings. Only the entry is exported: the static
-# libraries' symbols stay inside (--exclude-libs).
-if(NOT FISH_SANITIZE AND NOT FISH_BUILD_FUZZ)
-  target_link_options(fishsim_display PRIVATE LINKER:-z,defs)
-endif()
-target_link_options(fishsim_display PRIVATE LINKER:--exclude-libs,ALL)
-set_target_properties(fishsim_display PROPERTIES
-  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
-  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/fishsim)
 add_dependencies(fishsim fishsim_display)
-set_property(SOURCE fishsim/cmd_display.cpp APPEND PROPERTY COMPILE_DEFINITIONS
-  FISHSIM_DISPLAY_BUILD_PATH="$<TARGET_FILE:fishsim_display>"
-  FISHSIM_DISPLAY_INSTALL_PATH="${CMAKE_INSTALL_PREFIX}/lib/fishsim/$<TARGET_FILE_NAME:fishsim_display>")
+fish_module_paths(fishsim_display FISHSIM_DISPLAY display_paths)
+set_property(SOURCE fishsim/cmd_display.cpp APPEND PROPERTY COMPILE_DEFINITIONS ${display_paths})

@@ -31,35 +31,23 @@ target_link_libraries(fish_tune PUBLIC fish::world fish::config nlohmann_json::n
 # pagmo's CMA-ES in a module of its own, loaded by fish::tune when a search first needs it
 # (src/cmaes_module.h): linking libpagmo costs every process about 50 ms at start. Built into
 # BUILD/lib/fishsim and installed into PREFIX/lib/fishsim, where the program (PREFIX/bin) and the
-# Python module (PREFIX/lib/python3/dist-packages) look first. It links nothing of fish::tune
-# (-z defs checks that every symbol it uses is its own or pagmo's, libstdc++'s, libc's).
-add_library(fish_tune_cmaes MODULE src/search_cmaes.cpp)
+# Python module (PREFIX/lib/python3/dist-packages) look first (cmake/FishModule.cmake). It links
+# nothing of fish::tune (-z defs checks that every symbol it uses is its own or pagmo's,
+# libstdc++'s, libc's).
+fish_add_module(fish_tune_cmaes src/search_cmaes.cpp)
 target_include_directories(fish_tune_cmaes PRIVATE
   $<TARGET_PROPERTY:fish_tune,INTERFACE_INCLUDE_DIRECTORIES>
   $<TARGET_PROPERTY:fish_config,INTERFACE_INCLUDE_DIRECTORIES>
   $<TARGET_PROPERTY:fish_sim,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(fish_tune_cmaes PRIVATE Pagmo::pagmo Eigen3::Eigen fish_warnings)
-# Every symbol resolved at link time, but under the sanitizers or the fuzzer's coverage, whose
-# runtime the program that loads the module brings (a shared object leaves it undefined).
-if(NOT FISH_SANITIZE AND NOT FISH_BUILD_FUZZ)
-  target_link_options(fish_tune_cmaes PRIVATE LINKER:-z,defs)
-endif()
 # UBSan's vptr check would need the typeinfo of fish::tune's classes, which live in the program
 # (not exported): the module goes without that one check.
 if(FISH_SANITIZE MATCHES "undefined|vptr")
   target_compile_options(fish_tune_cmaes PRIVATE -fno-sanitize=vptr)
 endif()
-set_target_properties(fish_tune_cmaes PROPERTIES
-  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
-  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/fishsim)
 add_dependencies(fish_tune fish_tune_cmaes)
-include(GNUInstallDirs)
-target_compile_definitions(fish_tune PRIVATE
-  FISH_TUNE_CMAES_BUILD_PATH="$<TARGET_FILE:fish_tune_cmaes>"
-  FISH_TUNE_CMAES_INSTALL_PATH="${CMAKE_INSTALL_PREFIX}/lib/fishsim/$<TARGET_FILE_NAME:fish_tune_cmaes>")
-if(FISH_INSTALL)
-  install(TARGETS fish_tune_cmaes LIBRARY DESTINATION lib/fishsim)
-endif()
+fish_module_paths(fish_tune_cmaes FISH_TUNE_CMAES cmaes_paths)
+target_compile_definitions(fish_tune PRIVATE ${cmaes_paths})
 
 option(FISH_WITH_MPI "Spread tuning trials and sweep runs over MPI ranks when MPI is found" ON)
 if(FISH_WITH_MPI)
@@ -69,22 +57,12 @@ if(MPI_CXX_FOUND)
   # MPI's calls in a module of their own (src/mpi_module.h), loaded only by a process that an
   # MPI launcher started: linking Open MPI costs every process about 3 ms at start. Built and
   # installed beside the CMA-ES module; it links nothing of fish::tune.
-  add_library(fish_tune_mpi MODULE src/mpi_entry.cpp)
+  fish_add_module(fish_tune_mpi src/mpi_entry.cpp)
   target_link_libraries(fish_tune_mpi PRIVATE MPI::MPI_CXX fish_warnings)
-  if(NOT FISH_SANITIZE AND NOT FISH_BUILD_FUZZ)
-    target_link_options(fish_tune_mpi PRIVATE LINKER:-z,defs)
-  endif()
-  set_target_properties(fish_tune_mpi PROPERTIES
-    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
-    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/fishsim)
   add_dependencies(fish_tune fish_tune_mpi)
   target_sources(fish_tune PRIVATE src/mpi_module.cpp)
-  target_compile_definitions(fish_tune PRIVATE FISH_HAVE_MPI=1
-    FISH_TUNE_MPI_BUILD_PATH="$<TARGET_FILE:fish_tune_mpi>"
-    FISH_TUNE_MPI_INSTALL_PATH="${CMAKE_INSTALL_PREFIX}/lib/fishsim/$<TARGET_FILE_NAME:fish_tune_mpi>")
-  if(FISH_INSTALL)
-    install(TARGETS fish_tune_mpi LIBRARY DESTINATION lib/fishsim)
-  endif()
+  fish_module_paths(fish_tune_mpi FISH_TUNE_MPI mpi_paths)
+  target_compile_definitions(fish_tune PRIVATE FISH_HAVE_MPI=1 ${mpi_paths})
   # For the tests (tests/CMakeLists.txt: tune_mpi).
   set(FISH_MPIEXEC "${MPIEXEC_EXECUTABLE}" PARENT_SCOPE)
   message(STATUS "fish::tune: MPI found (${MPI_CXX_LIBRARIES}); tune and sweep run under mpirun")

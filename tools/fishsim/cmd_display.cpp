@@ -1,11 +1,10 @@
-// fishsim render and fishsim view in the program: their names and descriptions, the arguments
-// handed to the display module (display_commands.h), which is loaded only when one of them runs.
+// fishsim render and fishsim view in the program: their names and descriptions, and the call
+// into the display module (display_commands.h), which is loaded only when one of them runs.
 
 #include <cstring>
 #include <iostream>
 #include <stdexcept>
 #include <string>
-#include <vector>
 
 #include "fishsim/commands.h"
 #include "fishsim/display_commands.h"
@@ -27,20 +26,14 @@ DisplayMainFn LoadDisplayModule() {
   return entry;
 }
 
-void RegisterPassThrough(CLI::App& app, const char* name, const char* description, int* exit_code) {
+// `fishsim --help` lists the command; main() hands `fishsim render|view ...` to the module
+// before CLI11 parses, so nothing runs here. After `fishsim --help NAME` everything is left
+// unparsed, so that its help is the footer's pointer instead of an error.
+void RegisterListing(CLI::App& app, const char* name, const char* description) {
   CLI::App* cmd = app.add_subcommand(name, description);
   cmd->footer(std::string("Options: fishsim ") + name + " --help");
-  // main() hands `fishsim render|view ...` to the module before parsing; here only what
-  // reaches the subcommand otherwise: everything after its name, --help included.
   cmd->prefix_command();
   cmd->set_help_flag();
-  cmd->callback([&app, cmd, name, exit_code] {
-    const std::string program = app.get_name();
-    const std::vector<std::string> args = cmd->remaining();
-    std::vector<const char*> argv{program.c_str(), name};
-    for (const std::string& a : args) argv.push_back(a.c_str());
-    *exit_code = RunDisplayCommand(static_cast<int>(argv.size()), argv.data());
-  });
 }
 
 }  // namespace
@@ -60,9 +53,9 @@ bool IsDisplayCommand(const char* name) {
   return std::strcmp(name, "render") == 0 || std::strcmp(name, "view") == 0;
 }
 
-void RegisterDisplayCommands(CLI::App& app, int* exit_code) {
-  RegisterPassThrough(app, "render", kRenderDescription, exit_code);
-  RegisterPassThrough(app, "view", kViewDescription, exit_code);
+void RegisterDisplayCommands(CLI::App& app) {
+  RegisterListing(app, "render", kRenderDescription);
+  RegisterListing(app, "view", kViewDescription);
 }
 
 }  // namespace fishsim

@@ -28,9 +28,9 @@ void RegisterCompare(CLI::App& app, int* exit_code);
 /// The display module's render and view (cmd_render.cpp, cmd_view.cpp; display_commands.h).
 void RegisterRender(CLI::App& app, int* exit_code);
 void RegisterView(CLI::App& app, int* exit_code);
-/// The program's render and view: names and descriptions, run by the display module
-/// (cmd_display.cpp).
-void RegisterDisplayCommands(CLI::App& app, int* exit_code);
+/// The program's render and view, for `fishsim --help`: names and descriptions only (main() runs
+/// them with RunDisplayCommand; cmd_display.cpp).
+void RegisterDisplayCommands(CLI::App& app);
 /// Whether `fishsim NAME ...` is one of the display module's commands (render, view).
 bool IsDisplayCommand(const char* name);
 /// Runs `argv[0] render|view ARGS...` in the display module, loaded on first use, and returns

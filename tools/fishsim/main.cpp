@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
   fishsim::RegisterRun(app, &exit_code);
   fishsim::RegisterGaitTable(app, &exit_code);
   fishsim::RegisterCompare(app, &exit_code);
-  fishsim::RegisterDisplayCommands(app, &exit_code);
+  fishsim::RegisterDisplayCommands(app);
   fishsim::RegisterBench(app, &exit_code);
   fishsim::RegisterTune(app, &exit_code);
   fishsim::RegisterSweep(app, &exit_code);
