@@ -18,6 +18,7 @@ add_library(fish_sim
   src/pectoral_fin.cpp
   src/reactive_force.cpp
   src/resistive_force.cpp
+  src/rosenbrock_w.cpp
   src/sine_drive.cpp
   src/state.cpp
   src/step.cpp

@@ -132,6 +132,14 @@ target_include_directories(implicit_midpoint_test PRIVATE ${CMAKE_CURRENT_SOURCE
 target_compile_definitions(implicit_midpoint_test PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(implicit_midpoint_test DISCOVERY_TIMEOUT 60)
 
+# The Rosenbrock-W integrator: its order and its accuracy at 8 ms.
+add_executable(rosenbrock_w_test rosenbrock_w_test.cpp)
+target_link_libraries(rosenbrock_w_test PRIVATE fish::sim fish::config GTest::gtest_main
+                                                fish_warnings)
+target_include_directories(rosenbrock_w_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(rosenbrock_w_test PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(rosenbrock_w_test DISCOVERY_TIMEOUT 60)
+
 # The midpoint's unit geometry, its AVX2 path against its reference (an internal header).
 fish_test(unit_geometry_test)
 target_include_directories(unit_geometry_test PRIVATE ${CMAKE_SOURCE_DIR}/sim/src)

@@ -67,12 +67,12 @@ TEST(Cli, SwimThatDivergesExitsThree) {
   EXPECT_NE(r.out.find("diverged"), std::string::npos) << r.out;
 }
 
-// fishsim stable-dt measures every integrator by default, the implicit midpoint too.
+// fishsim stable-dt measures every integrator by default, the implicit ones too.
 TEST(Cli, StableDtMeasuresEveryIntegrator) {
   const Output r = Exec("stable-dt --duration 2 --dt-min 0.02 --growth 2 --rel-tol 0.2");
   EXPECT_EQ(r.status, 0) << r.out;
   for (const char* s : {"\"semi-implicit\": {", "\"symplectic\": {", "\"implicit-midpoint\": {",
-                        "\"largest_stable_dt_s\""})
+                        "\"rosenbrock-w\": {", "\"largest_stable_dt_s\""})
     EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
 }
 

@@ -91,12 +91,15 @@ struct Case {
 
 std::string CaseName(const ::testing::TestParamInfo<Case>& info) {
   const Case& c = info.param;
-  const bool midpoint = c.integrator == Integrator::kImplicitMidpoint;
+  // The implicit midpoint and the Rosenbrock-W method always solve in 3 x 3 blocks.
+  const bool blocks =
+      c.integrator == Integrator::kImplicitMidpoint || c.integrator == Integrator::kRosenbrockW;
   std::string s = std::string(c.fish) + "_" + WaterModelName(c.water) + "_" +
-                  (midpoint                                    ? "midpoint"
-                   : c.integrator == Integrator::kSemiImplicit ? "semi"
-                                                               : "symplectic");
-  if (HasReactiveForce(c.water) && !midpoint)  // the midpoint always solves in 3 x 3 blocks
+                  (c.integrator == Integrator::kImplicitMidpoint ? "midpoint"
+                   : c.integrator == Integrator::kRosenbrockW    ? "rosenbrockw"
+                   : c.integrator == Integrator::kSemiImplicit   ? "semi"
+                                                                 : "symplectic");
+  if (HasReactiveForce(c.water) && !blocks)
     s += c.solver == AddedMassSolver::kWoodbury ? "_woodbury" : "_blockband";
   if (c.fins) s += "_fins";
   return s;
@@ -215,7 +218,15 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"tu_25cm", WaterModel::kTaylor, Integrator::kImplicitMidpoint,
                            AddedMassSolver::kWoodbury, 0.002, true},
                       Case{"tu_25cm", WaterModel::kTaylor, Integrator::kImplicitMidpoint,
-                           AddedMassSolver::kWoodbury, 0.004, false}),
+                           AddedMassSolver::kWoodbury, 0.004, false},
+                      Case{"tu", WaterModel::kTu, Integrator::kRosenbrockW,
+                           AddedMassSolver::kWoodbury, 0.004, true},
+                      Case{"tu_lighthill", WaterModel::kLighthill, Integrator::kRosenbrockW,
+                           AddedMassSolver::kWoodbury, 0.001, true},
+                      Case{"tu_25cm", WaterModel::kTaylor, Integrator::kRosenbrockW,
+                           AddedMassSolver::kWoodbury, 0.004, true},
+                      Case{"tu_25cm", WaterModel::kTaylor, Integrator::kRosenbrockW,
+                           AddedMassSolver::kWoodbury, 0.008, false}),
     CaseName);
 
 // The closure is no identity: the same step accounted as another scheme would have applied its
@@ -439,6 +450,32 @@ TEST(NoSelfExcitation, PassiveFishInTaylorsWaterImplicitMidpoint) {
                           Integrator::kImplicitMidpoint,
                           {0.0005, 0.001, 0.002, 0.004},
                           {1.0}});
+}
+
+// The Rosenbrock-W method in each water: to 10 ms in Taylor's (the implicit midpoint's passive
+// fish tears from 6 ms there, docs/results.md).
+TEST(NoSelfExcitation, PassiveFishInTaylorsWaterRosenbrockW) {
+  ExpectNoSelfExcitation({"tu_25cm",
+                          WaterModel::kTaylor,
+                          Integrator::kRosenbrockW,
+                          {0.0005, 0.001, 0.002, 0.004, 0.006, 0.008, 0.010},
+                          {1.0}});
+}
+
+TEST(NoSelfExcitation, PassiveFishInTusWaterRosenbrockW) {
+  ExpectNoSelfExcitation({"tu",
+                          WaterModel::kTu,
+                          Integrator::kRosenbrockW,
+                          {0.0005, 0.001, 0.002, 0.004, 0.006, 0.008},
+                          {0.0}});
+}
+
+TEST(NoSelfExcitation, PassiveFishInLighthillsWaterRosenbrockW) {
+  ExpectNoSelfExcitation({"tu_lighthill",
+                          WaterModel::kLighthill,
+                          Integrator::kRosenbrockW,
+                          {0.00025, 0.0005, 0.001, 0.002, 0.004, 0.006},
+                          {0.0, 0.5, 1.0}});
 }
 
 TEST(NoSelfExcitation, PassiveFishInLighthillsWaterSymplectic) {

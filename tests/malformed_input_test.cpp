@@ -396,8 +396,9 @@ const MalformedCase kCases[] = {
      "fishsim bench: --seconds: Value 1e12 not in range 0.000000 to 3600.000000 (see fishsim bench "
      "--help)"},
     {"BenchUnknownIntegrator", "bench --integrator rk4",
-     "fishsim bench: --integrator: rk4 not in {semi-implicit,symplectic,implicit-midpoint} (see "
-     "fishsim bench --help)"},
+     "fishsim bench: --integrator: rk4 not in "
+     "{semi-implicit,symplectic,implicit-midpoint,rosenbrock-w} "
+     "(see fishsim bench --help)"},
     {"BenchBadScenario", "bench malformed/unknown_key.yaml",
      "malformed/unknown_key.yaml:4:1: unknown key 'controler' in scenario (did you mean "
      "'controller'?)"},
@@ -466,8 +467,8 @@ const MalformedCase kCases[] = {
      "fishsim stable-dt: --growth: Value 1 not in range 1.010000 to 10.000000 (see fishsim "
      "stable-dt --help)"},
     {"StableDtUnknownIntegrator", "stable-dt --integrators rk4",
-     "fishsim stable-dt: --integrators: rk4 not in {semi-implicit,symplectic,implicit-midpoint} "
-     "(see fishsim stable-dt --help)"},
+     "fishsim stable-dt: --integrators: rk4 not in "
+     "{semi-implicit,symplectic,implicit-midpoint,rosenbrock-w} (see fishsim stable-dt --help)"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Corpus, MalformedInput, ::testing::ValuesIn(kCases),

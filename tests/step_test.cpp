@@ -88,7 +88,8 @@ TEST(Step, AllocatesNoHeapMemory) {
     EXPECT_GT(g_allocations.load(), before) << v.sum();
   }
   const FishModel m = testing::DefaultModel();
-  for (Integrator integ : {Integrator::kSemiImplicit, Integrator::kSymplectic})
+  for (Integrator integ :
+       {Integrator::kSemiImplicit, Integrator::kSymplectic, Integrator::kRosenbrockW})
     for (int variant = 0; variant < 3; ++variant) {
       // tu; lighthill by Woodbury; lighthill by the block-banded solve.
       StepParams p;
@@ -169,7 +170,8 @@ TEST(StepFailure, NonFiniteValueNamesTheNodeAndLeavesTheStateUnchanged) {
   FishState s = RestState(m);
   s.velocities(13, 0) = std::numeric_limits<double>::infinity();
   const FishState before = s;
-  for (Integrator integ : {Integrator::kSemiImplicit, Integrator::kSymplectic}) {
+  for (Integrator integ :
+       {Integrator::kSemiImplicit, Integrator::kSymplectic, Integrator::kRosenbrockW}) {
     p.integrator = integ;
     const StepStatus st = Step(m, p, MuscleCommand{}, s, ws);
     EXPECT_FALSE(st.ok());

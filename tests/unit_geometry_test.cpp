@@ -1,6 +1,6 @@
-// The implicit midpoint's unit geometry (sim/src/unit_geometry.h): the AVX2 path, four units to a
-// register, gives the scalar reference's bits, on swimming-like states and on the degenerate
-// branch (the predicted midpoint collapsed onto a node).
+// The implicit midpoint's and the Rosenbrock-W method's unit geometry (sim/src/unit_geometry.h):
+// the AVX2 paths, four units to a register, give the scalar references' bits, on swimming-like
+// states and on the degenerate branch (the predicted midpoint collapsed onto a node).
 
 #include "unit_geometry.h"
 
@@ -50,6 +50,23 @@ TEST(UnitGeometry, TheFastPathGivesTheReferencesBits) {
     }
     UnitGeometries(model, s, h, fast.data());
     UnitGeometriesReference(model, s, h, reference.data());
+    ExpectSameBits(fast, reference, trial);
+  }
+}
+
+// The Rosenbrock-W method's lengths (UnitLengths): the AVX2 path gives the reference's bits.
+TEST(UnitGeometry, TheFastLengthsGiveTheReferencesBits) {
+  const FishModel model = BuildModel(DefaultFishDef()).value();
+  const int n = model.num_units();
+  std::mt19937_64 rng(13);
+  std::normal_distribution<double> jitter(0.0, 0.05);
+  std::vector<double> fast(static_cast<size_t>(2 * n)), reference(fast.size());
+  for (int trial = 0; trial < 200; ++trial) {
+    FishState s = RestState(model);
+    for (int i = 0; i < model.num_nodes(); ++i)
+      for (int c = 0; c < 3; ++c) s.positions(i, c) += jitter(rng);
+    UnitLengths(model, s.positions, fast.data());
+    UnitLengthsReference(model, s.positions, reference.data());
     ExpectSameBits(fast, reference, trial);
   }
 }

@@ -27,8 +27,9 @@
 name: tu_25cm
 # Calibrated in Taylor's water (docs/water.md): the shipped default scenarios (cruise.yaml and
 # those built on it): Tu's scheme at dt 0.5 ms (every gait figure within 0.4 % of 62.5 us), the
-# implicit midpoint at 4 ms (within 0.5 %; docs/results.md).
-calibration: {water_model: taylor, dt: 0.0005, midpoint_dt: 0.004}
+# implicit midpoint at 4 ms (within 0.5 %), the Rosenbrock-W method at 8 ms (within 1.4 %;
+# docs/results.md).
+calibration: {water_model: taylor, dt: 0.0005, midpoint_dt: 0.004, rosenbrock_w_dt: 0.008}
 time_scale: 80
 body_length: 0.25
 contracted_ratio: 0.75

@@ -34,13 +34,15 @@ sim::FishDef ParseFish(const Doc& doc, const YAML::Node& node) {
     fish.fast_contracted_ratio =
         ReadNumber(doc, v, "fast_contracted_ratio", 0, fish.contracted_ratio, true);
   if (auto v = m.Get("calibration"); v.IsDefined()) {
-    MapReader c(doc, v, "calibration", {"water_model", "dt", "midpoint_dt"});
+    MapReader c(doc, v, "calibration", {"water_model", "dt", "midpoint_dt", "rosenbrock_w_dt"});
     sim::FishCalibration cal;
     cal.water_model = WaterModelNames()[ReadChoice(doc, c.Require("water_model"),
                                                    "calibration.water_model", WaterModelNames())];
     cal.dt_s = ReadNumber(doc, c.Require("dt"), "calibration.dt (s)", 0, 1e6, true);
     if (auto d = c.Get("midpoint_dt"); d.IsDefined())
       cal.midpoint_dt_s = ReadNumber(doc, d, "calibration.midpoint_dt (s)", 0, 1e6, true);
+    if (auto d = c.Get("rosenbrock_w_dt"); d.IsDefined())
+      cal.rosenbrock_w_dt_s = ReadNumber(doc, d, "calibration.rosenbrock_w_dt (s)", 0, 1e6, true);
     c.Done();
     fish.calibration = cal;
   }
@@ -177,6 +179,9 @@ void EmitFish(YAML::Emitter& out, const sim::FishDef& fish) {
         << YAML::Value << Num(fish.calibration->dt_s);
   if (fish.calibration && fish.calibration->midpoint_dt_s > 0)
     out << YAML::Key << "midpoint_dt" << YAML::Value << Num(fish.calibration->midpoint_dt_s);
+  if (fish.calibration && fish.calibration->rosenbrock_w_dt_s > 0)
+    out << YAML::Key << "rosenbrock_w_dt" << YAML::Value
+        << Num(fish.calibration->rosenbrock_w_dt_s);
   if (fish.calibration) out << YAML::EndMap;
   out << YAML::Key << "classes" << YAML::Value << YAML::BeginMap;
   for (size_t c = 0; c < kClassNames.size(); ++c)

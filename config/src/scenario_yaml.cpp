@@ -60,8 +60,8 @@ void CheckCalibration(const YAML::Node& water_node, ScenarioDef& sc) {
                           sim::WaterModelName(sc.water.model) +
                           " water, where its gait is not the documented one");
   }
-  const bool midpoint = sc.simulation.integrator == sim::Integrator::kImplicitMidpoint;
-  if (const double largest = cal.LargestDt(midpoint); sc.simulation.dt_s > largest)
+  const char* integrator = sim::IntegratorName(sc.simulation.integrator);
+  if (const double largest = cal.LargestDt(integrator); sc.simulation.dt_s > largest)
     sc.warnings.push_back(
         "fish '" + sc.fish.name + "' was calibrated at dt <= " + internal::Num(largest) + " s (" +
         sim::IntegratorName(sc.simulation.integrator) + "); this scenario steps it at " +

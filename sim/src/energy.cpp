@@ -9,6 +9,7 @@
 #include "fish/sim/midpoint_unit.h"
 #include "fish/sim/muscle.h"
 #include "fish/sim/unit_force.h"
+#include "rosenbrock_w.h"
 #include "unit_geometry.h"
 
 namespace fish::sim {
@@ -70,6 +71,25 @@ UnitWork MidpointUnitWork(const FishModel& model, const StepParams& params, cons
   return {-dt * spring.dot(rdot_mean), -dt * damper.dot(rdot_mean)};
 }
 
+// The Rosenbrock-W method (sim/src/rosenbrock_w.cpp): the force it applied on node i is each
+// part's mean over the two stages less half the matrix's blocks on the stages' sum,
+//   f_spring = spring_sum / 2 + (gamma^2 dt / 2) H dk,  f_damper = damper_sum / 2 +
+//   (gamma gamma_u / 2) r^ (r^ . dk),  dk = (k1 + k2)_j - (k1 + k2)_i,
+// since (M + A)(v' - v) / dt = (F(y) + F(y + k1)) / 2 - L_G (k1 + k2) / 2 - (A(stage) - A) k1 /
+// (2 dt) at gamma = 1/2 (docs/model.md section f).
+UnitWork RosenbrockUnitWork(const RosenbrockWUnit& kept, const Unit& unit, const Vec3& dk,
+                            const Vec3& rdot_mean, double dt) {
+  constexpr double g = kRosenbrockWGamma;
+  const Eigen::Map<const Vec3> axis(kept.axis);
+  const double along = axis.dot(dk);
+  const Vec3 jacobian_dk = (kept.along * along) * axis + kept.across * dk;
+  const Vec3 spring =
+      0.5 * Eigen::Map<const Vec3>(kept.spring_sum) + (0.5 * g * g * dt) * jacobian_dk;
+  const Vec3 damper =
+      0.5 * Eigen::Map<const Vec3>(kept.damper_sum) + (0.5 * g * unit.damping * along) * axis;
+  return {-dt * spring.dot(rdot_mean), -dt * damper.dot(rdot_mean)};
+}
+
 // MidpointUnitWork from what the step kept: |r|, 1 / |r| and the dashpot's direction p of each
 // unit at t (Workspace::midpoint_geometry's planes, in geometry[0..4]) and its geometric floor
 // (Workspace::midpoint_floor), so without MidpointUnitTerms' two square roots and five
@@ -113,7 +133,7 @@ UnitWork FastMidpointUnitWork(const Vec3& r, const Vec3& rdot_mean, const double
 }
 
 // The units (docs/model.md section c), each as Step applied it (EulerUnitWork,
-// MidpointUnitWork). Against the spring energy 1/2 c (|r| - l0)^2, per unit:
+// MidpointUnitWork, RosenbrockUnitWork). Against the spring energy 1/2 c (|r| - l0)^2, per unit:
 //   muscle        1/2 c (e_mid^2 - e_old^2),  e_old = |r| - l0_old, e_mid = |r| - l0_new,
 //   elastic       1/2 c (e_new^2 - e_old^2),  e_new = |r'| - l0_new,
 //   integrator    W_spring + 1/2 c (e_new^2 - e_mid^2),
@@ -124,6 +144,7 @@ void UnitTerms(const FishModel& model, const StepParams& params, const FishState
                const FishState& after, const Workspace& ws, const EnergyScratch& s,
                MidpointWork unit_work, StepEnergy& e) {
   const bool midpoint = params.integrator == Integrator::kImplicitMidpoint;
+  const bool rosenbrock = params.integrator == Integrator::kRosenbrockW;
   const bool fast = midpoint && unit_work == MidpointWork::kFromStep;
   if (fast) FISH_ASSERT(ws.midpoint_floor_dt == params.dt);
   const int num_units = model.num_units();
@@ -153,11 +174,15 @@ void UnitTerms(const FishModel& model, const StepParams& params, const FishState
     const Unit& unit = model.units[u];
     const Vec3 r = before.positions.row(unit.j) - before.positions.row(unit.i);
     const Vec3 rdot_mean = s.mean_velocity.row(unit.j) - s.mean_velocity.row(unit.i);
-    const double* planes = ws.midpoint_geometry.data();
     double geometry[5];
-    UnitGeometryOf(planes, num_units, u, geometry);
+    if (fast) UnitGeometryOf(ws.midpoint_geometry.data(), num_units, u, geometry);
     UnitWork w;
-    if (fast) {
+    if (rosenbrock) {
+      const Vec3 dk = (ws.w_stage1.row(unit.j) + ws.w_stage2.row(unit.j) - ws.w_stage1.row(unit.i) -
+                       ws.w_stage2.row(unit.i))
+                          .transpose();
+      w = RosenbrockUnitWork(ws.w_units[u], unit, dk, rdot_mean, params.dt);
+    } else if (fast) {
       w = FastMidpointUnitWork(r, rdot_mean, geometry, ws.rest_lengths[u], unit,
                                ws.midpoint_floor[u], params.dt);
     } else {
@@ -170,12 +195,16 @@ void UnitTerms(const FishModel& model, const StepParams& params, const FishState
     damping += w.damper;
 
     const double c = unit.stiffness;
-    // |r| as the step computed it (UnitGeometries: the same operations, so the same bits).
-    const double length = fast ? geometry[0] : std::sqrt(r.squaredNorm());
+    // |r| as the step computed it (UnitGeometries, or the Rosenbrock-W method's: the same
+    // operations, so the same bits); |r'| from the roots taken first (UnitNewLengths).
+    const double length = fast         ? geometry[0]
+                          : rosenbrock ? ws.w_units[u].length
+                                       : std::sqrt(r.squaredNorm());
     const Vec3 r_new = after.positions.row(unit.j) - after.positions.row(unit.i);
     const double e_old = length - s.old_rest_lengths[u];
     const double e_mid = length - ws.rest_lengths[u];
-    const double e_new = std::sqrt(r_new.squaredNorm()) - ws.rest_lengths[u];
+    const double e_new =
+        (rosenbrock ? s.new_lengths[u] : std::sqrt(r_new.squaredNorm())) - ws.rest_lengths[u];
     elastic += 0.5 * c * e_old * e_old;
     muscle += 0.5 * c * (e_mid - e_old) * (e_mid + e_old);
     elastic_change += 0.5 * c * (e_new - e_old) * (e_new + e_old);
@@ -188,6 +217,16 @@ void UnitTerms(const FishModel& model, const StepParams& params, const FishState
   e.muscle = muscle;
   e.elastic_change = elastic_change;
   e.integrator = integrator;
+}
+
+// Every unit's |r'| at t + dt into s.new_lengths, in a loop of its own (the roots of
+// independent units overlap there; inside UnitTerms' loop each would wait for its own).
+void UnitNewLengths(const FishModel& model, const FishState& after, EnergyScratch& s) {
+  for (int u = 0; u < model.num_units(); ++u) {
+    const Unit& unit = model.units[u];
+    s.new_lengths[u] =
+        std::sqrt((after.positions.row(unit.j) - after.positions.row(unit.i)).squaredNorm());
+  }
 }
 
 // The reactive water's whole force F_i = F_reactive,i - (A (v' - v))_i / dt split into its
@@ -220,7 +259,9 @@ void AddedMassTerms(const FishModel& model, const StepParams& params, const Fish
   AddAddedMassProduct(model, ws.reactive, s.velocity_change, 1.0, s.product);
   // The implicit midpoint's added mass at t + dt/2: A(t) (v' - v) less the right-hand side's
   // change dt (A(t) - A(t + dt/2)) (v1' - v) / dt (Workspace::midpoint_added_mass_force).
-  if (params.integrator == Integrator::kImplicitMidpoint)
+  // The Rosenbrock-W method's correction -(A(stage) - A(t)) k1 / (2 dt) is kept in the same buffer.
+  if (params.integrator == Integrator::kImplicitMidpoint ||
+      params.integrator == Integrator::kRosenbrockW)
     s.product -= params.dt * ws.midpoint_added_mass_force;
   e.added_mass = -s.product.cwiseProduct(s.mean_velocity).sum();
   ThrustTerms(model, params, ws, s, e);
@@ -237,7 +278,8 @@ EnergyScratch::EnergyScratch(const FishModel& model)
     : old_rest_lengths(model.units.size()),
       mean_velocity(NodeMatrix::Zero(model.num_nodes(), 3)),
       velocity_change(NodeMatrix::Zero(model.num_nodes(), 3)),
-      product(NodeMatrix::Zero(model.num_nodes(), 3)) {
+      product(NodeMatrix::Zero(model.num_nodes(), 3)),
+      new_lengths(model.units.size(), 0.0) {
   for (size_t u = 0; u < model.units.size(); ++u) old_rest_lengths[u] = model.units[u].rest_length;
 }
 
@@ -260,6 +302,7 @@ StepEnergy AccountStepEnergy(const FishModel& model, const StepParams& params,
   MuscleRestLengths(model, before.activation, s.old_rest_lengths);
 
   KineticTerms(model, before, s, e);
+  if (params.integrator == Integrator::kRosenbrockW) UnitNewLengths(model, after, s);
   UnitTerms(model, params, before, after, ws, s, unit_work, e);
   // Step adds the fins' force into water_force: the faces' work is the difference.
   const double water = NodeWork(ws.water_force, s.mean_velocity, dt);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "block_write.h"
 #include "fish/sim/added_mass.h"
 #include "fish/sim/midpoint_unit.h"
 #include "fish/sim/pectoral_fin.h"
@@ -86,23 +87,6 @@ struct UnitBlock {
                spring * r[1] + ((g[3] * rdot[0] + g[4] * rdot[1]) + g[5] * rdot[2]),
                spring * r[2] + (g[6] * rdot[0] + (g[7] * rdot[1] + g[8] * rdot[2])));
   return out;
-}
-
-// Adds the lower triangle of the block g[9] (row-major) to the diagonal block whose entry (0, 0)
-// is at d (scalar rows step doubles apart).
-inline void AddLowerTriangle(const double* g, int step, double* d) {
-  d[0] += g[0];
-  d[step] += g[3];
-  d[step + 1] += g[4];
-  d[2 * step] += g[6];
-  d[2 * step + 1] += g[7];
-  d[2 * step + 2] += g[8];
-}
-
-// Subtracts the block g[9] (row-major) from the off-diagonal block whose entry (0, 0) is at o.
-inline void SubtractBlock(const double* g, int step, double* o) {
-  for (int row = 0; row < 3; ++row)
-    for (int col = 0; col < 3; ++col) o[row * step + col] -= g[3 * row + col];
 }
 
 // AddUnits with the unit kernel inlined in scalars (MidpointUnitBlock), each unit's geometric

@@ -6,6 +6,7 @@
 #include "fish/sim/resistive_force.h"
 #include "fish/sim/unit_force.h"
 #include "implicit_midpoint.h"
+#include "rosenbrock_w.h"
 
 namespace fish::sim {
 namespace {
@@ -180,7 +181,7 @@ void ComputeExplicitForces(const FishModel& model, const StepParams& params, con
 
 // Every integrator, in the order IntegratorNames lists them.
 constexpr Integrator kIntegrators[] = {Integrator::kSemiImplicit, Integrator::kSymplectic,
-                                       Integrator::kImplicitMidpoint};
+                                       Integrator::kImplicitMidpoint, Integrator::kRosenbrockW};
 
 const char* IntegratorName(Integrator integrator) {
   switch (integrator) {
@@ -190,6 +191,8 @@ const char* IntegratorName(Integrator integrator) {
       return "symplectic";
     case Integrator::kImplicitMidpoint:
       return "implicit-midpoint";
+    case Integrator::kRosenbrockW:
+      return "rosenbrock-w";
   }
   return "?";
 }
@@ -201,7 +204,9 @@ std::vector<std::string> IntegratorNames() {
 }
 
 double CommandSampleFraction(Integrator integrator) {
-  return integrator == Integrator::kImplicitMidpoint ? 0.5 : 0.0;
+  return integrator == Integrator::kImplicitMidpoint || integrator == Integrator::kRosenbrockW
+             ? 0.5
+             : 0.0;
 }
 
 std::optional<Integrator> ParseIntegrator(std::string_view name) {
@@ -252,7 +257,10 @@ Workspace::Workspace(const FishModel& model)
       midpoint_water_force(NodeMatrix::Zero(model.num_nodes(), 3)),
       midpoint_reactive_force(NodeMatrix::Zero(model.num_nodes(), 3)),
       midpoint_fin_force(NodeMatrix::Zero(model.num_nodes(), 3)),
-      midpoint_added_mass_force(NodeMatrix::Zero(model.num_nodes(), 3)) {
+      midpoint_added_mass_force(NodeMatrix::Zero(model.num_nodes(), 3)),
+      w_stage1(NodeMatrix::Zero(model.num_nodes(), 3)),
+      w_stage2(NodeMatrix::Zero(model.num_nodes(), 3)),
+      w_units(model.units.size(), RosenbrockWUnit{}) {
   for (size_t u = 0; u < model.units.size(); ++u) rest_lengths[u] = model.units[u].rest_length;
 }
 
@@ -281,10 +289,11 @@ StepStatus Step(const FishModel& model, const StepParams& params, const MuscleCo
   }
   MuscleRestLengths(model, command, ws.rest_lengths);
 
-  // Tu's unit forces and effective stiffness at t (the implicit midpoint's assembly has its own
-  // unit terms and needs neither).
+  // Tu's unit forces and effective stiffness at t (the implicit midpoint's and the Rosenbrock-W
+  // method's assemblies have their own unit terms and need neither).
   const bool midpoint = params.integrator == Integrator::kImplicitMidpoint;
-  if (!midpoint)
+  const bool rosenbrock = params.integrator == Integrator::kRosenbrockW;
+  if (!midpoint && !rosenbrock)
     ComputeUnitForces(model, state.positions, state.velocities, ws.rest_lengths, ws.stiffness,
                       ws.unit_force);
 
@@ -307,6 +316,10 @@ StepStatus Step(const FishModel& model, const StepParams& params, const MuscleCo
     if (const int bad_row = SolveImplicitMidpoint(model, params, fins, state, reactive, ws);
         bad_row >= 0)
       return not_positive_definite(bad_row);
+  } else if (rosenbrock) {
+    if (const int bad_row = SolveRosenbrockW(model, params, fins, state, reactive, ws);
+        bad_row >= 0)
+      return not_positive_definite(bad_row);
   } else if (reactive) {
     if (const int bad_row = SolveLighthill(model, params, state, ws); bad_row != -1)
       return not_positive_definite(bad_row < 0 ? -1 : bad_row);
@@ -318,8 +331,9 @@ StepStatus Step(const FishModel& model, const StepParams& params, const MuscleCo
     SymplecticVelocities(model, dt, state, ws);
   }
 
-  // Positions at t + dt: x + dt v' (Tu's scheme, symplectic Euler) or x + dt (v + v') / 2.
-  if (midpoint)
+  // Positions at t + dt: x + dt v' (Tu's scheme, symplectic Euler) or x + dt (v + v') / 2 (the
+  // implicit midpoint; the Rosenbrock-W method's y + (3/2) k1 + (1/2) k2 at gamma = 1/2).
+  if (midpoint || rosenbrock)
     ws.next_positions = state.positions + (0.5 * dt) * (state.velocities + ws.next_velocities);
   else
     ws.next_positions = state.positions + dt * ws.next_velocities;

@@ -69,9 +69,63 @@ __attribute__((target("avx2"))) void UnitGeometriesAvx2(const FishModel& model,
     }
   }
 }
+
+// UnitLengthsReference four units at a time: r gathered by scalar subtractions, the sum of
+// squares as (x x + y y) + z z, the root and the division lane by lane.
+__attribute__((target("avx2"))) void UnitLengthsAvx2(const FishModel& model, const NodeMatrix& x,
+                                                     double* lengths) {
+  const int n = model.num_units();
+  const __m256d one = _mm256_set1_pd(1.0);
+  for (int u0 = 0; u0 < n; u0 += 4) {
+    const int count = std::min(4, n - u0);
+    double r[3][4];  // lanes past the last unit: r = (1, 0, 0)
+    for (int b = 0; b < 4; ++b) {
+      if (b < count) {
+        const Unit& unit = model.units[static_cast<size_t>(u0 + b)];
+        for (int c = 0; c < 3; ++c) r[c][b] = x(unit.j, c) - x(unit.i, c);
+      } else {
+        r[0][b] = 1.0;
+        r[1][b] = r[2][b] = 0.0;
+      }
+    }
+    __m256d v[3];
+    for (int c = 0; c < 3; ++c) v[c] = _mm256_set_pd(r[c][3], r[c][2], r[c][1], r[c][0]);
+    const __m256d length = _mm256_sqrt_pd(SquareSum(v[0], v[1], v[2]));
+    const __m256d out[2] = {length, _mm256_div_pd(one, length)};
+    alignas(32) double lanes[4];
+    for (int k = 0; k < 2; ++k) {
+      if (count == 4) {
+        _mm256_storeu_pd(lengths + k * n + u0, out[k]);
+        continue;
+      }
+      _mm256_store_pd(lanes, out[k]);
+      for (int b = 0; b < count; ++b) lengths[k * n + u0 + b] = lanes[b];
+    }
+  }
+}
 #endif
 
 }  // namespace
+
+void UnitLengthsReference(const FishModel& model, const NodeMatrix& x, double* lengths) {
+  const int n = model.num_units();
+  for (int u = 0; u < n; ++u) {
+    const Unit& unit = model.units[static_cast<size_t>(u)];
+    const Vec3 r = x.row(unit.j) - x.row(unit.i);
+    lengths[u] = std::sqrt(r.squaredNorm());
+    lengths[n + u] = 1.0 / lengths[u];
+  }
+}
+
+void UnitLengths(const FishModel& model, const NodeMatrix& x, double* lengths) {
+#ifdef FISH_AVX2
+  if (ProcessorHasAvx2()) {
+    UnitLengthsAvx2(model, x, lengths);
+    return;
+  }
+#endif
+  UnitLengthsReference(model, x, lengths);
+}
 
 // The scalar reference: one unit at a time, in Eigen.
 void UnitGeometriesReference(const FishModel& model, const FishState& state, double dt,

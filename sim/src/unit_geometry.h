@@ -1,7 +1,7 @@
 #pragma once
-// The implicit midpoint's square roots and divisions of every unit (Workspace::midpoint_geometry;
-// docs/model.md section f), in a scalar reference and, on x86-64 processors with AVX2, four units
-// at a time. Internal to fish::sim.
+// The implicit midpoint's and the Rosenbrock-W method's square roots and divisions of every unit
+// (Workspace::midpoint_geometry; docs/model.md section f), in a scalar reference and, on x86-64
+// processors with AVX2, four units at a time. Internal to fish::sim.
 
 #include "fish/sim/model.h"
 #include "fish/sim/state.h"
@@ -24,5 +24,14 @@ inline void UnitGeometryOf(const double* planes, int num_units, int u, double* g
 // The scalar reference of UnitGeometries (unit_geometry_test checks the two agree bit for bit).
 void UnitGeometriesReference(const FishModel& model, const FishState& state, double dt,
                              double* planes);
+
+// Every unit's |r| and 1 / |r| at the positions x (r = x_j - x_i, length units) into two planes
+// of num_units doubles, lengths[0, n) and lengths[n, 2n) (the Rosenbrock-W method's units, at t
+// and at its stage), four units to an AVX2 register when the processor has it, else
+// UnitLengthsReference: the same bits either way.
+void UnitLengths(const FishModel& model, const NodeMatrix& x, double* lengths);
+
+// The scalar reference of UnitLengths (unit_geometry_test checks the two agree bit for bit).
+void UnitLengthsReference(const FishModel& model, const NodeMatrix& x, double* lengths);
 
 }  // namespace fish::sim

@@ -77,7 +77,7 @@ inline void AddRunOptions(CLI::App* cmd, RunOptions& o, bool with_integrator = t
       "fish file (.yaml, e.g. config/fish/tu.yaml); default: the built-in section m fish");
   if (with_integrator)
     cmd->add_option("--integrator", o.integrator,
-                    "semi-implicit (Tu's scheme), symplectic or implicit-midpoint")
+                    "semi-implicit (Tu's scheme), symplectic, implicit-midpoint or rosenbrock-w")
         ->check(CLI::IsMember(fish::sim::IntegratorNames()))
         ->capture_default_str();
   if (with_dt)

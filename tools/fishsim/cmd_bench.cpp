@@ -157,8 +157,8 @@ void RegisterBench(CLI::App& app, int* exit_code) {
       ->check(CLI::Range(0, 1024))
       ->default_str("0 (every core)");
   cmd->add_option("--integrator", a->integrator,
-                  "semi-implicit (Tu's scheme), symplectic or implicit-midpoint; default: the "
-                  "scenario's")
+                  "semi-implicit (Tu's scheme), symplectic, implicit-midpoint or rosenbrock-w; "
+                  "default: the scenario's")
       ->check(CLI::IsMember(fish::sim::IntegratorNames()));
   cmd->add_option(
          "--seconds", a->seconds,

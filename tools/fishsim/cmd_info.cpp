@@ -223,11 +223,13 @@ void RegisterInfo(CLI::App& app, int* exit_code) {
     }
     j["time_scale"] = def.time_scale;
     j["calibration"] =
-        def.calibration
-            ? nlohmann::ordered_json{{"water_model", def.calibration->water_model},
-                                     {"dt_s", def.calibration->dt_s},
-                                     {"midpoint_dt_s", def.calibration->LargestDt(true)}}
-            : nlohmann::ordered_json(nullptr);
+        def.calibration ? nlohmann::ordered_json{{"water_model", def.calibration->water_model},
+                                                 {"dt_s", def.calibration->dt_s},
+                                                 {"midpoint_dt_s",
+                                                  def.calibration->LargestDt("implicit-midpoint")},
+                                                 {"rosenbrock_w_dt_s",
+                                                  def.calibration->LargestDt("rosenbrock-w")}}
+                        : nlohmann::ordered_json(nullptr);
     j["world_fish"] =
         fish_only ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(fish_count);
     if (!cycle.is_null()) j["cycle"] = cycle;

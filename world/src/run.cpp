@@ -55,11 +55,11 @@ std::string FailureHint(const World& world, int fish, sim::FailureKind kind) {
   const double dt = sc.simulation.dt_s;
   os << "hint: this run's dt is " << dt << " s";
   if (def->calibration) {
-    const bool midpoint = sc.simulation.integrator == sim::Integrator::kImplicitMidpoint;
-    os << "; its fish file states it stable up to dt = " << def->calibration->LargestDt(midpoint)
+    const char* integrator = sim::IntegratorName(sc.simulation.integrator);
+    os << "; its fish file states it stable up to dt = " << def->calibration->LargestDt(integrator)
        << " s (" << def->calibration->water_model << " water, "
        << sim::IntegratorName(sc.simulation.integrator) << ", calibration."
-       << (midpoint && def->calibration->midpoint_dt_s > 0 ? "midpoint_dt" : "dt") << ")";
+       << def->calibration->LargestDtKey(integrator) << ")";
   }
   os << "; try --set simulation.dt=" << dt / 4 << ", or measure the stable dt range of this body "
      << "with `fishsim stable-dt" << (file.empty() ? "" : " --fish " + file) << "`";

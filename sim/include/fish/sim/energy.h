@@ -13,6 +13,9 @@
 ///   symplectic Euler:    F = the same with r_eff = r (everything at t),
 ///   implicit midpoint:   F = F_water(t) + F_fins(t) + sum_units f_mid, f_mid the unit's
 ///                        linearised midpoint force (midpoint_unit.h), with x' = x + dt vbar,
+///   Rosenbrock-W:        F = every force's mean over the two stages, less half the matrix's
+///                        unit blocks (and the added mass's change) on the stages' sum
+///                        (sim/src/rosenbrock_w.cpp), with x' = x + dt vbar,
 ///   Lighthill (any):     F gains F_reactive(t) (explicit) and the added mass's -A (v' - v) / dt.
 /// With the mean velocity vbar = (v + v') / 2, the change in kinetic energy is exactly
 ///   T' - T = 1/2 sum m (v'^2 - v^2) = sum m (v' - v) . vbar = sum_terms dt F_term . vbar,
@@ -86,6 +89,8 @@ struct EnergyScratch {
   NodeMatrix mean_velocity;              ///< vbar = (v + v') / 2, length / s.
   NodeMatrix velocity_change;            ///< v' - v, length / s.
   NodeMatrix product;                    ///< A (v' - v) or A (v - U), mass x length / s.
+  /// Rosenbrock-W: each unit's |r'| at t + dt, length (the roots first, in a loop of their own).
+  std::vector<double> new_lengths;
 };
 
 /// The energy account of the step that took `before` to `after` (Step succeeded on them with

@@ -9,6 +9,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace fish::sim {
@@ -77,10 +78,24 @@ struct FishCalibration {
   /// Largest time step it was checked at with the implicit midpoint, s; 0 (not stated) stands
   /// for dt_s.
   double midpoint_dt_s = 0.0;
-  /// The largest checked step for an integrator: midpoint_dt_s (when stated) for the implicit
-  /// midpoint, dt_s for the others, s.
-  double LargestDt(bool implicit_midpoint) const {
-    return implicit_midpoint && midpoint_dt_s > 0 ? midpoint_dt_s : dt_s;
+  /// Largest time step it was checked at with the Rosenbrock-W method, s; 0 (not stated) stands
+  /// for dt_s.
+  double rosenbrock_w_dt_s = 0.0;
+  /// The fish file's key of the largest checked step for an integrator (an IntegratorName):
+  /// "midpoint_dt" for "implicit-midpoint" and "rosenbrock_w_dt" for "rosenbrock-w" when stated,
+  /// else "dt".
+  const char* LargestDtKey(std::string_view integrator) const {
+    if (integrator == "implicit-midpoint" && midpoint_dt_s > 0) return "midpoint_dt";
+    if (integrator == "rosenbrock-w" && rosenbrock_w_dt_s > 0) return "rosenbrock_w_dt";
+    return "dt";
+  }
+  /// The largest checked step for an integrator (an IntegratorName), s: the value of
+  /// LargestDtKey.
+  double LargestDt(std::string_view integrator) const {
+    const std::string_view key = LargestDtKey(integrator);
+    return key == "midpoint_dt"       ? midpoint_dt_s
+           : key == "rosenbrock_w_dt" ? rosenbrock_w_dt_s
+                                      : dt_s;
   }
 };
 

@@ -39,15 +39,23 @@ enum class Integrator {
   /// but for the drag's velocity dependence (docs/results.md); symmetric solves banded in 3 x 3
   /// blocks (BlockBandLdlt).
   kImplicitMidpoint,
+  /// A two-stage Rosenbrock-W method, second order whatever its matrix (docs/model.md section
+  /// f): two linear solves with one factor of the implicit midpoint's matrix (the units' Jacobian
+  /// with the geometric term clamped at 0, Lighthill's added mass at t), every force (the units',
+  /// the water's, the fins' and the reactive force) evaluated in full at t and at the state
+  /// the first solve predicts for t + dt, x' = x + dt (v + v') / 2, and the command at t + dt/2
+  /// (CommandSampleFraction). Its stability function on a linear system is the midpoint's.
+  kRosenbrockW,
 };
-/// "semi-implicit", "symplectic" or "implicit-midpoint".
+/// "semi-implicit", "symplectic", "implicit-midpoint" or "rosenbrock-w".
 const char* IntegratorName(Integrator integrator);
 /// Every IntegratorName, in the enum's order (for choice lists and error messages).
 std::vector<std::string> IntegratorNames();
 /// Parses an IntegratorName; nullopt for anything else.
 std::optional<Integrator> ParseIntegrator(std::string_view name);
 /// Where in a step the integrator takes the muscle command, as a fraction of dt: 0.5 for the
-/// implicit midpoint (its command is the one at t + dt/2), 0 for the others (at t).
+/// implicit midpoint and the Rosenbrock-W method (their command is the one at t + dt/2), 0 for
+/// the others (at t).
 double CommandSampleFraction(Integrator integrator);
 
 /// Limits on unit lengths, as ratios of the current length to the natural rest length. A step
@@ -108,6 +116,20 @@ struct StepStatus {
   std::string Describe(const FishModel& model) const;
 };
 
+/// Rosenbrock-W: one unit's terms of the last step, which the energy account reads
+/// (sim/src/rosenbrock_w.cpp).
+struct RosenbrockWUnit {
+  /// The spring's Jacobian at t is H = along r^ r^T + across I: along = c (1 - g+) and
+  /// across = c g+, g+ = max(e / |r|, 0) (force / length).
+  double along;
+  double across;            ///< See `along`, force / length.
+  double length;            ///< |r| at t, length.
+  double axis[3];           ///< The unit's direction r^ at t (unit vector).
+  double jacobian_rdot[3];  ///< H rdot at t, force / time.
+  double spring_sum[3];  ///< The spring's force on node i at the two stages, summed, force units.
+  double damper_sum[3];  ///< The dashpot's force on node i at the two stages, summed, force units.
+};
+
 /// Per-step scratch and per-term force buffers, allocated once for a model; Step never
 /// allocates. Lifetime: tied to the model it was made for. Buffers hold the last step's values.
 struct Workspace {
@@ -153,6 +175,12 @@ struct Workspace {
   /// / dt that takes the added mass to the midpoint, force units (the energy audit counts its
   /// work with the added mass's).
   NodeMatrix midpoint_added_mass_force;
+  /// Rosenbrock-W: the stages' velocity increments k1 and k2 (velocity units; v' = v + (3/2) k1 +
+  /// (1/2) k2) and each unit's terms. The method also uses the midpoint's buffers above: the
+  /// second stage's state and forces, and midpoint_added_mass_force for the added mass's
+  /// correction -(A(stage) - A(t)) k1 / (2 dt).
+  NodeMatrix w_stage1, w_stage2;
+  std::vector<RosenbrockWUnit> w_units;
 };
 
 /// The explicit forces on the nodes at `positions`: the water's (Tu's face law, or under taylor
