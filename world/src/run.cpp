@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -110,7 +111,13 @@ RunOutcome Run(World& world, const RunOptions& opt) {
   TrajectoryWriter writer(csv, world, world.size() > 1, opt.nodes || sc.output.nodes);
   if (rows) writer.Header();
 
-  const std::uint64_t fingerprint = ScenarioFingerprint(sc);
+  // The scenario's fingerprint, for the checkpoints only: taken when the first one is written
+  // (it writes the whole scenario out as YAML, a quarter of a short run's instructions).
+  std::optional<std::uint64_t> fingerprint_once;
+  auto fingerprint = [&fingerprint_once, &sc] {
+    if (!fingerprint_once) fingerprint_once = ScenarioFingerprint(sc);
+    return *fingerprint_once;
+  };
   const std::int64_t checkpoint_steps =
       opt.checkpoint_every_s > 0
           ? std::max<std::int64_t>(1, std::llround(opt.checkpoint_every_s / dt))
@@ -153,12 +160,12 @@ RunOutcome Run(World& world, const RunOptions& opt) {
     const std::int64_t step = world.step();
     if (rows && step % every == 0) writer.Rows(world);
     if (files && checkpoint_steps > 0 && step % checkpoint_steps == 0 && step < total)
-      WriteCheckpoint(dir / "checkpoints", world, fingerprint);
+      WriteCheckpoint(dir / "checkpoints", world, fingerprint());
     if (opt.progress && (step % kProgressEvery == 0 || step == total))
       opt.progress(world, static_cast<double>(step) / static_cast<double>(total));
   }
   // Interrupted: a checkpoint of the step reached, so --resume can continue from it.
-  if (files && info.interrupted) WriteCheckpoint(dir / "checkpoints", world, fingerprint);
+  if (files && info.interrupted) WriteCheckpoint(dir / "checkpoints", world, fingerprint());
   if (rows) {
     csv.flush();
     if (!csv) throw std::runtime_error("cannot write " + csv_tmp.string() + " (disk full?)");
