@@ -573,7 +573,7 @@ TEST_F(ScenarioCli, ResumeWithTheSpeedHoldIsBitIdentical) {
   const fs::path full = dir_ / "full", resumed = dir_ / "resumed";
   ASSERT_EQ(Exec("run " + sc + set + " --checkpoint-every 2 --out " + full.string(), dir_).status,
             0);
-  const fs::path ckpt = full / "checkpoints" / "ckpt_000000000500.txt";  // 2 s at 4 ms
+  const fs::path ckpt = full / "checkpoints" / "ckpt_000000000250.txt";  // 2 s at 8 ms
   ASSERT_TRUE(fs::exists(ckpt));
   const ExecResult r =
       Exec("run " + sc + set + " --resume " + ckpt.string() + " --out " + resumed.string(), dir_);

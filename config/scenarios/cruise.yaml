@@ -9,9 +9,10 @@
 # The other shipped scenarios start from this file (base: cruise.yaml). The same swim in
 # Lighthill's water alone: lighthill_cruise.yaml; in Tu's original model: tu_cruise.yaml.
 fish: ../fish/tu_25cm.yaml
-# The implicit midpoint at dt 4 ms: every gait figure within 0.5 % of Tu's scheme at 62.5 us, 4 x
-# less wall time than Tu's at its 0.5 ms (docs/results.md, The implicit-midpoint integrator).
-simulation: {dt: 0.004, duration: 20, integrator: implicit-midpoint}
+# The Rosenbrock-W method at dt 8 ms: every gait figure of this scenario and of those built on it
+# within 1.4 % of Tu's scheme at 62.5 us, at 2 x the implicit midpoint's step and 1.4 x less
+# wall time (docs/results.md, The Rosenbrock-W integrator).
+simulation: {dt: 0.008, duration: 20, integrator: rosenbrock-w}
 water:
   model: taylor
   density: 1000              # kg/m^3, fresh water (the fish is neutrally buoyant)
@@ -48,4 +49,4 @@ schedule:
   - {at: 0, action: swim, speed: 0.6}
 # Fin law coefficient k = pi rho U at about the cruise speed, 0.3 m/s (pectoral_fin.h).
 fins: {enabled: true, coefficient: 940}
-output: {every: 5}
+output: {every: 5}         # a row every 40 ms

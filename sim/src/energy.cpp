@@ -178,9 +178,7 @@ void UnitTerms(const FishModel& model, const StepParams& params, const FishState
     if (fast) UnitGeometryOf(ws.midpoint_geometry.data(), num_units, u, geometry);
     UnitWork w;
     if (rosenbrock) {
-      const Vec3 dk = (ws.w_stage1.row(unit.j) + ws.w_stage2.row(unit.j) - ws.w_stage1.row(unit.i) -
-                       ws.w_stage2.row(unit.i))
-                          .transpose();
+      const Vec3 dk = (s.stage_sum.row(unit.j) - s.stage_sum.row(unit.i)).transpose();
       w = RosenbrockUnitWork(ws.w_units[u], unit, dk, rdot_mean, params.dt);
     } else if (fast) {
       w = FastMidpointUnitWork(r, rdot_mean, geometry, ws.rest_lengths[u], unit,
@@ -279,7 +277,8 @@ EnergyScratch::EnergyScratch(const FishModel& model)
       mean_velocity(NodeMatrix::Zero(model.num_nodes(), 3)),
       velocity_change(NodeMatrix::Zero(model.num_nodes(), 3)),
       product(NodeMatrix::Zero(model.num_nodes(), 3)),
-      new_lengths(model.units.size(), 0.0) {
+      new_lengths(model.units.size(), 0.0),
+      stage_sum(NodeMatrix::Zero(model.num_nodes(), 3)) {
   for (size_t u = 0; u < model.units.size(); ++u) old_rest_lengths[u] = model.units[u].rest_length;
 }
 
@@ -302,7 +301,10 @@ StepEnergy AccountStepEnergy(const FishModel& model, const StepParams& params,
   MuscleRestLengths(model, before.activation, s.old_rest_lengths);
 
   KineticTerms(model, before, s, e);
-  if (params.integrator == Integrator::kRosenbrockW) UnitNewLengths(model, after, s);
+  if (params.integrator == Integrator::kRosenbrockW) {
+    UnitNewLengths(model, after, s);
+    s.stage_sum = ws.w_stage1 + ws.w_stage2;
+  }
   UnitTerms(model, params, before, after, ws, s, unit_work, e);
   // Step adds the fins' force into water_force: the faces' work is the difference.
   const double water = NodeWork(ws.water_force, s.mean_velocity, dt);

@@ -16,11 +16,11 @@ const char* const kHeadTop =
 # `base: OTHER.yaml` and keep only the keys that differ.
 fish: fish/tu_25cm.yaml
 simulation:
-  dt: 0.004                 # time step, s (Tu's semi-implicit scheme needs 0.5 ms)
+  dt: 0.008                 # time step, s (the implicit midpoint needs 4 ms, Tu's scheme 0.5 ms)
 )";  // then the duration line (Make)
 
 const char* const kHeadRest =
-    R"(  integrator: implicit-midpoint # second order, stable at large dt; or Tu's semi-implicit
+    R"(  integrator: rosenbrock-w # second order, stable at large dt; or implicit-midpoint, semi-implicit
 water:
   model: taylor             # taylor (reactive added mass + drag and friction), lighthill, tu
   density: 1000             # kg/m^3, fresh water

@@ -91,6 +91,7 @@ struct EnergyScratch {
   NodeMatrix product;                    ///< A (v' - v) or A (v - U), mass x length / s.
   /// Rosenbrock-W: each unit's |r'| at t + dt, length (the roots first, in a loop of their own).
   std::vector<double> new_lengths;
+  NodeMatrix stage_sum;  ///< Rosenbrock-W: the stages' k1 + k2, length / s.
 };
 
 /// The energy account of the step that took `before` to `after` (Step succeeded on them with
