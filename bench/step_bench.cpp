@@ -158,24 +158,37 @@ void BM_CruiseStep(benchmark::State& bench, Integrator integrator, double dt_s) 
   bench.SetItemsProcessed(bench.iterations());
 }
 
-// The implicit midpoint's step at dt 4 ms over Tu's scheme's at its shipped 0.5 ms (issue 12),
-// on cruise.yaml's fish, water and a 2 Hz swim, in alternating blocks of steps of each as
-// in BM_LighthillOverTu (2000 steps, 101 pairs); counters: the medians over the blocks of the ratio
-// and of each step's time (ns), and the midpoint's real-time factor (simulated s per wall s) from
-// its median.
-void BM_MidpointOverTu(benchmark::State& bench) {
-  Swimmer tu(CruiseScenario(), Integrator::kSemiImplicit, 0.0005);
-  Swimmer midpoint(CruiseScenario(), Integrator::kImplicitMidpoint, 0.004);
+// One scheme's cruise step over another's (issue 12), on cruise.yaml's fish, water and a 2 Hz
+// swim, in alternating blocks of steps of each as in BM_LighthillOverTu (2000 steps, 101
+// pairs); counters: the medians over the blocks of the ratio b / a and of each step's time (ns,
+// `a_ns` and `b_ns` under the given names), and b's real-time factor (simulated s per wall s)
+// from its median.
+void CruiseStepOver(benchmark::State& bench, Integrator a_integrator, double a_dt,
+                    Integrator b_integrator, double b_dt, const char* a_name, const char* b_name) {
+  Swimmer a(CruiseScenario(), a_integrator, a_dt);
+  Swimmer b(CruiseScenario(), b_integrator, b_dt);
   bool failed = false;
   fish::bench::PairedTimes t;
   for (auto _ : bench)
     t = fish::bench::TimeAlternating(
-        2000, 101, [&] { failed |= !tu.Advance(); }, [&] { failed |= !midpoint.Advance(); });
+        2000, 101, [&] { failed |= !a.Advance(); }, [&] { failed |= !b.Advance(); });
   if (failed) bench.SkipWithError("a step failed");
   bench.counters["ratio"] = t.ratio;
-  bench.counters["tu_ns"] = t.a_ns;
-  bench.counters["midpoint_ns"] = t.b_ns;
-  bench.counters["midpoint_realtime"] = 0.004 / (1e-9 * t.b_ns);
+  bench.counters[std::string(a_name) + "_ns"] = t.a_ns;
+  bench.counters[std::string(b_name) + "_ns"] = t.b_ns;
+  bench.counters[std::string(b_name) + "_realtime"] = b_dt / (1e-9 * t.b_ns);
+}
+
+// The implicit midpoint's step at dt 4 ms over Tu's scheme's at its old 0.5 ms.
+void BM_MidpointOverTu(benchmark::State& bench) {
+  CruiseStepOver(bench, Integrator::kSemiImplicit, 0.0005, Integrator::kImplicitMidpoint, 0.004,
+                 "tu", "midpoint");
+}
+
+// The Rosenbrock-W method's step at its shipped 8 ms over the implicit midpoint's at 4 ms.
+void BM_RosenbrockWOverMidpoint(benchmark::State& bench) {
+  CruiseStepOver(bench, Integrator::kImplicitMidpoint, 0.004, Integrator::kRosenbrockW, 0.008,
+                 "midpoint", "rosenbrock_w");
 }
 
 // Stage costs, on the same swimming state, to see where a step's time goes.
@@ -237,7 +250,9 @@ BENCHMARK(BM_LighthillOverTu)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PeerOverFishsim)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_CruiseStep, semi_implicit_0_5ms, Integrator::kSemiImplicit, 0.0005);
 BENCHMARK_CAPTURE(BM_CruiseStep, implicit_midpoint_4ms, Integrator::kImplicitMidpoint, 0.004);
+BENCHMARK_CAPTURE(BM_CruiseStep, rosenbrock_w_8ms, Integrator::kRosenbrockW, 0.008);
 BENCHMARK(BM_MidpointOverTu)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RosenbrockWOverMidpoint)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
