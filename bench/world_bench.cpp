@@ -4,7 +4,7 @@
 // bare sim::Step of the same fish in the same run (so the ratio is the world's overhead:
 // controller, fins, heading and the streaming meters). Fish of config/scenarios/tu_cruise.yaml
 // (Tu's water, dt 2 ms), lighthill_cruise.yaml (Lighthill's, dt 0.25 ms) and cruise.yaml (the
-// shipped default: Taylor's water, the 25 cm fish, the implicit midpoint at dt 4 ms), swimming
+// shipped default: Taylor's water, the 25 cm fish, the Rosenbrock-W method at dt 8 ms), swimming
 // when measured.
 // Run: build/release/bench/fishsim_world_bench (docs/world.md, Speed).
 

@@ -261,23 +261,28 @@ TEST(EnergyAccount, AnAccountOfAnotherSchemeDoesNotClose) {
   }
 }
 
+// Lighthill's water with Tu's scheme, and the shipped Taylor water with the Rosenbrock-W method.
 TEST(EnergyAccount, AllocatesNothing) {
   if (!fish::testing::kCountingAllocations) GTEST_SKIP() << "allocations are not counted here";
-  const FishModel m = ShippedModel("tu_lighthill");
-  StepParams p = ShippedParams(WaterModel::kLighthill, Integrator::kSemiImplicit, 0.00025);
-  p.fins.enabled = true;
-  Workspace ws(m);
-  EnergyScratch scratch(m);
-  FishState s = RestState(m), before = s;
-  SineDrive d;
-  double sum = 0;
-  const long start = fish::testing::g_allocations.load();
-  for (int k = 0; k < 200; ++k) {
-    before = s;
-    ASSERT_TRUE(Step(m, p, SineDriveCommand(d, s.time), s, ws).ok());
-    sum += AccountStepEnergy(m, p, before, s, ws, scratch).muscle;
+  for (const bool shipped : {false, true}) {
+    const FishModel m = ShippedModel(shipped ? "tu_25cm" : "tu_lighthill");
+    StepParams p = shipped
+                       ? ShippedParams(WaterModel::kTaylor, Integrator::kRosenbrockW, 0.008)
+                       : ShippedParams(WaterModel::kLighthill, Integrator::kSemiImplicit, 0.00025);
+    p.fins.enabled = true;
+    Workspace ws(m);
+    EnergyScratch scratch(m);
+    FishState s = RestState(m), before = s;
+    SineDrive d;
+    double sum = 0;
+    const long start = fish::testing::g_allocations.load();
+    for (int k = 0; k < 200; ++k) {
+      before = s;
+      ASSERT_TRUE(Step(m, p, SineDriveCommand(d, s.time), s, ws).ok());
+      sum += AccountStepEnergy(m, p, before, s, ws, scratch).muscle;
+    }
+    EXPECT_EQ(fish::testing::g_allocations.load(), start) << sum << (shipped ? " taylor" : "");
   }
-  EXPECT_EQ(fish::testing::g_allocations.load(), start) << sum;
 }
 
 // A held activation does no muscle work; a change at fixed shape does exactly the spring

@@ -245,7 +245,8 @@ TEST_F(ScenarioCli, RunsAreByteIdentical) {
   EXPECT_EQ(Slurp(dir_ / "a" / "trajectory.csv"), Slurp(dir_ / "b" / "trajectory.csv"));
 }
 
-// The implicit midpoint runs the shipped cruise at a four times larger dt than it ships with.
+// The implicit midpoint runs the shipped cruise (Taylor's water, the 25 cm fish) at 2 ms, four
+// times the 0.5 ms of Tu's scheme.
 TEST_F(ScenarioCli, ImplicitMidpointRunsTheCruiseAtTwoMilliseconds) {
   const std::string cruise = std::string(FISH_SOURCE_DIR) + "/config/scenarios/cruise.yaml";
   const ExecResult r = Exec("run " + cruise + " --out " + (dir_ / "m").string() +

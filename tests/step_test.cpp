@@ -90,11 +90,13 @@ TEST(Step, AllocatesNoHeapMemory) {
   const FishModel m = testing::DefaultModel();
   for (Integrator integ :
        {Integrator::kSemiImplicit, Integrator::kSymplectic, Integrator::kRosenbrockW})
-    for (int variant = 0; variant < 3; ++variant) {
-      // tu; lighthill by Woodbury; lighthill by the block-banded solve.
+    for (int variant = 0; variant < 4; ++variant) {
+      // tu; lighthill by Woodbury; lighthill by the block-banded solve; taylor.
       StepParams p;
       p.integrator = integ;
-      p.water.model = variant == 0 ? WaterModel::kTu : WaterModel::kLighthill;
+      p.water.model = variant == 0   ? WaterModel::kTu
+                      : variant == 3 ? WaterModel::kTaylor
+                                     : WaterModel::kLighthill;
       p.added_mass_solver = variant == 2 ? AddedMassSolver::kBlockBand : AddedMassSolver::kWoodbury;
       Workspace ws(m);
       FishState s = RestState(m);

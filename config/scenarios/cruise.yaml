@@ -9,9 +9,9 @@
 # The other shipped scenarios start from this file (base: cruise.yaml). The same swim in
 # Lighthill's water alone: lighthill_cruise.yaml; in Tu's original model: tu_cruise.yaml.
 fish: ../fish/tu_25cm.yaml
-# The Rosenbrock-W method at dt 8 ms: every gait figure of this scenario and of those built on it
-# within 1.4 % of Tu's scheme at 62.5 us, at 2 x the implicit midpoint's step and 1.4 x less
-# wall time (docs/results.md, The Rosenbrock-W integrator).
+# The Rosenbrock-W method at dt 8 ms: every gait figure of this scenario and of the one-fish ones
+# built on it within 1.4 % of Tu's scheme at 62.5 us, at 2 x the implicit midpoint's step and
+# 0.64 x its wall time end to end (docs/results.md, The Rosenbrock-W integrator).
 simulation: {dt: 0.008, duration: 20, integrator: rosenbrock-w}
 water:
   model: taylor

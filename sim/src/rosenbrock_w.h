@@ -9,8 +9,9 @@
 namespace fish::sim {
 
 // The W-method's parameter gamma: 1/2, whose stability function on a linear system is the
-// implicit midpoint's (1 + z/2) / (1 - z/2), and whose matrix is the midpoint's,
-// M/dt + A/dt + (1/2) D + (dt/4) K.
+// implicit midpoint's (1 + z/2) / (1 - z/2), and whose matrix has the midpoint's form,
+// M/dt + A/dt + (1/2) D + (dt/4) K (D and K here the Jacobians at t along r^, the geometric term
+// clamped at 0).
 inline constexpr double kRosenbrockWGamma = 0.5;
 
 // Solves one step of the W-method (docs/model.md section f) for the velocities at t + dt into

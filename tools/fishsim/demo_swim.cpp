@@ -32,7 +32,8 @@ SwimSummary RunDemoSwim(const fish::sim::FishModel& model, const fish::sim::Step
   const auto start = std::chrono::steady_clock::now();
   out.complete = true;
   for (std::int64_t k = 0; k < total; ++k) {
-    // The drive where the integrator takes it (the implicit midpoint: at t + dt/2).
+    // The drive where the integrator takes it (the implicit midpoint and the Rosenbrock-W
+    // method: at t + dt/2).
     const double at = state.time + fish::sim::CommandSampleFraction(params.integrator) * params.dt;
     const fish::sim::StepStatus st =
         fish::sim::Step(model, params, fish::sim::SineDriveCommand(drive, at), state, ws);

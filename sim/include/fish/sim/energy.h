@@ -14,8 +14,8 @@
 ///   implicit midpoint:   F = F_water(t) + F_fins(t) + sum_units f_mid, f_mid the unit's
 ///                        linearised midpoint force (midpoint_unit.h), with x' = x + dt vbar,
 ///   Rosenbrock-W:        F = every force's mean over the two stages, less half the matrix's
-///                        unit blocks (and the added mass's change) on the stages' sum
-///                        (sim/src/rosenbrock_w.cpp), with x' = x + dt vbar,
+///                        unit blocks on the stages' sum k1 + k2 and half the added mass's
+///                        change on k1 (sim/src/rosenbrock_w.cpp), with x' = x + dt vbar,
 ///   Lighthill (any):     F gains F_reactive(t) (explicit) and the added mass's -A (v' - v) / dt.
 /// With the mean velocity vbar = (v + v') / 2, the change in kinetic energy is exactly
 ///   T' - T = 1/2 sum m (v'^2 - v^2) = sum m (v' - v) . vbar = sum_terms dt F_term . vbar,

@@ -138,21 +138,26 @@ struct Workspace {
 
   std::vector<double> rest_lengths;  ///< Current rest length of each unit, length units.
   /// Tu's scheme and symplectic Euler: the effective stiffness k of each unit at t, force units
-  /// per length unit (the implicit midpoint leaves it alone).
+  /// per length unit (the implicit midpoint and the Rosenbrock-W method leave it alone).
   std::vector<double> stiffness;
   /// Tu's scheme and symplectic Euler: the viscoelastic unit forces at t, force units (the
-  /// implicit midpoint leaves them alone: its units' forces are in its system's right-hand side).
+  /// implicit midpoint and the Rosenbrock-W method leave them alone: their units' forces are in
+  /// their systems' right-hand sides).
   NodeMatrix unit_force;
-  NodeMatrix
-      water_force;  ///< Hydrodynamic face forces at t (implicit midpoint: as applied), force units.
+  /// Hydrodynamic face forces at t (the implicit midpoint and the Rosenbrock-W method: as
+  /// applied, the latter the two stages' mean), force units.
+  NodeMatrix water_force;
   NodeMatrix next_velocities;  ///< Right-hand side, then the solved velocities at t + dt.
   NodeMatrix next_positions;   ///< Positions at t + dt.
   BandLdlt system;             ///< The semi-implicit system matrix (band storage).
-  NodeMatrix reactive_force;   ///< Lighthill: explicit reactive forces at t (midpoint: as applied).
+  /// Lighthill: explicit reactive forces at t (the implicit midpoint and the Rosenbrock-W method:
+  /// as applied, the latter the two stages' mean), force units.
+  NodeMatrix reactive_force;
   /// Lighthill: per-station scratch, with each station's added mass and normal at t.
   ReactiveScratch reactive;
   WoodburyScratch woodbury;  ///< Lighthill, AddedMassSolver::kWoodbury: the r x r solve.
-  /// Lighthill, kBlockBand, and the implicit midpoint: the 3n x 3n system in 3 x 3 blocks.
+  /// Lighthill, kBlockBand, the implicit midpoint and the Rosenbrock-W method: the 3n x 3n system
+  /// in 3 x 3 blocks.
   BlockBandLdlt block_system;
   /// Implicit midpoint: each unit's geometric floor (MidpointGeometricFloor, dimensionless) for
   /// the time step midpoint_floor_dt, kept while dt stays the same (it depends on the model and
@@ -160,14 +165,17 @@ struct Workspace {
   std::vector<double> midpoint_floor;
   double midpoint_floor_dt = 0.0;  ///< The dt of midpoint_floor, s; 0 until the first step.
   /// Implicit midpoint, scratch: each unit's |r| (length), 1 / |r| and the dashpot's unit
-  /// direction p at t, in five planes of num_units doubles (|r|, 1 / |r|, p_x, p_y, p_z).
+  /// direction p at t, in five planes of num_units doubles (|r|, 1 / |r|, p_x, p_y, p_z); the
+  /// Rosenbrock-W method's |r| and 1 / |r| (UnitLengths) in the first two planes.
   std::vector<double> midpoint_geometry;
   /// Pectoral-fin forces at t, force units (zero while the fins are off). Step adds them to
   /// water_force, which then holds the faces' and the fins' hydrodynamic forces together.
   NodeMatrix fin_force;
   /// Implicit midpoint, the forces' second pass (scratch): the predicted midpoint's positions
   /// and velocities, the reactive kernel's stations there, and the water's, fins' and reactive
-  /// forces there, force units (after the step: those at t).
+  /// forces there, force units (after the step: those at t). The Rosenbrock-W method's second
+  /// stage uses them the same way (after its step: the second stage's forces; the positions
+  /// buffer then holds A(stage) k1 / dt).
   NodeMatrix midpoint_positions, midpoint_velocities;
   ReactiveScratch midpoint_reactive;
   NodeMatrix midpoint_water_force, midpoint_reactive_force, midpoint_fin_force;
