@@ -194,7 +194,7 @@ void UnitTerms(const FishModel& model, const StepParams& params, const FishState
 
     const double c = unit.stiffness;
     // |r| as the step computed it (UnitGeometries, or the Rosenbrock-W method's: the same
-    // operations, so the same bits); |r'| from the roots taken first (UnitNewLengths).
+    // operations, so the same bits); |r'| from the roots taken first (UnitLengths).
     const double length = fast         ? geometry[0]
                           : rosenbrock ? ws.w_units[u].length
                                        : std::sqrt(r.squaredNorm());
@@ -215,16 +215,6 @@ void UnitTerms(const FishModel& model, const StepParams& params, const FishState
   e.muscle = muscle;
   e.elastic_change = elastic_change;
   e.integrator = integrator;
-}
-
-// Every unit's |r'| at t + dt into s.new_lengths, in a loop of its own (the roots of
-// independent units overlap there; inside UnitTerms' loop each would wait for its own).
-void UnitNewLengths(const FishModel& model, const FishState& after, EnergyScratch& s) {
-  for (int u = 0; u < model.num_units(); ++u) {
-    const Unit& unit = model.units[u];
-    s.new_lengths[u] =
-        std::sqrt((after.positions.row(unit.j) - after.positions.row(unit.i)).squaredNorm());
-  }
 }
 
 // The reactive water's whole force F_i = F_reactive,i - (A (v' - v))_i / dt split into its
@@ -277,7 +267,7 @@ EnergyScratch::EnergyScratch(const FishModel& model)
       mean_velocity(NodeMatrix::Zero(model.num_nodes(), 3)),
       velocity_change(NodeMatrix::Zero(model.num_nodes(), 3)),
       product(NodeMatrix::Zero(model.num_nodes(), 3)),
-      new_lengths(model.units.size(), 0.0),
+      new_lengths(2 * model.units.size(), 0.0),
       stage_sum(NodeMatrix::Zero(model.num_nodes(), 3)) {
   for (size_t u = 0; u < model.units.size(); ++u) old_rest_lengths[u] = model.units[u].rest_length;
 }
@@ -302,7 +292,7 @@ StepEnergy AccountStepEnergy(const FishModel& model, const StepParams& params,
 
   KineticTerms(model, before, s, e);
   if (params.integrator == Integrator::kRosenbrockW) {
-    UnitNewLengths(model, after, s);
+    UnitLengths(model, after.positions, s.new_lengths.data());
     s.stage_sum = ws.w_stage1 + ws.w_stage2;
   }
   UnitTerms(model, params, before, after, ws, s, unit_work, e);

@@ -89,7 +89,8 @@ struct EnergyScratch {
   NodeMatrix mean_velocity;              ///< vbar = (v + v') / 2, length / s.
   NodeMatrix velocity_change;            ///< v' - v, length / s.
   NodeMatrix product;                    ///< A (v' - v) or A (v - U), mass x length / s.
-  /// Rosenbrock-W: each unit's |r'| at t + dt, length (the roots first, in a loop of their own).
+  /// Rosenbrock-W: each unit's |r'| at t + dt (length) and, after those, 1 / |r'|: the roots first,
+  /// in a loop of their own (UnitLengths).
   std::vector<double> new_lengths;
   NodeMatrix stage_sum;  ///< Rosenbrock-W: the stages' k1 + k2, length / s.
 };
