@@ -214,6 +214,32 @@ void BM_StageUnitForces(benchmark::State& bench) {
   }
 }
 
+// The unit-force kernel (four units to an AVX2 register where the processor has it) over its
+// scalar reference, in alternating blocks (2000 calls, 101 pairs): the median ratio of the
+// reference's time over the kernel's.
+void BM_UnitForcesOverReference(benchmark::State& bench) {
+  Swimming s;
+  std::vector<double> stiffness = s.ws.stiffness;
+  NodeMatrix force = s.ws.unit_force;
+  fish::bench::PairedTimes t;
+  for (auto _ : bench)
+    t = fish::bench::TimeAlternating(
+        2000, 101,
+        [&] {
+          ComputeUnitForces(s.model, s.state.positions, s.state.velocities, s.ws.rest_lengths,
+                            s.ws.stiffness, s.ws.unit_force);
+          benchmark::DoNotOptimize(s.ws.unit_force.data());
+        },
+        [&] {
+          ComputeUnitForcesReference(s.model, s.state.positions, s.state.velocities,
+                                     s.ws.rest_lengths, stiffness, force);
+          benchmark::DoNotOptimize(force.data());
+        });
+  bench.counters["ratio"] = t.ratio;
+  bench.counters["kernel_ns"] = t.a_ns;
+  bench.counters["reference_ns"] = t.b_ns;
+}
+
 void BM_StageWaterForces(benchmark::State& bench) {
   Swimming s;
   for (auto _ : bench) {
@@ -237,6 +263,7 @@ void BM_StageFactorSolve(benchmark::State& bench) {
 }
 
 BENCHMARK(BM_StageUnitForces);
+BENCHMARK(BM_UnitForcesOverReference)->Iterations(1);
 BENCHMARK(BM_StageWaterForces);
 BENCHMARK(BM_StageFactorSolve);
 BENCHMARK_CAPTURE(BM_Step, semi_implicit, Integrator::kSemiImplicit, WaterModel::kTu);

@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cstdint>
+
 #include "fish/sim/metrics.h"
 #include "fish/sim/state.h"
 #include "test_fish.h"
@@ -58,6 +61,31 @@ TEST(UnitForce, ForcesAreEqualAndOppositeAndSumToZero) {
     if (unit.j == 21) f21 -= k[u] * r;
   }
   EXPECT_LT((f21 - f.row(21).transpose()).norm(), 1e-12);
+}
+
+// ComputeUnitForces (four units to an AVX2 register where the processor has it) gives the scalar
+// reference's bits: every stiffness and every component of every node's force, over random
+// swimming-like states (91 units: 22 full registers and 3 left over) and a stretched, moving one.
+TEST(UnitForce, KernelKeepsTheReferenceBits) {
+  const FishModel m = testing::DefaultModel();
+  std::vector<double> rest = NaturalRestLengths(m);
+  for (int trial = 0; trial < 20; ++trial) {
+    FishState s = RestState(m);
+    s.positions += (0.02 * (trial + 1)) * NodeMatrix::Random(m.num_nodes(), 3);
+    s.velocities = (0.5 * trial) * NodeMatrix::Random(m.num_nodes(), 3);
+    for (double& l : rest) l *= 1.0 + 0.01 * (trial % 3);
+    std::vector<double> k(m.units.size()), k_ref(m.units.size());
+    NodeMatrix f(m.num_nodes(), 3), f_ref(m.num_nodes(), 3);
+    ComputeUnitForces(m, s.positions, s.velocities, rest, k, f);
+    ComputeUnitForcesReference(m, s.positions, s.velocities, rest, k_ref, f_ref);
+    for (int u = 0; u < m.num_units(); ++u)
+      ASSERT_EQ(std::bit_cast<uint64_t>(k[u]), std::bit_cast<uint64_t>(k_ref[u]))
+          << "trial " << trial << " unit " << u;
+    for (int i = 0; i < m.num_nodes(); ++i)
+      for (int c = 0; c < 3; ++c)
+        ASSERT_EQ(std::bit_cast<uint64_t>(f(i, c)), std::bit_cast<uint64_t>(f_ref(i, c)))
+            << "trial " << trial << " node " << i << " axis " << c;
+  }
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
-// The implicit midpoint's and the Rosenbrock-W method's unit geometry (sim/src/unit_geometry.h):
-// the AVX2 paths, four units to a register, give the scalar references' bits, on swimming-like
-// states and on the degenerate branch (the predicted midpoint collapsed onto a node).
+// The unit geometry (sim/src/unit_geometry.h) of the implicit midpoint, the Rosenbrock-W method
+// and the step's stretch check: the AVX2 paths, four units to a register, give the scalar
+// references' bits (or answers), on swimming-like states and on the degenerate branch (the
+// predicted midpoint collapsed onto a node).
 
 #include "unit_geometry.h"
 
@@ -68,6 +69,35 @@ TEST(UnitGeometry, TheFastLengthsGiveTheReferencesBits) {
     UnitLengths(model, s.positions, fast.data());
     UnitLengthsReference(model, s.positions, reference.data());
     ExpectSameBits(fast, reference, trial);
+  }
+}
+
+// The stretch check (UnitsWithinLimits): the AVX2 path answers as the reference does, on states
+// inside the limits and with one unit (each in turn, including the three past the last full
+// register) pulled outside either limit.
+TEST(UnitGeometry, TheFastStretchCheckAgreesWithTheReference) {
+  const FishModel model = BuildModel(DefaultFishDef()).value();
+  std::mt19937_64 rng(14);
+  std::normal_distribution<double> jitter(0.0, 0.01);
+  const double min2 = 0.5 * 0.5, max2 = 1.5 * 1.5;
+  FishState s = RestState(model);
+  for (int i = 0; i < model.num_nodes(); ++i)
+    for (int c = 0; c < 3; ++c) s.positions(i, c) += jitter(rng);
+  ASSERT_TRUE(UnitsWithinLimitsReference(model, s.positions, min2, max2));
+  EXPECT_TRUE(UnitsWithinLimits(model, s.positions, min2, max2));
+  for (int u = 0; u < model.num_units(); ++u) {
+    for (const double scale : {1.6, 0.4}) {
+      // Move node j along the unit so that it alone has the length scale x its rest length, and
+      // scale the limits so that every other unit stays inside (the node's other units change).
+      const Unit& unit = model.units[static_cast<size_t>(u)];
+      FishState t = s;
+      const Vec3 r = t.positions.row(unit.j) - t.positions.row(unit.i);
+      t.positions.row(unit.j) =
+          t.positions.row(unit.i) + (scale * unit.rest_length / r.norm()) * r.transpose();
+      const bool reference = UnitsWithinLimitsReference(model, t.positions, min2, max2);
+      EXPECT_EQ(UnitsWithinLimits(model, t.positions, min2, max2), reference) << "unit " << u;
+      EXPECT_FALSE(reference) << "unit " << u;
+    }
   }
 }
 

@@ -119,5 +119,33 @@ TEST(DivideByCount, IsTheDivisionToTheBit) {
   }
 }
 
+// ComputeWaterForces (four faces to an AVX2 register where the processor has it) gives the
+// scalar reference's bits on every component of every node, over random states and currents
+// (the default fish's 24 faces: quads, and triangles in two of the six registers).
+TEST(WaterForce, KernelKeepsTheReferenceBits) {
+  const FishModel m = testing::DefaultModel();
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    FishState s = RestState(m);
+    for (int i = 0; i < m.num_nodes(); ++i)
+      for (int c = 0; c < 3; ++c) {
+        s.positions(i, c) += 0.05 * unit(rng);
+        s.velocities(i, c) = (trial % 5) * unit(rng);
+      }
+    WaterParams water;
+    water.viscosity = 0.1 + 0.02 * trial;
+    if (trial % 2 == 1) water.current = Vec3(unit(rng), unit(rng), unit(rng));
+    NodeMatrix f(m.num_nodes(), 3), f_ref(m.num_nodes(), 3);
+    ComputeWaterForces(m, s.positions, s.velocities, water, f);
+    ComputeWaterForcesReference(m, s.positions, s.velocities, water, f_ref);
+    for (int i = 0; i < m.num_nodes(); ++i)
+      for (int c = 0; c < 3; ++c)
+        ASSERT_EQ(std::memcmp(&f(i, c), &f_ref(i, c), sizeof(double)), 0)
+            << "trial " << trial << " node " << i << " axis " << c << ": " << f(i, c) << " against "
+            << f_ref(i, c);
+  }
+}
+
 }  // namespace
 }  // namespace fish::sim

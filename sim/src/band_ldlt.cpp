@@ -52,8 +52,13 @@ Eigen::MatrixXd BandLdlt::ToDense() const {
 int BandLdlt::Factor() {
   double* __restrict a = band_.data();
   double* __restrict w_col = column_.data();  // W(i) = A(i,k) = L(i,k) D(k), for i = k+1 .. k+w
+  // The next pivot, carried in a register from the update that makes it (the chain from one
+  // pivot to the next, a division, two products and a subtraction, is the factorisation's
+  // critical path; a store and a load of the pivot would add the store-to-load forwarding's
+  // latency to every link). Rows outside pivot k's skyline leave it as it is stored.
+  double next_pivot = a[Slot(0, 0)];
   for (int k = 0; k < n_; ++k) {
-    const double d = a[Slot(k, k)];
+    const double d = next_pivot;
     if (!(std::isfinite(d) && d > 0)) return k;
     const double inv = 1.0 / d;
     inverse_diagonal_[k] = inv;
@@ -67,8 +72,14 @@ int BandLdlt::Factor() {
       w_col[i - k - 1] = aik;
       aik *= inv;  // L(i,k)
     }
-    // Schur complement update of the trailing envelope (rows with L(i,k) != 0 only).
-    for (int i = k + 1; i <= last; ++i) {
+    // Schur complement update of the trailing envelope (rows with L(i,k) != 0 only), the next
+    // pivot's entry (k + 1, k + 1) first.
+    if (k + 1 < n_) {
+      double& pivot = a[Slot(k + 1, k + 1)];
+      if (first_column_[k + 1] <= k) pivot -= a[Slot(k + 1, k)] * w_col[0];
+      next_pivot = pivot;
+    }
+    for (int i = k + 2; i <= last; ++i) {
       if (first_column_[i] > k) continue;
       const double lik = a[Slot(i, k)];
       double* __restrict row_i = a + Slot(i, k + 1);  // row_i[m] is entry (i, k + 1 + m)

@@ -54,10 +54,10 @@ inline void AddPair(const double* t, int i, int j, NodeMatrix& rhs) {
 
 // The matrix S = (M (x) I_3 + A) / dt + L_G, L_G the graph Laplacian of the units' blocks
 // G = gamma D + gamma^2 dt H, and the first stage's right-hand side F(x, v) - gamma dt L_H v
-// (docs/model.md section f; on node i of each unit + gamma dt H rdot) into ws.w_stage1. Each unit's Jacobians at t: the spring's
-// H = c [r^ r^T + max(g, 0)(I - r^ r^T)] (Baraff & Witkin 1998, section 5, with their clamp of
-// the geometric term g = e / |r| at 0, which keeps S positive definite and costs a W-method no
-// order) and the dashpot's D = gamma_u r^ r^T.
+// (docs/model.md section f; on node i of each unit + gamma dt H rdot) into ws.w_stage1. Each unit's
+// Jacobians at t: the spring's H = c [r^ r^T + max(g, 0)(I - r^ r^T)] (Baraff & Witkin 1998,
+// section 5, with their clamp of the geometric term g = e / |r| at 0, which keeps S positive
+// definite and costs a W-method no order) and the dashpot's D = gamma_u r^ r^T.
 void AssembleFirstStage(const FishModel& model, double dt, const FishState& state,
                         bool with_added_mass, Workspace& ws) {
   constexpr double g = kRosenbrockWGamma;

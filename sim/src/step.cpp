@@ -7,6 +7,7 @@
 #include "fish/sim/unit_force.h"
 #include "implicit_midpoint.h"
 #include "rosenbrock_w.h"
+#include "unit_geometry.h"
 
 namespace fish::sim {
 namespace {
@@ -141,7 +142,9 @@ StepStatus CheckCandidate(const FishModel& model, const StretchLimits& limits,
   }
   const double max2 = limits.max_ratio * limits.max_ratio;
   const double min2 = limits.min_ratio * limits.min_ratio;
-  const int num_units = model.num_units();
+  // The first unit outside the limits, looked for only when UnitsWithinLimits finds one.
+  const int num_units =
+      UnitsWithinLimits(model, ws.next_positions, min2, max2) ? 0 : model.num_units();
   for (int u = 0; u < num_units; ++u) {
     const Unit& unit = model.units[u];
     const double l2 = (ws.next_positions.row(unit.j) - ws.next_positions.row(unit.i)).squaredNorm();

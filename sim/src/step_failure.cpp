@@ -47,8 +47,7 @@ std::string StepStatus::Describe(const FishModel& model) const {
       break;
     }
     case FailureKind::kNotPositiveDefinite:
-      os << "the step's system matrix is not positive definite at node " << node
-         << " (reduce dt)";
+      os << "the step's system matrix is not positive definite at node " << node << " (reduce dt)";
       break;
   }
   return os.str();

@@ -1,10 +1,115 @@
 #include "fish/sim/unit_force.h"
 
-namespace fish::sim {
+#include <algorithm>
 
-void ComputeUnitForces(const FishModel& model, const NodeMatrix& positions,
-                       const NodeMatrix& velocities, const std::vector<double>& rest_lengths,
-                       std::vector<double>& stiffness, NodeMatrix& unit_force) {
+#include "avx2.h"
+
+namespace fish::sim {
+namespace {
+
+#ifdef FISH_AVX2
+// The largest fish the AVX2 kernel takes (its padded copies of the nodes live on the stack);
+// larger ones take the reference.
+constexpr int kMaxLaneNodes = 128;
+
+// Rows i and j's difference for four units, as the columns x, y, z of r (rows as AVX2 registers
+// of (x, y, z, pad) from the padded copy nodes4): each lane's r_a = node_j,a - node_i,a, the
+// reference's subtraction.
+__attribute__((target("avx2"))) inline void Differences(const double* nodes4, const int* i,
+                                                        const int* j, __m256d* r) {
+  __m256d d[4];
+  for (int b = 0; b < 4; ++b)
+    d[b] = _mm256_sub_pd(_mm256_load_pd(nodes4 + 4 * j[b]), _mm256_load_pd(nodes4 + 4 * i[b]));
+  // 4 x 4 transpose: d[b] = (x_b, y_b, z_b, pad) to r[a] = (a_0, a_1, a_2, a_3).
+  const __m256d xy01 = _mm256_unpacklo_pd(d[0], d[1]), zw01 = _mm256_unpackhi_pd(d[0], d[1]);
+  const __m256d xy23 = _mm256_unpacklo_pd(d[2], d[3]), zw23 = _mm256_unpackhi_pd(d[2], d[3]);
+  r[0] = _mm256_permute2f128_pd(xy01, xy23, 0x20);
+  r[1] = _mm256_permute2f128_pd(zw01, zw23, 0x20);
+  r[2] = _mm256_permute2f128_pd(xy01, xy23, 0x31);
+}
+
+// ComputeUnitForcesReference four units at a time: each lane does UnitEffectiveStiffness's
+// operations in its order (|r| = sqrt((x x + y y) + z z), 1 / |r|, edot = ((rdot_x r_x + rdot_y
+// r_y) + rdot_z r_z) / |r|, k = (c e) / |r| + (gamma edot) / |r|, f = k r), and each node's force
+// sums its units' in the reference's order, one unit after another: the same bits. The nodes'
+// positions and velocities are copied once into rows of four doubles, so that a unit's r is one
+// subtraction of two registers; the sums are kept in rows of four too and copied out at the end.
+__attribute__((target("avx2"))) void ComputeUnitForcesAvx2(const FishModel& model,
+                                                           const NodeMatrix& x, const NodeMatrix& v,
+                                                           const double* rest_lengths,
+                                                           double* stiffness, NodeMatrix& force) {
+  const int num_nodes = model.num_nodes(), n = model.num_units();
+  alignas(32) double x4[4 * kMaxLaneNodes], v4[4 * kMaxLaneNodes], f4[4 * kMaxLaneNodes];
+  for (int k = 0; k < num_nodes; ++k) {
+    for (int a = 0; a < 3; ++a) {
+      x4[4 * k + a] = x(k, a);
+      v4[4 * k + a] = v(k, a);
+      f4[4 * k + a] = 0.0;
+    }
+    x4[4 * k + 3] = v4[4 * k + 3] = f4[4 * k + 3] = 0.0;  // the pad lane
+  }
+  const __m256d one = _mm256_set1_pd(1.0);
+  const Unit* units = model.units.data();
+  const int full = n - n % 4;
+  for (int u0 = 0; u0 < full; u0 += 4) {
+    const Unit* g = units + u0;
+    const int i[4] = {g[0].i, g[1].i, g[2].i, g[3].i}, j[4] = {g[0].j, g[1].j, g[2].j, g[3].j};
+    __m256d r[3], rdot[3];
+    Differences(x4, i, j, r);
+    Differences(v4, i, j, rdot);
+    const __m256d length = _mm256_sqrt_pd(Dot3(r[0], r[1], r[2], r[0], r[1], r[2]));
+    const __m256d inv = _mm256_div_pd(one, length);
+    const __m256d elongation = _mm256_sub_pd(length, _mm256_loadu_pd(rest_lengths + u0));
+    const __m256d rate = _mm256_mul_pd(Dot3(rdot[0], rdot[1], rdot[2], r[0], r[1], r[2]), inv);
+    const __m256d c = _mm256_set_pd(g[3].stiffness, g[2].stiffness, g[1].stiffness, g[0].stiffness);
+    const __m256d gamma = _mm256_set_pd(g[3].damping, g[2].damping, g[1].damping, g[0].damping);
+    const __m256d spring = _mm256_mul_pd(_mm256_mul_pd(c, elongation), inv);
+    const __m256d damper = _mm256_mul_pd(_mm256_mul_pd(gamma, rate), inv);
+    const __m256d k = _mm256_add_pd(spring, damper);
+    _mm256_storeu_pd(stiffness + u0, k);
+    // f = k r back to rows (f_x, f_y, f_z, 0), one per unit: the transpose's inverse.
+    const __m256d fx = _mm256_mul_pd(k, r[0]), fy = _mm256_mul_pd(k, r[1]);
+    const __m256d fz = _mm256_mul_pd(k, r[2]), zero = _mm256_setzero_pd();
+    const __m256d xy01 = _mm256_unpacklo_pd(fx, fy), xy23 = _mm256_unpackhi_pd(fx, fy);
+    const __m256d z01 = _mm256_unpacklo_pd(fz, zero), z23 = _mm256_unpackhi_pd(fz, zero);
+    const __m256d rows[4] = {
+        _mm256_permute2f128_pd(xy01, z01, 0x20), _mm256_permute2f128_pd(xy23, z23, 0x20),
+        _mm256_permute2f128_pd(xy01, z01, 0x31), _mm256_permute2f128_pd(xy23, z23, 0x31)};
+    for (int b = 0; b < 4; ++b) {
+      double* fi = f4 + 4 * i[b];
+      double* fj = f4 + 4 * j[b];
+      _mm256_store_pd(fi, _mm256_add_pd(_mm256_load_pd(fi), rows[b]));
+      _mm256_store_pd(fj, _mm256_sub_pd(_mm256_load_pd(fj), rows[b]));
+    }
+  }
+  // The last n % 4 units one at a time, in the reference's operations.
+  for (int u = full; u < n; ++u) {
+    const Unit& unit = units[u];
+    Vec3 r, rdot;
+    for (int a = 0; a < 3; ++a) {
+      r[a] = x4[4 * unit.j + a] - x4[4 * unit.i + a];
+      rdot[a] = v4[4 * unit.j + a] - v4[4 * unit.i + a];
+    }
+    const UnitStiffness k =
+        UnitEffectiveStiffness(r, rdot, rest_lengths[u], unit.stiffness, unit.damping);
+    stiffness[u] = k.spring + k.damper;
+    for (int a = 0; a < 3; ++a) {
+      const double f = stiffness[u] * r[a];
+      f4[4 * unit.i + a] += f;
+      f4[4 * unit.j + a] -= f;
+    }
+  }
+  for (int k = 0; k < num_nodes; ++k)
+    for (int a = 0; a < 3; ++a) force(k, a) = f4[4 * k + a];
+}
+#endif
+
+}  // namespace
+
+void ComputeUnitForcesReference(const FishModel& model, const NodeMatrix& positions,
+                                const NodeMatrix& velocities,
+                                const std::vector<double>& rest_lengths,
+                                std::vector<double>& stiffness, NodeMatrix& unit_force) {
   unit_force.setZero();
   const int num_units = model.num_units();
   for (int u = 0; u < num_units; ++u) {
@@ -20,6 +125,19 @@ void ComputeUnitForces(const FishModel& model, const NodeMatrix& positions,
     unit_force.row(unit.i) += f.transpose();
     unit_force.row(unit.j) -= f.transpose();
   }
+}
+
+void ComputeUnitForces(const FishModel& model, const NodeMatrix& positions,
+                       const NodeMatrix& velocities, const std::vector<double>& rest_lengths,
+                       std::vector<double>& stiffness, NodeMatrix& unit_force) {
+#ifdef FISH_AVX2
+  if (ProcessorHasAvx2() && model.num_nodes() <= kMaxLaneNodes) {
+    ComputeUnitForcesAvx2(model, positions, velocities, rest_lengths.data(), stiffness.data(),
+                          unit_force);
+    return;
+  }
+#endif
+  ComputeUnitForcesReference(model, positions, velocities, rest_lengths, stiffness, unit_force);
 }
 
 }  // namespace fish::sim

@@ -103,9 +103,71 @@ __attribute__((target("avx2"))) void UnitLengthsAvx2(const FishModel& model, con
     }
   }
 }
+
+// Node k's row of x as (x, y, z, pad): the next node's x in pad, or 0 for the last node (whose
+// row ends the storage).
+__attribute__((target("avx2"))) inline __m256d Row(const double* x, int k, int last) {
+  if (k < last) return _mm256_loadu_pd(x + 3 * k);
+  return _mm256_maskload_pd(x + 3 * k, _mm256_set_epi64x(0, -1, -1, -1));
+}
+
+// UnitsWithinLimitsReference four units at a time: each unit's r as the difference of two rows,
+// the four transposed to x, y, z lanes, then the reference's products and comparisons.
+__attribute__((target("avx2"))) bool UnitsWithinLimitsAvx2(const FishModel& model,
+                                                           const NodeMatrix& x, double min2,
+                                                           double max2) {
+  const int n = model.num_units(), full = n - n % 4, last = model.num_nodes() - 1;
+  const Unit* units = model.units.data();
+  const double* xd = x.data();
+  const __m256d lo = _mm256_set1_pd(min2), hi = _mm256_set1_pd(max2);
+  __m256d outside = _mm256_setzero_pd();
+  for (int u0 = 0; u0 < full; u0 += 4) {
+    const Unit* g = units + u0;
+    __m256d d[4];
+    for (int b = 0; b < 4; ++b) d[b] = _mm256_sub_pd(Row(xd, g[b].j, last), Row(xd, g[b].i, last));
+    // 4 x 4 transpose: d[b] = (x_b, y_b, z_b, pad) to the lanes of x, y and z.
+    const __m256d xz01 = _mm256_unpacklo_pd(d[0], d[1]), yp01 = _mm256_unpackhi_pd(d[0], d[1]);
+    const __m256d xz23 = _mm256_unpacklo_pd(d[2], d[3]), yp23 = _mm256_unpackhi_pd(d[2], d[3]);
+    const __m256d rx = _mm256_permute2f128_pd(xz01, xz23, 0x20);
+    const __m256d ry = _mm256_permute2f128_pd(yp01, yp23, 0x20);
+    const __m256d rz = _mm256_permute2f128_pd(xz01, xz23, 0x31);
+    const __m256d l2 = SquareSum(rx, ry, rz);
+    const __m256d rest =
+        _mm256_set_pd(g[3].rest_length, g[2].rest_length, g[1].rest_length, g[0].rest_length);
+    const __m256d rest2 = _mm256_mul_pd(rest, rest);
+    // Outside where l2 > max2 rest2 or l2 < min2 rest2, ordered comparisons as the reference's.
+    outside = _mm256_or_pd(outside, _mm256_cmp_pd(l2, _mm256_mul_pd(hi, rest2), _CMP_GT_OQ));
+    outside = _mm256_or_pd(outside, _mm256_cmp_pd(l2, _mm256_mul_pd(lo, rest2), _CMP_LT_OQ));
+  }
+  if (_mm256_movemask_pd(outside) != 0) return false;
+  for (int u = full; u < n; ++u) {
+    const Unit& unit = units[u];
+    const double l2 = (x.row(unit.j) - x.row(unit.i)).squaredNorm();
+    const double rest2 = unit.rest_length * unit.rest_length;
+    if (l2 > max2 * rest2 || l2 < min2 * rest2) return false;
+  }
+  return true;
+}
 #endif
 
 }  // namespace
+
+bool UnitsWithinLimitsReference(const FishModel& model, const NodeMatrix& x, double min2,
+                                double max2) {
+  for (const Unit& unit : model.units) {
+    const double l2 = (x.row(unit.j) - x.row(unit.i)).squaredNorm();
+    const double rest2 = unit.rest_length * unit.rest_length;
+    if (l2 > max2 * rest2 || l2 < min2 * rest2) return false;
+  }
+  return true;
+}
+
+bool UnitsWithinLimits(const FishModel& model, const NodeMatrix& x, double min2, double max2) {
+#ifdef FISH_AVX2
+  if (ProcessorHasAvx2()) return UnitsWithinLimitsAvx2(model, x, min2, max2);
+#endif
+  return UnitsWithinLimitsReference(model, x, min2, max2);
+}
 
 void UnitLengthsReference(const FishModel& model, const NodeMatrix& x, double* lengths) {
   const int n = model.num_units();

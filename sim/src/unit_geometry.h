@@ -34,4 +34,15 @@ void UnitLengths(const FishModel& model, const NodeMatrix& x, double* lengths);
 // The scalar reference of UnitLengths (unit_geometry_test checks the two agree bit for bit).
 void UnitLengthsReference(const FishModel& model, const NodeMatrix& x, double* lengths);
 
+// Whether every unit's squared length |r|^2 (r = x_j - x_i, as (x x + y y) + z z) lies within
+// [min2 l^2, max2 l^2], l its natural rest length (min2 and max2 the stretch limits' squared
+// ratios; CheckCandidate in step.cpp finds and reports the first unit outside). Four units to an
+// AVX2 register when the processor has it, else UnitsWithinLimitsReference: the same answer
+// either way (the same products and comparisons, lane by lane).
+bool UnitsWithinLimits(const FishModel& model, const NodeMatrix& x, double min2, double max2);
+
+// The scalar reference of UnitsWithinLimits (unit_geometry_test checks the two agree).
+bool UnitsWithinLimitsReference(const FishModel& model, const NodeMatrix& x, double min2,
+                                double max2);
+
 }  // namespace fish::sim

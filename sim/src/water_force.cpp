@@ -1,5 +1,6 @@
 #include "fish/sim/water_force.h"
 
+#include "avx2.h"
 #include "fish/sim/face_geometry.h"
 
 namespace fish::sim {
@@ -41,9 +42,141 @@ std::optional<SkinFrictionLaw> ParseSkinFrictionLaw(std::string_view name) {
   return std::nullopt;
 }
 
-void ComputeWaterForces(const FishModel& model, const NodeMatrix& positions,
-                        const NodeMatrix& velocities, const WaterParams& water,
-                        NodeMatrix& water_force) {
+namespace {
+
+#ifdef FISH_AVX2
+// The largest fish the AVX2 kernel takes (its rows of four doubles live on the stack).
+constexpr int kMaxLaneNodes = 128;
+
+// Rows (x, y, z, pad) of four faces to the columns x, y, z (pad dropped).
+__attribute__((target("avx2"))) inline void Transpose(const __m256d* d, __m256d* out) {
+  const __m256d xy01 = _mm256_unpacklo_pd(d[0], d[1]), zw01 = _mm256_unpackhi_pd(d[0], d[1]);
+  const __m256d xy23 = _mm256_unpacklo_pd(d[2], d[3]), zw23 = _mm256_unpackhi_pd(d[2], d[3]);
+  out[0] = _mm256_permute2f128_pd(xy01, xy23, 0x20);
+  out[1] = _mm256_permute2f128_pd(zw01, zw23, 0x20);
+  out[2] = _mm256_permute2f128_pd(xy01, xy23, 0x31);
+}
+
+// The columns x, y, z of four faces back to rows (x, y, z, 0).
+__attribute__((target("avx2"))) inline void Rows(const __m256d* c, __m256d* rows) {
+  const __m256d zero = _mm256_setzero_pd();
+  const __m256d xy01 = _mm256_unpacklo_pd(c[0], c[1]), xy23 = _mm256_unpackhi_pd(c[0], c[1]);
+  const __m256d z01 = _mm256_unpacklo_pd(c[2], zero), z23 = _mm256_unpackhi_pd(c[2], zero);
+  rows[0] = _mm256_permute2f128_pd(xy01, z01, 0x20);
+  rows[1] = _mm256_permute2f128_pd(xy23, z23, 0x20);
+  rows[2] = _mm256_permute2f128_pd(xy01, z01, 0x31);
+  rows[3] = _mm256_permute2f128_pd(xy23, z23, 0x31);
+}
+
+// One face in the reference's operations on the padded rows (x4, v4, f4): the faces left over.
+void AddFaceForceRows(const Face& face, const double* x4, const double* v4, const Vec3& current,
+                      double viscosity, double* f4) {
+  auto row = [](const double* rows4, int k) {
+    return Vec3(rows4[4 * k], rows4[4 * k + 1], rows4[4 * k + 2]);
+  };
+  const auto& c = face.corners;
+  const Vec3 area_vector =
+      0.5 * (row(x4, c[2]) - row(x4, c[0])).cross(row(x4, c[3]) - row(x4, c[1]));
+  Vec3 sum = row(v4, c[0]);
+  for (int k = 1; k < face.num_corners; ++k) sum += row(v4, c[k]);
+  const Vec3 relative_velocity = DivideByCount(sum, face.num_corners) - current;
+  const Vec3 share =
+      DivideByCount(FaceWaterForce(area_vector, relative_velocity, viscosity), face.num_corners);
+  for (int k = 0; k < face.num_corners; ++k)
+    for (int a = 0; a < 3; ++a) f4[4 * c[k] + a] += share[a];
+}
+
+// ComputeWaterForcesReference four faces at a time: the nodes' positions and velocities copied
+// into rows of four doubles (x, y, z, 0); each face's corner differences and mean velocity less
+// the current in rows, in the reference's order (((v0 + v1) + v2) [+ v3], times 1/4 or over 3);
+// then, four faces to a register, the area vector (1/2 times Eigen's cross product), A (n . v),
+// |v|, |A n| and the force (((-mu |v|) A (n . v)) / |A n|) A n where A (n . v) > 0, else +0, and
+// each corner's share; the shares added to the corners one face after another, as the reference
+// adds them: the same bits.
+__attribute__((target("avx2"))) void ComputeWaterForcesAvx2(const FishModel& model,
+                                                            const NodeMatrix& x,
+                                                            const NodeMatrix& v,
+                                                            const WaterParams& water,
+                                                            NodeMatrix& water_force) {
+  const int num_nodes = model.num_nodes();
+  alignas(32) double x4[4 * kMaxLaneNodes], v4[4 * kMaxLaneNodes], f4[4 * kMaxLaneNodes];
+  for (int k = 0; k < num_nodes; ++k) {
+    for (int a = 0; a < 3; ++a) {
+      x4[4 * k + a] = x(k, a);
+      v4[4 * k + a] = v(k, a);
+      f4[4 * k + a] = 0.0;
+    }
+    x4[4 * k + 3] = v4[4 * k + 3] = f4[4 * k + 3] = 0.0;  // the pad lane
+  }
+  const __m256d current =
+      _mm256_set_pd(0.0, water.current.z(), water.current.y(), water.current.x());
+  const __m256d quarter = _mm256_set1_pd(0.25), three = _mm256_set1_pd(3.0);
+  const __m256d half = _mm256_set1_pd(0.5), minus_mu = _mm256_set1_pd(-water.viscosity);
+  const __m256d zero = _mm256_setzero_pd();
+  const Face* faces = model.faces.data();
+  const int n = static_cast<int>(model.faces.size()), full = n - n % 4;
+  auto at = [](const double* rows4, int k) { return rows4 + 4 * k; };
+  for (int f0 = 0; f0 < full; f0 += 4) {
+    const Face* g = faces + f0;
+    __m256d d02[4], d13[4], rel[4];
+    for (int b = 0; b < 4; ++b) {
+      const auto& c = g[b].corners;
+      d02[b] = _mm256_sub_pd(_mm256_load_pd(at(x4, c[2])), _mm256_load_pd(at(x4, c[0])));
+      d13[b] = _mm256_sub_pd(_mm256_load_pd(at(x4, c[3])), _mm256_load_pd(at(x4, c[1])));
+      __m256d sum = _mm256_add_pd(_mm256_load_pd(at(v4, c[0])), _mm256_load_pd(at(v4, c[1])));
+      sum = _mm256_add_pd(sum, _mm256_load_pd(at(v4, c[2])));
+      const __m256d mean =
+          g[b].num_corners == 4
+              ? _mm256_mul_pd(_mm256_add_pd(sum, _mm256_load_pd(at(v4, c[3]))), quarter)
+              : _mm256_div_pd(sum, three);
+      rel[b] = _mm256_sub_pd(mean, current);
+    }
+    __m256d p[3], q[3], w[3];
+    Transpose(d02, p);
+    Transpose(d13, q);
+    Transpose(rel, w);
+    const __m256d area_vector[3] = {
+        _mm256_mul_pd(half, _mm256_sub_pd(_mm256_mul_pd(p[1], q[2]), _mm256_mul_pd(p[2], q[1]))),
+        _mm256_mul_pd(half, _mm256_sub_pd(_mm256_mul_pd(p[2], q[0]), _mm256_mul_pd(p[0], q[2]))),
+        _mm256_mul_pd(half, _mm256_sub_pd(_mm256_mul_pd(p[0], q[1]), _mm256_mul_pd(p[1], q[0])))};
+    const __m256d* a = area_vector;
+    const __m256d flux = Dot3(a[0], a[1], a[2], w[0], w[1], w[2]);
+    const __m256d speed = _mm256_sqrt_pd(Dot3(w[0], w[1], w[2], w[0], w[1], w[2]));
+    const __m256d area = _mm256_sqrt_pd(Dot3(a[0], a[1], a[2], a[0], a[1], a[2]));
+    const __m256d facing = _mm256_cmp_pd(flux, zero, _CMP_GT_OQ);
+    const __m256d factor = _mm256_div_pd(_mm256_mul_pd(_mm256_mul_pd(minus_mu, speed), flux), area);
+    const __m256d quad = _mm256_castsi256_pd(
+        _mm256_set_epi64x(g[3].num_corners == 4 ? -1 : 0, g[2].num_corners == 4 ? -1 : 0,
+                          g[1].num_corners == 4 ? -1 : 0, g[0].num_corners == 4 ? -1 : 0));
+    // Each corner's share: a quarter of a quad's force, a third (a division) of a triangle's.
+    const bool all_quads = _mm256_movemask_pd(quad) == 0xf;
+    __m256d share[3];
+    for (int c = 0; c < 3; ++c) {
+      const __m256d force = _mm256_blendv_pd(zero, _mm256_mul_pd(factor, a[c]), facing);
+      share[c] = _mm256_mul_pd(force, quarter);
+      if (!all_quads) share[c] = _mm256_blendv_pd(_mm256_div_pd(force, three), share[c], quad);
+    }
+    __m256d rows[4];
+    Rows(share, rows);
+    for (int b = 0; b < 4; ++b) {
+      for (int k = 0; k < g[b].num_corners; ++k) {
+        double* fk = f4 + 4 * g[b].corners[k];
+        _mm256_store_pd(fk, _mm256_add_pd(_mm256_load_pd(fk), rows[b]));
+      }
+    }
+  }
+  for (int f = full; f < n; ++f)
+    AddFaceForceRows(faces[f], x4, v4, water.current, water.viscosity, f4);
+  for (int k = 0; k < num_nodes; ++k)
+    for (int a = 0; a < 3; ++a) water_force(k, a) = f4[4 * k + a];
+}
+#endif
+
+}  // namespace
+
+void ComputeWaterForcesReference(const FishModel& model, const NodeMatrix& positions,
+                                 const NodeMatrix& velocities, const WaterParams& water,
+                                 NodeMatrix& water_force) {
   water_force.setZero();
   if (water.viscosity == 0) return;
   for (const Face& face : model.faces) {
@@ -55,6 +188,18 @@ void ComputeWaterForces(const FishModel& model, const NodeMatrix& positions,
     for (int k = 0; k < face.num_corners; ++k)
       water_force.row(face.corners[k]) += share.transpose();
   }
+}
+
+void ComputeWaterForces(const FishModel& model, const NodeMatrix& positions,
+                        const NodeMatrix& velocities, const WaterParams& water,
+                        NodeMatrix& water_force) {
+#ifdef FISH_AVX2
+  if (water.viscosity != 0 && ProcessorHasAvx2() && model.num_nodes() <= kMaxLaneNodes) {
+    ComputeWaterForcesAvx2(model, positions, velocities, water, water_force);
+    return;
+  }
+#endif
+  ComputeWaterForcesReference(model, positions, velocities, water, water_force);
 }
 
 }  // namespace fish::sim

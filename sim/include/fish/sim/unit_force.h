@@ -32,9 +32,17 @@ inline UnitStiffness UnitEffectiveStiffness(const Vec3& r, const Vec3& rdot, dou
 /// Unit-force kernel over all units. Writes each unit's total effective stiffness k into
 /// stiffness (size num_units) and accumulates the units' (elastic + viscous) forces on the nodes
 /// into unit_force (zeroed first), force units. rest_lengths: current rest length
-/// of every unit (muscles moved by MuscleRestLengths), length units.
+/// of every unit (muscles moved by MuscleRestLengths), length units. Four units to an AVX2
+/// register where the processor has it, else ComputeUnitForcesReference: the same bits either way.
 void ComputeUnitForces(const FishModel& model, const NodeMatrix& positions,
                        const NodeMatrix& velocities, const std::vector<double>& rest_lengths,
                        std::vector<double>& stiffness, NodeMatrix& unit_force);
+
+/// The scalar reference of ComputeUnitForces, one unit at a time (unit_force_test checks the two
+/// agree bit for bit); the same arguments and units.
+void ComputeUnitForcesReference(const FishModel& model, const NodeMatrix& positions,
+                                const NodeMatrix& velocities,
+                                const std::vector<double>& rest_lengths,
+                                std::vector<double>& stiffness, NodeMatrix& unit_force);
 
 }  // namespace fish::sim

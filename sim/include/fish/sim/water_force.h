@@ -93,9 +93,17 @@ inline Vec3 FaceWaterForce(const Vec3& area_vector, const Vec3& relative_velocit
 
 /// Water-force kernel over all faces: each face's force (FaceWaterForce, with the face velocity
 /// the mean of its distinct corners' velocities minus the current) is shared equally among its
-/// distinct corners. Writes water_force (zeroed first), force units. No-op when mu = 0.
+/// distinct corners. Writes water_force (zeroed first), force units. No-op when mu = 0. Four faces
+/// to an AVX2 register where the processor has it, else ComputeWaterForcesReference: the same
+/// bits either way.
 void ComputeWaterForces(const FishModel& model, const NodeMatrix& positions,
                         const NodeMatrix& velocities, const WaterParams& water,
                         NodeMatrix& water_force);
+
+/// The scalar reference of ComputeWaterForces, one face at a time (water_force_test checks the
+/// two agree bit for bit); the same arguments and units.
+void ComputeWaterForcesReference(const FishModel& model, const NodeMatrix& positions,
+                                 const NodeMatrix& velocities, const WaterParams& water,
+                                 NodeMatrix& water_force);
 
 }  // namespace fish::sim
