@@ -196,13 +196,18 @@ fuzz_one() {
   mkdir -p "$d/found"
   # The seed folders that exist (fuzz/corpus/NAME holds the inputs that once crashed, if any).
   for s in ${seeds[$f]}; do [ -d "$s" ] && dirs+=("$s"); done
-  if "$b/fuzz/$f" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 \
+  # The harness writes each input under TMPDIR (fuzz/fuzz_input.h): a folder of its own, removed
+  # after, so that no run leaves files in /tmp.
+  rm -rf "$d/tmp"
+  mkdir -p "$d/tmp"
+  if TMPDIR="$d/tmp" "$b/fuzz/$f" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 \
     -dict=fuzz/yaml.dict -print_final_stats=1 -artifact_prefix="$d/" "$d/found" \
     "${dirs[@]}" >"$d/log" 2>&1; then
     echo 0 >"$d/status"
   else
     echo 1 >"$d/status"
   fi
+  rm -rf "$d/tmp"
 }
 for f in "${fuzzers[@]}"; do
   while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || true; done

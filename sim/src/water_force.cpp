@@ -108,8 +108,11 @@ __attribute__((target("avx2"))) void ComputeWaterForcesAvx2(const FishModel& mod
     }
     x4[4 * k + 3] = v4[4 * k + 3] = f4[4 * k + 3] = 0.0;  // the pad lane
   }
-  const __m256d current =
-      _mm256_set_pd(0.0, water.current.z(), water.current.y(), water.current.x());
+  // The current as (x, y, z, 0), loaded from memory: _mm256_set_pd with a zero lane compiles to
+  // a register-to-register vmovq that valgrind 3.19 cannot decode (tools/reliability.sh runs it).
+  alignas(32) const double current4[4] = {water.current.x(), water.current.y(),
+                                          water.current.z(), 0.0};
+  const __m256d current = _mm256_load_pd(current4);
   const __m256d quarter = _mm256_set1_pd(0.25), three = _mm256_set1_pd(3.0);
   const __m256d half = _mm256_set1_pd(0.5), minus_mu = _mm256_set1_pd(-water.viscosity);
   const __m256d zero = _mm256_setzero_pd();
