@@ -52,16 +52,26 @@ Eigen::MatrixXd BandLdlt::ToDense() const {
 int BandLdlt::Factor() {
   double* __restrict a = band_.data();
   double* __restrict w_col = column_.data();  // W(i) = A(i,k) = L(i,k) D(k), for i = k+1 .. k+w
-  // The next pivot, carried in a register from the update that makes it (the chain from one
-  // pivot to the next, a division, two products and a subtraction, is the factorisation's
-  // critical path; a store and a load of the pivot would add the store-to-load forwarding's
-  // latency to every link). Rows outside pivot k's skyline leave it as it is stored.
+  // The next pivot, carried in a register from the update that makes it: the chain from one
+  // pivot to the next (a division, two products and a subtraction) is the factorisation's
+  // critical path, and a store and a load on it would add the store-to-load forwarding's
+  // latency to every link.
   double next_pivot = a[Slot(0, 0)];
   for (int k = 0; k < n_; ++k) {
     const double d = next_pivot;
     if (!(std::isfinite(d) && d > 0)) return k;
     const double inv = 1.0 / d;
     inverse_diagonal_[k] = inv;
+    // The next pivot first, from registers: A(k+1,k+1) -= (A(k+1,k) / D(k)) A(k+1,k), the
+    // update the Schur loop below would make (which skips row k + 1).
+    if (k + 1 < n_) {
+      double& pivot = a[Slot(k + 1, k + 1)];
+      if (first_column_[k + 1] <= k) {
+        const double w0 = a[Slot(k + 1, k)];
+        pivot -= (w0 * inv) * w0;
+      }
+      next_pivot = pivot;
+    }
     const int last = std::min(n_ - 1, k + w_);
     for (int i = k + 1; i <= last; ++i) {
       if (first_column_[i] > k) {
@@ -72,13 +82,7 @@ int BandLdlt::Factor() {
       w_col[i - k - 1] = aik;
       aik *= inv;  // L(i,k)
     }
-    // Schur complement update of the trailing envelope (rows with L(i,k) != 0 only), the next
-    // pivot's entry (k + 1, k + 1) first.
-    if (k + 1 < n_) {
-      double& pivot = a[Slot(k + 1, k + 1)];
-      if (first_column_[k + 1] <= k) pivot -= a[Slot(k + 1, k)] * w_col[0];
-      next_pivot = pivot;
-    }
+    // Schur complement update of the rest of the trailing envelope (rows with L(i,k) != 0 only).
     for (int i = k + 2; i <= last; ++i) {
       if (first_column_[i] > k) continue;
       const double lik = a[Slot(i, k)];
@@ -146,22 +150,27 @@ template <int Chunks, int Chunk = 4>
                                                         const int* first_column, double* b,
                                                         const int* leading_chunks) {
   constexpr int kWidth = Chunk * Chunks;
+  // Each row's (unknown's) last term is the row (unknown) just solved, carried in registers
+  // (prev): the chain from one row to the next is the solve's critical path, and a store and a
+  // load on it would add the store-to-load forwarding's latency to every link.
+  double prev[kWidth] = {};
   // Forward substitution, row by row: y_i = b_i - sum_k L(i,k) y_k.
   for (int i = 0; i < n; ++i) {
     double acc[kWidth];
     double* __restrict bi = b + kWidth * i;
     for (int c = 0; c < kWidth; ++c) acc[c] = bi[c];
     const double* row_i = a + i * (w + 1) + w - i;  // row_i[k] is entry (i, k)
-    for (int k = first_column[i]; k < i; ++k) {
+    auto subtract = [&](int k, const double* __restrict bk) {
       const double l = row_i[k];
-      const double* __restrict bk = b + kWidth * k;
       const int count = leading_chunks != nullptr ? leading_chunks[k] : Chunks;
       for (int q = 0; q < Chunks; ++q) {
         if (q >= count) break;
         for (int c = 0; c < Chunk; ++c) acc[Chunk * q + c] -= l * bk[Chunk * q + c];
       }
-    }
-    for (int c = 0; c < kWidth; ++c) bi[c] = acc[c];
+    };
+    for (int k = first_column[i]; k < i - 1; ++k) subtract(k, b + kWidth * k);
+    if (i > 0 && first_column[i] <= i - 1) subtract(i - 1, prev);
+    for (int c = 0; c < kWidth; ++c) bi[c] = prev[c] = acc[c];
   }
   // Diagonal and back substitution, unknown by unknown from the last: x_k = D_k^-1 y_k -
   // sum_i L(i,k) x_i over the rows i > k whose profile reaches column k.
@@ -171,13 +180,14 @@ template <int Chunks, int Chunk = 4>
     const double inv = inverse_diagonal[k];
     for (int c = 0; c < kWidth; ++c) acc[c] = bk[c] * inv;
     const int last = std::min(n - 1, k + w);
-    for (int i = last; i > k; --i) {
-      if (first_column[i] > k) continue;
+    auto subtract = [&](int i, const double* __restrict bi) {
       const double l = a[i * (w + 1) + (k - i + w)];
-      const double* __restrict bi = b + kWidth * i;
       for (int c = 0; c < kWidth; ++c) acc[c] -= l * bi[c];
-    }
-    for (int c = 0; c < kWidth; ++c) bk[c] = acc[c];
+    };
+    for (int i = last; i > k + 1; --i)
+      if (first_column[i] <= k) subtract(i, b + kWidth * i);
+    if (k + 1 <= last && first_column[k + 1] <= k) subtract(k + 1, prev);
+    for (int c = 0; c < kWidth; ++c) bk[c] = prev[c] = acc[c];
   }
 }
 
