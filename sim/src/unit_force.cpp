@@ -20,12 +20,7 @@ __attribute__((target("avx2"))) inline void Differences(const double* nodes4, co
   __m256d d[4];
   for (int b = 0; b < 4; ++b)
     d[b] = _mm256_sub_pd(_mm256_load_pd(nodes4 + 4 * j[b]), _mm256_load_pd(nodes4 + 4 * i[b]));
-  // 4 x 4 transpose: d[b] = (x_b, y_b, z_b, pad) to r[a] = (a_0, a_1, a_2, a_3).
-  const __m256d xy01 = _mm256_unpacklo_pd(d[0], d[1]), zw01 = _mm256_unpackhi_pd(d[0], d[1]);
-  const __m256d xy23 = _mm256_unpacklo_pd(d[2], d[3]), zw23 = _mm256_unpackhi_pd(d[2], d[3]);
-  r[0] = _mm256_permute2f128_pd(xy01, xy23, 0x20);
-  r[1] = _mm256_permute2f128_pd(zw01, zw23, 0x20);
-  r[2] = _mm256_permute2f128_pd(xy01, xy23, 0x31);
+  RowsToColumns(d, r);
 }
 
 // ComputeUnitForcesReference four units at a time: each lane does UnitEffectiveStiffness's
@@ -40,14 +35,9 @@ __attribute__((target("avx2"))) void ComputeUnitForcesAvx2(const FishModel& mode
                                                            double* stiffness, NodeMatrix& force) {
   const int num_nodes = model.num_nodes(), n = model.num_units();
   alignas(32) double x4[4 * kMaxLaneNodes], v4[4 * kMaxLaneNodes], f4[4 * kMaxLaneNodes];
-  for (int k = 0; k < num_nodes; ++k) {
-    for (int a = 0; a < 3; ++a) {
-      x4[4 * k + a] = x(k, a);
-      v4[4 * k + a] = v(k, a);
-      f4[4 * k + a] = 0.0;
-    }
-    x4[4 * k + 3] = v4[4 * k + 3] = f4[4 * k + 3] = 0.0;  // the pad lane
-  }
+  PadRows(x, x4);
+  PadRows(v, v4);
+  std::fill(f4, f4 + 4 * num_nodes, 0.0);
   const __m256d one = _mm256_set1_pd(1.0);
   const Unit* units = model.units.data();
   const int full = n - n % 4;
@@ -68,13 +58,10 @@ __attribute__((target("avx2"))) void ComputeUnitForcesAvx2(const FishModel& mode
     const __m256d k = _mm256_add_pd(spring, damper);
     _mm256_storeu_pd(stiffness + u0, k);
     // f = k r back to rows (f_x, f_y, f_z, 0), one per unit: the transpose's inverse.
-    const __m256d fx = _mm256_mul_pd(k, r[0]), fy = _mm256_mul_pd(k, r[1]);
-    const __m256d fz = _mm256_mul_pd(k, r[2]), zero = _mm256_setzero_pd();
-    const __m256d xy01 = _mm256_unpacklo_pd(fx, fy), xy23 = _mm256_unpackhi_pd(fx, fy);
-    const __m256d z01 = _mm256_unpacklo_pd(fz, zero), z23 = _mm256_unpackhi_pd(fz, zero);
-    const __m256d rows[4] = {
-        _mm256_permute2f128_pd(xy01, z01, 0x20), _mm256_permute2f128_pd(xy23, z23, 0x20),
-        _mm256_permute2f128_pd(xy01, z01, 0x31), _mm256_permute2f128_pd(xy23, z23, 0x31)};
+    const __m256d f_columns[3] = {_mm256_mul_pd(k, r[0]), _mm256_mul_pd(k, r[1]),
+                                  _mm256_mul_pd(k, r[2])};
+    __m256d rows[4];
+    ColumnsToRows(f_columns, rows);
     for (int b = 0; b < 4; ++b) {
       double* fi = f4 + 4 * i[b];
       double* fj = f4 + 4 * j[b];

@@ -125,13 +125,9 @@ __attribute__((target("avx2"))) bool UnitsWithinLimitsAvx2(const FishModel& mode
     const Unit* g = units + u0;
     __m256d d[4];
     for (int b = 0; b < 4; ++b) d[b] = _mm256_sub_pd(Row(xd, g[b].j, last), Row(xd, g[b].i, last));
-    // 4 x 4 transpose: d[b] = (x_b, y_b, z_b, pad) to the lanes of x, y and z.
-    const __m256d xz01 = _mm256_unpacklo_pd(d[0], d[1]), yp01 = _mm256_unpackhi_pd(d[0], d[1]);
-    const __m256d xz23 = _mm256_unpacklo_pd(d[2], d[3]), yp23 = _mm256_unpackhi_pd(d[2], d[3]);
-    const __m256d rx = _mm256_permute2f128_pd(xz01, xz23, 0x20);
-    const __m256d ry = _mm256_permute2f128_pd(yp01, yp23, 0x20);
-    const __m256d rz = _mm256_permute2f128_pd(xz01, xz23, 0x31);
-    const __m256d l2 = SquareSum(rx, ry, rz);
+    __m256d r[3];
+    RowsToColumns(d, r);
+    const __m256d l2 = SquareSum(r[0], r[1], r[2]);
     const __m256d rest =
         _mm256_set_pd(g[3].rest_length, g[2].rest_length, g[1].rest_length, g[0].rest_length);
     const __m256d rest2 = _mm256_mul_pd(rest, rest);

@@ -1,5 +1,7 @@
 #include "fish/sim/water_force.h"
 
+#include <algorithm>
+
 #include "avx2.h"
 #include "fish/sim/face_geometry.h"
 
@@ -48,26 +50,6 @@ namespace {
 // The largest fish the AVX2 kernel takes (its rows of four doubles live on the stack).
 constexpr int kMaxLaneNodes = 128;
 
-// Rows (x, y, z, pad) of four faces to the columns x, y, z (pad dropped).
-__attribute__((target("avx2"))) inline void Transpose(const __m256d* d, __m256d* out) {
-  const __m256d xy01 = _mm256_unpacklo_pd(d[0], d[1]), zw01 = _mm256_unpackhi_pd(d[0], d[1]);
-  const __m256d xy23 = _mm256_unpacklo_pd(d[2], d[3]), zw23 = _mm256_unpackhi_pd(d[2], d[3]);
-  out[0] = _mm256_permute2f128_pd(xy01, xy23, 0x20);
-  out[1] = _mm256_permute2f128_pd(zw01, zw23, 0x20);
-  out[2] = _mm256_permute2f128_pd(xy01, xy23, 0x31);
-}
-
-// The columns x, y, z of four faces back to rows (x, y, z, 0).
-__attribute__((target("avx2"))) inline void Rows(const __m256d* c, __m256d* rows) {
-  const __m256d zero = _mm256_setzero_pd();
-  const __m256d xy01 = _mm256_unpacklo_pd(c[0], c[1]), xy23 = _mm256_unpackhi_pd(c[0], c[1]);
-  const __m256d z01 = _mm256_unpacklo_pd(c[2], zero), z23 = _mm256_unpackhi_pd(c[2], zero);
-  rows[0] = _mm256_permute2f128_pd(xy01, z01, 0x20);
-  rows[1] = _mm256_permute2f128_pd(xy23, z23, 0x20);
-  rows[2] = _mm256_permute2f128_pd(xy01, z01, 0x31);
-  rows[3] = _mm256_permute2f128_pd(xy23, z23, 0x31);
-}
-
 // One face in the reference's operations on the padded rows (x4, v4, f4): the faces left over.
 void AddFaceForceRows(const Face& face, const double* x4, const double* v4, const Vec3& current,
                       double viscosity, double* f4) {
@@ -100,18 +82,13 @@ __attribute__((target("avx2"))) void ComputeWaterForcesAvx2(const FishModel& mod
                                                             NodeMatrix& water_force) {
   const int num_nodes = model.num_nodes();
   alignas(32) double x4[4 * kMaxLaneNodes], v4[4 * kMaxLaneNodes], f4[4 * kMaxLaneNodes];
-  for (int k = 0; k < num_nodes; ++k) {
-    for (int a = 0; a < 3; ++a) {
-      x4[4 * k + a] = x(k, a);
-      v4[4 * k + a] = v(k, a);
-      f4[4 * k + a] = 0.0;
-    }
-    x4[4 * k + 3] = v4[4 * k + 3] = f4[4 * k + 3] = 0.0;  // the pad lane
-  }
+  PadRows(x, x4);
+  PadRows(v, v4);
+  std::fill(f4, f4 + 4 * num_nodes, 0.0);
   // The current as (x, y, z, 0), loaded from memory: _mm256_set_pd with a zero lane compiles to
   // a register-to-register vmovq that valgrind 3.19 cannot decode (tools/reliability.sh runs it).
-  alignas(32) const double current4[4] = {water.current.x(), water.current.y(),
-                                          water.current.z(), 0.0};
+  alignas(32)
+      const double current4[4] = {water.current.x(), water.current.y(), water.current.z(), 0.0};
   const __m256d current = _mm256_load_pd(current4);
   const __m256d quarter = _mm256_set1_pd(0.25), three = _mm256_set1_pd(3.0);
   const __m256d half = _mm256_set1_pd(0.5), minus_mu = _mm256_set1_pd(-water.viscosity);
@@ -135,9 +112,9 @@ __attribute__((target("avx2"))) void ComputeWaterForcesAvx2(const FishModel& mod
       rel[b] = _mm256_sub_pd(mean, current);
     }
     __m256d p[3], q[3], w[3];
-    Transpose(d02, p);
-    Transpose(d13, q);
-    Transpose(rel, w);
+    RowsToColumns(d02, p);
+    RowsToColumns(d13, q);
+    RowsToColumns(rel, w);
     const __m256d area_vector[3] = {
         _mm256_mul_pd(half, _mm256_sub_pd(_mm256_mul_pd(p[1], q[2]), _mm256_mul_pd(p[2], q[1]))),
         _mm256_mul_pd(half, _mm256_sub_pd(_mm256_mul_pd(p[2], q[0]), _mm256_mul_pd(p[0], q[2]))),
@@ -160,7 +137,7 @@ __attribute__((target("avx2"))) void ComputeWaterForcesAvx2(const FishModel& mod
       if (!all_quads) share[c] = _mm256_blendv_pd(_mm256_div_pd(force, three), share[c], quad);
     }
     __m256d rows[4];
-    Rows(share, rows);
+    ColumnsToRows(share, rows);
     for (int b = 0; b < 4; ++b) {
       for (int k = 0; k < g[b].num_corners; ++k) {
         double* fk = f4 + 4 * g[b].corners[k];
