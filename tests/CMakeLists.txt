@@ -14,7 +14,9 @@ fish_test(band_ldlt_test)
 fish_test(added_mass_test)
 fish_test(block_band_ldlt_test)
 fish_test(unit_force_test)
+target_include_directories(unit_force_test PRIVATE ${CMAKE_SOURCE_DIR}/sim/src)  # avx2.h
 fish_test(water_force_test)
+target_include_directories(water_force_test PRIVATE ${CMAKE_SOURCE_DIR}/sim/src)  # avx2.h
 fish_test(muscle_test)
 fish_test(metrics_test)
 fish_test(step_test)

@@ -7,6 +7,7 @@
 #include <bit>
 #include <cstdint>
 
+#include "avx2.h"
 #include "fish/sim/metrics.h"
 #include "fish/sim/state.h"
 #include "test_fish.h"
@@ -67,6 +68,7 @@ TEST(UnitForce, ForcesAreEqualAndOppositeAndSumToZero) {
 // reference's bits: every stiffness and every component of every node's force, over random
 // swimming-like states (91 units: 22 full registers and 3 left over) and a stretched, moving one.
 TEST(UnitForce, KernelKeepsTheReferenceBits) {
+  if (!ProcessorHasAvx2()) GTEST_SKIP() << "no AVX2 here: the kernel is its reference";
   const FishModel m = testing::DefaultModel();
   std::vector<double> rest = NaturalRestLengths(m);
   for (int trial = 0; trial < 20; ++trial) {

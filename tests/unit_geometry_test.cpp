@@ -7,11 +7,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <random>
 #include <vector>
 
+#include "avx2.h"
 #include "fish/sim/default_fish.h"
 
 namespace fish::sim {
@@ -72,10 +74,13 @@ TEST(UnitGeometry, TheFastLengthsGiveTheReferencesBits) {
   }
 }
 
-// The stretch check (UnitsWithinLimits): the AVX2 path answers as the reference does, on states
-// inside the limits and with one unit (each in turn, including the three past the last full
-// register) pulled outside either limit.
+// The stretch check (UnitsWithinLimits): the AVX2 path answers as the reference does, on a state
+// inside the limits; with one unit alone (each in turn, including the three past the last full
+// register) outside either limit, its rest length changed in a copy of the model so that no
+// other unit moves; and with the upper limit at that unit's own squared ratio and one double
+// either side of it.
 TEST(UnitGeometry, TheFastStretchCheckAgreesWithTheReference) {
+  if (!ProcessorHasAvx2()) GTEST_SKIP() << "no AVX2 here: the check is its reference";
   const FishModel model = BuildModel(DefaultFishDef()).value();
   std::mt19937_64 rng(14);
   std::normal_distribution<double> jitter(0.0, 0.01);
@@ -85,20 +90,38 @@ TEST(UnitGeometry, TheFastStretchCheckAgreesWithTheReference) {
     for (int c = 0; c < 3; ++c) s.positions(i, c) += jitter(rng);
   ASSERT_TRUE(UnitsWithinLimitsReference(model, s.positions, min2, max2));
   EXPECT_TRUE(UnitsWithinLimits(model, s.positions, min2, max2));
+  int answers[2] = {0, 0};  // outside, inside
   for (int u = 0; u < model.num_units(); ++u) {
-    for (const double scale : {1.6, 0.4}) {
-      // Move node j along the unit so that it alone has the length scale x its rest length, and
-      // scale the limits so that every other unit stays inside (the node's other units change).
-      const Unit& unit = model.units[static_cast<size_t>(u)];
-      FishState t = s;
-      const Vec3 r = t.positions.row(unit.j) - t.positions.row(unit.i);
-      t.positions.row(unit.j) =
-          t.positions.row(unit.i) + (scale * unit.rest_length / r.norm()) * r.transpose();
-      const bool reference = UnitsWithinLimitsReference(model, t.positions, min2, max2);
-      EXPECT_EQ(UnitsWithinLimits(model, t.positions, min2, max2), reference) << "unit " << u;
-      EXPECT_FALSE(reference) << "unit " << u;
+    const Unit& unit = model.units[static_cast<size_t>(u)];
+    const double length = (s.positions.row(unit.j) - s.positions.row(unit.i)).norm();
+    for (const double ratio : {1.6, 0.4}) {
+      FishModel changed = model;
+      changed.units[static_cast<size_t>(u)].rest_length = length / ratio;
+      EXPECT_FALSE(UnitsWithinLimitsReference(changed, s.positions, min2, max2)) << "unit " << u;
+      EXPECT_FALSE(UnitsWithinLimits(changed, s.positions, min2, max2)) << "unit " << u;
+    }
+    // The upper limit at unit u's own squared ratio, one double below and one above it, every
+    // other unit at its rest length (ratio 1, well inside): the answer is unit u's comparison.
+    FishModel alone = model;
+    for (int v = 0; v < model.num_units(); ++v) {
+      const Unit& w = model.units[static_cast<size_t>(v)];
+      alone.units[static_cast<size_t>(v)].rest_length =
+          (s.positions.row(w.j) - s.positions.row(w.i)).norm();
+    }
+    alone.units[static_cast<size_t>(u)].rest_length = length / 1.2;
+    const double rest = alone.units[static_cast<size_t>(u)].rest_length;
+    const double at =
+        (s.positions.row(unit.j) - s.positions.row(unit.i)).squaredNorm() / (rest * rest);
+    for (const double hi : {at, std::nextafter(at, 0.0), std::nextafter(at, 2.0)}) {
+      const bool reference = UnitsWithinLimitsReference(alone, s.positions, min2, hi);
+      EXPECT_EQ(UnitsWithinLimits(alone, s.positions, min2, hi), reference)
+          << "unit " << u << ", max2 " << hi;
+      ++answers[reference ? 1 : 0];
     }
   }
+  // The limits one double apart gave both answers (the comparisons were at their edge).
+  EXPECT_GT(answers[0], 0);
+  EXPECT_GT(answers[1], 0);
 }
 
 }  // namespace

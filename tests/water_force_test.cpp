@@ -9,7 +9,10 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <string>
+#include <vector>
 
+#include "avx2.h"
 #include "fish/sim/face_geometry.h"
 #include "fish/sim/state.h"
 #include "test_fish.h"
@@ -119,11 +122,10 @@ TEST(DivideByCount, IsTheDivisionToTheBit) {
   }
 }
 
-// ComputeWaterForces (four faces to an AVX2 register where the processor has it) gives the
-// scalar reference's bits on every component of every node, over random states and currents
-// (the default fish's 24 faces: quads, and triangles in two of the six registers).
-TEST(WaterForce, KernelKeepsTheReferenceBits) {
-  const FishModel m = testing::DefaultModel();
+// Every component of every node of ComputeWaterForces equal to ComputeWaterForcesReference's, to
+// the bit, over random states and currents of the model m.
+void ExpectKernelKeepsTheReferenceBits(const FishModel& m) {
+  ASSERT_GT(m.faces.size(), 4u);
   std::mt19937_64 rng(21);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   for (int trial = 0; trial < 50; ++trial) {
@@ -144,6 +146,22 @@ TEST(WaterForce, KernelKeepsTheReferenceBits) {
         ASSERT_EQ(std::memcmp(&f(i, c), &f_ref(i, c), sizeof(double)), 0)
             << "trial " << trial << " node " << i << " axis " << c << ": " << f(i, c) << " against "
             << f_ref(i, c);
+  }
+}
+
+// ComputeWaterForces (four faces to an AVX2 register where the processor has it) gives the
+// scalar reference's bits on every component of every node, over random states and currents
+// (the default fish's 24 faces: quads, and triangles in two of the six registers; and the faces
+// left over when the count is not a multiple of four).
+TEST(WaterForce, KernelKeepsTheReferenceBits) {
+  if (!ProcessorHasAvx2()) GTEST_SKIP() << "no AVX2 here: the kernel is its reference";
+  // The default fish (24 faces: six full registers), and copies without its last 1, 2 or 3
+  // faces, so that the faces left over after the last full register take the scalar path.
+  std::vector<FishModel> models(4, testing::DefaultModel());
+  for (int drop = 1; drop < 4; ++drop) models[drop].faces.resize(models[drop].faces.size() - drop);
+  for (const FishModel& m : models) {
+    SCOPED_TRACE(std::to_string(m.faces.size()) + " faces");
+    ExpectKernelKeepsTheReferenceBits(m);
   }
 }
 

@@ -24,8 +24,8 @@ __attribute__((target("avx2"))) inline void Differences(const double* nodes4, co
 }
 
 // ComputeUnitForcesReference four units at a time: each lane does UnitEffectiveStiffness's
-// operations in its order (|r| = sqrt((x x + y y) + z z), 1 / |r|, edot = ((rdot_x r_x + rdot_y
-// r_y) + rdot_z r_z) / |r|, k = (c e) / |r| + (gamma edot) / |r|, f = k r), and each node's force
+// operations in its order (|r| = sqrt((x x + y y) + z z), q = 1 / |r|, edot = ((rdot_x r_x +
+// rdot_y r_y) + rdot_z r_z) q, k = (c e) q + (gamma edot) q, f = k r), and each node's force
 // sums its units' in the reference's order, one unit after another: the same bits. The nodes'
 // positions and velocities are copied once into rows of four doubles, so that a unit's r is one
 // subtraction of two registers; the sums are kept in rows of four too and copied out at the end.
