@@ -15,6 +15,10 @@
 
 namespace fish::sim {
 
+// The most nodes a fish may have for the AVX2 kernels that keep its rows, padded to four doubles,
+// on the stack (ComputeUnitForces, ComputeWaterForces); larger fish take their references.
+inline constexpr int kMaxPaddedNodes = 128;
+
 // The rows of m (n x 3, row-major) as rows of four doubles (x, y, z, 0) into rows4 (4 n doubles,
 // 32-byte aligned), so that a node's row is one aligned load.
 inline void PadRows(const NodeMatrix& m, double* rows4) {

@@ -147,10 +147,10 @@ StepStatus CheckCandidate(const FishModel& model, const StretchLimits& limits,
       UnitsWithinLimits(model, ws.next_positions, min2, max2) ? 0 : model.num_units();
   for (int u = 0; u < num_units; ++u) {
     const Unit& unit = model.units[u];
-    const double l2 = (ws.next_positions.row(unit.j) - ws.next_positions.row(unit.i)).squaredNorm();
-    const double rest2 = unit.rest_length * unit.rest_length;
-    if (l2 > max2 * rest2 || l2 < min2 * rest2) {
-      status.kind = l2 > max2 * rest2 ? FailureKind::kOverStretched : FailureKind::kOverCompressed;
+    const double l2 = UnitSquaredLength(unit, ws.next_positions);
+    if (OutsideLimits(l2, unit.rest_length, min2, max2)) {
+      const bool stretched = l2 > max2 * (unit.rest_length * unit.rest_length);
+      status.kind = stretched ? FailureKind::kOverStretched : FailureKind::kOverCompressed;
       status.unit = u;
       status.value = std::sqrt(l2) / unit.rest_length;
       return status;

@@ -7,11 +7,20 @@
 namespace fish::sim {
 namespace {
 
-#ifdef FISH_AVX2
-// The largest fish the AVX2 kernel takes (its padded copies of the nodes live on the stack);
-// larger ones take the reference.
-constexpr int kMaxLaneNodes = 128;
+// Unit u's force on its node i, k r (node j's is -k r), with its k into stiffness[u]
+// (UnitEffectiveStiffness at r = x_j - x_i, rdot = v_j - v_i): the reference's body, and the
+// AVX2 kernel's for the units after its last full register.
+inline Vec3 UnitForceOnI(const Unit& unit, const NodeMatrix& x, const NodeMatrix& v,
+                         double rest_length, double& stiffness) {
+  const Vec3 r = x.row(unit.j) - x.row(unit.i);
+  const Vec3 rdot = v.row(unit.j) - v.row(unit.i);
+  const UnitStiffness k =
+      UnitEffectiveStiffness(r, rdot, rest_length, unit.stiffness, unit.damping);
+  stiffness = k.spring + k.damper;
+  return stiffness * r;
+}
 
+#ifdef FISH_AVX2
 // Rows i and j's difference for four units, as the columns x, y, z of r (rows as AVX2 registers
 // of (x, y, z, pad) from the padded copy nodes4): each lane's r_a = node_j,a - node_i,a, the
 // reference's subtraction.
@@ -34,7 +43,7 @@ __attribute__((target("avx2"))) void ComputeUnitForcesAvx2(const FishModel& mode
                                                            const double* rest_lengths,
                                                            double* stiffness, NodeMatrix& force) {
   const int num_nodes = model.num_nodes(), n = model.num_units();
-  alignas(32) double x4[4 * kMaxLaneNodes], v4[4 * kMaxLaneNodes], f4[4 * kMaxLaneNodes];
+  alignas(32) double x4[4 * kMaxPaddedNodes], v4[4 * kMaxPaddedNodes], f4[4 * kMaxPaddedNodes];
   PadRows(x, x4);
   PadRows(v, v4);
   std::fill(f4, f4 + 4 * num_nodes, 0.0);
@@ -72,18 +81,10 @@ __attribute__((target("avx2"))) void ComputeUnitForcesAvx2(const FishModel& mode
   // The last n % 4 units one at a time, in the reference's operations.
   for (int u = full; u < n; ++u) {
     const Unit& unit = units[u];
-    Vec3 r, rdot;
+    const Vec3 f = UnitForceOnI(unit, x, v, rest_lengths[u], stiffness[u]);
     for (int a = 0; a < 3; ++a) {
-      r[a] = x4[4 * unit.j + a] - x4[4 * unit.i + a];
-      rdot[a] = v4[4 * unit.j + a] - v4[4 * unit.i + a];
-    }
-    const UnitStiffness k =
-        UnitEffectiveStiffness(r, rdot, rest_lengths[u], unit.stiffness, unit.damping);
-    stiffness[u] = k.spring + k.damper;
-    for (int a = 0; a < 3; ++a) {
-      const double f = stiffness[u] * r[a];
-      f4[4 * unit.i + a] += f;
-      f4[4 * unit.j + a] -= f;
+      f4[4 * unit.i + a] += f[a];
+      f4[4 * unit.j + a] -= f[a];
     }
   }
   for (int k = 0; k < num_nodes; ++k)
@@ -101,14 +102,8 @@ void ComputeUnitForcesReference(const FishModel& model, const NodeMatrix& positi
   const int num_units = model.num_units();
   for (int u = 0; u < num_units; ++u) {
     const Unit& unit = model.units[u];
-    const Vec3 r = positions.row(unit.j) - positions.row(unit.i);
-    const Vec3 rdot = velocities.row(unit.j) - velocities.row(unit.i);
-    const UnitStiffness k =
-        UnitEffectiveStiffness(r, rdot, rest_lengths[u], unit.stiffness, unit.damping);
-    const double kk = k.spring + k.damper;
-    stiffness[u] = kk;
     // f_i = k r, f_j = -k r.
-    const Vec3 f = kk * r;
+    const Vec3 f = UnitForceOnI(unit, positions, velocities, rest_lengths[u], stiffness[u]);
     unit_force.row(unit.i) += f.transpose();
     unit_force.row(unit.j) -= f.transpose();
   }
@@ -118,7 +113,7 @@ void ComputeUnitForces(const FishModel& model, const NodeMatrix& positions,
                        const NodeMatrix& velocities, const std::vector<double>& rest_lengths,
                        std::vector<double>& stiffness, NodeMatrix& unit_force) {
 #ifdef FISH_AVX2
-  if (ProcessorHasAvx2() && model.num_nodes() <= kMaxLaneNodes) {
+  if (ProcessorHasAvx2() && model.num_nodes() <= kMaxPaddedNodes) {
     ComputeUnitForcesAvx2(model, positions, velocities, rest_lengths.data(), stiffness.data(),
                           unit_force);
     return;

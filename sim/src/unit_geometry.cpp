@@ -136,12 +136,9 @@ __attribute__((target("avx2"))) bool UnitsWithinLimitsAvx2(const FishModel& mode
     outside = _mm256_or_pd(outside, _mm256_cmp_pd(l2, _mm256_mul_pd(lo, rest2), _CMP_LT_OQ));
   }
   if (_mm256_movemask_pd(outside) != 0) return false;
-  for (int u = full; u < n; ++u) {
-    const Unit& unit = units[u];
-    const double l2 = (x.row(unit.j) - x.row(unit.i)).squaredNorm();
-    const double rest2 = unit.rest_length * unit.rest_length;
-    if (l2 > max2 * rest2 || l2 < min2 * rest2) return false;
-  }
+  for (int u = full; u < n; ++u)
+    if (OutsideLimits(UnitSquaredLength(units[u], x), units[u].rest_length, min2, max2))
+      return false;
   return true;
 }
 #endif
@@ -150,11 +147,8 @@ __attribute__((target("avx2"))) bool UnitsWithinLimitsAvx2(const FishModel& mode
 
 bool UnitsWithinLimitsReference(const FishModel& model, const NodeMatrix& x, double min2,
                                 double max2) {
-  for (const Unit& unit : model.units) {
-    const double l2 = (x.row(unit.j) - x.row(unit.i)).squaredNorm();
-    const double rest2 = unit.rest_length * unit.rest_length;
-    if (l2 > max2 * rest2 || l2 < min2 * rest2) return false;
-  }
+  for (const Unit& unit : model.units)
+    if (OutsideLimits(UnitSquaredLength(unit, x), unit.rest_length, min2, max2)) return false;
   return true;
 }
 

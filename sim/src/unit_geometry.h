@@ -34,6 +34,17 @@ void UnitLengths(const FishModel& model, const NodeMatrix& x, double* lengths);
 // The scalar reference of UnitLengths (unit_geometry_test checks the two agree bit for bit).
 void UnitLengthsReference(const FishModel& model, const NodeMatrix& x, double* lengths);
 
+// Unit's squared length |r|^2 at x (r = x_j - x_i, (x x + y y) + z z), length units^2.
+inline double UnitSquaredLength(const Unit& unit, const NodeMatrix& x) {
+  return (x.row(unit.j) - x.row(unit.i)).squaredNorm();
+}
+
+// Whether a unit of squared length l2 and rest length l is outside [min2 l^2, max2 l^2].
+inline bool OutsideLimits(double l2, double rest_length, double min2, double max2) {
+  const double rest2 = rest_length * rest_length;
+  return l2 > max2 * rest2 || l2 < min2 * rest2;
+}
+
 // Whether every unit's squared length |r|^2 (r = x_j - x_i, as (x x + y y) + z z) lies within
 // [min2 l^2, max2 l^2], l its natural rest length (min2 and max2 the stretch limits' squared
 // ratios; CheckCandidate in step.cpp finds and reports the first unit outside). Four units to an

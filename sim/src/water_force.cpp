@@ -46,28 +46,17 @@ std::optional<SkinFrictionLaw> ParseSkinFrictionLaw(std::string_view name) {
 
 namespace {
 
-#ifdef FISH_AVX2
-// The largest fish the AVX2 kernel takes (its rows of four doubles live on the stack).
-constexpr int kMaxLaneNodes = 128;
-
-// One face in the reference's operations on the padded rows (x4, v4, f4): the faces left over.
-void AddFaceForceRows(const Face& face, const double* x4, const double* v4, const Vec3& current,
-                      double viscosity, double* f4) {
-  auto row = [](const double* rows4, int k) {
-    return Vec3(rows4[4 * k], rows4[4 * k + 1], rows4[4 * k + 2]);
-  };
-  const auto& c = face.corners;
-  const Vec3 area_vector =
-      0.5 * (row(x4, c[2]) - row(x4, c[0])).cross(row(x4, c[3]) - row(x4, c[1]));
-  Vec3 sum = row(v4, c[0]);
-  for (int k = 1; k < face.num_corners; ++k) sum += row(v4, c[k]);
-  const Vec3 relative_velocity = DivideByCount(sum, face.num_corners) - current;
-  const Vec3 share =
-      DivideByCount(FaceWaterForce(area_vector, relative_velocity, viscosity), face.num_corners);
-  for (int k = 0; k < face.num_corners; ++k)
-    for (int a = 0; a < 3; ++a) f4[4 * c[k] + a] += share[a];
+// Each distinct corner's share of the face's force (FaceWaterForce, the face's velocity its
+// corners' mean less the current): the reference's body, and the AVX2 kernel's for the faces
+// after its last full register.
+inline Vec3 FaceShare(const Face& face, const NodeMatrix& x, const NodeMatrix& v,
+                      const WaterParams& water) {
+  const Vec3 relative_velocity = FaceMean(v, face) - water.current;
+  const Vec3 f = FaceWaterForce(FaceAreaVector(x, face), relative_velocity, water.viscosity);
+  return DivideByCount(f, face.num_corners);
 }
 
+#ifdef FISH_AVX2
 // ComputeWaterForcesReference four faces at a time: the nodes' positions and velocities copied
 // into rows of four doubles (x, y, z, 0); each face's corner differences and mean velocity less
 // the current in rows, in the reference's order (((v0 + v1) + v2) [+ v3], times 1/4 or over 3);
@@ -81,7 +70,7 @@ __attribute__((target("avx2"))) void ComputeWaterForcesAvx2(const FishModel& mod
                                                             const WaterParams& water,
                                                             NodeMatrix& water_force) {
   const int num_nodes = model.num_nodes();
-  alignas(32) double x4[4 * kMaxLaneNodes], v4[4 * kMaxLaneNodes], f4[4 * kMaxLaneNodes];
+  alignas(32) double x4[4 * kMaxPaddedNodes], v4[4 * kMaxPaddedNodes], f4[4 * kMaxPaddedNodes];
   PadRows(x, x4);
   PadRows(v, v4);
   std::fill(f4, f4 + 4 * num_nodes, 0.0);
@@ -145,8 +134,11 @@ __attribute__((target("avx2"))) void ComputeWaterForcesAvx2(const FishModel& mod
       }
     }
   }
-  for (int f = full; f < n; ++f)
-    AddFaceForceRows(faces[f], x4, v4, water.current, water.viscosity, f4);
+  for (int f = full; f < n; ++f) {  // the faces left over, in the reference's operations
+    const Vec3 share = FaceShare(faces[f], x, v, water);
+    for (int k = 0; k < faces[f].num_corners; ++k)
+      for (int a = 0; a < 3; ++a) f4[4 * faces[f].corners[k] + a] += share[a];
+  }
   for (int k = 0; k < num_nodes; ++k)
     for (int a = 0; a < 3; ++a) water_force(k, a) = f4[4 * k + a];
 }
@@ -160,11 +152,7 @@ void ComputeWaterForcesReference(const FishModel& model, const NodeMatrix& posit
   water_force.setZero();
   if (water.viscosity == 0) return;
   for (const Face& face : model.faces) {
-    const Vec3 area_vector = FaceAreaVector(positions, face);
-    const Vec3 relative_velocity = FaceMean(velocities, face) - water.current;
-    const Vec3 f = FaceWaterForce(area_vector, relative_velocity, water.viscosity);
-    // Share among the distinct corners.
-    const Vec3 share = DivideByCount(f, face.num_corners);
+    const Vec3 share = FaceShare(face, positions, velocities, water);
     for (int k = 0; k < face.num_corners; ++k)
       water_force.row(face.corners[k]) += share.transpose();
   }
@@ -174,7 +162,7 @@ void ComputeWaterForces(const FishModel& model, const NodeMatrix& positions,
                         const NodeMatrix& velocities, const WaterParams& water,
                         NodeMatrix& water_force) {
 #ifdef FISH_AVX2
-  if (water.viscosity != 0 && ProcessorHasAvx2() && model.num_nodes() <= kMaxLaneNodes) {
+  if (water.viscosity != 0 && ProcessorHasAvx2() && model.num_nodes() <= kMaxPaddedNodes) {
     ComputeWaterForcesAvx2(model, positions, velocities, water, water_force);
     return;
   }
