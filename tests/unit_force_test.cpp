@@ -66,12 +66,21 @@ TEST(UnitForce, ForcesAreEqualAndOppositeAndSumToZero) {
 
 // ComputeUnitForces (four units to an AVX2 register where the processor has it) gives the scalar
 // reference's bits: every stiffness and every component of every node's force, over random
-// swimming-like states (91 units: 22 full registers and 3 left over) and a stretched, moving one.
+// swimming-like states (91 units: 22 full registers and 3 left over) and a stretched, moving one,
+// with the default fish's unit constants and with every unit's different.
 TEST(UnitForce, KernelKeepsTheReferenceBits) {
   if (!ProcessorHasAvx2()) GTEST_SKIP() << "no AVX2 here: the kernel is its reference";
-  const FishModel m = testing::DefaultModel();
-  std::vector<double> rest = NaturalRestLengths(m);
+  const FishModel fish = testing::DefaultModel();
+  // Odd trials: a copy whose units all have different constants (the default fish's neighbours
+  // in a register often share theirs, which would hide lanes taken in the wrong order).
+  FishModel varied = fish;
+  for (size_t u = 0; u < varied.units.size(); ++u) {
+    varied.units[u].stiffness *= 1.0 + 0.013 * static_cast<double>(u);
+    varied.units[u].damping *= 1.0 + 0.017 * static_cast<double>(u);
+  }
+  std::vector<double> rest = NaturalRestLengths(fish);
   for (int trial = 0; trial < 20; ++trial) {
+    const FishModel& m = trial % 2 == 1 ? varied : fish;
     FishState s = RestState(m);
     s.positions += (0.02 * (trial + 1)) * NodeMatrix::Random(m.num_nodes(), 3);
     s.velocities = (0.5 * trial) * NodeMatrix::Random(m.num_nodes(), 3);
