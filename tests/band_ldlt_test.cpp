@@ -203,12 +203,57 @@ TEST(BandLdlt, ThreeColumnSolveKeepsTheReferenceBits) {
   }
 }
 
+// FactorSolve (Tu's step: the forward substitution inside the factorisation) gives Factor then
+// Solve's bits, factor and solution, on random skylines in bands of every width up to 7 and on
+// the fish's own profile.
+TEST(BandLdlt, FactorSolveKeepsFactorThenSolveBits) {
+  std::mt19937_64 rng(47);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const FishModel fish = testing::DefaultModel();
+  int trials = 0;
+  for (int w = 0; w <= 7; ++w) {
+    for (int trial = 0; trial < 20; ++trial, ++trials) {
+      std::vector<int> first;
+      const int n = w == 7 && trial == 0 ? fish.num_nodes() : 23;
+      BandLdlt separate = RandomSkylineSpd(n, w, rng, first);
+      if (w == 7 && trial == 0) {  // the fish's profile, the random matrix's entries inside it
+        first = fish.profile_first_column;
+        BandLdlt shaped(n, fish.half_bandwidth, first);
+        for (int i = 0; i < n; ++i)
+          for (int j = first[i]; j <= i; ++j)
+            shaped.band()[shaped.Slot(i, j)] = separate.band()[separate.Slot(i, j)];
+        separate = shaped;
+      }
+      BandLdlt fused = separate;
+      NodeMatrix b(n, 3);
+      for (int i = 0; i < n; ++i)
+        for (int c = 0; c < 3; ++c) b(i, c) = u(rng);
+      NodeMatrix x_separate = b, x_fused = b;
+      ASSERT_EQ(separate.Factor(), -1);
+      separate.Solve(x_separate);
+      ASSERT_EQ(fused.FactorSolve(x_fused), -1);
+      const int entries = n * (separate.half_bandwidth() + 1);
+      EXPECT_EQ(std::memcmp(separate.band(), fused.band(), entries * sizeof(double)), 0)
+          << "w " << w << " trial " << trial;
+      ASSERT_EQ(std::memcmp(x_separate.data(), x_fused.data(), 3 * n * sizeof(double)), 0)
+          << "w " << w << " trial " << trial;
+    }
+  }
+  EXPECT_EQ(trials, 160);
+}
+
 TEST(BandLdlt, ReportsTheFirstNonPositivePivot) {
   BandLdlt a(4, 1);
   a.SetZero();
   for (int i = 0; i < 4; ++i) a.band()[a.Slot(i, i)] = 1.0;
   a.band()[a.Slot(2, 1)] = 2.0;  // makes the leading 3 x 3 minor indefinite
   EXPECT_EQ(a.Factor(), 2);
+  NodeMatrix b = NodeMatrix::Ones(4, 3);
+  BandLdlt fused(4, 1);
+  fused.SetZero();
+  for (int i = 0; i < 4; ++i) fused.band()[fused.Slot(i, i)] = 1.0;
+  fused.band()[fused.Slot(2, 1)] = 2.0;
+  EXPECT_EQ(fused.FactorSolve(b), 2);
 }
 
 }  // namespace

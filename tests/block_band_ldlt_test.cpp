@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <cstring>
 #include <random>
 
 #include "fish/sim/band_ldlt.h"
@@ -14,15 +15,15 @@
 namespace fish::sim {
 namespace {
 
-// A random symmetric positive definite matrix with the block band's shape: random off-diagonal
-// blocks, diagonal blocks made dominant.
+// A random symmetric positive definite matrix with the block band's shape (inside its skyline):
+// random off-diagonal blocks, diagonal blocks made dominant.
 void FillRandomSpd(BlockBandLdlt& a, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   a.SetZero();
   const int n = a.size(), w = a.half_bandwidth();
   std::vector<double> row_sum(static_cast<size_t>(3 * n), 0.0);
   for (int i = 0; i < n; ++i) {
-    for (int j = std::max(0, i - w); j <= i; ++j)
+    for (int j = std::max(a.first_column(i), i - w); j <= i; ++j)
       for (int r = 0; r < 3; ++r)
         for (int c = 0; c < 3; ++c) {
           if (i == j && c >= r) continue;
@@ -123,6 +124,37 @@ TEST(BlockBandLdlt, SetFromScalarAndSkylineSolveMatchDenseOnTheFishProfile) {
     const Eigen::VectorXd got = Eigen::Map<const Eigen::VectorXd>(rhs.data(), 3 * n);
     EXPECT_LT((got - expected).cwiseAbs().maxCoeff(), 1e-12 * expected.cwiseAbs().maxCoeff());
   }
+}
+
+// FactorSolve (the implicit midpoint's, the W-method's and the block-band Lighthill step's: the
+// forward substitution inside the factorisation) gives Factor then Solve's bits, factor and
+// solution: on full bands of every block half-width up to 7, and on the fish's skyline.
+TEST(BlockBandLdlt, FactorSolveKeepsFactorThenSolveBits) {
+  const FishModel model = BuildModel(DefaultFishDef()).value();
+  std::mt19937_64 rng(53);
+  int trials = 0;
+  for (int w = 0; w <= 8; ++w) {
+    for (int trial = 0; trial < 10; ++trial, ++trials) {
+      const bool fish = w == 8;  // the fish's own profile, half-width 7
+      BlockBandLdlt separate =
+          fish ? BlockBandLdlt(model.num_nodes(), model.half_bandwidth, model.profile_first_column)
+               : BlockBandLdlt(23, w);
+      FillRandomSpd(separate, rng);
+      BlockBandLdlt fused = separate;
+      const int n = separate.size();
+      NodeMatrix b = NodeMatrix::Random(n, 3);
+      NodeMatrix x_separate = b, x_fused = b;
+      ASSERT_EQ(separate.Factor(), -1);
+      separate.Solve(x_separate);
+      ASSERT_EQ(fused.FactorSolve(x_fused), -1);
+      const int entries = separate.Slot(3 * n - 1, 3 * n - 1) + 1;
+      EXPECT_EQ(std::memcmp(separate.data(), fused.data(), entries * sizeof(double)), 0)
+          << "w " << w << " trial " << trial;
+      ASSERT_EQ(std::memcmp(x_separate.data(), x_fused.data(), 3 * n * sizeof(double)), 0)
+          << "w " << w << " trial " << trial;
+    }
+  }
+  EXPECT_EQ(trials, 90);
 }
 
 }  // namespace

@@ -44,54 +44,83 @@ Eigen::MatrixXd BandLdlt::ToDense() const {
   return a;
 }
 
-// Right-looking (outer-product) LDL^T: once column k's pivot is known, every entry it updates,
-// A(i,j) -= L(i,k) D(k) L(j,k) for k < j <= i <= k + w, is independent of the others. (The
-// left-looking form's inner dot products are one long chain of dependent subtractions, which
-// without reassociation (docs/architecture.md section 4) runs at floating-point latency, not
-// throughput.)
-int BandLdlt::Factor() {
-  double* __restrict a = band_.data();
-  double* __restrict w_col = column_.data();  // W(i) = A(i,k) = L(i,k) D(k), for i = k+1 .. k+w
+namespace {
+
+// Right-looking (outer-product) LDL^T of the band a (n x n, half-bandwidth w, skyline
+// first_column) in place, the inverse pivots into inverse_diagonal; w_col is w doubles of scratch.
+// Once column k's pivot is known, every entry it updates, A(i,j) -= L(i,k) D(k) L(j,k) for k < j
+// <= i <= k + w, is independent of the others. (The left-looking form's inner dot products are
+// one long chain of dependent subtractions, which without reassociation (docs/architecture.md
+// section 4) runs at floating-point latency, not throughput.) With Rhs, the forward substitution
+// L y = b of the x, y, z columns of b (n rows of 3) as well, column by column: once L's column k
+// is known, b_i -= L(i,k) y_k for the rows i > k it reaches, so that every row meets the same
+// subtractions in the same order as in SolveRowsLeftLooking's forward loop (the same bits), while
+// the factorisation's pivot chain, the longer one, hides them. Returns as BandLdlt::Factor.
+template <bool Rhs>
+[[gnu::always_inline]] inline int FactorBand(int n, int w, double* __restrict a,
+                                             double* __restrict inverse_diagonal,
+                                             double* __restrict w_col, const int* first_column,
+                                             double* __restrict b) {
+  auto slot = [w](int row, int col) { return row * (w + 1) + (col - row + w); };
   // The next pivot, carried in a register from the update that makes it: the chain from one
   // pivot to the next (a division, two products and a subtraction) is the factorisation's
   // critical path, and a store and a load on it would add the store-to-load forwarding's
   // latency to every link.
-  double next_pivot = a[Slot(0, 0)];
-  for (int k = 0; k < n_; ++k) {
+  double next_pivot = a[slot(0, 0)];
+  for (int k = 0; k < n; ++k) {
     const double d = next_pivot;
     if (!(std::isfinite(d) && d > 0)) return k;
     const double inv = 1.0 / d;
-    inverse_diagonal_[k] = inv;
+    inverse_diagonal[k] = inv;
     // The next pivot first, from registers: A(k+1,k+1) -= (A(k+1,k) / D(k)) A(k+1,k), the
     // update the Schur loop below would make (which skips row k + 1).
-    if (k + 1 < n_) {
-      double& pivot = a[Slot(k + 1, k + 1)];
-      if (first_column_[k + 1] <= k) {
-        const double w0 = a[Slot(k + 1, k)];
+    if (k + 1 < n) {
+      double& pivot = a[slot(k + 1, k + 1)];
+      if (first_column[k + 1] <= k) {
+        const double w0 = a[slot(k + 1, k)];
         pivot -= (w0 * inv) * w0;
       }
       next_pivot = pivot;
     }
-    const int last = std::min(n_ - 1, k + w_);
+    const int last = std::min(n - 1, k + w);
     for (int i = k + 1; i <= last; ++i) {
-      if (first_column_[i] > k) {
+      if (first_column[i] > k) {
         w_col[i - k - 1] = 0.0;  // outside the skyline: L(i,k) = 0
         continue;
       }
-      double& aik = a[Slot(i, k)];
+      double& aik = a[slot(i, k)];
       w_col[i - k - 1] = aik;
       aik *= inv;  // L(i,k)
     }
+    if constexpr (Rhs) {
+      const double* __restrict yk = b + 3 * k;  // final: its last update was at pivot k - 1
+      const double y0 = yk[0], y1 = yk[1], y2 = yk[2];
+      for (int i = k + 1; i <= last; ++i) {
+        if (first_column[i] > k) continue;
+        const double l = a[slot(i, k)];
+        double* __restrict bi = b + 3 * i;
+        bi[0] -= l * y0;
+        bi[1] -= l * y1;
+        bi[2] -= l * y2;
+      }
+    }
     // Schur complement update of the rest of the trailing envelope (rows with L(i,k) != 0 only).
     for (int i = k + 2; i <= last; ++i) {
-      if (first_column_[i] > k) continue;
-      const double lik = a[Slot(i, k)];
-      double* __restrict row_i = a + Slot(i, k + 1);  // row_i[m] is entry (i, k + 1 + m)
+      if (first_column[i] > k) continue;
+      const double lik = a[slot(i, k)];
+      double* __restrict row_i = a + slot(i, k + 1);  // row_i[m] is entry (i, k + 1 + m)
       const int count = i - k;
       for (int m = 0; m < count; ++m) row_i[m] -= lik * w_col[m];
     }
   }
   return -1;
+}
+
+}  // namespace
+
+int BandLdlt::Factor() {
+  return FactorBand<false>(n_, w_, band_.data(), inverse_diagonal_.data(), column_.data(),
+                           first_column_.data(), nullptr);
 }
 
 namespace {
@@ -136,6 +165,33 @@ namespace {
   }
 }
 
+// Diagonal and back substitution for right-hand sides of Width columns stored row-major (y, the
+// forward substitution's result, in b), unknown by unknown from the last: x_k = D_k^-1 y_k -
+// sum_i L(i,k) x_i over the rows i > k whose profile reaches column k, for i descending. Each
+// unknown's sum is kept in registers and stored once, and the unknown just solved is carried in
+// registers (prev), off the store and the load (SolveRowsLeftLooking).
+template <int Width>
+[[gnu::always_inline]] inline void BackSubstituteLeftLooking(int n, int w, const double* a,
+                                                             const double* inverse_diagonal,
+                                                             const int* first_column, double* b) {
+  double prev[Width] = {};
+  for (int k = n - 1; k >= 0; --k) {
+    double acc[Width];
+    double* __restrict bk = b + Width * k;
+    const double inv = inverse_diagonal[k];
+    for (int c = 0; c < Width; ++c) acc[c] = bk[c] * inv;
+    const int last = std::min(n - 1, k + w);
+    auto subtract = [&](int i, const double* __restrict bi) {
+      const double l = a[i * (w + 1) + (k - i + w)];
+      for (int c = 0; c < Width; ++c) acc[c] -= l * bi[c];
+    };
+    for (int i = last; i > k + 1; --i)
+      if (first_column[i] <= k) subtract(i, b + Width * i);
+    if (k + 1 <= last && first_column[k + 1] <= k) subtract(k + 1, prev);
+    for (int c = 0; c < Width; ++c) bk[c] = prev[c] = acc[c];
+  }
+}
+
 // The same solve as SolveRows for right-hand sides of exactly Chunks chunks of Chunk columns (4,
 // or one chunk of 3 for the x, y, z of Tu's step), left-looking: each row's (forward) or each
 // unknown's (back) sum is kept in registers and stored once, where SolveRows loads, updates and
@@ -172,26 +228,20 @@ template <int Chunks, int Chunk = 4>
     if (i > 0 && first_column[i] <= i - 1) subtract(i - 1, prev);
     for (int c = 0; c < kWidth; ++c) bi[c] = prev[c] = acc[c];
   }
-  // Diagonal and back substitution, unknown by unknown from the last: x_k = D_k^-1 y_k -
-  // sum_i L(i,k) x_i over the rows i > k whose profile reaches column k.
-  for (int k = n - 1; k >= 0; --k) {
-    double acc[kWidth];
-    double* __restrict bk = b + kWidth * k;
-    const double inv = inverse_diagonal[k];
-    for (int c = 0; c < kWidth; ++c) acc[c] = bk[c] * inv;
-    const int last = std::min(n - 1, k + w);
-    auto subtract = [&](int i, const double* __restrict bi) {
-      const double l = a[i * (w + 1) + (k - i + w)];
-      for (int c = 0; c < kWidth; ++c) acc[c] -= l * bi[c];
-    };
-    for (int i = last; i > k + 1; --i)
-      if (first_column[i] <= k) subtract(i, b + kWidth * i);
-    if (k + 1 <= last && first_column[k + 1] <= k) subtract(k + 1, prev);
-    for (int c = 0; c < kWidth; ++c) bk[c] = prev[c] = acc[c];
-  }
+  BackSubstituteLeftLooking<kWidth>(n, w, a, inverse_diagonal, first_column, b);
 }
 
 }  // namespace
+
+int BandLdlt::FactorSolve(NodeMatrix& rhs) {
+  FISH_ASSERT(rhs.rows() == n_);
+  const int bad = FactorBand<true>(n_, w_, band_.data(), inverse_diagonal_.data(), column_.data(),
+                                   first_column_.data(), rhs.data());
+  if (bad >= 0) return bad;
+  BackSubstituteLeftLooking<3>(n_, w_, band_.data(), inverse_diagonal_.data(), first_column_.data(),
+                               rhs.data());
+  return -1;
+}
 
 void BandLdlt::Solve(NodeMatrix& rhs) const {
   FISH_ASSERT(rhs.rows() == n_);

@@ -123,29 +123,40 @@ Eigen::MatrixXd BlockBandLdlt::ToDense() const {
   return a;
 }
 
+namespace {
+
 // Right-looking block LDL^T, one block column (three scalar columns) at a time: with D_k known,
 // L(i,k) = W(i,k) D_k^-1 and the trailing entries A(i,j) -= L(i,k) W(j,k)^T for
 // k < j <= i <= k + w, W the blocks of column k before scaling. In scalar rows that is, for each
 // row R below the pivot block, A(R, C) -= sum_q L(R, 3k+q) W(C, 3k+q) over the contiguous columns
 // 3k+3 <= C <= R (only the lower triangle of diagonal blocks): independent updates, no chains.
-FISH_TARGET_CLONES_AVX2 int BlockBandLdlt::Factor() {
-  double* __restrict a = storage_.data();
-  const int step = stride_ - 1;             // row R's entry (R, C) is at a[(R + 1) * step + C]
-  double* __restrict wt0 = column_.data();  // wt_q[C - 3k - 3] = W(C, 3k + q)
-  double* __restrict wt1 = wt0 + 3 * w_;
-  double* __restrict wt2 = wt1 + 3 * w_;
-  for (int k = 0; k < n_; ++k) {
+//
+// With Rhs, the forward substitution L y = b of the step's right-hand side b (node i's x, y, z in
+// b[3i .. 3i + 2]) as well: once block column k of L is known, y_i -= L(i,k) y_k for the block
+// rows i it reaches, each row's sum of three products in Solve's order and each row's updates in
+// ascending k, so the same bits as Factor then Solve's forward loop, with the updates hidden by
+// the factorisation's longer chain from pivot to pivot.
+template <bool Rhs>
+[[gnu::always_inline]] inline int FactorBlocks(int n, int w, int stride, const int* first_column,
+                                               const int* last_row, double* __restrict a,
+                                               double* __restrict inverse_diagonal,
+                                               double* __restrict column, double* __restrict b) {
+  const int step = stride - 1;      // row R's entry (R, C) is at a[(R + 1) * step + C]
+  double* __restrict wt0 = column;  // wt_q[C - 3k - 3] = W(C, 3k + q)
+  double* __restrict wt1 = wt0 + 3 * w;
+  double* __restrict wt2 = wt1 + 3 * w;
+  for (int k = 0; k < n; ++k) {
     const int pivot = 3 * k;
     const double* d0 = a + (pivot + 1) * step + pivot;
     const double* d1 = d0 + step;
     const double* d2 = d1 + step;
     const double dk[9] = {d0[0], d1[0], d2[0], d1[0], d1[1], d2[1], d2[0], d2[1], d2[2]};
-    double* inv_k = inverse_diagonal_.data() + 9 * k;
+    double* inv_k = inverse_diagonal + 9 * k;
     if (!InverseSpd(dk, inv_k)) return k;
     const Eigen::Array2d inv0(inv_k[0], inv_k[1]), inv1(inv_k[3], inv_k[4]),
         inv2(inv_k[6], inv_k[7]);
     const double i02 = inv_k[2], i12 = inv_k[5], i22 = inv_k[8];
-    const int last = last_row_[k];
+    const int last = last_row[k];
     // First every block row's W(i,k) (zero outside the envelope) and L(i,k) = W(i,k) D_k^-1,
     // then the updates of the block rows, row i's needing W(j,k) for k < j <= i only. Apart, so
     // that the updates' vector loads of W do not wait on the scalar stores that wrote it just
@@ -153,7 +164,7 @@ FISH_TARGET_CLONES_AVX2 int BlockBandLdlt::Factor() {
     // of column k touches column k, so the order changes no value.
     for (int i = k + 1; i <= last; ++i) {
       const int m0 = 3 * (i - k - 1);
-      if (first_column_[i] > k) {
+      if (first_column[i] > k) {
         for (int q = 0; q < 3; ++q) wt0[m0 + q] = wt1[m0 + q] = wt2[m0 + q] = 0.0;
         continue;
       }
@@ -169,12 +180,19 @@ FISH_TARGET_CLONES_AVX2 int BlockBandLdlt::Factor() {
       }
     }
     for (int i = k + 1; i <= last; ++i) {
-      if (first_column_[i] > k) continue;
+      if (first_column[i] > k) continue;
       const int m0 = 3 * (i - k - 1);
       double* p0 = a + (3 * i + 1) * step + pivot;  // (3i + r, 3k ..) at p_r[0 ..]
       double* p1 = p0 + step;
       double* p2 = p1 + step;
       const double l[9] = {p0[0], p0[1], p0[2], p1[0], p1[1], p1[2], p2[0], p2[1], p2[2]};
+      if constexpr (Rhs) {
+        const double x0 = b[pivot], x1 = b[pivot + 1], x2 = b[pivot + 2];
+        double* __restrict y = b + 3 * i;
+        y[0] -= l[0] * x0 + l[1] * x1 + l[2] * x2;
+        y[1] -= l[3] * x0 + l[4] * x1 + l[5] * x2;
+        y[2] -= l[6] * x0 + l[7] * x1 + l[8] * x2;
+      }
       // Columns 3k+3 .. 3i-1 (the blocks between), and column 3i too when that makes the count
       // even (it is in every row's lower triangle); then the rest of the diagonal block.
       double* t0 = p0 + 3;
@@ -195,6 +213,48 @@ FISH_TARGET_CLONES_AVX2 int BlockBandLdlt::Factor() {
       t2[c + 2] -= l[6] * wt0[c + 2] + l[7] * wt1[c + 2] + l[8] * wt2[c + 2];
     }
   }
+  return -1;
+}
+
+// Solve's diagonal and back substitution, on y (the forward substitution's result) in b.
+[[gnu::always_inline]] inline void DiagonalAndBack(int n, int stride, const int* first_column,
+                                                   const double* a, const double* inverse_diagonal,
+                                                   double* b) {
+  const int step = stride - 1;  // row R's entry (R, C) is at a[(R + 1) * step + C]
+  // Diagonal: z_i = D_i^-1 y_i.
+  for (int i = 0; i < n; ++i) {
+    const double* inv = inverse_diagonal + 9 * i;
+    const double y0 = b[3 * i], y1 = b[3 * i + 1], y2 = b[3 * i + 2];
+    for (int r = 0; r < 3; ++r)
+      b[3 * i + r] = inv[3 * r] * y0 + inv[3 * r + 1] * y1 + inv[3 * r + 2] * y2;
+  }
+  // Back: x_k -= L(i,k)^T x_i once x_i is final; block row i's L spans contiguous columns.
+  for (int i = n - 1; i > 0; --i) {
+    const double x0 = b[3 * i], x1 = b[3 * i + 1], x2 = b[3 * i + 2];
+    const int first = 3 * first_column[i], count = 3 * i - first;
+    const double* __restrict l0 = a + (3 * i + 1) * step + first;
+    const double* __restrict l1 = l0 + step;
+    const double* __restrict l2 = l1 + step;
+    double* __restrict x = b + first;
+    for (int c = 0; c < count; ++c) x[c] -= l0[c] * x0 + l1[c] * x1 + l2[c] * x2;
+  }
+}
+
+}  // namespace
+
+FISH_TARGET_CLONES_AVX2 int BlockBandLdlt::Factor() {
+  return FactorBlocks<false>(n_, w_, stride_, first_column_.data(), last_row_.data(),
+                             storage_.data(), inverse_diagonal_.data(), column_.data(), nullptr);
+}
+
+FISH_TARGET_CLONES_AVX2 int BlockBandLdlt::FactorSolve(NodeMatrix& rhs) {
+  FISH_ASSERT(rhs.rows() == n_);
+  const int bad =
+      FactorBlocks<true>(n_, w_, stride_, first_column_.data(), last_row_.data(), storage_.data(),
+                         inverse_diagonal_.data(), column_.data(), rhs.data());
+  if (bad >= 0) return bad;
+  DiagonalAndBack(n_, stride_, first_column_.data(), storage_.data(), inverse_diagonal_.data(),
+                  rhs.data());
   return -1;
 }
 
@@ -219,23 +279,7 @@ FISH_TARGET_CLONES_AVX2 void BlockBandLdlt::Solve(NodeMatrix& rhs) const {
     b[3 * i + 1] = y1;
     b[3 * i + 2] = y2;
   }
-  // Diagonal: z_i = D_i^-1 y_i.
-  for (int i = 0; i < n_; ++i) {
-    const double* inv = inverse_diagonal_.data() + 9 * i;
-    const double y0 = b[3 * i], y1 = b[3 * i + 1], y2 = b[3 * i + 2];
-    for (int r = 0; r < 3; ++r)
-      b[3 * i + r] = inv[3 * r] * y0 + inv[3 * r + 1] * y1 + inv[3 * r + 2] * y2;
-  }
-  // Back: x_k -= L(i,k)^T x_i once x_i is final; block row i's L spans contiguous columns.
-  for (int i = n_ - 1; i > 0; --i) {
-    const double x0 = b[3 * i], x1 = b[3 * i + 1], x2 = b[3 * i + 2];
-    const int first = 3 * first_column_[i], count = 3 * i - first;
-    const double* __restrict l0 = a + (3 * i + 1) * step + first;
-    const double* __restrict l1 = l0 + step;
-    const double* __restrict l2 = l1 + step;
-    double* __restrict x = b + first;
-    for (int c = 0; c < count; ++c) x[c] -= l0[c] * x0 + l1[c] * x1 + l2[c] * x2;
-  }
+  DiagonalAndBack(n_, stride_, first_column_.data(), a, inverse_diagonal_.data(), b);
 }
 
 }  // namespace fish::sim

@@ -228,8 +228,7 @@ void MidpointForcePass(const FishModel& model, const StepParams& params, const F
 int SolveImplicitMidpoint(const FishModel& model, const StepParams& params, const FinCommand& fins,
                           const FishState& state, bool with_added_mass, Workspace& ws) {
   AssembleImplicitMidpoint(model, params, state, with_added_mass, ws);
-  if (const int bad = ws.block_system.Factor(); bad >= 0) return bad;
-  ws.block_system.Solve(ws.next_velocities);
+  if (const int bad = ws.block_system.FactorSolve(ws.next_velocities); bad >= 0) return bad;
   MidpointForcePass(model, params, fins, state, ws);
   return -1;
 }

@@ -187,8 +187,7 @@ void SecondStageRightHandSide(const FishModel& model, const StepParams& params,
 int SolveRosenbrockW(const FishModel& model, const StepParams& params, const FinCommand& fins,
                      const FishState& state, bool with_added_mass, Workspace& ws) {
   AssembleFirstStage(model, params.dt, state, with_added_mass, ws);
-  if (const int bad = ws.block_system.Factor(); bad >= 0) return bad;
-  ws.block_system.Solve(ws.w_stage1);
+  if (const int bad = ws.block_system.FactorSolve(ws.w_stage1); bad >= 0) return bad;
   SecondStageRightHandSide(model, params, fins, state, with_added_mass, ws);
   ws.block_system.Solve(ws.w_stage2);
   ws.next_velocities = state.velocities + 1.5 * ws.w_stage1 + 0.5 * ws.w_stage2;

@@ -80,8 +80,7 @@ int SolveLighthill(const FishModel& model, const StepParams& params, const FishS
     AssembleScalarMatrix(model, dt, semi, ws);
     ws.block_system.SetFromScalar(ws.system);
     AddAddedMassBlocks(model, ws.reactive, inv_dt, ws.block_system);
-    if (const int bad = ws.block_system.Factor(); bad >= 0) return bad;
-    ws.block_system.Solve(rhs);
+    if (const int bad = ws.block_system.FactorSolve(rhs); bad >= 0) return bad;
     return -1;
   }
   // Woodbury: P^-1 [b E] with the scalar P in one solve, then the rank-r correction.
@@ -328,8 +327,8 @@ StepStatus Step(const FishModel& model, const StepParams& params, const MuscleCo
       return not_positive_definite(bad_row < 0 ? -1 : bad_row);
   } else if (params.integrator == Integrator::kSemiImplicit) {
     AssembleSemiImplicit(model, dt, state, ws);
-    if (const int bad_row = ws.system.Factor(); bad_row >= 0) return not_positive_definite(bad_row);
-    ws.system.Solve(ws.next_velocities);
+    if (const int bad_row = ws.system.FactorSolve(ws.next_velocities); bad_row >= 0)
+      return not_positive_definite(bad_row);
   } else {
     SymplecticVelocities(model, dt, state, ws);
   }

@@ -43,6 +43,11 @@ class BandLdlt {
   /// not finite and positive (the matrix is then not positive definite: a failed step).
   int Factor();
 
+  /// Factor() and Solve(rhs) in one call, with the same bits: the forward substitution runs
+  /// inside the factorisation, each row's update as soon as its column of L is known, where the
+  /// factorisation's pivot chain hides it. Returns as Factor(); on failure rhs holds a partial
+  /// forward substitution.
+  int FactorSolve(NodeMatrix& rhs);
   /// Solves A X = B in place for B with n rows and 3 columns (x, y, z); call after Factor().
   void Solve(NodeMatrix& rhs) const;
   /// Solves A X = B in place for B with n rows and cols columns, cols a multiple of 4 (pad with

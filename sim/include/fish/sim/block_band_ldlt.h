@@ -66,6 +66,12 @@ class BlockBandLdlt {
   /// Solves A x = b in place; b holds node i's (x, y, z) in row i (n rows, 3 columns).
   void Solve(NodeMatrix& rhs) const;
 
+  /// Factor() and Solve(rhs) in one call, with the same bits: the forward substitution runs
+  /// inside the factorisation, each block row's update as soon as its block column of L is
+  /// known, where the factorisation's chain from pivot to pivot hides it. Returns as Factor();
+  /// on failure rhs holds a partial forward substitution.
+  int FactorSolve(NodeMatrix& rhs);
+
  private:
   int n_;
   int w_;
