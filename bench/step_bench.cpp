@@ -249,23 +249,33 @@ void BM_StageWaterForces(benchmark::State& bench) {
   }
 }
 
-void BM_StageFactorSolve(benchmark::State& bench) {
+// Tu's factorisation and solve of the swimming fish's system, as the step does them
+// (fused = BandLdlt::FactorSolve, the forward substitution inside the factorisation) or as
+// Factor then Solve.
+void StageFactorSolve(benchmark::State& bench, bool fused) {
   Swimming s;
   std::vector<double> band(s.ws.system.band(), s.ws.system.band() + (s.model.num_nodes() *
                                                                      (s.model.half_bandwidth + 1)));
   NodeMatrix rhs = s.state.velocities;
   for (auto _ : bench) {
     std::copy(band.begin(), band.end(), s.ws.system.band());
-    benchmark::DoNotOptimize(s.ws.system.Factor());
-    s.ws.system.Solve(rhs);
+    if (fused) {
+      benchmark::DoNotOptimize(s.ws.system.FactorSolve(rhs));
+    } else {
+      benchmark::DoNotOptimize(s.ws.system.Factor());
+      s.ws.system.Solve(rhs);
+    }
     benchmark::DoNotOptimize(rhs.data());
   }
 }
+void BM_StageFactorSolve(benchmark::State& bench) { StageFactorSolve(bench, true); }
+void BM_StageFactorThenSolve(benchmark::State& bench) { StageFactorSolve(bench, false); }
 
 BENCHMARK(BM_StageUnitForces);
 BENCHMARK(BM_UnitForcesOverReference)->Iterations(1);
 BENCHMARK(BM_StageWaterForces);
 BENCHMARK(BM_StageFactorSolve);
+BENCHMARK(BM_StageFactorThenSolve);
 BENCHMARK_CAPTURE(BM_Step, semi_implicit, Integrator::kSemiImplicit, WaterModel::kTu);
 BENCHMARK_CAPTURE(BM_Step, symplectic, Integrator::kSymplectic, WaterModel::kTu);
 BENCHMARK_CAPTURE(BM_Step, semi_implicit_lighthill, Integrator::kSemiImplicit,
