@@ -7,7 +7,7 @@
 # tail fin right side out. The 120 ms stroke is twice a real fish's 40-60 ms: shorter strokes at
 # full activation fold the peduncle or the back segment (docs/water.md). Fish, water and fins of
 # cruise.yaml; the implicit midpoint at dt 0.5 ms for the fast stroke (heading, distance and
-# final speed within 0.5 % of Tu's scheme at 62.5 us; at 2 ms 2.3 %; the Rosenbrock-W method of
+# final speed within 0.5 % of Tu's scheme at 62.5 us; at 2 ms the heading 2.9 %; the W-method of
 # cruise.yaml misses the heading by 0.3 deg at 0.5 ms and 3.9 deg at 2 ms: docs/results.md).
 base: cruise.yaml
 simulation: {dt: 0.0005, duration: 2, integrator: implicit-midpoint}
