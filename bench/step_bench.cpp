@@ -251,19 +251,44 @@ void BM_StageWaterForces(benchmark::State& bench) {
 
 // Tu's factorisation and solve of the swimming fish's system, as the step does them
 // (fused = BandLdlt::FactorSolve, the forward substitution inside the factorisation) or as
-// Factor then Solve.
+// Factor then Solve. The system is assembled once at the swimming state as Step assembles it
+// (A = M/dt + dt K~ from the units' stiffness, b = F + (M/dt) v), and both are restored every
+// iteration (solved in place again and again, b would decay to subnormals and zeros, which
+// time differently; the workspace's band after a step holds its factor, not the matrix).
 void StageFactorSolve(benchmark::State& bench, bool fused) {
   Swimming s;
-  std::vector<double> band(s.ws.system.band(), s.ws.system.band() + (s.model.num_nodes() *
-                                                                     (s.model.half_bandwidth + 1)));
-  NodeMatrix rhs = s.state.velocities;
+  const FishModel& m = s.model;
+  const double dt = s.params.dt;
+  ComputeUnitForces(m, s.state.positions, s.state.velocities, s.ws.rest_lengths, s.ws.stiffness,
+                    s.ws.unit_force);
+  ComputeWaterForces(m, s.state.positions, s.state.velocities, s.params.water, s.ws.water_force);
+  BandLdlt& system = s.ws.system;
+  system.SetZero();
+  NodeMatrix b(m.num_nodes(), 3);
+  for (int i = 0; i < m.num_nodes(); ++i) {
+    system.band()[system.Slot(i, i)] = m.masses[i] / dt;
+    b.row(i) = s.ws.unit_force.row(i) + s.ws.water_force.row(i) +
+               (m.masses[i] / dt) * s.state.velocities.row(i);
+  }
+  for (int u = 0; u < m.num_units(); ++u) {
+    const UnitBandSlots& slot = m.band_slots[u];
+    const double dk = dt * s.ws.stiffness[u];
+    system.band()[slot.ii] += dk;
+    system.band()[slot.jj] += dk;
+    system.band()[slot.ij] -= dk;
+  }
+  const std::vector<double> band(system.band(),
+                                 system.band() + m.num_nodes() * (m.half_bandwidth + 1));
+  NodeMatrix rhs = b;
+  if (system.FactorSolve(rhs) != -1) bench.SkipWithError("the system is not positive definite");
   for (auto _ : bench) {
-    std::copy(band.begin(), band.end(), s.ws.system.band());
+    std::copy(band.begin(), band.end(), system.band());
+    rhs = b;
     if (fused) {
-      benchmark::DoNotOptimize(s.ws.system.FactorSolve(rhs));
+      benchmark::DoNotOptimize(system.FactorSolve(rhs));
     } else {
-      benchmark::DoNotOptimize(s.ws.system.Factor());
-      s.ws.system.Solve(rhs);
+      benchmark::DoNotOptimize(system.Factor());
+      system.Solve(rhs);
     }
     benchmark::DoNotOptimize(rhs.data());
   }

@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -217,6 +218,7 @@ TEST(BandLdlt, FactorSolveKeepsFactorThenSolveBits) {
       const int n = w == 7 && trial == 0 ? fish.num_nodes() : 23;
       BandLdlt separate = RandomSkylineSpd(n, w, rng, first);
       if (w == 7 && trial == 0) {  // the fish's profile, the random matrix's entries inside it
+        ASSERT_EQ(fish.half_bandwidth, w);
         first = fish.profile_first_column;
         BandLdlt shaped(n, fish.half_bandwidth, first);
         for (int i = 0; i < n; ++i)
@@ -224,6 +226,10 @@ TEST(BandLdlt, FactorSolveKeepsFactorThenSolveBits) {
             shaped.band()[shaped.Slot(i, j)] = separate.band()[separate.Slot(i, j)];
         separate = shaped;
       }
+      // Entries outside the profile NaN: a forward update that did not skip them would show.
+      for (int i = 0; i < n; ++i)
+        for (int j = std::max(0, i - w); j < first[i]; ++j)
+          separate.band()[separate.Slot(i, j)] = std::numeric_limits<double>::quiet_NaN();
       BandLdlt fused = separate;
       NodeMatrix b(n, 3);
       for (int i = 0; i < n; ++i)

@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 #include <cstring>
+#include <limits>
 #include <random>
 
 #include "fish/sim/band_ldlt.h"
@@ -140,8 +141,14 @@ TEST(BlockBandLdlt, FactorSolveKeepsFactorThenSolveBits) {
           fish ? BlockBandLdlt(model.num_nodes(), model.half_bandwidth, model.profile_first_column)
                : BlockBandLdlt(23, w);
       FillRandomSpd(separate, rng);
-      BlockBandLdlt fused = separate;
       const int n = separate.size();
+      // Entries left of the envelope NaN: a forward update that did not skip them would show.
+      for (int i = 0; i < n; ++i)
+        for (int row = 3 * i; row < 3 * i + 3; ++row)
+          for (int col = std::max(0, row - (separate.stride() - 1));
+               col < 3 * separate.first_column(i); ++col)
+            separate.data()[separate.Slot(row, col)] = std::numeric_limits<double>::quiet_NaN();
+      BlockBandLdlt fused = separate;
       NodeMatrix b = NodeMatrix::Random(n, 3);
       NodeMatrix x_separate = b, x_fused = b;
       ASSERT_EQ(separate.Factor(), -1);
