@@ -60,18 +60,6 @@ std::optional<Error> CheckClosedOutwardSkin(const std::vector<Face>& faces, cons
 
 }  // namespace
 
-Vec3 RingPlaneNormal(const NodeMatrix& x, const RingDef& ring) {
-  const Vec3 d02 = (x.row(ring[0]) - x.row(ring[2])).transpose();
-  const Vec3 d13 = (x.row(ring[1]) - x.row(ring[3])).transpose();
-  return d02.cross(d13);
-}
-
-Vec3 StationCentroid(const NodeMatrix& x, const BackboneStation& station) {
-  Vec3 sum = Vec3::Zero();
-  for (int k : station.nodes) sum += x.row(k).transpose();
-  return DivideByCount(sum, static_cast<int>(station.nodes.size()));
-}
-
 const char* UnitClassName(UnitClass c) {
   switch (c) {
     case UnitClass::kCross:

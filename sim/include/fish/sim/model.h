@@ -65,10 +65,18 @@ struct BackboneStation {
 /// Normal of a ring's plane, not normalised: the cross product of its diagonals
 /// (node 0 - node 2) x (node 1 - node 3), RingDef order (top-right, top-left, bottom-left,
 /// bottom-right), length units^2. Its sign is fixed by the ring's node order, not by the shape.
-Vec3 RingPlaneNormal(const NodeMatrix& x, const RingDef& ring);
+inline Vec3 RingPlaneNormal(const NodeMatrix& x, const RingDef& ring) {
+  const Vec3 d02 = (x.row(ring[0]) - x.row(ring[2])).transpose();
+  const Vec3 d13 = (x.row(ring[1]) - x.row(ring[3])).transpose();
+  return d02.cross(d13);
+}
 
 /// Mean position of a station's nodes, length units.
-Vec3 StationCentroid(const NodeMatrix& x, const BackboneStation& station);
+inline Vec3 StationCentroid(const NodeMatrix& x, const BackboneStation& station) {
+  Vec3 sum = Vec3::Zero();
+  for (int k : station.nodes) sum += x.row(k).transpose();
+  return DivideByCount(sum, static_cast<int>(station.nodes.size()));
+}
 
 /// One rank-1 term of Lighthill's added mass (docs/model.md section o; added_mass.h): the water's
 /// kinetic energy (1/2) factor M_K (n_K . sum_k c_k v_k)^2, with M_K and n_K the lumped added mass
