@@ -5,6 +5,7 @@ add_executable(fishsim_bench step_bench.cpp dense_tu_peer.cpp)
 target_link_libraries(fishsim_bench PRIVATE fish::sim fish::config benchmark::benchmark fish_warnings)
 # The implicit midpoint against Tu's scheme on cruise.yaml's fish (config/fish/tu_25cm.yaml).
 target_compile_definitions(fishsim_bench PRIVATE FISH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_include_directories(fishsim_bench PRIVATE ${CMAKE_SOURCE_DIR}/sim/src)  # semi_implicit.h
 
 # The step is measured in the same run, as ratios (tools/bench.sh): Tu's semi-implicit step
 # against symplectic Euler and against the straightforward peer (dense_tu_peer.h: Tu's scheme

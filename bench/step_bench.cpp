@@ -15,6 +15,7 @@
 #include "fish/sim/step.h"
 #include "fish/sim/unit_force.h"
 #include "fish/sim/water_force.h"
+#include "semi_implicit.h"
 
 namespace {
 
@@ -251,32 +252,19 @@ void BM_StageWaterForces(benchmark::State& bench) {
 
 // Tu's factorisation and solve of the swimming fish's system, as the step does them
 // (fused = BandLdlt::FactorSolve, the forward substitution inside the factorisation) or as
-// Factor then Solve. The system is assembled once at the swimming state as Step assembles it
-// (A = M/dt + dt K~ from the units' stiffness, b = F + (M/dt) v), and both are restored every
-// iteration (solved in place again and again, b would decay to subnormals and zeros, which
-// time differently; the workspace's band after a step holds its factor, not the matrix).
+// Factor then Solve. The system is assembled once at the swimming state by the step's own
+// assembly (AssembleSemiImplicit), and both are restored every iteration (solved in place again
+// and again, b would decay to subnormals and zeros, which time differently; the workspace's band
+// after a step holds its factor, not the matrix).
 void StageFactorSolve(benchmark::State& bench, bool fused) {
   Swimming s;
   const FishModel& m = s.model;
-  const double dt = s.params.dt;
   ComputeUnitForces(m, s.state.positions, s.state.velocities, s.ws.rest_lengths, s.ws.stiffness,
                     s.ws.unit_force);
   ComputeWaterForces(m, s.state.positions, s.state.velocities, s.params.water, s.ws.water_force);
+  AssembleSemiImplicit(m, s.params.dt, s.state, s.ws);
   BandLdlt& system = s.ws.system;
-  system.SetZero();
-  NodeMatrix b(m.num_nodes(), 3);
-  for (int i = 0; i < m.num_nodes(); ++i) {
-    system.band()[system.Slot(i, i)] = m.masses[i] / dt;
-    b.row(i) = s.ws.unit_force.row(i) + s.ws.water_force.row(i) +
-               (m.masses[i] / dt) * s.state.velocities.row(i);
-  }
-  for (int u = 0; u < m.num_units(); ++u) {
-    const UnitBandSlots& slot = m.band_slots[u];
-    const double dk = dt * s.ws.stiffness[u];
-    system.band()[slot.ii] += dk;
-    system.band()[slot.jj] += dk;
-    system.band()[slot.ij] -= dk;
-  }
+  const NodeMatrix b = s.ws.next_velocities;
   const std::vector<double> band(system.band(),
                                  system.band() + m.num_nodes() * (m.half_bandwidth + 1));
   NodeMatrix rhs = b;

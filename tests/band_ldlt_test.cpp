@@ -253,12 +253,9 @@ TEST(BandLdlt, ReportsTheFirstNonPositivePivot) {
   a.SetZero();
   for (int i = 0; i < 4; ++i) a.band()[a.Slot(i, i)] = 1.0;
   a.band()[a.Slot(2, 1)] = 2.0;  // makes the leading 3 x 3 minor indefinite
+  BandLdlt fused = a;
   EXPECT_EQ(a.Factor(), 2);
   NodeMatrix b = NodeMatrix::Ones(4, 3);
-  BandLdlt fused(4, 1);
-  fused.SetZero();
-  for (int i = 0; i < 4; ++i) fused.band()[fused.Slot(i, i)] = 1.0;
-  fused.band()[fused.Slot(2, 1)] = 2.0;
   EXPECT_EQ(fused.FactorSolve(b), 2);
 }
 

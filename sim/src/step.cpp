@@ -7,14 +7,12 @@
 #include "fish/sim/unit_force.h"
 #include "implicit_midpoint.h"
 #include "rosenbrock_w.h"
+#include "semi_implicit.h"
 #include "unit_geometry.h"
 
 namespace fish::sim {
-namespace {
 
-// Assembles the matrix of Tu's system (docs/model.md sections f and m), divided through by dt,
-// into workspace.system: A = M/dt + dt K~,  K~_ii = sum_j k_ij, K~_ij = -k_ij; only M/dt when
-// with_stiffness is false (symplectic Euler with the added mass).
+// The matrix of Tu's system (semi_implicit.h).
 void AssembleScalarMatrix(const FishModel& model, double dt, bool with_stiffness, Workspace& ws) {
   ws.system.SetZero();
   double* a = ws.system.band();
@@ -32,9 +30,8 @@ void AssembleScalarMatrix(const FishModel& model, double dt, bool with_stiffness
   }
 }
 
-// Assembles Tu's system: the matrix above, and
-//   B = F_ext + F_units + (M/dt) v,  with F_units = sum_j k_ij r_ij,
-// written into workspace.next_velocities (solved in place).
+// Tu's system (semi_implicit.h): the matrix above, and
+//   B = F_ext + F_units + (M/dt) v,  with F_units = sum_j k_ij r_ij.
 void AssembleSemiImplicit(const FishModel& model, double dt, const FishState& state,
                           Workspace& ws) {
   AssembleScalarMatrix(model, dt, true, ws);
@@ -46,6 +43,8 @@ void AssembleSemiImplicit(const FishModel& model, double dt, const FishState& st
         ws.unit_force.row(i) + ws.water_force.row(i) + m_over_dt * state.velocities.row(i);
   }
 }
+
+namespace {
 
 // Symplectic Euler velocities: v' = v + dt F / m.
 void SymplecticVelocities(const FishModel& model, double dt, const FishState& state,
