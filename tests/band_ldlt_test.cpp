@@ -206,7 +206,8 @@ TEST(BandLdlt, ThreeColumnSolveKeepsTheReferenceBits) {
 
 // FactorSolve (Tu's step: the forward substitution inside the factorisation) gives Factor then
 // Solve's bits, factor and solution, on random skylines in bands of every width up to 7 and on
-// the fish's own profile.
+// the fish's own profile; so does FactorSolveReference (on an AVX2 processor FactorSolve pads the
+// right-hand side's rows to four doubles, the reference keeps them as they are).
 TEST(BandLdlt, FactorSolveKeepsFactorThenSolveBits) {
   std::mt19937_64 rng(47);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -230,18 +231,23 @@ TEST(BandLdlt, FactorSolveKeepsFactorThenSolveBits) {
       for (int i = 0; i < n; ++i)
         for (int j = std::max(0, i - w); j < first[i]; ++j)
           separate.band()[separate.Slot(i, j)] = std::numeric_limits<double>::quiet_NaN();
-      BandLdlt fused = separate;
+      BandLdlt fused = separate, reference = separate;
       NodeMatrix b(n, 3);
       for (int i = 0; i < n; ++i)
         for (int c = 0; c < 3; ++c) b(i, c) = u(rng);
-      NodeMatrix x_separate = b, x_fused = b;
+      NodeMatrix x_separate = b, x_fused = b, x_reference = b;
       ASSERT_EQ(separate.Factor(), -1);
       separate.Solve(x_separate);
       ASSERT_EQ(fused.FactorSolve(x_fused), -1);
+      ASSERT_EQ(reference.FactorSolveReference(x_reference), -1);
       const int entries = n * (separate.half_bandwidth() + 1);
       EXPECT_EQ(std::memcmp(separate.band(), fused.band(), entries * sizeof(double)), 0)
           << "w " << w << " trial " << trial;
+      EXPECT_EQ(std::memcmp(separate.band(), reference.band(), entries * sizeof(double)), 0)
+          << "w " << w << " trial " << trial;
       ASSERT_EQ(std::memcmp(x_separate.data(), x_fused.data(), 3 * n * sizeof(double)), 0)
+          << "w " << w << " trial " << trial;
+      ASSERT_EQ(std::memcmp(x_separate.data(), x_reference.data(), 3 * n * sizeof(double)), 0)
           << "w " << w << " trial " << trial;
     }
   }
@@ -253,10 +259,11 @@ TEST(BandLdlt, ReportsTheFirstNonPositivePivot) {
   a.SetZero();
   for (int i = 0; i < 4; ++i) a.band()[a.Slot(i, i)] = 1.0;
   a.band()[a.Slot(2, 1)] = 2.0;  // makes the leading 3 x 3 minor indefinite
-  BandLdlt fused = a;
+  BandLdlt fused = a, reference = a;
   EXPECT_EQ(a.Factor(), 2);
-  NodeMatrix b = NodeMatrix::Ones(4, 3);
+  NodeMatrix b = NodeMatrix::Ones(4, 3), c = b;
   EXPECT_EQ(fused.FactorSolve(b), 2);
+  EXPECT_EQ(reference.FactorSolveReference(c), 2);
 }
 
 }  // namespace

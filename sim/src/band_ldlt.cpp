@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "avx2.h"
 #include "fish/sim/result.h"
 #include "target_clones.h"
 
@@ -46,6 +47,44 @@ Eigen::MatrixXd BandLdlt::ToDense() const {
 
 namespace {
 
+// FactorBand's right-hand sides: none (Factor), or n rows of x, y, z whose forward substitution
+// runs inside the factorisation. Pivot(k) reads the final y_k, Update(i, l) makes b_i -= l y_k.
+struct NoRightHandSide {
+  static constexpr bool kSolves = false;
+  void Pivot(int) {}
+  void Update(int, double) {}
+};
+
+// Rows of three doubles (a NodeMatrix's), one column after another.
+struct RowsOfThree {
+  static constexpr bool kSolves = true;
+  double* __restrict b;
+  double y[3] = {0.0, 0.0, 0.0};
+  void Pivot(int k) {
+    for (int c = 0; c < 3; ++c) y[c] = b[3 * k + c];
+  }
+  void Update(int i, double l) {
+    for (int c = 0; c < 3; ++c) b[3 * i + c] -= l * y[c];
+  }
+};
+
+#ifdef FISH_AVX2
+// Rows padded to four doubles (x, y, z, 0), 32-byte aligned, all three columns in one vector of
+// GCC's (and clang's) vector extension, an AVX2 register in an AVX2 function: lane by lane
+// RowsOfThree's product and subtraction (the pad lane stays zero).
+struct PaddedRows {
+  using Row = double __attribute__((vector_size(32)));
+  static constexpr bool kSolves = true;
+  double* __restrict b;
+  Row y;
+  void Pivot(int k) { y = *reinterpret_cast<const Row*>(b + 4 * k); }
+  void Update(int i, double l) {
+    Row& bi = *reinterpret_cast<Row*>(b + 4 * i);
+    bi = bi - l * y;
+  }
+};
+#endif
+
 // Right-looking (outer-product) LDL^T of the band a (n x n, half-bandwidth w, skyline
 // first_column) in place, the inverse pivots into inverse_diagonal; w_col is w doubles of scratch.
 // Once column k's pivot is known, every entry it updates, A(i,j) -= L(i,k) D(k) L(j,k) for k < j
@@ -55,12 +94,13 @@ namespace {
 // L y = b of the x, y, z columns of b (n rows of 3) as well, column by column: once L's column k
 // is known, b_i -= L(i,k) y_k for the rows i > k it reaches, so that every row meets the same
 // subtractions in the same order as in SolveRowsLeftLooking's forward loop (the same bits), while
-// the factorisation's pivot chain, the longer one, hides them. Returns as BandLdlt::Factor.
-template <bool Rhs>
+// the factorisation's pivot chain, the longer one, hides them. The right-hand side is rhs, one
+// of the policies below. Returns as BandLdlt::Factor.
+template <class Rhs>
 [[gnu::always_inline]] inline int FactorBand(int n, int w, double* __restrict a,
                                              double* __restrict inverse_diagonal,
                                              double* __restrict w_col, const int* first_column,
-                                             double* __restrict b) {
+                                             Rhs& rhs) {
   auto slot = [w](int row, int col) { return row * (w + 1) + (col - row + w); };
   // The next pivot, carried in a register from the update that makes it: the chain from one
   // pivot to the next (a division, two products and a subtraction) is the factorisation's
@@ -92,17 +132,10 @@ template <bool Rhs>
       w_col[i - k - 1] = aik;
       aik *= inv;  // L(i,k)
     }
-    if constexpr (Rhs) {
-      const double* __restrict yk = b + 3 * k;  // final: its last update was at pivot k - 1
-      const double y0 = yk[0], y1 = yk[1], y2 = yk[2];
-      for (int i = k + 1; i <= last; ++i) {
-        if (first_column[i] > k) continue;
-        const double l = a[slot(i, k)];
-        double* __restrict bi = b + 3 * i;
-        bi[0] -= l * y0;
-        bi[1] -= l * y1;
-        bi[2] -= l * y2;
-      }
+    if constexpr (Rhs::kSolves) {
+      rhs.Pivot(k);  // y_k is final: its last update was at pivot k - 1
+      for (int i = k + 1; i <= last; ++i)
+        if (first_column[i] <= k) rhs.Update(i, a[slot(i, k)]);
     }
     // Schur complement update of the rest of the trailing envelope (rows with L(i,k) != 0 only).
     for (int i = k + 2; i <= last; ++i) {
@@ -119,8 +152,9 @@ template <bool Rhs>
 }  // namespace
 
 int BandLdlt::Factor() {
-  return FactorBand<false>(n_, w_, band_.data(), inverse_diagonal_.data(), column_.data(),
-                           first_column_.data(), nullptr);
+  NoRightHandSide none;
+  return FactorBand(n_, w_, band_.data(), inverse_diagonal_.data(), column_.data(),
+                    first_column_.data(), none);
 }
 
 namespace {
@@ -233,10 +267,63 @@ template <int Chunks, int Chunk = 4>
 
 }  // namespace
 
+namespace {
+
+#ifdef FISH_AVX2
+// FactorSolve with the right-hand side's rows padded to four doubles (x, y, z, 0) in rows4,
+// compiled for AVX2: each row's forward update and back-substitution term is then one vector
+// product and subtraction, lane by lane the scalar code's operations, so the same bits; the
+// factorisation's own operations are unchanged.
+__attribute__((target("avx2"))) int FactorSolvePadded(int n, int w, double* a,
+                                                      double* inverse_diagonal, double* w_col,
+                                                      const int* first_column, double* rows4) {
+  PaddedRows rhs{rows4, {}};
+  const int bad = FactorBand(n, w, a, inverse_diagonal, w_col, first_column, rhs);
+  if (bad >= 0) return bad;
+  // BackSubstituteLeftLooking<3>'s operations, a row to a register.
+  __m256d prev = _mm256_setzero_pd();
+  for (int k = n - 1; k >= 0; --k) {
+    double* bk = rows4 + 4 * k;
+    __m256d acc = _mm256_mul_pd(_mm256_load_pd(bk), _mm256_set1_pd(inverse_diagonal[k]));
+    const int last = std::min(n - 1, k + w);
+    const double* column_k = a + k + w;  // column_k[i w] is entry (i, k)
+    for (int i = last; i > k + 1; --i) {
+      if (first_column[i] > k) continue;
+      const __m256d l = _mm256_set1_pd(column_k[i * w]);
+      acc = _mm256_sub_pd(acc, _mm256_mul_pd(l, _mm256_load_pd(rows4 + 4 * i)));
+    }
+    if (k + 1 <= last && first_column[k + 1] <= k)
+      acc = _mm256_sub_pd(acc, _mm256_mul_pd(_mm256_set1_pd(column_k[(k + 1) * w]), prev));
+    _mm256_store_pd(bk, acc);
+    prev = acc;
+  }
+  return -1;
+}
+#endif
+
+}  // namespace
+
 int BandLdlt::FactorSolve(NodeMatrix& rhs) {
   FISH_ASSERT(rhs.rows() == n_);
-  const int bad = FactorBand<true>(n_, w_, band_.data(), inverse_diagonal_.data(), column_.data(),
-                                   first_column_.data(), rhs.data());
+#ifdef FISH_AVX2
+  if (ProcessorHasAvx2() && n_ <= kMaxPaddedNodes) {
+    alignas(32) double rows4[4 * kMaxPaddedNodes];
+    PadRows(rhs, rows4);
+    const int bad = FactorSolvePadded(n_, w_, band_.data(), inverse_diagonal_.data(),
+                                      column_.data(), first_column_.data(), rows4);
+    for (int i = 0; i < n_; ++i)
+      for (int c = 0; c < 3; ++c) rhs(i, c) = rows4[4 * i + c];
+    return bad;
+  }
+#endif
+  return FactorSolveReference(rhs);
+}
+
+int BandLdlt::FactorSolveReference(NodeMatrix& rhs) {
+  FISH_ASSERT(rhs.rows() == n_);
+  RowsOfThree rows{rhs.data()};
+  const int bad = FactorBand(n_, w_, band_.data(), inverse_diagonal_.data(), column_.data(),
+                             first_column_.data(), rows);
   if (bad >= 0) return bad;
   BackSubstituteLeftLooking<3>(n_, w_, band_.data(), inverse_diagonal_.data(), first_column_.data(),
                                rhs.data());

@@ -46,8 +46,13 @@ class BandLdlt {
   /// Factor() and Solve(rhs) in one call, with the same bits: the forward substitution runs
   /// inside the factorisation, each row's update as soon as its column of L is known, where the
   /// factorisation's pivot chain hides it. Returns as Factor(); on failure rhs holds a partial
-  /// forward substitution.
+  /// forward substitution. On an AVX2 processor the right-hand side's rows are padded to four
+  /// doubles so that each row's update is one vector operation: the same bits as
+  /// FactorSolveReference.
   int FactorSolve(NodeMatrix& rhs);
+  /// FactorSolve with the x, y, z rows as they are, for any processor (the reference the padded
+  /// AVX2 path is tested against).
+  int FactorSolveReference(NodeMatrix& rhs);
   /// Solves A X = B in place for B with n rows and 3 columns (x, y, z); call after Factor().
   void Solve(NodeMatrix& rhs) const;
   /// Solves A X = B in place for B with n rows and cols columns, cols a multiple of 4 (pad with
