@@ -266,5 +266,62 @@ TEST(BandLdlt, ReportsTheFirstNonPositivePivot) {
   EXPECT_EQ(reference.FactorSolveReference(c), 2);
 }
 
+// The kernel unrolled for the section m fish's skyline (FactorSolve on an x86-64 build with an
+// AVX2 processor) gives FactorSolveReference's loops' bits, factor and solution, and fails at the
+// same row: on random matrices with the fish's own profile, entries outside it NaN.
+TEST(BandLdlt, SectionMKernelKeepsTheReferenceBits) {
+  const FishModel fish = testing::DefaultModel();
+  const int n = fish.num_nodes(), w = fish.half_bandwidth;
+  const std::vector<int>& first = fish.profile_first_column;
+  const bool x86 =
+#if defined(__x86_64__)
+      true;
+#else
+      false;
+#endif
+  ASSERT_EQ(BandLdlt(n, w, first).HasSectionMProfile(), x86);
+  // Another skyline, or the full band, takes the loops.
+  std::vector<int> other = first;
+  other[9] = 4;
+  EXPECT_FALSE(BandLdlt(n, w, other).HasSectionMProfile());
+  EXPECT_FALSE(BandLdlt(n, w).HasSectionMProfile());
+
+  std::mt19937_64 rng(53);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 60; ++trial) {
+    std::vector<int> random_first;
+    const BandLdlt source = RandomSkylineSpd(n, w, rng, random_first);
+    BandLdlt kernel(n, w, first);
+    for (int i = 0; i < n; ++i) {
+      for (int j = std::max(0, i - w); j <= i; ++j)
+        kernel.band()[kernel.Slot(i, j)] = j < first[i] ? std::numeric_limits<double>::quiet_NaN()
+                                                        : source.band()[source.Slot(i, j)];
+      // Diagonally dominant inside the profile, so positive definite.
+      double off = 0.0;
+      for (int j = first[i]; j < i; ++j) off += std::abs(kernel.band()[kernel.Slot(i, j)]);
+      kernel.band()[kernel.Slot(i, i)] = 2.0 * off + 1.0;
+    }
+    // The last ten trials make one pivot negative: both must stop at the same row.
+    const int bad_row = trial >= 50 ? 2 * (trial - 50) + 1 : -1;
+    if (bad_row >= 0) kernel.band()[kernel.Slot(bad_row, bad_row)] = -1.0;
+    BandLdlt reference = kernel;
+    NodeMatrix x_kernel(n, 3);
+    for (int i = 0; i < n; ++i)
+      for (int c = 0; c < 3; ++c) x_kernel(i, c) = u(rng);
+    NodeMatrix x_reference = x_kernel;
+    const int kernel_result = kernel.FactorSolve(x_kernel);
+    ASSERT_EQ(kernel_result, reference.FactorSolveReference(x_reference)) << "trial " << trial;
+    if (bad_row >= 0) {
+      EXPECT_EQ(kernel_result, bad_row);
+      continue;
+    }
+    ASSERT_EQ(kernel_result, -1);
+    EXPECT_EQ(std::memcmp(kernel.band(), reference.band(), n * (w + 1) * sizeof(double)), 0)
+        << "trial " << trial;
+    ASSERT_EQ(std::memcmp(x_kernel.data(), x_reference.data(), 3 * n * sizeof(double)), 0)
+        << "trial " << trial;
+  }
+}
+
 }  // namespace
 }  // namespace fish::sim

@@ -34,6 +34,9 @@ BandLdlt::BandLdlt(int n, int half_bandwidth, std::vector<int> first_column)
   FISH_ASSERT(static_cast<int>(first_column_.size()) == n);
   for (int i = 0; i < n; ++i)
     FISH_ASSERT(first_column_[i] >= std::max(0, i - w_) && first_column_[i] <= i);
+#ifdef FISH_AVX2
+  section_m_ = HasSectionMProfile();
+#endif
 }
 
 void BandLdlt::SetZero() { std::fill(band_.begin(), band_.end(), 0.0); }
@@ -85,76 +88,29 @@ struct PaddedRows {
 };
 #endif
 
-// Right-looking (outer-product) LDL^T of the band a (n x n, half-bandwidth w, skyline
-// first_column) in place, the inverse pivots into inverse_diagonal; w_col is w doubles of scratch.
-// Once column k's pivot is known, every entry it updates, A(i,j) -= L(i,k) D(k) L(j,k) for k < j
-// <= i <= k + w, is independent of the others. (The left-looking form's inner dot products are
-// one long chain of dependent subtractions, which without reassociation (docs/architecture.md
-// section 4) runs at floating-point latency, not throughput.) With Rhs, the forward substitution
-// L y = b of the x, y, z columns of b (n rows of 3) as well, column by column: once L's column k
-// is known, b_i -= L(i,k) y_k for the rows i > k it reaches, so that every row meets the same
-// subtractions in the same order as in SolveRowsLeftLooking's forward loop (the same bits), while
-// the factorisation's pivot chain, the longer one, hides them. The right-hand side is rhs, one
-// of the policies below. Returns as BandLdlt::Factor.
-template <class Rhs>
-[[gnu::always_inline]] inline int FactorBand(int n, int w, double* __restrict a,
-                                             double* __restrict inverse_diagonal,
-                                             double* __restrict w_col, const int* first_column,
-                                             Rhs& rhs) {
-  auto slot = [w](int row, int col) { return row * (w + 1) + (col - row + w); };
-  // The next pivot, carried in a register from the update that makes it: the chain from one
-  // pivot to the next (a division, two products and a subtraction) is the factorisation's
-  // critical path, and a store and a load on it would add the store-to-load forwarding's
-  // latency to every link.
-  double next_pivot = a[slot(0, 0)];
-  for (int k = 0; k < n; ++k) {
-    const double d = next_pivot;
-    if (!(std::isfinite(d) && d > 0)) return k;
-    const double inv = 1.0 / d;
-    inverse_diagonal[k] = inv;
-    // The next pivot first, from registers: A(k+1,k+1) -= (A(k+1,k) / D(k)) A(k+1,k), the
-    // update the Schur loop below would make (which skips row k + 1).
-    if (k + 1 < n) {
-      double& pivot = a[slot(k + 1, k + 1)];
-      if (first_column[k + 1] <= k) {
-        const double w0 = a[slot(k + 1, k)];
-        pivot -= (w0 * inv) * w0;
-      }
-      next_pivot = pivot;
-    }
-    const int last = std::min(n - 1, k + w);
-    for (int i = k + 1; i <= last; ++i) {
-      if (first_column[i] > k) {
-        w_col[i - k - 1] = 0.0;  // outside the skyline: L(i,k) = 0
-        continue;
-      }
-      double& aik = a[slot(i, k)];
-      w_col[i - k - 1] = aik;
-      aik *= inv;  // L(i,k)
-    }
-    if constexpr (Rhs::kSolves) {
-      rhs.Pivot(k);  // y_k is final: its last update was at pivot k - 1
-      for (int i = k + 1; i <= last; ++i)
-        if (first_column[i] <= k) rhs.Update(i, a[slot(i, k)]);
-    }
-    // Schur complement update of the rest of the trailing envelope (rows with L(i,k) != 0 only).
-    for (int i = k + 2; i <= last; ++i) {
-      if (first_column[i] > k) continue;
-      const double lik = a[slot(i, k)];
-      double* __restrict row_i = a + slot(i, k + 1);  // row_i[m] is entry (i, k + 1 + m)
-      const int count = i - k;
-      for (int m = 0; m < count; ++m) row_i[m] -= lik * w_col[m];
-    }
-  }
-  return -1;
-}
-
 }  // namespace
+
+// The kernels for a skyline known at run time (loops) and at compile time (unrolled).
+namespace loops {
+#define FISH_UNROLL
+#include "band_factor.inc"
+#undef FISH_UNROLL
+}  // namespace loops
+
+namespace unrolled {
+#if defined(__clang__)
+#define FISH_UNROLL _Pragma("unroll 32")
+#else
+#define FISH_UNROLL _Pragma("GCC unroll 32")
+#endif
+#include "band_factor.inc"
+#undef FISH_UNROLL
+}  // namespace unrolled
 
 int BandLdlt::Factor() {
   NoRightHandSide none;
-  return FactorBand(n_, w_, band_.data(), inverse_diagonal_.data(), column_.data(),
-                    first_column_.data(), none);
+  return loops::FactorBand(n_, w_, band_.data(), inverse_diagonal_.data(), column_.data(),
+                           first_column_.data(), none);
 }
 
 namespace {
@@ -278,25 +234,30 @@ __attribute__((target("avx2"))) int FactorSolvePadded(int n, int w, double* a,
                                                       double* inverse_diagonal, double* w_col,
                                                       const int* first_column, double* rows4) {
   PaddedRows rhs{rows4, {}};
-  const int bad = FactorBand(n, w, a, inverse_diagonal, w_col, first_column, rhs);
+  const int bad = loops::FactorBand(n, w, a, inverse_diagonal, w_col, first_column, rhs);
   if (bad >= 0) return bad;
-  // BackSubstituteLeftLooking<3>'s operations, a row to a register.
-  __m256d prev = _mm256_setzero_pd();
-  for (int k = n - 1; k >= 0; --k) {
-    double* bk = rows4 + 4 * k;
-    __m256d acc = _mm256_mul_pd(_mm256_load_pd(bk), _mm256_set1_pd(inverse_diagonal[k]));
-    const int last = std::min(n - 1, k + w);
-    const double* column_k = a + k + w;  // column_k[i w] is entry (i, k)
-    for (int i = last; i > k + 1; --i) {
-      if (first_column[i] > k) continue;
-      const __m256d l = _mm256_set1_pd(column_k[i * w]);
-      acc = _mm256_sub_pd(acc, _mm256_mul_pd(l, _mm256_load_pd(rows4 + 4 * i)));
-    }
-    if (k + 1 <= last && first_column[k + 1] <= k)
-      acc = _mm256_sub_pd(acc, _mm256_mul_pd(_mm256_set1_pd(column_k[(k + 1) * w]), prev));
-    _mm256_store_pd(bk, acc);
-    prev = acc;
-  }
+  loops::BackSubstitutePadded(n, w, a, inverse_diagonal, first_column, rows4);
+  return -1;
+}
+
+// The same on the skyline of the docs/model.md section m fish's 23 nodes (the built-in fish's,
+// and config/fish's tu, tu_lighthill and tu_original: each ring of four reaches back to the ring
+// before, half-bandwidth 7; tu_25cm's fin rays widen it to 9), unrolled at compile time into
+// straight-line code: every entry meets the same operations in the same order, so the same
+// bits, without the loops' branches and index arithmetic, and the compiler packs independent
+// updates into AVX2 registers (BM_StageFactorSolve 436 -> 250 ns).
+constexpr int kSectionMNodes = 23;
+constexpr int kSectionMHalfBandwidth = 7;
+constexpr int kSectionMProfile[kSectionMNodes] = {0, 0, 0, 0,  0, 1,  1,  2,  1,  5,  5, 6,
+                                                  5, 9, 9, 10, 9, 13, 13, 14, 13, 17, 17};
+
+__attribute__((target("avx2"))) int FactorSolveSectionM(double* a, double* inverse_diagonal,
+                                                        double* w_col, double* rows4) {
+  constexpr int n = kSectionMNodes, w = kSectionMHalfBandwidth;
+  PaddedRows rhs{rows4, {}};
+  const int bad = unrolled::FactorBand(n, w, a, inverse_diagonal, w_col, kSectionMProfile, rhs);
+  if (bad >= 0) return bad;
+  unrolled::BackSubstitutePadded(n, w, a, inverse_diagonal, kSectionMProfile, rows4);
   return -1;
 }
 #endif
@@ -309,8 +270,10 @@ int BandLdlt::FactorSolve(NodeMatrix& rhs) {
   if (ProcessorHasAvx2() && n_ <= kMaxPaddedNodes) {
     alignas(32) double rows4[4 * kMaxPaddedNodes];
     PadRows(rhs, rows4);
-    const int bad = FactorSolvePadded(n_, w_, band_.data(), inverse_diagonal_.data(),
-                                      column_.data(), first_column_.data(), rows4);
+    const int bad = section_m_ ? FactorSolveSectionM(band_.data(), inverse_diagonal_.data(),
+                                                     column_.data(), rows4)
+                               : FactorSolvePadded(n_, w_, band_.data(), inverse_diagonal_.data(),
+                                                   column_.data(), first_column_.data(), rows4);
     for (int i = 0; i < n_; ++i)
       for (int c = 0; c < 3; ++c) rhs(i, c) = rows4[4 * i + c];
     return bad;
@@ -322,12 +285,21 @@ int BandLdlt::FactorSolve(NodeMatrix& rhs) {
 int BandLdlt::FactorSolveReference(NodeMatrix& rhs) {
   FISH_ASSERT(rhs.rows() == n_);
   RowsOfThree rows{rhs.data()};
-  const int bad = FactorBand(n_, w_, band_.data(), inverse_diagonal_.data(), column_.data(),
-                             first_column_.data(), rows);
+  const int bad = loops::FactorBand(n_, w_, band_.data(), inverse_diagonal_.data(), column_.data(),
+                                    first_column_.data(), rows);
   if (bad >= 0) return bad;
   BackSubstituteLeftLooking<3>(n_, w_, band_.data(), inverse_diagonal_.data(), first_column_.data(),
                                rhs.data());
   return -1;
+}
+
+bool BandLdlt::HasSectionMProfile() const {
+#ifdef FISH_AVX2
+  return n_ == kSectionMNodes && w_ == kSectionMHalfBandwidth &&
+         std::equal(first_column_.begin(), first_column_.end(), kSectionMProfile);
+#else
+  return false;
+#endif
 }
 
 void BandLdlt::Solve(NodeMatrix& rhs) const {

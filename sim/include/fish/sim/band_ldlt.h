@@ -47,12 +47,17 @@ class BandLdlt {
   /// inside the factorisation, each row's update as soon as its column of L is known, where the
   /// factorisation's pivot chain hides it. Returns as Factor(); on failure rhs holds a partial
   /// forward substitution. On an AVX2 processor the right-hand side's rows are padded to four
-  /// doubles so that each row's update is one vector operation: the same bits as
-  /// FactorSolveReference.
+  /// doubles so that each row's update is one vector operation, and the section m skyline
+  /// (HasSectionMProfile) takes a kernel unrolled for it: the same bits as FactorSolveReference.
   int FactorSolve(NodeMatrix& rhs);
   /// FactorSolve with the x, y, z rows as they are, for any processor (the reference the padded
   /// AVX2 path is tested against).
   int FactorSolveReference(NodeMatrix& rhs);
+  /// Whether FactorSolve takes its kernel unrolled at compile time for the skyline of the
+  /// docs/model.md section m fish's 23 nodes (the built-in fish's and config/fish/tu.yaml's): the
+  /// matrix has that skyline and fishsim was built for x86-64 (the kernel runs on AVX2
+  /// processors; others take the loops).
+  bool HasSectionMProfile() const;
   /// Solves A X = B in place for B with n rows and 3 columns (x, y, z); call after Factor().
   void Solve(NodeMatrix& rhs) const;
   /// Solves A X = B in place for B with n rows and cols columns, cols a multiple of 4 (pad with
@@ -69,6 +74,7 @@ class BandLdlt {
   std::vector<double> inverse_diagonal_;
   std::vector<double> column_;     // Factor's scratch: one column of W = L D
   std::vector<int> first_column_;  // skyline profile: first structurally nonzero column per row
+  bool section_m_ = false;         // HasSectionMProfile(), asked once
 };
 
 }  // namespace fish::sim
