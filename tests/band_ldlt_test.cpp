@@ -267,43 +267,60 @@ TEST(BandLdlt, ReportsTheFirstNonPositivePivot) {
 }
 
 // The kernel unrolled for the section m fish's skyline (FactorSolve on an x86-64 build with an
-// AVX2 processor) gives FactorSolveReference's loops' bits, factor and solution, and fails at the
-// same row: on random matrices with the fish's own profile, entries outside it NaN.
+// AVX2 processor) gives FactorSolveReference's loops' bits: the factor, the inverse pivots' effect
+// on the solution and the solution itself, and on a bad pivot the same row, the same partial
+// factor and the same partial forward substitution. Random matrices with the fish's profile,
+// every entry inside it random and nonzero, those outside it NaN.
 TEST(BandLdlt, SectionMKernelKeepsTheReferenceBits) {
   const FishModel fish = testing::DefaultModel();
   const int n = fish.num_nodes(), w = fish.half_bandwidth;
   const std::vector<int>& first = fish.profile_first_column;
-  const bool x86 =
 #if defined(__x86_64__)
-      true;
+  ASSERT_TRUE(BandLdlt(n, w, first).HasSectionMProfile());
 #else
-      false;
+  ASSERT_FALSE(BandLdlt(n, w, first).HasSectionMProfile());
 #endif
-  ASSERT_EQ(BandLdlt(n, w, first).HasSectionMProfile(), x86);
   // Another skyline, or the full band, takes the loops.
   std::vector<int> other = first;
   other[9] = 4;
   EXPECT_FALSE(BandLdlt(n, w, other).HasSectionMProfile());
   EXPECT_FALSE(BandLdlt(n, w).HasSectionMProfile());
+#if defined(__x86_64__)
+  if (!__builtin_cpu_supports("avx2")) GTEST_SKIP() << "no AVX2: FactorSolve is the reference";
+#else
+  GTEST_SKIP() << "not x86-64: FactorSolve is the reference";
+#endif
 
   std::mt19937_64 rng(53);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (int trial = 0; trial < 60; ++trial) {
-    std::vector<int> random_first;
-    const BandLdlt source = RandomSkylineSpd(n, w, rng, random_first);
+  const double kNaN = std::numeric_limits<double>::quiet_NaN();
+  const double kInf = std::numeric_limits<double>::infinity();
+  // Good matrices first, then a bad pivot at the first, a middle and the last row, each of
+  // negative, zero, infinite and NaN.
+  const int bad_rows[] = {0, 11, n - 1};
+  const double bad_values[] = {-1.0, 0.0, kInf, kNaN};
+  const int good_trials = 60, trials = good_trials + 3 * 4;
+  for (int trial = 0; trial < trials; ++trial) {
     BandLdlt kernel(n, w, first);
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < n; ++i)
       for (int j = std::max(0, i - w); j <= i; ++j)
-        kernel.band()[kernel.Slot(i, j)] = j < first[i] ? std::numeric_limits<double>::quiet_NaN()
-                                                        : source.band()[source.Slot(i, j)];
-      // Diagonally dominant inside the profile, so positive definite.
+        kernel.band()[kernel.Slot(i, j)] = j < first[i] ? kNaN : u(rng);
+    // Diagonally dominant (each row's off-diagonal entries, left and below), so positive definite.
+    for (int i = 0; i < n; ++i) {
       double off = 0.0;
-      for (int j = first[i]; j < i; ++j) off += std::abs(kernel.band()[kernel.Slot(i, j)]);
-      kernel.band()[kernel.Slot(i, i)] = 2.0 * off + 1.0;
+      for (int j = 0; j < n; ++j) {
+        const int r = std::max(i, j), c = std::min(i, j);
+        if (j != i && c >= first[r] && r - c <= w)
+          off += std::abs(kernel.band()[kernel.Slot(r, c)]);
+      }
+      kernel.band()[kernel.Slot(i, i)] = off + 1.0;
     }
-    // The last ten trials make one pivot negative: both must stop at the same row.
-    const int bad_row = trial >= 50 ? 2 * (trial - 50) + 1 : -1;
-    if (bad_row >= 0) kernel.band()[kernel.Slot(bad_row, bad_row)] = -1.0;
+    int bad_row = -1;
+    if (trial >= good_trials) {
+      const int t = trial - good_trials;
+      bad_row = bad_rows[t / 4];
+      kernel.band()[kernel.Slot(bad_row, bad_row)] = bad_values[t % 4];
+    }
     BandLdlt reference = kernel;
     NodeMatrix x_kernel(n, 3);
     for (int i = 0; i < n; ++i)
@@ -311,12 +328,9 @@ TEST(BandLdlt, SectionMKernelKeepsTheReferenceBits) {
     NodeMatrix x_reference = x_kernel;
     const int kernel_result = kernel.FactorSolve(x_kernel);
     ASSERT_EQ(kernel_result, reference.FactorSolveReference(x_reference)) << "trial " << trial;
-    if (bad_row >= 0) {
-      EXPECT_EQ(kernel_result, bad_row);
-      continue;
-    }
-    ASSERT_EQ(kernel_result, -1);
-    EXPECT_EQ(std::memcmp(kernel.band(), reference.band(), n * (w + 1) * sizeof(double)), 0)
+    ASSERT_EQ(kernel_result, bad_row) << "trial " << trial;
+    // The whole band: the NaN outside the profile must be left as it was, as the loops leave it.
+    ASSERT_EQ(std::memcmp(kernel.band(), reference.band(), n * (w + 1) * sizeof(double)), 0)
         << "trial " << trial;
     ASSERT_EQ(std::memcmp(x_kernel.data(), x_reference.data(), 3 * n * sizeof(double)), 0)
         << "trial " << trial;

@@ -1,19 +1,21 @@
 // BandLdlt's factorisation and the back substitution of rows padded to four doubles, included by
-// band_ldlt.cpp twice: in namespace loops with FISH_UNROLL empty (any skyline, known at run time)
-// and in namespace unrolled with FISH_UNROLL a full-unroll pragma, for the section m skyline known
-// at compile time, which the compiler turns into straight-line code. No include guard, on purpose.
+// band_ldlt.cpp twice, after its right-hand-side policies (NoRightHandSide, RowsOfThree,
+// PaddedRows): in namespace loops with FISH_UNROLL empty (any skyline, known at run time) and in
+// namespace unrolled with FISH_UNROLL a full-unroll pragma, for the section m skyline known at
+// compile time, which the compiler turns into straight-line code. No include guard, on purpose.
 
 // Right-looking (outer-product) LDL^T of the band a (n x n, half-bandwidth w, skyline
 // first_column) in place, the inverse pivots into inverse_diagonal; w_col is w doubles of scratch.
 // Once column k's pivot is known, every entry it updates, A(i,j) -= L(i,k) D(k) L(j,k) for k < j
 // <= i <= k + w, is independent of the others. (The left-looking form's inner dot products are
 // one long chain of dependent subtractions, which without reassociation (docs/architecture.md
-// section 4) runs at floating-point latency, not throughput.) With Rhs, the forward substitution
-// L y = b of the x, y, z columns of b (n rows of 3) as well, column by column: once L's column k
+// section 4) runs at floating-point latency, not throughput.) With a right-hand side, the forward
+// substitution L y = b of its x, y, z columns as well, column by column: once L's column k
 // is known, b_i -= L(i,k) y_k for the rows i > k it reaches, so that every row meets the same
 // subtractions in the same order as in SolveRowsLeftLooking's forward loop (the same bits), while
 // the factorisation's pivot chain, the longer one, hides them. The right-hand side is rhs, one
-// of the policies below. Returns as BandLdlt::Factor.
+// of band_ldlt.cpp's policies (rows of three, or rows padded to four). Returns as
+// BandLdlt::Factor.
 template <class Rhs>
 [[gnu::always_inline]] inline int FactorBand(int n, int w, double* __restrict a,
                                              double* __restrict inverse_diagonal,
@@ -66,7 +68,6 @@ template <class Rhs>
   }
   return -1;
 }
-
 
 #ifdef FISH_AVX2
 // BackSubstituteLeftLooking<3>'s operations (band_ldlt.cpp) on rows padded to four doubles

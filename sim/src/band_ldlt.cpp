@@ -34,9 +34,7 @@ BandLdlt::BandLdlt(int n, int half_bandwidth, std::vector<int> first_column)
   FISH_ASSERT(static_cast<int>(first_column_.size()) == n);
   for (int i = 0; i < n; ++i)
     FISH_ASSERT(first_column_[i] >= std::max(0, i - w_) && first_column_[i] <= i);
-#ifdef FISH_AVX2
   section_m_ = HasSectionMProfile();
-#endif
 }
 
 void BandLdlt::SetZero() { std::fill(band_.begin(), band_.end(), 0.0); }
@@ -88,9 +86,8 @@ struct PaddedRows {
 };
 #endif
 
-}  // namespace
-
-// The kernels for a skyline known at run time (loops) and at compile time (unrolled).
+// The kernels for a skyline known at run time (loops) and at compile time (unrolled: GCC's and
+// clang's full unrolling of loops whose bounds are constants).
 namespace loops {
 #define FISH_UNROLL
 #include "band_factor.inc"
@@ -99,13 +96,15 @@ namespace loops {
 
 namespace unrolled {
 #if defined(__clang__)
-#define FISH_UNROLL _Pragma("unroll 32")
+#define FISH_UNROLL _Pragma("clang loop unroll(full)")
 #else
 #define FISH_UNROLL _Pragma("GCC unroll 32")
 #endif
 #include "band_factor.inc"
 #undef FISH_UNROLL
 }  // namespace unrolled
+
+}  // namespace
 
 int BandLdlt::Factor() {
   NoRightHandSide none;

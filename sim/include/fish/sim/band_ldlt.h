@@ -46,15 +46,18 @@ class BandLdlt {
   /// Factor() and Solve(rhs) in one call, with the same bits: the forward substitution runs
   /// inside the factorisation, each row's update as soon as its column of L is known, where the
   /// factorisation's pivot chain hides it. Returns as Factor(); on failure rhs holds a partial
-  /// forward substitution. On an AVX2 processor the right-hand side's rows are padded to four
-  /// doubles so that each row's update is one vector operation, and the section m skyline
-  /// (HasSectionMProfile) takes a kernel unrolled for it: the same bits as FactorSolveReference.
+  /// forward substitution. Units: rhs holds B (n x 3) on entry and X = A^-1 B on return (those of
+  /// B over A's). On x86-64 builds with an AVX2 processor (and n <= 128) the right-hand side's
+  /// rows are padded to four doubles so that each row's update is one vector operation, and the
+  /// section m skyline (HasSectionMProfile) takes a kernel unrolled for it: the same bits as
+  /// FactorSolveReference.
   int FactorSolve(NodeMatrix& rhs);
   /// FactorSolve with the x, y, z rows as they are, for any processor (the reference the padded
-  /// AVX2 path is tested against).
+  /// AVX2 path is tested against); units and return value as FactorSolve's.
   int FactorSolveReference(NodeMatrix& rhs);
   /// Whether FactorSolve takes its kernel unrolled at compile time for the skyline of the
-  /// docs/model.md section m fish's 23 nodes (the built-in fish's and config/fish/tu.yaml's): the
+  /// docs/model.md section m fish's 23 nodes (the built-in fish's and config/fish's tu.yaml,
+  /// tu_lighthill.yaml and tu_original.yaml; tu_25cm.yaml's fin rays widen it): the
   /// matrix has that skyline and fishsim was built for x86-64 (the kernel runs on AVX2
   /// processors; others take the loops).
   bool HasSectionMProfile() const;
