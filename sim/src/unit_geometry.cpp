@@ -104,27 +104,25 @@ __attribute__((target("avx2"))) void UnitLengthsAvx2(const FishModel& model, con
   }
 }
 
-// Node k's row of x as (x, y, z, pad): the next node's x in pad, or 0 for the last node (whose
-// row ends the storage).
-__attribute__((target("avx2"))) inline __m256d Row(const double* x, int k, int last) {
-  if (k < last) return _mm256_loadu_pd(x + 3 * k);
-  return _mm256_maskload_pd(x + 3 * k, _mm256_set_epi64x(0, -1, -1, -1));
-}
-
 // UnitsWithinLimitsReference four units at a time: each unit's r as the difference of two rows,
 // the four transposed to x, y, z lanes, then the reference's products and comparisons.
 __attribute__((target("avx2"))) bool UnitsWithinLimitsAvx2(const FishModel& model,
                                                            const NodeMatrix& x, double min2,
                                                            double max2) {
-  const int n = model.num_units(), full = n - n % 4, last = model.num_nodes() - 1;
+  const int n = model.num_units(), full = n - n % 4, nodes = model.num_nodes();
   const Unit* units = model.units.data();
-  const double* xd = x.data();
+  // The positions with one zero after them, so that every node's row (x, y, z, next) is one
+  // unaligned load, the last node's too.
+  double xd[3 * kMaxPaddedNodes + 1];
+  std::copy(x.data(), x.data() + 3 * nodes, xd);
+  xd[3 * nodes] = 0.0;
   const __m256d lo = _mm256_set1_pd(min2), hi = _mm256_set1_pd(max2);
   __m256d outside = _mm256_setzero_pd();
   for (int u0 = 0; u0 < full; u0 += 4) {
     const Unit* g = units + u0;
     __m256d d[4];
-    for (int b = 0; b < 4; ++b) d[b] = _mm256_sub_pd(Row(xd, g[b].j, last), Row(xd, g[b].i, last));
+    for (int b = 0; b < 4; ++b)
+      d[b] = _mm256_sub_pd(_mm256_loadu_pd(xd + 3 * g[b].j), _mm256_loadu_pd(xd + 3 * g[b].i));
     __m256d r[3];
     RowsToColumns(d, r);
     const __m256d l2 = SquareSum(r[0], r[1], r[2]);
@@ -154,7 +152,8 @@ bool UnitsWithinLimitsReference(const FishModel& model, const NodeMatrix& x, dou
 
 bool UnitsWithinLimits(const FishModel& model, const NodeMatrix& x, double min2, double max2) {
 #ifdef FISH_AVX2
-  if (ProcessorHasAvx2()) return UnitsWithinLimitsAvx2(model, x, min2, max2);
+  if (ProcessorHasAvx2() && model.num_nodes() <= kMaxPaddedNodes)
+    return UnitsWithinLimitsAvx2(model, x, min2, max2);
 #endif
   return UnitsWithinLimitsReference(model, x, min2, max2);
 }
