@@ -1,10 +1,10 @@
 #pragma once
 // What fish::sim's AVX2 kernels share (unit_force.cpp, water_force.cpp, unit_geometry.cpp,
-// energy_unit_terms.cpp): FISH_AVX2 when the compiler can target AVX2 (x86-64, GCC or clang),
-// whether the processor runs it, the lanes' sum of three products in Eigen's order, the nodes'
-// rows padded to four doubles and the transposes between four such rows and the lanes of x, y
-// and z. Each kernel keeps a scalar reference, and its lanes do that reference's operations in
-// its order, so the same bits. Internal to fish::sim.
+// energy_unit_terms.cpp, band_ldlt.cpp): FISH_AVX2 when the compiler can target AVX2 (x86-64, GCC
+// or clang), whether the processor runs it, the lanes' sum of three products in Eigen's order, the
+// nodes' rows padded to four doubles (and back) and the transposes between four such rows and the
+// lanes of x, y and z. Each kernel keeps a scalar reference, and its lanes do that reference's
+// operations in its order, so the same bits. Internal to fish::sim.
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #include <immintrin.h>
@@ -26,6 +26,12 @@ inline void PadRows(const NodeMatrix& m, double* rows4) {
     for (int a = 0; a < 3; ++a) rows4[4 * k + a] = m(k, a);
     rows4[4 * k + 3] = 0.0;
   }
+}
+
+// PadRows' inverse: the x, y, z of the first n rows of four in rows4 into m's rows 0..n-1.
+inline void UnpadRows(const double* rows4, int n, NodeMatrix& m) {
+  for (int k = 0; k < n; ++k)
+    for (int a = 0; a < 3; ++a) m(k, a) = rows4[4 * k + a];
 }
 
 // Whether this processor runs AVX2 (asked once).

@@ -273,8 +273,7 @@ int BandLdlt::FactorSolve(NodeMatrix& rhs) {
                                                      column_.data(), rows4)
                                : FactorSolvePadded(n_, w_, band_.data(), inverse_diagonal_.data(),
                                                    column_.data(), first_column_.data(), rows4);
-    for (int i = 0; i < n_; ++i)
-      for (int c = 0; c < 3; ++c) rhs(i, c) = rows4[4 * i + c];
+    UnpadRows(rows4, n_, rhs);
     return bad;
   }
 #endif

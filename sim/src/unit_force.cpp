@@ -87,8 +87,7 @@ __attribute__((target("avx2"))) void ComputeUnitForcesAvx2(const FishModel& mode
       f4[4 * unit.j + a] -= f[a];
     }
   }
-  for (int k = 0; k < num_nodes; ++k)
-    for (int a = 0; a < 3; ++a) force(k, a) = f4[4 * k + a];
+  UnpadRows(f4, num_nodes, force);
 }
 #endif
 

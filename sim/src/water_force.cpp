@@ -139,8 +139,7 @@ __attribute__((target("avx2"))) void ComputeWaterForcesAvx2(const FishModel& mod
     for (int k = 0; k < faces[f].num_corners; ++k)
       for (int a = 0; a < 3; ++a) f4[4 * faces[f].corners[k] + a] += share[a];
   }
-  for (int k = 0; k < num_nodes; ++k)
-    for (int a = 0; a < 3; ++a) water_force(k, a) = f4[4 * k + a];
+  UnpadRows(f4, num_nodes, water_force);
 }
 #endif
 
